@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+add_executable(dextra-cli
+    main.cpp
+    cli.h cli.cpp
+    designcommands.cpp
+)
+# Hand-control subcommands (issue #4) register themselves from their own file.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/handcommands.cpp)
+    target_sources(dextra-cli PRIVATE handcommands.cpp)
+    target_compile_definitions(dextra-cli PRIVATE DEXTRA_CLI_HAND_COMMANDS)
+endif()
+target_link_libraries(dextra-cli PRIVATE dextra_core)
+install(TARGETS dextra-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

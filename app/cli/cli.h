@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "dextra/core/designfile.h"
+
+#include <QCommandLineParser>
+#include <QJsonArray>
+#include <QJsonObject>
+#include <QString>
+#include <QStringList>
+
+#include <functional>
+#include <vector>
+
+namespace dextra::cli {
+
+/// Exit codes every subcommand keeps (scripts rely on them).
+enum ExitCode { ExitOk = 0, ExitInvalid = 1, ExitUsage = 2 };
+
+/// A subcommand: `args` starts with the program name followed by the subcommand's own words.
+struct Command
+{
+    QString name;
+    QString summary;
+    std::function<int(const QStringList &args)> run;
+};
+
+std::vector<Command> designCommands();
+std::vector<Command> handCommands(); ///< defined by handcommands.cpp when it is built
+
+/// Prints one line "dextra-cli: <message>" on stderr and returns `code`.
+int fail(ExitCode code, const QString &message);
+
+/**
+ * Parses `args` with `parser` (help and unknown options included). Returns std::nullopt
+ * when parsing succeeded, else the exit code to return (after printing the error or help).
+ */
+std::optional<int> parseOrExit(QCommandLineParser &parser, const QStringList &args,
+                               const QString &positionalSyntax);
+
+/// Parses an option's value as a finite double; nullopt after printing a usage error.
+std::optional<double> doubleOption(const QCommandLineParser &parser, const QString &name);
+/// Parses an option's value as an int within [lo, hi]; nullopt after printing a usage error.
+std::optional<int> intOption(const QCommandLineParser &parser, const QString &name, int lo, int hi);
+
+/// Loads a design file; prints the file's error (exit 1) when it fails.
+std::optional<DesignDocument> loadOrFail(const QString &path, int *exitCode);
+
+/// Writes a JSON object (indented) or a raw text to stdout.
+void printJson(const QJsonObject &object);
+void printText(const QByteArray &text);
+
+/// Every double that reaches output goes through here: non-finite values are a bug.
+QJsonValue number(double v);
+
+} // namespace dextra::cli

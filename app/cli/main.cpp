@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// dextra-cli: the scriptable face of the core. `dextra-cli help` lists the subcommands.
+#include "cli.h"
+
+#include <QCoreApplication>
+#include <QTextStream>
+
+#include <cstdio>
+
+using namespace dextra::cli;
+
+namespace {
+
+std::vector<Command> allCommands()
+{
+    std::vector<Command> commands = designCommands();
+#ifdef DEXTRA_CLI_HAND_COMMANDS
+    for (Command &c : handCommands())
+        commands.push_back(std::move(c));
+#endif
+    return commands;
+}
+
+void printUsage(const std::vector<Command> &commands, FILE *to)
+{
+    QTextStream out(to);
+    out << "Usage: dextra-cli <command> [options]\n\nCommands:\n";
+    for (const Command &c : commands)
+        out << "  " << c.name.leftJustified(16) << c.summary << '\n';
+    out << "\n`dextra-cli <command> --help` describes a command. Exit codes: 0 ok, "
+           "1 invalid or infeasible design, 2 usage error.\n";
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("dextra-cli"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(DEXTRA_VERSION));
+
+    const QStringList args = QCoreApplication::arguments();
+    const std::vector<Command> commands = allCommands();
+    if (args.size() < 2) {
+        printUsage(commands, stderr);
+        return ExitUsage;
+    }
+    const QString name = args.at(1);
+    if (name == QLatin1String("--version") || name == QLatin1String("-v")) {
+        std::printf("dextra-cli %s\n", DEXTRA_VERSION);
+        return ExitOk;
+    }
+    if (name == QLatin1String("help") || name == QLatin1String("--help") || name == QLatin1String("-h")) {
+        printUsage(commands, stdout);
+        return ExitOk;
+    }
+    for (const Command &c : commands) {
+        if (c.name == name) {
+            // The subcommand parses "<program> <subcommand words…>" as its own command line.
+            QStringList own = args.mid(2);
+            own.prepend(args.at(0) + QLatin1Char(' ') + name);
+            return c.run(own);
+        }
+    }
+    return fail(ExitUsage, QStringLiteral("unknown command '%1' (see 'dextra-cli help')").arg(name));
+}

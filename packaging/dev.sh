@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The README's two set-up commands on a fresh Debian 12 machine:
+#   bash packaging/dev.sh run    install what is missing, build, launch dextra-studio
+#   bash packaging/dev.sh test   install what is missing, build, run the whole ctest suite
+# Both are idempotent: packages already present are not touched, the build is incremental.
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$here"
+
+# Build and test dependencies, all Debian 12 packages.
+packages=(
+    build-essential cmake ninja-build pkg-config git file dpkg-dev
+    qt6-base-dev qt6-base-dev-tools qt6-serialport-dev qt6-charts-dev qt6-svg-dev
+    qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-qpa-plugins libgl-dev
+    libeigen3-dev libnlopt-cxx-dev libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+install_missing() {
+    local missing=()
+    for p in "${packages[@]}"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+    done
+    [ ${#missing[@]} -eq 0 ] && return 0
+    echo "dev.sh: installing ${missing[*]}"
+    local sudo=()
+    [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+    "${sudo[@]}" apt-get update -q
+    DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+build() {
+    cmake --preset dev
+    cmake --build --preset dev --parallel "$(nproc)"
+}
+
+case "${1:-}" in
+    run)
+        install_missing
+        build
+        shift
+        exec "$here/build/dev/app/dextra-studio" "$@"
+        ;;
+    test)
+        install_missing
+        build
+        # Widget tests need no display: they run on Qt's offscreen platform.
+        QT_QPA_PLATFORM=offscreen ctest --preset dev --parallel "$(nproc)"
+        ;;
+    *)
+        echo "usage: bash packaging/dev.sh run|test" >&2
+        exit 2
+        ;;
+esac
