@@ -18,6 +18,7 @@ struct PaperStroke
     Stroke stroke;             ///< what the paper's method gives (Δθ_A, J, cos φ0, …)
     Stroke exact;              ///< evaluateStroke() at the same θ_A0
     int steps = 0;             ///< NLopt problems solved
+    int tangentFallbacks = 0;  ///< steps where Eq. 9 had no solution and the Eq. 8 tangent was used
     double deltaThetaAError = 0; ///< stroke.deltaThetaA − exact.deltaThetaA, rad
     double costJError = 0;       ///< stroke.costJ − exact.costJ
     double maxThetaBDrift = 0;   ///< max |θ_B(tracked) − θ_B(exact tangent)| along the way, rad

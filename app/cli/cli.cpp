@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "cli.h"
+
+#include <QJsonDocument>
+#include <QTextStream>
+
+#include <cmath>
+#include <cstdio>
+
+namespace dextra::cli {
+
+int fail(ExitCode code, const QString &message)
+{
+    QString line = message;
+    line.replace(QLatin1Char('\n'), QLatin1Char(' ')); // one line, always
+    QTextStream(stderr) << "dextra-cli: " << line << '\n';
+    return code;
+}
+
+std::optional<int> parseOrExit(QCommandLineParser &parser, const QStringList &args, const QString &positionalSyntax)
+{
+    const QCommandLineOption help(QStringList{QStringLiteral("h"), QStringLiteral("help")},
+                                  QStringLiteral("Show this help."));
+    parser.addOption(help);
+    if (!positionalSyntax.isEmpty())
+        parser.addPositionalArgument(QStringLiteral("args"), QString(), positionalSyntax);
+    if (!parser.parse(args))
+        return fail(ExitUsage, parser.errorText());
+    if (parser.isSet(help)) {
+        QTextStream(stdout) << parser.helpText();
+        return ExitOk;
+    }
+    return std::nullopt;
+}
+
+std::optional<double> doubleOption(const QCommandLineParser &parser, const QString &name)
+{
+    bool ok = false;
+    const QString text = parser.value(name);
+    const double v = text.toDouble(&ok);
+    if (!ok || !std::isfinite(v)) {
+        fail(ExitUsage, QStringLiteral("--%1: expected a finite number, got '%2'").arg(name, text));
+        return std::nullopt;
+    }
+    return v;
+}
+
+std::optional<int> intOption(const QCommandLineParser &parser, const QString &name, int lo, int hi)
+{
+    bool ok = false;
+    const QString text = parser.value(name);
+    const int v = text.toInt(&ok);
+    if (!ok || v < lo || v > hi) {
+        fail(ExitUsage, QStringLiteral("--%1: expected an integer in [%2, %3], got '%4'").arg(name).arg(lo).arg(hi).arg(text));
+        return std::nullopt;
+    }
+    return v;
+}
+
+std::optional<DesignDocument> loadOrFail(const QString &path, int *exitCode)
+{
+    Result<DesignDocument> doc = loadDesignDocument(path);
+    if (!doc) {
+        *exitCode = fail(ExitInvalid, doc.errorString());
+        return std::nullopt;
+    }
+    return std::move(doc).value();
+}
+
+void printJson(const QJsonObject &object)
+{
+    const QByteArray bytes = QJsonDocument(object).toJson(QJsonDocument::Indented);
+    std::fwrite(bytes.constData(), 1, static_cast<size_t>(bytes.size()), stdout);
+    std::fflush(stdout);
+}
+
+void printText(const QByteArray &text)
+{
+    std::fwrite(text.constData(), 1, static_cast<size_t>(text.size()), stdout);
+    std::fflush(stdout);
+}
+
+QJsonValue number(double v)
+{
+    Q_ASSERT(std::isfinite(v));
+    // Release builds: a non-finite value would print as null, never as "nan".
+    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+}
+
+} // namespace dextra::cli
