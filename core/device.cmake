@@ -1,0 +1,15 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The servo bus (Feetech STS protocol), the simulated hand, transports, the bus controller,
+# the data logger and the speed test (issue #4). Included by core/CMakeLists.txt.
+find_package(Qt6 6.4 REQUIRED COMPONENTS SerialPort)
+target_sources(dextra_core PRIVATE
+    ${CMAKE_CURRENT_LIST_DIR}/include/dextra/core/device/stsprotocol.h
+    ${CMAKE_CURRENT_LIST_DIR}/include/dextra/core/device/controltable.h
+    ${CMAKE_CURRENT_LIST_DIR}/include/dextra/core/device/stsparser.h
+    ${CMAKE_CURRENT_LIST_DIR}/include/dextra/core/device/simhand.h
+    ${CMAKE_CURRENT_LIST_DIR}/src/device/stsprotocol.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/src/device/controltable.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/src/device/stsparser.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/src/device/simhand.cpp
+)
+target_link_libraries(dextra_core PUBLIC Qt6::SerialPort)
