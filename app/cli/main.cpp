@@ -21,9 +21,9 @@ std::vector<Command> allCommands()
     return commands;
 }
 
-void printUsage(const std::vector<Command> &commands, FILE *to)
+void printUsage(const std::vector<Command> &commands)
 {
-    QTextStream out(to);
+    QTextStream out(stdout);
     out << "Usage: dextra-cli <command> [options]\n\nCommands:\n";
     for (const Command &c : commands)
         out << "  " << c.name.leftJustified(16) << c.summary << '\n';
@@ -41,17 +41,15 @@ int main(int argc, char **argv)
 
     const QStringList args = QCoreApplication::arguments();
     const std::vector<Command> commands = allCommands();
-    if (args.size() < 2) {
-        printUsage(commands, stderr);
-        return ExitUsage;
-    }
+    if (args.size() < 2)
+        return fail(ExitUsage, QStringLiteral("no command given (see 'dextra-cli help')"));
     const QString name = args.at(1);
     if (name == QLatin1String("--version") || name == QLatin1String("-v")) {
         std::printf("dextra-cli %s\n", DEXTRA_VERSION);
         return ExitOk;
     }
     if (name == QLatin1String("help") || name == QLatin1String("--help") || name == QLatin1String("-h")) {
-        printUsage(commands, stdout);
+        printUsage(commands);
         return ExitOk;
     }
     for (const Command &c : commands) {

@@ -1,1 +1,261 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// dextra-cli as scripts use it: a process, its exit code, stdout JSON/CSV and one stderr line.
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+
 #include <gtest/gtest.h>
+
+namespace {
+
+const QString kDesign = QStringLiteral(DEXTRA_RESOURCES "/designs/table3.json");
+
+struct CliRun
+{
+    int exitCode = -1;
+    QByteArray out;
+    QByteArray err;
+    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
+};
+
+CliRun cli(const QStringList &args)
+{
+    QProcess p;
+    p.start(QStringLiteral(DEXTRA_CLI), args);
+    EXPECT_TRUE(p.waitForFinished(60000));
+    CliRun r;
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+void expectOneErrorLine(const CliRun &r, const char *mustContain)
+{
+    EXPECT_TRUE(r.out.isEmpty()) << r.out.toStdString();
+    EXPECT_EQ(r.err.count('\n'), 1) << r.err.toStdString();
+    EXPECT_TRUE(r.err.startsWith("dextra-cli: ")) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(mustContain)) << r.err.toStdString();
+}
+
+QString writeFile(QTemporaryDir &dir, const char *name, const QByteArray &bytes)
+{
+    const QString path = dir.filePath(QLatin1String(name));
+    QFile f(path);
+    EXPECT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(bytes);
+    return path;
+}
+
+} // namespace
+
+TEST(Cli, OptimizeTheta0ReproducesTableIV)
+{
+    CliRun r = cli({QStringLiteral("optimize"), kDesign, QStringLiteral("--theta0"), QStringLiteral("1.5707963267948966")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    QJsonObject o = r.json();
+    EXPECT_NEAR(o.value(QStringLiteral("delta_theta_a")).toDouble(), 0.2800, 0.005);
+    EXPECT_NEAR(o.value(QStringLiteral("cos_phi0")).toDouble(), 0.9497, 0.005);
+    for (const char *key : {"theta_a0", "delta_theta_a", "cos_phi0", "cos_phi_min", "cost_j", "pull_length"})
+        EXPECT_TRUE(o.value(QLatin1String(key)).isDouble()) << key;
+
+    // Second row: the short lever, via a design file with R_A = 0.0586.
+    QTemporaryDir dir;
+    QFile in(kDesign);
+    ASSERT_TRUE(in.open(QIODevice::ReadOnly));
+    QJsonObject design = QJsonDocument::fromJson(in.readAll()).object();
+    design.insert(QStringLiteral("R_A"), 0.0586);
+    const QString shortLever = writeFile(dir, "short.json", QJsonDocument(design).toJson());
+    r = cli({QStringLiteral("optimize"), shortLever, QStringLiteral("--theta0"), QStringLiteral("2.2547")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    o = r.json();
+    EXPECT_NEAR(o.value(QStringLiteral("delta_theta_a")).toDouble(), 0.5409, 0.005);
+    EXPECT_NEAR(o.value(QStringLiteral("cos_phi0")).toDouble(), 0.9600, 0.005);
+}
+
+TEST(Cli, OptimizeSweepsAndRefines)
+{
+    CliRun r = cli({QStringLiteral("optimize"), kDesign, QStringLiteral("--candidates"), QStringLiteral("200")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonObject o = r.json();
+    EXPECT_EQ(o.value(QStringLiteral("candidates")).toInt(), 200);
+    EXPECT_TRUE(o.value(QStringLiteral("refined")).toBool());
+    EXPECT_LE(o.value(QStringLiteral("cost_j")).toDouble(), o.value(QStringLiteral("grid_cost_j")).toDouble());
+    EXPECT_NEAR(o.value(QStringLiteral("theta_a0")).toDouble(), 1.6302, 0.002);
+    EXPECT_FALSE(r.out.contains("nan"));
+    EXPECT_FALSE(r.out.contains("null"));
+}
+
+TEST(Cli, PaperSolverReportsItsDeviation)
+{
+    CliRun r = cli({QStringLiteral("optimize"), kDesign, QStringLiteral("--solver"), QStringLiteral("paper"),
+                 QStringLiteral("--step"), QStringLiteral("0.001"), QStringLiteral("--theta0"), QStringLiteral("1.5708")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonObject o = r.json();
+    EXPECT_EQ(o.value(QStringLiteral("solver")).toString(), QStringLiteral("paper"));
+    EXPECT_GT(o.value(QStringLiteral("paper_steps")).toInt(), 200);
+    EXPECT_LT(std::abs(o.value(QStringLiteral("delta_theta_a_error")).toDouble()), 1e-4);
+}
+
+TEST(Cli, UsageErrorsExitTwoWithOneLine)
+{
+    CliRun r = cli({});
+    EXPECT_EQ(r.exitCode, 2);
+    expectOneErrorLine(r, "no command given");
+    r = cli({QStringLiteral("frobnicate")});
+    EXPECT_EQ(r.exitCode, 2);
+    expectOneErrorLine(r, "unknown command 'frobnicate'");
+    r = cli({QStringLiteral("optimize")});
+    EXPECT_EQ(r.exitCode, 2);
+    expectOneErrorLine(r, "expected exactly one design file");
+    r = cli({QStringLiteral("optimize"), kDesign, QStringLiteral("--candidates"), QStringLiteral("zero")});
+    EXPECT_EQ(r.exitCode, 2);
+    expectOneErrorLine(r, "--candidates");
+    r = cli({QStringLiteral("optimize"), kDesign, QStringLiteral("--solver"), QStringLiteral("magic")});
+    EXPECT_EQ(r.exitCode, 2);
+    expectOneErrorLine(r, "--solver");
+    r = cli({QStringLiteral("optimize"), kDesign, QStringLiteral("--theta0"), QStringLiteral("nan")});
+    EXPECT_EQ(r.exitCode, 2);
+    expectOneErrorLine(r, "--theta0");
+    r = cli({QStringLiteral("optimize"), kDesign, QStringLiteral("--bogus")});
+    EXPECT_EQ(r.exitCode, 2);
+    expectOneErrorLine(r, "bogus");
+    r = cli({QStringLiteral("export"), kDesign, QStringLiteral("--format"), QStringLiteral("pdf")});
+    EXPECT_EQ(r.exitCode, 2);
+    expectOneErrorLine(r, "--format");
+}
+
+TEST(Cli, InvalidOrInfeasibleDesignsExitOne)
+{
+    QTemporaryDir dir;
+    CliRun r = cli({QStringLiteral("optimize"), dir.filePath(QStringLiteral("missing.json"))});
+    EXPECT_EQ(r.exitCode, 1);
+    expectOneErrorLine(r, "cannot open");
+    r = cli({QStringLiteral("optimize"), writeFile(dir, "broken.json", "{\"format\": \"dextra-design\", ")});
+    EXPECT_EQ(r.exitCode, 1);
+    expectOneErrorLine(r, "not valid JSON");
+    QFile in(kDesign);
+    ASSERT_TRUE(in.open(QIODevice::ReadOnly));
+    QJsonObject design = QJsonDocument::fromJson(in.readAll()).object();
+    design.insert(QStringLiteral("R_B"), -0.008);
+    r = cli({QStringLiteral("optimize"), writeFile(dir, "negative.json", QJsonDocument(design).toJson())});
+    EXPECT_EQ(r.exitCode, 1);
+    expectOneErrorLine(r, "R_B: must be > 0");
+    design.insert(QStringLiteral("R_B"), 0.008);
+    design.insert(QStringLiteral("target_pull"), 0.5);
+    r = cli({QStringLiteral("optimize"), writeFile(dir, "far.json", QJsonDocument(design).toJson())});
+    EXPECT_EQ(r.exitCode, 1);
+    expectOneErrorLine(r, "unreachable");
+    // A 12 cm lever pointing at the pulley centre (θ_A0 = atan2(H, L) = 1.5149) ends 3.5 mm
+    // from it, inside R_B; the start-angle range itself stays clear, so the file is valid.
+    design.insert(QStringLiteral("target_pull"), 0.03131);
+    design.insert(QStringLiteral("R_A"), 0.12);
+    design.insert(QStringLiteral("theta_min"), 1.7);
+    r = cli({QStringLiteral("optimize"), writeFile(dir, "long.json", QJsonDocument(design).toJson()),
+             QStringLiteral("--theta0"), QStringLiteral("1.5149")});
+    EXPECT_EQ(r.exitCode, 1);
+    expectOneErrorLine(r, "pulley rim");
+}
+
+TEST(Cli, SweepJsonAndCsv)
+{
+    CliRun r = cli({QStringLiteral("sweep"), kDesign, QStringLiteral("--candidates"), QStringLiteral("9"),
+                 QStringLiteral("--curve-samples"), QStringLiteral("5")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonArray list = r.json().value(QStringLiteral("candidates")).toArray();
+    ASSERT_EQ(list.size(), 9);
+    EXPECT_EQ(list.at(0).toObject().value(QStringLiteral("cos_phi_curve")).toArray().size(), 5);
+    r = cli({QStringLiteral("sweep"), kDesign, QStringLiteral("--candidates"), QStringLiteral("9"), QStringLiteral("--csv")});
+    ASSERT_EQ(r.exitCode, 0);
+    EXPECT_EQ(r.out.count('\n'), 2 + 9);
+    EXPECT_TRUE(r.out.contains("index,theta_a0_rad,delta_theta_a_rad,cost_j"));
+}
+
+TEST(Cli, SimulateSamplesTheStroke)
+{
+    CliRun r = cli({QStringLiteral("simulate"), kDesign, QStringLiteral("--theta0"), QStringLiteral("1.5708"),
+                 QStringLiteral("--sample-step"), QStringLiteral("0.1")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonArray samples = r.json().value(QStringLiteral("samples")).toArray();
+    ASSERT_EQ(samples.size(), 4); // 0, 0.1, 0.2, 0.28
+    EXPECT_NEAR(samples.last().toObject().value(QStringLiteral("pulled")).toDouble(), 0.03131, 1e-9);
+    r = cli({QStringLiteral("simulate"), kDesign, QStringLiteral("--csv")});
+    ASSERT_EQ(r.exitCode, 0);
+    EXPECT_TRUE(r.out.startsWith("# dextra-design"));
+}
+
+TEST(Cli, CompareTableIV)
+{
+    QTemporaryDir dir;
+    QFile in(kDesign);
+    ASSERT_TRUE(in.open(QIODevice::ReadOnly));
+    QJsonObject design = QJsonDocument::fromJson(in.readAll()).object();
+    design.insert(QStringLiteral("R_A"), 0.0586);
+    const QString shortLever = writeFile(dir, "short.json", QJsonDocument(design).toJson());
+    CliRun r = cli({QStringLiteral("compare"), shortLever, kDesign, QStringLiteral("--match-cos-phi0"), QStringLiteral("0.95")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_NEAR(r.json().value(QStringLiteral("r_a_ratio")).toDouble(), 1.92, 0.005);
+    EXPECT_NEAR(r.json().value(QStringLiteral("delta_theta_a_ratio")).toDouble(), 0.52, 0.01);
+    r = cli({QStringLiteral("compare"), kDesign});
+    EXPECT_EQ(r.exitCode, 2);
+}
+
+TEST(Cli, ExportWritesAtomicallyAndRoundTrips)
+{
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("copy.json"));
+    CliRun r = cli({QStringLiteral("export"), kDesign, QStringLiteral("--format"), QStringLiteral("json"),
+                 QStringLiteral("--out"), out});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_EQ(r.json().value(QStringLiteral("written")).toString(), out);
+    CliRun again = cli({QStringLiteral("export"), out, QStringLiteral("--format"), QStringLiteral("json")});
+    ASSERT_EQ(again.exitCode, 0);
+    QFile written(out);
+    ASSERT_TRUE(written.open(QIODevice::ReadOnly));
+    EXPECT_EQ(again.out, written.readAll()); // load∘save is stable
+
+    r = cli({QStringLiteral("export"), kDesign, QStringLiteral("--format"), QStringLiteral("firmware")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.out.contains("#define DEXTRA_MOTOR1_EXTENSION "));
+    EXPECT_TRUE(r.out.contains("#define DEXTRA_MOTOR2_FLEXION "));
+
+    r = cli({QStringLiteral("export"), kDesign, QStringLiteral("--format"), QStringLiteral("sweep-csv"),
+             QStringLiteral("--out"), dir.filePath(QStringLiteral("no/such/dir.csv"))});
+    EXPECT_EQ(r.exitCode, 1);
+    expectOneErrorLine(r, "no/such/dir.csv");
+}
+
+TEST(Cli, OptimizeDesignImprovesAndSaves)
+{
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("better.json"));
+    CliRun r = cli({QStringLiteral("optimize-design"), kDesign, QStringLiteral("--vary"), QStringLiteral("H,L"),
+                 QStringLiteral("--max-evals"), QStringLiteral("80"), QStringLiteral("--out"), out});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonObject o = r.json();
+    const double before = o.value(QStringLiteral("initial")).toObject().value(QStringLiteral("stroke")).toObject()
+                              .value(QStringLiteral("cost_j")).toDouble();
+    const double after = o.value(QStringLiteral("optimized")).toObject().value(QStringLiteral("stroke")).toObject()
+                             .value(QStringLiteral("cost_j")).toDouble();
+    EXPECT_LE(after, before);
+    EXPECT_TRUE(QFile::exists(out));
+    r = cli({QStringLiteral("optimize-design"), kDesign, QStringLiteral("--vary"), QStringLiteral("R_C")});
+    EXPECT_EQ(r.exitCode, 2);
+    expectOneErrorLine(r, "--vary");
+    r = cli({QStringLiteral("optimize-design"), kDesign, QStringLiteral("--bound"), QStringLiteral("H=0.2")});
+    EXPECT_EQ(r.exitCode, 2);
+    expectOneErrorLine(r, "--bound");
+}
+
+TEST(Cli, VersionAndHelp)
+{
+    CliRun r = cli({QStringLiteral("--version")});
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_TRUE(r.out.startsWith("dextra-cli " DEXTRA_VERSION));
+    r = cli({QStringLiteral("optimize"), QStringLiteral("--help")});
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_TRUE(r.out.contains("--theta0"));
+}

@@ -4,6 +4,7 @@
 #include "dextra/core/designfile.h"
 
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QTemporaryDir>
 
@@ -100,8 +101,8 @@ INSTANTIATE_TEST_SUITE_P(
         MalformedCase{"duplicate ids", withKey("motors", "[{\"id\": 1}, {\"id\": 1}]"), "motors[1].id: 1 is used twice"},
         MalformedCase{"notes not string", withKey("notes", "7"), "notes: must be a string"},
         MalformedCase{"tip in pulley", withKey("R_A", "0.12349"), "inside the pulley"}),
-    [](const ::testing::TestParamInfo<MalformedCase> &info) {
-        std::string n = info.param.name;
+    [](const ::testing::TestParamInfo<MalformedCase> &param) {
+        std::string n = param.param.name;
         for (char &ch : n)
             if (!std::isalnum(static_cast<unsigned char>(ch)))
                 ch = '_';

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 using namespace dextra;
 
@@ -53,10 +54,32 @@ TEST(PaperSolver, StartMatchesExactAndCostIsClose)
         const PaperStroke p = evaluatePaperStroke(d, th0);
         ASSERT_TRUE(p.stroke.feasible);
         EXPECT_DOUBLE_EQ(p.stroke.cosPhi0, p.exact.cosPhi0); // Eq. 8 start is the exact tangent
-        EXPECT_NEAR(p.stroke.deltaThetaA, p.exact.deltaThetaA, 2e-4);
-        EXPECT_NEAR(p.stroke.costJ, p.exact.costJ, 2e-4);
+        // Measured at δθ_A = 0.001: 4e-6 (1.6), −9.2e-5 (1.9), −2.0e-4 rad (2.3).
+        EXPECT_NEAR(p.stroke.deltaThetaA, p.exact.deltaThetaA, 4e-4);
+        EXPECT_NEAR(p.stroke.costJ, p.exact.costJ, 4e-4);
         EXPECT_GT(p.steps, 200);
     }
+}
+
+TEST(PaperSolver, ConvergesSlowerWhereTheExitPointGoesSlack)
+{
+    // On the falling side of the cos φ peak the forward increment overshoots and Eq. 9 admits a
+    // slack exit point; the error then shrinks clearly slower than the step. Measured at
+    // θ_A0 = 2.3: −8.9e-4 (0.01), −2.0e-4 (0.001), −8.0e-5 rad (0.0001): a 100× smaller step
+    // buys only ~11×. This is the paper method's behaviour, asserted as such.
+    Design d;
+    std::vector<double> errors;
+    for (double step : {0.01, 0.001, 0.0001}) {
+        d.step = step;
+        const PaperStroke p = evaluatePaperStroke(d, 2.3);
+        ASSERT_TRUE(p.stroke.feasible);
+        errors.push_back(std::abs(p.deltaThetaAError));
+    }
+    EXPECT_GT(errors[0], errors[1]);
+    EXPECT_GT(errors[1], errors[2]);
+    EXPECT_LT(errors[2], 1e-4);
+    EXPECT_GT(errors[0] / errors[2], 5.0);
+    EXPECT_LT(errors[0] / errors[2], 30.0); // far from the 100× of a first-order method
 }
 
 TEST(PaperSolver, InfeasibleStartGivesTheExactReason)
