@@ -2,11 +2,8 @@
 // dextra-studio: opens on the built hand's design (Table III), or on the file given.
 #include "mainwindow.h"
 
-#include "dextra/core/designfile.h"
-
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QMessageBox>
 
 int main(int argc, char **argv)
 {
@@ -24,16 +21,10 @@ int main(int argc, char **argv)
     parser.process(app);
 
     dextra::MainWindow window;
-    auto doc = dextra::loadDesignDocument(QStringLiteral(":/designs/table3.json"));
-    if (!parser.positionalArguments().isEmpty()) {
-        auto opened = dextra::loadDesignDocument(parser.positionalArguments().constFirst());
-        if (opened.ok())
-            doc = opened;
-        else
-            QMessageBox::warning(&window, QApplication::translate("main", "Cannot open design"), opened.errorString());
-    }
-    if (doc.ok())
-        window.setDocument(doc.value());
+    window.newDocument(); // the built hand (Table III, resource :/designs/table3.json)
+    // The Control workspace (issue #4) is added here: window.addWorkspace(new dextra::ControlWorkspace(...), tr(...)).
     window.show();
+    if (!parser.positionalArguments().isEmpty())
+        window.openFile(parser.positionalArguments().constFirst()); // on error: a message, Table III stays
     return app.exec();
 }

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "comparepanel.h"
+
+#include "designmodel.h"
+
+#include "dextra/core/compare.h"
+
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+namespace dextra {
+
+ComparePanel::ComparePanel(DesignModel *model, QWidget *parent)
+    : QWidget(parent)
+    , m_model(model)
+    , m_table(new QTableWidget(4, 3, this))
+    , m_pin(new QPushButton(tr("Pin current as reference"), this))
+    , m_clear(new QPushButton(tr("Clear reference"), this))
+    , m_message(new QLabel(this))
+{
+    m_table->setObjectName(QStringLiteral("compareTable"));
+    m_pin->setObjectName(QStringLiteral("comparePin"));
+    m_table->setHorizontalHeaderLabels({tr("Reference"), tr("Current"), tr("Current / reference")});
+    m_table->setVerticalHeaderLabels({tr("R_A"), tr("cos φ0"), tr("Δθ_A"), tr("J")});
+    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    m_table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_message->setWordWrap(true);
+
+    auto *buttons = new QHBoxLayout;
+    buttons->addWidget(m_pin);
+    buttons->addWidget(m_clear);
+    buttons->addStretch();
+    auto *layout = new QVBoxLayout(this);
+    layout->addLayout(buttons);
+    layout->addWidget(m_table, 1);
+    layout->addWidget(m_message);
+
+    connect(m_pin, &QPushButton::clicked, m_model, &DesignModel::pinReference);
+    connect(m_clear, &QPushButton::clicked, m_model, &DesignModel::clearReference);
+    connect(m_model, &DesignModel::referenceChanged, this, &ComparePanel::refresh);
+    connect(m_model, &DesignModel::analysisChanged, this, &ComparePanel::refresh);
+    refresh();
+}
+
+void ComparePanel::setAngleUnit(AngleUnit unit)
+{
+    m_unit = unit;
+    refresh();
+}
+
+void ComparePanel::refresh()
+{
+    m_clear->setEnabled(m_model->hasReference());
+    const auto set = [this](int row, int col, const QString &text) {
+        auto *item = m_table->item(row, col);
+        if (!item) {
+            item = new QTableWidgetItem;
+            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            m_table->setItem(row, col, item);
+        }
+        item->setText(text);
+    };
+    const Design &cur = m_model->design();
+    if (!m_model->hasReference()) {
+        for (int r = 0; r < 4; ++r) {
+            set(r, 0, QStringLiteral("—"));
+            set(r, 2, QStringLiteral("—"));
+        }
+        const Stroke &s = m_model->analysis().sweep.best;
+        const bool ok = m_model->analysis().valid && m_model->analysis().sweep.feasible();
+        set(0, 1, units::mm(cur.geometry.rA, 2));
+        set(1, 1, ok ? units::number(s.cosPhi0, 4) : QStringLiteral("—"));
+        set(2, 1, ok ? units::angle(s.deltaThetaA, m_unit) : QStringLiteral("—"));
+        set(3, 1, ok ? units::number(s.costJ, 5) : QStringLiteral("—"));
+        m_message->setText(tr("Pin a design, then edit or optimise: the table, the ghost on the canvas and the "
+                              "dashed plot curves compare against it."));
+        return;
+    }
+    const Design &ref = m_model->reference().document.design;
+    const Result<DesignComparison> c = compareDesigns(ref, cur);
+    set(0, 0, units::mm(ref.geometry.rA, 2));
+    set(0, 1, units::mm(cur.geometry.rA, 2));
+    if (!c.ok()) {
+        for (int r = 1; r < 4; ++r) {
+            set(r, 0, QStringLiteral("—"));
+            set(r, 1, QStringLiteral("—"));
+            set(r, 2, QStringLiteral("—"));
+        }
+        set(0, 2, units::number(cur.geometry.rA / ref.geometry.rA, 3));
+        m_message->setText(c.errorString());
+        return;
+    }
+    const DesignComparison &k = *c;
+    set(1, 0, units::number(k.reference.cosPhi0, 4));
+    set(1, 1, units::number(k.candidate.cosPhi0, 4));
+    set(2, 0, units::angle(k.reference.deltaThetaA, m_unit));
+    set(2, 1, units::angle(k.candidate.deltaThetaA, m_unit));
+    set(3, 0, units::number(k.reference.costJ, 5));
+    set(3, 1, units::number(k.candidate.costJ, 5));
+    set(0, 2, units::number(k.rARatio, 3));
+    set(1, 2, tr("%1 (difference)").arg(units::number(k.cosPhi0Difference, 4)));
+    set(2, 2, units::number(k.deltaThetaARatio, 3));
+    set(3, 2, units::number(k.costJRatio, 3));
+    m_message->setText(tr("Ratios are current over reference; each design at its own optimal start angle."));
+}
+
+} // namespace dextra

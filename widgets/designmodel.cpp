@@ -1,0 +1,213 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "designmodel.h"
+
+#include "designcommands.h"
+
+#include "dextra/core/papersolver.h"
+
+#include <QCoreApplication>
+#include <QUndoStack>
+#include <QtConcurrent>
+
+#include <cmath>
+#include <numbers>
+
+namespace dextra {
+
+namespace {
+
+constexpr int kSamplesPerStroke = 64;
+
+std::vector<TrajectorySample> samplesOf(const Design &d, double theta0, double delta)
+{
+    if (!(std::isfinite(theta0) && std::isfinite(delta) && delta > 0))
+        return {};
+    auto r = sampleTrajectory(d, theta0, delta, delta / kSamplesPerStroke, 4 * kSamplesPerStroke);
+    return r.ok() ? std::move(r).value() : std::vector<TrajectorySample>{};
+}
+
+} // namespace
+
+QString DesignAnalysis::problem() const
+{
+    if (!valid)
+        return error;
+    if (!stroke.feasible)
+        return stroke.reason.isEmpty() ? QCoreApplication::translate("dextra::DesignModel", "The stroke is infeasible.")
+                                       : stroke.reason;
+    return {};
+}
+
+DesignAnalysis analyzeDesign(const DesignState &state, int curveSamples)
+{
+    DesignAnalysis a;
+    const Design &d = state.document.design;
+    a.manualStart = state.startAngle.has_value();
+    a.thetaA0 = state.startAngle.value_or(d.thetaMin);
+    if (!std::isfinite(a.thetaA0))
+        a.thetaA0 = std::numbers::pi / 2;
+
+    const Status valid = validateDesign(d);
+    if (!valid.ok()) {
+        a.error = valid.errorString();
+    } else {
+        SweepOptions options;
+        options.curveSamples = curveSamples;
+        Result<SweepResult> swept = sweep(d, options);
+        if (!swept.ok()) {
+            a.error = swept.errorString();
+        } else {
+            a.valid = true;
+            a.sweep = std::move(swept).value();
+        }
+    }
+
+    if (a.valid) {
+        if (a.manualStart) {
+            a.stroke = d.solver == Solver::Paper ? evaluatePaperStroke(d, a.thetaA0).stroke
+                                                 : evaluateStroke(d, a.thetaA0);
+        } else if (a.sweep.feasible()) {
+            a.stroke = a.sweep.best;
+            a.thetaA0 = a.sweep.best.thetaA0;
+        } else {
+            a.stroke = evaluateStroke(d, a.thetaA0);
+            a.stroke.feasible = false;
+            if (!a.sweep.reason.isEmpty())
+                a.stroke.reason = a.sweep.reason;
+        }
+        a.samples = samplesOf(d, a.thetaA0, a.stroke.deltaThetaA);
+        if (a.manualStart && a.sweep.feasible())
+            a.optimumSamples = samplesOf(d, a.sweep.best.thetaA0, a.sweep.best.deltaThetaA);
+        else
+            a.optimumSamples = a.samples;
+    } else {
+        a.stroke.reason = a.error;
+    }
+    a.startPose = evaluatePose(d.geometry, a.thetaA0);
+    return a;
+}
+
+DesignModel::DesignModel(QObject *parent)
+    : QObject(parent)
+    , m_undoStack(new QUndoStack(this))
+    , m_watcher(new QFutureWatcher<DesignAnalysis>(this))
+{
+    connect(m_undoStack, &QUndoStack::cleanChanged, this, [this](bool clean) { Q_EMIT modifiedChanged(!clean); });
+    connect(m_watcher, &QFutureWatcher<DesignAnalysis>::finished, this, [this] {
+        m_pending = false;
+        if (m_runningGeneration == m_generation && !m_rerun) {
+            m_analysis = m_watcher->result();
+            Q_EMIT analysisChanged();
+        }
+        if (m_rerun) {
+            m_rerun = false;
+            startAsync();
+        }
+    });
+    recompute();
+}
+
+DesignModel::~DesignModel()
+{
+    m_watcher->waitForFinished();
+}
+
+void DesignModel::apply(const DesignState &next, const QString &text, int id, bool mergeable)
+{
+    if (next == m_state && !mergeable)
+        return;
+    m_undoStack->push(new ChangeDesignCommand(this, m_state, next, text, id, mergeable));
+}
+
+void DesignModel::applyDesign(const Design &design, const QString &text, int id, bool mergeable)
+{
+    DesignState next = m_state;
+    next.document.design = design;
+    apply(next, text, id, mergeable);
+}
+
+void DesignModel::resetDocument(const DesignDocument &doc, const QString &filePath)
+{
+    m_undoStack->clear();
+    DesignState s;
+    s.document = doc;
+    // The Studio's own section of the file: the start angle the designer chose.
+    const QJsonValue studio = doc.extra.value(QStringLiteral("studio"));
+    const QJsonValue theta = studio.toObject().value(QStringLiteral("theta_A0"));
+    if (theta.isDouble() && std::isfinite(theta.toDouble()))
+        s.startAngle = theta.toDouble();
+    setStateDirect(s);
+    setFilePath(filePath);
+    m_undoStack->setClean();
+    Q_EMIT modifiedChanged(false);
+}
+
+void DesignModel::setFilePath(const QString &path)
+{
+    if (path == m_filePath)
+        return;
+    m_filePath = path;
+    Q_EMIT filePathChanged(path);
+}
+
+bool DesignModel::isModified() const
+{
+    return !m_undoStack->isClean();
+}
+
+void DesignModel::markSaved()
+{
+    m_undoStack->setClean();
+}
+
+void DesignModel::setStateDirect(const DesignState &state)
+{
+    m_state = state;
+    Q_EMIT stateChanged();
+    recompute();
+}
+
+void DesignModel::recompute()
+{
+    ++m_generation;
+    const bool paper = design().solver == Solver::Paper;
+    if (!paper) {
+        m_analysis = analyzeDesign(m_state, kCurveSamples);
+        Q_EMIT analysisChanged();
+        return;
+    }
+    // Paper solver: show the exact answer at once, replace it when the paper's arrives.
+    DesignState exact = m_state;
+    exact.document.design.solver = Solver::Exact;
+    m_analysis = analyzeDesign(exact, kCurveSamples);
+    Q_EMIT analysisChanged();
+    if (m_pending)
+        m_rerun = true;
+    else
+        startAsync();
+}
+
+void DesignModel::startAsync()
+{
+    m_pending = true;
+    m_runningGeneration = m_generation;
+    m_watcher->setFuture(QtConcurrent::run(
+        [state = m_state] { return analyzeDesign(state, kCurveSamples); }));
+}
+
+void DesignModel::pinReference()
+{
+    m_reference = m_state;
+    DesignState exact = m_state;
+    m_referenceAnalysis = analyzeDesign(exact, kCurveSamples);
+    Q_EMIT referenceChanged();
+}
+
+void DesignModel::clearReference()
+{
+    m_reference.reset();
+    m_referenceAnalysis = {};
+    Q_EMIT referenceChanged();
+}
+
+} // namespace dextra

@@ -1,0 +1,235 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "plotwidget.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QGraphicsLayout>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QPainter>
+#include <QScatterSeries>
+#include <QValueAxis>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace dextra {
+
+namespace detail {
+
+struct PlotWidgetPrivate
+{
+    QChart *chart = nullptr;
+    QChartView *view = nullptr;
+    QValueAxis *x = nullptr;
+    QValueAxis *y = nullptr;
+    std::vector<QXYSeries *> series;
+    std::vector<bool> inLegend;
+    double xLo = 0, xHi = 1, yLo = 0, yHi = 1;
+};
+
+} // namespace detail
+
+PlotWidget::PlotWidget(QWidget *parent)
+    : QWidget(parent)
+    , d(std::make_unique<detail::PlotWidgetPrivate>())
+{
+    d->chart = new QChart;
+    d->chart->setAnimationOptions(QChart::NoAnimation);
+    d->chart->legend()->setAlignment(Qt::AlignBottom);
+    d->chart->layout()->setContentsMargins(0, 0, 0, 0);
+    d->chart->setMargins(QMargins(4, 4, 4, 4));
+    d->chart->setBackgroundRoundness(0);
+    QFont legendFont = font();
+    legendFont.setPointSizeF(legendFont.pointSizeF() * 0.85);
+    d->chart->legend()->setFont(legendFont);
+    d->x = new QValueAxis;
+    d->y = new QValueAxis;
+    d->x->setLabelFormat(QStringLiteral("%.3g"));
+    d->y->setLabelFormat(QStringLiteral("%.3g"));
+    d->x->setLabelsFont(legendFont);
+    d->y->setLabelsFont(legendFont);
+    d->chart->addAxis(d->x, Qt::AlignBottom);
+    d->chart->addAxis(d->y, Qt::AlignLeft);
+    d->view = new QChartView(d->chart, this);
+    d->view->setRenderHint(QPainter::Antialiasing);
+    d->view->setMinimumSize(260, 180);
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(d->view);
+}
+
+PlotWidget::~PlotWidget() = default;
+
+void PlotWidget::setTitle(const QString &title)
+{
+    QFont f = font();
+    f.setBold(true);
+    d->chart->setTitleFont(f);
+    d->chart->setTitle(title);
+}
+
+void PlotWidget::setAxisTitles(const QString &x, const QString &y)
+{
+    QFont f = font();
+    f.setPointSizeF(f.pointSizeF() * 0.85);
+    d->x->setTitleFont(f);
+    d->y->setTitleFont(f);
+    d->x->setTitleText(x);
+    d->y->setTitleText(y);
+}
+
+int PlotWidget::addSeries(const QString &name, const QColor &colour, Style style, bool inLegend)
+{
+    QXYSeries *s = nullptr;
+    if (style == Style::Marker) {
+        auto *scatter = new QScatterSeries;
+        scatter->setMarkerSize(11);
+        scatter->setColor(colour);
+        scatter->setBorderColor(Qt::white);
+        s = scatter;
+    } else {
+        auto *line = new QLineSeries;
+        QPen pen(colour);
+        pen.setWidthF(style == Style::Bold ? 3.2 : style == Style::Thin ? 1.2 : 1.8);
+        if (style == Style::Dashed)
+            pen.setStyle(Qt::DashLine);
+        if (style == Style::Threshold)
+            pen.setStyle(Qt::DotLine);
+        line->setPen(pen);
+        s = line;
+    }
+    s->setName(name);
+    d->chart->addSeries(s);
+    s->attachAxis(d->x);
+    s->attachAxis(d->y);
+    const auto markers = d->chart->legend()->markers(s);
+    for (QLegendMarker *m : markers)
+        m->setVisible(inLegend);
+    d->series.push_back(s);
+    d->inLegend.push_back(inLegend);
+    return int(d->series.size()) - 1;
+}
+
+void PlotWidget::setSeriesName(int series, const QString &name)
+{
+    d->series.at(size_t(series))->setName(name);
+}
+
+void PlotWidget::setSeriesData(int series, const QList<QPointF> &points)
+{
+    QList<QPointF> finite;
+    finite.reserve(points.size());
+    for (const QPointF &p : points) {
+        if (std::isfinite(p.x()) && std::isfinite(p.y()))
+            finite.append(p);
+    }
+    d->series.at(size_t(series))->replace(finite);
+}
+
+void PlotWidget::setSeriesVisible(int series, bool visible)
+{
+    QXYSeries *s = d->series.at(size_t(series));
+    if (s->isVisible() == visible)
+        return;
+    s->setVisible(visible);
+    // The legend marker follows the series' visibility: keep the unlisted ones hidden.
+    const auto markers = d->chart->legend()->markers(s);
+    for (QLegendMarker *m : markers)
+        m->setVisible(visible && d->inLegend.at(size_t(series)));
+}
+
+int PlotWidget::seriesCount() const
+{
+    return int(d->series.size());
+}
+
+QList<QPointF> PlotWidget::seriesData(int series) const
+{
+    return d->series.at(size_t(series))->points();
+}
+
+void PlotWidget::setXRange(double lo, double hi)
+{
+    if (!(std::isfinite(lo) && std::isfinite(hi)) || !(hi > lo))
+        return;
+    if (lo == d->xLo && hi == d->xHi)
+        return;
+    d->xLo = lo;
+    d->xHi = hi;
+    d->x->setRange(lo, hi);
+}
+
+void PlotWidget::setYRange(double lo, double hi)
+{
+    if (!(std::isfinite(lo) && std::isfinite(hi)) || !(hi > lo))
+        return;
+    if (lo == d->yLo && hi == d->yHi)
+        return;
+    d->yLo = lo;
+    d->yHi = hi;
+    d->y->setRange(lo, hi);
+}
+
+namespace {
+
+/// Rounds a range outwards to "nice" numbers so small changes do not make the axis jitter.
+std::pair<double, double> niceRange(double lo, double hi)
+{
+    if (hi - lo < 1e-12) {
+        const double pad = std::max(std::abs(lo) * 0.05, 1e-3);
+        lo -= pad;
+        hi += pad;
+    }
+    const double span = hi - lo;
+    const double magnitude = std::pow(10.0, std::floor(std::log10(span)) - 1);
+    return {std::floor(lo / magnitude) * magnitude, std::ceil(hi / magnitude) * magnitude};
+}
+
+} // namespace
+
+void PlotWidget::fitRanges(double yMargin)
+{
+    double xLo = std::numeric_limits<double>::infinity(), xHi = -xLo, yLo = xLo, yHi = -xLo;
+    for (QXYSeries *s : d->series) {
+        if (!s->isVisible())
+            continue;
+        const auto pts = s->points();
+        for (const QPointF &p : pts) {
+            xLo = std::min(xLo, p.x());
+            xHi = std::max(xHi, p.x());
+            yLo = std::min(yLo, p.y());
+            yHi = std::max(yHi, p.y());
+        }
+    }
+    if (!(xHi >= xLo) || !(yHi >= yLo)) {
+        setXRange(0, 1);
+        setYRange(0, 1);
+        return;
+    }
+    const double pad = (yHi - yLo) * yMargin;
+    const auto [x0, x1] = niceRange(xLo, xHi);
+    const auto [y0, y1] = niceRange(yLo - pad, yHi + pad);
+    setXRange(x0, x1);
+    setYRange(y0, y1);
+}
+
+QImage PlotWidget::toImage(double scale) const
+{
+    QImage image(d->view->size() * scale, QImage::Format_ARGB32_Premultiplied);
+    image.fill(Qt::white);
+    QPainter painter(&image);
+    painter.setRenderHint(QPainter::Antialiasing);
+    d->view->render(&painter, QRectF(image.rect()), d->view->rect());
+    return image;
+}
+
+bool PlotWidget::savePng(const QString &path) const
+{
+    return toImage().save(path, "PNG");
+}
+
+} // namespace dextra

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QColor>
+#include <QList>
+#include <QPointF>
+#include <QWidget>
+
+#include <memory>
+
+namespace dextra {
+
+namespace detail {
+struct PlotWidgetPrivate;
+}
+
+/**
+ * The one wrapper over Qt Charts (deprecated from Qt 6.10 in favour of Qt Graphs): a 2-D line
+ * plot with a fixed set of series created up front and updated in place (QXYSeries::replace,
+ * no clear + append), so plots can follow a drag without stutter. Nothing outside
+ * plotwidget.cpp includes a Qt Charts header. GUI thread only.
+ */
+class PlotWidget : public QWidget
+{
+    Q_OBJECT
+
+public:
+    enum class Style {
+        Thin,      ///< one of a family of curves
+        Bold,      ///< the optimum
+        Dashed,    ///< the reference design / the current (manual) stroke
+        Threshold, ///< a horizontal limit line
+        Marker,    ///< points only (the optimum marked on a curve)
+    };
+
+    explicit PlotWidget(QWidget *parent = nullptr);
+    ~PlotWidget() override;
+
+    void setTitle(const QString &title);
+    void setAxisTitles(const QString &x, const QString &y);
+    /// Adds a series; returns its index. `inLegend` false hides it from the legend.
+    int addSeries(const QString &name, const QColor &colour, Style style, bool inLegend = true);
+    void setSeriesName(int series, const QString &name);
+    /// Replaces the points of a series (non-finite points are dropped).
+    void setSeriesData(int series, const QList<QPointF> &points);
+    void setSeriesVisible(int series, bool visible);
+    int seriesCount() const;
+    QList<QPointF> seriesData(int series) const;
+
+    void setXRange(double lo, double hi);
+    void setYRange(double lo, double hi);
+    /// Ranges that fit every visible series (with a margin), falling back to [0, 1].
+    void fitRanges(double yMargin = 0.05);
+
+    QImage toImage(double scale = 2.0) const;
+    bool savePng(const QString &path) const;
+
+private:
+    std::unique_ptr<detail::PlotWidgetPrivate> d;
+};
+
+} // namespace dextra
