@@ -11,5 +11,9 @@ target_sources(dextra_core PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/src/device/controltable.cpp
     ${CMAKE_CURRENT_LIST_DIR}/src/device/stsparser.cpp
     ${CMAKE_CURRENT_LIST_DIR}/src/device/simhand.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/include/dextra/core/device/transport.h
+    ${CMAKE_CURRENT_LIST_DIR}/src/device/transport.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/include/dextra/core/device/buscontroller.h
+    ${CMAKE_CURRENT_LIST_DIR}/src/device/buscontroller.cpp
 )
 target_link_libraries(dextra_core PUBLIC Qt6::SerialPort)

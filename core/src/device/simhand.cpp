@@ -438,6 +438,10 @@ void SimulatedHand::receive(const QByteArray &bytes, double t)
     }
     const QByteArray wire = applyFaults(bytes);
     double tb = std::max(t, m_rxWireFree);
+    // The firmware drops a partial frame after an idle gap, so a corrupted LEN byte cannot
+    // swallow the requests that follow it.
+    if (m_lastRxByte >= 0 && tb - m_lastRxByte > m_config.servo.rxIdleReset)
+        m_parser.clear();
     for (char c : wire) {
         tb += byteTime;
         m_parser.feed(&c, 1);
@@ -447,6 +451,7 @@ void SimulatedHand::receive(const QByteArray &bytes, double t)
         }
     }
     m_rxWireFree = tb + byteTime * (bytes.size() - wire.size());
+    m_lastRxByte = m_rxWireFree;
 }
 
 void SimulatedHand::emitReply(const QByteArray &bytes, double start)

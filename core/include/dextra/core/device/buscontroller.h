@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dextra/core/device/controltable.h"
+#include "dextra/core/device/stsprotocol.h"
 #include "dextra/core/device/stsparser.h"
 #include "dextra/core/device/transport.h"
 #include "dextra/core/result.h"

@@ -36,6 +36,7 @@ struct ServoParams
     double turnaround = 70e-6;         ///< request end → reply start, s (firmware), plus reg 7
     double eepromAckDelay = 0.004;     ///< extra ack delay of a persisted EEPROM write, s
     double recoveryAckDelay = 0.025;   ///< ack delay of RECOVERY (0x06), s
+    double rxIdleReset = 0.0005;       ///< a partial request older than this is dropped, s
     double supplyVoltage = 12.3;       ///< V at no load
     double sourceResistance = 0.15;    ///< Ω: the supply sags with current
     double stallCurrent = 4.4;         ///< A
@@ -240,6 +241,7 @@ private:
     std::array<int, 2> m_openStroke{-1, -1};
     double m_time = 0;
     double m_rxWireFree = 0;    ///< host → servo wire busy until
+    double m_lastRxByte = -1;   ///< end of the last request byte
     double m_txWireFree = 0;    ///< servo → host wire busy until
     sts::PacketParser m_parser{sts::PacketParser::Mode::Instruction};
     struct Chunk { double time; QByteArray bytes; };

@@ -1,0 +1,285 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The bus controller against the simulated hand on a virtual clock.
+#include "dextra/core/device/buscontroller.h"
+#include "dextra/core/device/stsprotocol.h"
+#include "testutil.h"
+
+#include <gtest/gtest.h>
+
+using namespace dextra;
+using namespace dextra::sts;
+
+namespace {
+
+/// Wraps a transport and keeps every byte the controller wrote: "never reaches the bus".
+class RecordingTransport : public Transport
+{
+public:
+    explicit RecordingTransport(Transport &inner) : m_inner(inner) {}
+    Status open() override { return m_inner.open(); }
+    void close() override { m_inner.close(); }
+    bool isOpen() const override { return m_inner.isOpen(); }
+    Status write(const QByteArray &b) override
+    {
+        written.append(b);
+        packets.push_back(b);
+        return m_inner.write(b);
+    }
+    Result<QByteArray> read(double t) override { return m_inner.read(t); }
+    double now() const override { return m_inner.now(); }
+    void waitUntil(double t) override { m_inner.waitUntil(t); }
+    QString description() const override { return m_inner.description(); }
+    sim::SimulatedHand *simulator() override { return m_inner.simulator(); }
+
+    QByteArray written;
+    std::vector<QByteArray> packets;
+
+private:
+    Transport &m_inner;
+};
+
+/// Every goal position carried by any WRITE/REG_WRITE/SYNC_WRITE in the recorded bytes.
+std::vector<int> goalsOnTheWire(const QByteArray &wire)
+{
+    PacketParser p(PacketParser::Mode::Instruction);
+    p.feed(wire);
+    std::vector<int> goals;
+    while (auto pk = p.next()) {
+        const auto code = Instruction(pk->code);
+        const auto block = [&](int address, const QByteArray &data) {
+            if (address <= RegGoalPosition && address + data.size() >= RegGoalPosition + 2)
+                goals.push_back(decodeSignMagnitude(wordAt(data, RegGoalPosition - address), 15));
+        };
+        if (code == Instruction::Write || code == Instruction::RegWrite)
+            block(std::uint8_t(pk->params[0]), pk->params.mid(1));
+        if (code == Instruction::SyncWrite) {
+            const int len = std::uint8_t(pk->params[1]);
+            for (qsizetype k = 2; k < pk->params.size(); k += len + 1)
+                block(std::uint8_t(pk->params[0]), pk->params.mid(k + 1, len));
+        }
+    }
+    return goals;
+}
+
+struct Bench
+{
+    SimTransport sim;
+    RecordingTransport wire{sim};
+    BusController bus{wire};
+    Bench()
+    {
+        EXPECT_TRUE(wire.open());
+        MotorCalibration m1 = MotorCalibration::defaultFor(0);
+        m1.minStep = 2100;
+        m1.maxStep = 2500;
+        MotorCalibration m2 = MotorCalibration::defaultFor(1);
+        m2.minStep = 1600;
+        m2.maxStep = 2000;
+        bus.setCalibrations({m1, m2});
+    }
+    sim::SimulatedHand &hand() { return *sim.simulator(); }
+};
+
+} // namespace
+
+TEST(BusController, ScanFindsBothServosWithModelAndFirmware)
+{
+    Bench b;
+    const auto found = b.bus.scan(0, 20);
+    ASSERT_EQ(found.size(), 2u);
+    EXPECT_EQ(found[0].id, 1);
+    EXPECT_EQ(found[1].id, 2);
+    EXPECT_EQ(found[0].model, 6410);
+    EXPECT_EQ(found[0].firmwareMajor, 3);
+    EXPECT_EQ(found[0].firmwareMinor, 20);
+    // 19 absent IDs cost one 3 ms timeout each (+ drain), never a retry.
+    EXPECT_EQ(b.bus.counters().retries, 0u);
+    EXPECT_EQ(b.bus.counters().timeouts, 19u);
+    EXPECT_LT(b.sim.now(), 19 * 0.0055 + 0.05);
+}
+
+TEST(BusController, GoalOutsideSoftLimitsIsRefusedAndNeverReachesTheBus)
+{
+    Bench b;
+    ASSERT_TRUE(b.bus.setTorque(1, true));
+    const Status s = b.bus.setGoal(1, 2600);
+    ASSERT_FALSE(s);
+    EXPECT_EQ(s.errorString().toStdString(), "goal 2600 for servo 1 outside its soft limits 2100…2500 (calibration); not sent");
+    // Every other path to the goal register is inspected too.
+    EXPECT_FALSE(b.bus.write(1, RegGoalPosition, word(4000)));
+    EXPECT_FALSE(b.bus.write(1, RegAcceleration, *posExRecord(50, 0, 0)));
+    EXPECT_FALSE(b.bus.write(1, RegGoalPosition, QByteArray(1, 0))); // half a goal
+    EXPECT_FALSE(b.bus.regWrite(2, RegGoalPosition, word(2100)));     // servo 2: 1600…2000
+    EXPECT_FALSE(b.bus.write(kBroadcastId, RegGoalPosition, word(2200)));
+    EXPECT_FALSE(b.bus.setGoals({{1, 2200}, {2, 2500}}));             // refused as a whole
+    EXPECT_FALSE(b.bus.syncWrite(41, 7, {{1, *posExRecord(2200, 0, 0)}, {2, *posExRecord(100, 0, 0)}}));
+    EXPECT_FALSE(b.bus.setGoal(7, 5000)); // unknown servo: the encoder range
+    EXPECT_EQ(b.bus.counters().refused, 9u);
+    for (int g : goalsOnTheWire(b.wire.written)) {
+        EXPECT_GE(g, 1600);
+        EXPECT_LE(g, 2500);
+    }
+    // Goals inside the limits go out and move the servo.
+    ASSERT_TRUE(b.bus.setGoal(1, 2300)); // before the palm (a goal past it stalls there)
+    b.sim.waitUntil(b.sim.now() + 0.3);
+    EXPECT_NEAR(b.hand().servo(0).regWord(RegPresentPosition), 2300, 2);
+    EXPECT_EQ(goalsOnTheWire(b.wire.written).back(), 2300);
+}
+
+TEST(BusController, TorqueOnWritesGoalEqualPresentFirst)
+{
+    Bench b;
+    const int present = b.hand().servo(0).regWord(RegPresentPosition);
+    ASSERT_TRUE(b.bus.setTorque(1, true));
+    EXPECT_TRUE(b.hand().servo(0).torqueOn());
+    EXPECT_EQ(b.hand().servo(0).regWord(RegGoalPosition), present);
+    b.sim.waitUntil(b.sim.now() + 0.2);
+    EXPECT_EQ(b.hand().servo(0).regWord(RegPresentPosition), present);
+}
+
+TEST(BusController, EmergencyStopTurnsTorqueOffAndLatches)
+{
+    Bench b;
+    ASSERT_TRUE(b.bus.setTorque(1, true));
+    ASSERT_TRUE(b.bus.setTorque(2, true));
+    ASSERT_TRUE(b.bus.setGoals({{1, 2450}, {2, 1700}}));
+    b.sim.waitUntil(b.sim.now() + 0.03); // mid-stroke
+    ASSERT_TRUE(b.bus.emergencyStop());
+    EXPECT_FALSE(b.hand().servo(0).torqueOn());
+    EXPECT_FALSE(b.hand().servo(1).torqueOn());
+    const auto stoppedAt = b.hand().servo(0).rawPosition();
+    b.sim.waitUntil(b.sim.now() + 0.2);
+    EXPECT_NEAR(b.hand().servo(0).rawPosition(), stoppedAt, 1.0); // no further motion
+    const std::size_t before = b.wire.packets.size();
+    EXPECT_FALSE(b.bus.setGoal(1, 2200));
+    EXPECT_FALSE(b.bus.setTorque(1, true));
+    EXPECT_FALSE(b.bus.write(1, RegTorqueEnable, QByteArray(1, 1)));
+    EXPECT_EQ(b.wire.packets.size(), before);
+    b.bus.clearEmergencyStop();
+    EXPECT_TRUE(b.bus.setTorque(1, true));
+}
+
+TEST(BusController, MissingServoTimesOutWithRetriesAndAMessage)
+{
+    Bench b;
+    const Status s = b.bus.ping(9);
+    ASSERT_FALSE(s);
+    EXPECT_EQ(s.errorString().toStdString(), "servo 9 did not answer within 5.0 ms (3 attempts)");
+    EXPECT_EQ(b.bus.counters().retries, 2u);
+    EXPECT_EQ(b.bus.counters().timeouts, 3u);
+    // A sync read with one silent servo still returns the other.
+    auto r = b.bus.syncRead(56, 2, {1, 9, 2});
+    ASSERT_TRUE(r);
+    EXPECT_TRUE(r->at(0).ok);
+    EXPECT_FALSE(r->at(1).ok);
+    EXPECT_TRUE(r->at(2).ok);
+}
+
+TEST(BusController, FailedGoalSwitchesTorqueOff)
+{
+    Bench b;
+    ASSERT_TRUE(b.bus.setTorque(1, true));
+    ASSERT_TRUE(b.bus.setTorque(2, true));
+    b.hand().faults().dropRate = 1.0; // nothing gets through
+    EXPECT_FALSE(b.bus.setGoal(1, 2300));
+    b.hand().faults().dropRate = 0;
+    // The fail-safe broadcast is in the recorded bytes after the failed goal.
+    const QByteArray off = writePacket(kBroadcastId, RegTorqueEnable, QByteArray(1, 0));
+    EXPECT_TRUE(b.wire.written.contains(off));
+}
+
+TEST(BusController, DisconnectIsALinkError)
+{
+    Bench b;
+    ASSERT_TRUE(b.bus.ping(1));
+    b.hand().setConnected(false);
+    const Status s = b.bus.ping(1);
+    ASSERT_FALSE(s);
+    EXPECT_TRUE(s.errorString().contains(QStringLiteral("disconnected")));
+    EXPECT_TRUE(b.bus.linkLost());
+}
+
+TEST(BusController, EepromWriteUnlocksWritesLocksAndReadsBack)
+{
+    Bench b;
+    ASSERT_TRUE(b.bus.writeRegister(1, *findRegister(RegReturnDelay), 0)); // already 0: no write
+    ASSERT_TRUE(b.bus.writeRegister(1, *findRegister(RegReturnDelay), 3));
+    EXPECT_EQ(b.hand().servo(0).reg(RegLock), 1);
+    b.hand().servo(0).powerCycle();
+    EXPECT_EQ(b.hand().servo(0).reg(RegReturnDelay), 3);
+    const Status bad = b.bus.writeRegister(1, *findRegister(RegMaxAngle), 5000);
+    ASSERT_FALSE(bad);
+    EXPECT_EQ(bad.errorString().toStdString(), "max_angle_limit (11): 5000 outside 1…4095");
+    EXPECT_FALSE(b.bus.writeRegister(1, *findRegister(RegPresentPosition), 1));
+}
+
+TEST(BusController, ChangeIdRefusesDuplicatesAndPersists)
+{
+    Bench b;
+    const Status dup = b.bus.changeId(1, 2);
+    ASSERT_FALSE(dup);
+    EXPECT_TRUE(dup.errorString().contains(QStringLiteral("already used")));
+    ASSERT_TRUE(b.bus.changeId(2, 7));
+    b.hand().servo(1).powerCycle();
+    EXPECT_EQ(b.hand().servo(1).id(), 7);
+    EXPECT_TRUE(b.bus.ping(7));
+    EXPECT_FALSE(b.bus.changeId(7, 254));
+}
+
+TEST(BusController, MidpointCalibrationMakesPresent2048)
+{
+    Bench b;
+    ASSERT_TRUE(b.bus.calibrateMidpoint(1));
+    auto pos = b.bus.read(1, RegPresentPosition, 2);
+    ASSERT_TRUE(pos);
+    EXPECT_EQ(wordAt(*pos, 0), 2048);
+    b.hand().servo(0).powerCycle(); // done unlocked: the offset persists
+    EXPECT_EQ(b.hand().servo(0).offset(), sim::firmwarePositions(0).extension - 2048);
+}
+
+TEST(BusController, EchoCancelOnAnEchoingAdapter)
+{
+    Bench b;
+    b.hand().faults().echo = true;
+    BusOptions o;
+    o.echo = true;
+    b.bus.setOptions(o);
+    for (int i = 0; i < 50; ++i) {
+        auto r = b.bus.syncRead(56, 2, {1, 2});
+        ASSERT_TRUE(r);
+        ASSERT_TRUE(r->at(0).ok && r->at(1).ok);
+    }
+    EXPECT_TRUE(b.bus.setTorque(1, true));
+    EXPECT_EQ(b.bus.counters().parser.echoMismatch, 0u);
+    EXPECT_GT(b.bus.counters().parser.echoBytes, 500u);
+}
+
+TEST(BusController, OnePercentCorruptionIsCountedAndNoWrongPositionIsGood)
+{
+    Bench b;
+    b.hand().faults().corruptRate = 0.01;
+    const int true1 = b.hand().servo(0).regWord(RegPresentPosition);
+    const int true2 = b.hand().servo(1).regWord(RegPresentPosition);
+    int good = 0;
+    int bad = 0;
+    const int reads = 20000;
+    for (int i = 0; i < reads; ++i) {
+        auto r = b.bus.syncRead(56, 2, {1, 2});
+        ASSERT_TRUE(r);
+        for (const SyncReadItem &item : *r) {
+            if (!item.ok) {
+                ++bad;
+                continue;
+            }
+            ++good;
+            ASSERT_EQ(wordAt(item.data, 0), item.id == 1 ? true1 : true2) << "read " << i;
+        }
+    }
+    const BusCounters &c = b.bus.counters();
+    EXPECT_EQ(std::uint64_t(bad), c.timeouts + c.implausible);
+    EXPECT_GT(c.parser.badChecksum + c.parser.badHeader + c.parser.badLength, 500u);
+    EXPECT_GT(good, reads * 2 * 80 / 100);
+    std::printf("1%% corruption: %d good, %d lost of %d; checksum %llu, header %llu, length %llu, wrong id %llu\n",
+                good, bad, 2 * reads, (unsigned long long)c.parser.badChecksum, (unsigned long long)c.parser.badHeader,
+                (unsigned long long)c.parser.badLength, (unsigned long long)c.wrongId);
+}
