@@ -15,3 +15,10 @@ endif()
 if(DEXTRA_BUILD_BENCHMARKS)
     add_subdirectory(bench)
 endif()
+
+# The Debian package: built with CPack, its files and runtime dependencies checked (issue #5).
+if(DEXTRA_BUILD_GUI)
+    add_test(NAME package_contents
+             COMMAND bash ${PROJECT_SOURCE_DIR}/packaging/check-package.sh ${CMAKE_BINARY_DIR})
+    set_tests_properties(package_contents PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+endif()

@@ -1,0 +1,26 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Install rules for the desktop integration, and CPack producing a Debian package whose
+# dependencies are Debian runtime packages (found by dpkg-shlibdeps), never -dev packages.
+include(GNUInstallDirs)
+
+set(_dextra_linux ${CMAKE_CURRENT_LIST_DIR}/linux)
+install(FILES ${_dextra_linux}/org.dextra.Studio.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES ${_dextra_linux}/org.dextra.Studio.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+install(FILES ${_dextra_linux}/org.dextra.Studio.mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages
+        RENAME org.dextra.Studio.xml)
+install(FILES ${_dextra_linux}/org.dextra.Studio.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME dextra-studio)
+set(CPACK_PACKAGE_VENDOR "The Dextra Studio developers")
+set(CPACK_PACKAGE_CONTACT "Dextra Studio developers <dextra-studio@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Loaded at run time, so dpkg-shlibdeps cannot see them: the xcb/offscreen platform plugins
+# and the SVG image plugin.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins, qt6-image-formats-plugins | libqt6svg6")
+set(CPACK_STRIP_FILES ON)
+include(CPack)
