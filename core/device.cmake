@@ -15,5 +15,9 @@ target_sources(dextra_core PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/src/device/transport.cpp
     ${CMAKE_CURRENT_LIST_DIR}/include/dextra/core/device/buscontroller.h
     ${CMAKE_CURRENT_LIST_DIR}/src/device/buscontroller.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/include/dextra/core/device/datalogger.h
+    ${CMAKE_CURRENT_LIST_DIR}/src/device/datalogger.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/include/dextra/core/device/speedtest.h
+    ${CMAKE_CURRENT_LIST_DIR}/src/device/speedtest.cpp
 )
 target_link_libraries(dextra_core PUBLIC Qt6::SerialPort)
