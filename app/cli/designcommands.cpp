@@ -162,28 +162,29 @@ int runOptimize(const QStringList &args)
     const Design &d = doc->design;
     QJsonObject out;
     Stroke best;
-    if (p.isSet(kTheta0)) {
+    if (p.isSet(kTheta0) && d.solver == Solver::Paper) {
+        // One start angle with the paper solver: also report its deviation from the exact stroke.
         auto theta0 = doubleOption(p, kTheta0);
         if (!theta0)
             return ExitUsage;
-        if (d.solver == Solver::Paper) {
-            const PaperStroke paper = evaluatePaperStroke(d, *theta0);
-            if (!paper.stroke.feasible)
-                return fail(ExitInvalid, paper.stroke.reason);
-            best = paper.stroke;
-            out = strokeJson(best);
-            out.insert(QStringLiteral("paper_steps"), paper.steps);
-            out.insert(QStringLiteral("exact_delta_theta_a"), number(paper.exact.deltaThetaA));
-            out.insert(QStringLiteral("delta_theta_a_error"), number(paper.deltaThetaAError));
-            out.insert(QStringLiteral("cost_j_error"), number(paper.costJError));
-            out.insert(QStringLiteral("pull_error"), number(paper.pullError));
-            out.insert(QStringLiteral("max_theta_b_drift"), number(paper.maxThetaBDrift));
-        } else {
-            best = evaluateStroke(d, *theta0);
-            if (!best.feasible)
-                return fail(ExitInvalid, best.reason);
-            out = strokeJson(best);
-        }
+        const PaperStroke paper = evaluatePaperStroke(d, *theta0);
+        if (!paper.stroke.feasible)
+            return fail(ExitInvalid, paper.stroke.reason);
+        best = paper.stroke;
+        out = strokeJson(best);
+        out.insert(QStringLiteral("paper_steps"), paper.steps);
+        out.insert(QStringLiteral("tangent_fallbacks"), paper.tangentFallbacks);
+        out.insert(QStringLiteral("exact_delta_theta_a"), number(paper.exact.deltaThetaA));
+        out.insert(QStringLiteral("delta_theta_a_error"), number(paper.deltaThetaAError));
+        out.insert(QStringLiteral("cost_j_error"), number(paper.costJError));
+        out.insert(QStringLiteral("pull_error"), number(paper.pullError));
+        out.insert(QStringLiteral("max_theta_b_drift"), number(paper.maxThetaBDrift));
+    } else if (p.isSet(kTheta0)) {
+        auto stroke = chosenStroke(p, d, &code);
+        if (!stroke)
+            return code;
+        best = *stroke;
+        out = strokeJson(best);
     } else {
         SweepOptions options;
         options.refine = !p.isSet(QStringLiteral("no-refine"));

@@ -15,11 +15,6 @@ namespace dextra {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("dextra", text);
-}
-
 QString typeName(const QJsonValue &v)
 {
     switch (v.type()) {
@@ -49,16 +44,16 @@ public:
         if (v.isUndefined() && fallback)
             return *fallback;
         if (v.isUndefined()) {
-            fail(key, tr("missing (a number is required)"));
+            fail(key, QCoreApplication::translate("dextra", "missing (a number is required)"));
             return 0;
         }
         if (!v.isDouble()) {
-            fail(key, tr("must be a number, got %1").arg(typeName(v)));
+            fail(key, QCoreApplication::translate("dextra", "must be a number, got %1").arg(typeName(v)));
             return 0;
         }
         const double d = v.toDouble();
         if (!std::isfinite(d))
-            fail(key, tr("must be finite"));
+            fail(key, QCoreApplication::translate("dextra", "must be finite"));
         return d;
     }
 
@@ -69,7 +64,7 @@ public:
             return *fallback;
         const double d = number(key);
         if (m_error.isEmpty() && (d != std::floor(d) || d < lo || d > hi))
-            fail(key, tr("must be an integer in [%1, %2], got %3").arg(lo).arg(hi).arg(d, 0, 'g', 17));
+            fail(key, QCoreApplication::translate("dextra", "must be an integer in [%1, %2], got %3").arg(lo).arg(hi).arg(d, 0, 'g', 17));
         return m_error.isEmpty() ? static_cast<int>(d) : 0;
     }
 
@@ -79,8 +74,8 @@ public:
         if (v.isUndefined() && fallback)
             return *fallback;
         if (!v.isString()) {
-            fail(key, v.isUndefined() ? tr("missing (a string is required)")
-                                      : tr("must be a string, got %1").arg(typeName(v)));
+            fail(key, v.isUndefined() ? QCoreApplication::translate("dextra", "missing (a string is required)")
+                                      : QCoreApplication::translate("dextra", "must be a string, got %1").arg(typeName(v)));
             return {};
         }
         return v.toString();
@@ -122,7 +117,7 @@ QString lineAndColumn(const QByteArray &json, int offset)
             ++column;
         }
     }
-    return tr("line %1, column %2").arg(line).arg(column);
+    return QCoreApplication::translate("dextra", "line %1, column %2").arg(line).arg(column);
 }
 
 } // namespace
@@ -132,9 +127,9 @@ Result<DesignDocument> parseDesignDocument(const QByteArray &json)
     QJsonParseError parseError;
     const QJsonDocument jdoc = QJsonDocument::fromJson(json, &parseError);
     if (parseError.error != QJsonParseError::NoError)
-        return Error{tr("not valid JSON at %1: %2").arg(lineAndColumn(json, parseError.offset), parseError.errorString())};
+        return Error{QCoreApplication::translate("dextra", "not valid JSON at %1: %2").arg(lineAndColumn(json, parseError.offset), parseError.errorString())};
     if (!jdoc.isObject())
-        return Error{tr("the file must hold one JSON object (a dextra-design parameter set)")};
+        return Error{QCoreApplication::translate("dextra", "the file must hold one JSON object (a dextra-design parameter set)")};
     const QJsonObject o = jdoc.object();
 
     FieldReader r(o, QString());
@@ -142,12 +137,12 @@ Result<DesignDocument> parseDesignDocument(const QByteArray &json)
     if (!r.error().isEmpty())
         return Error{r.error()};
     if (format != QLatin1String(kDesignFormatName))
-        return Error{tr("format: expected \"%1\", got \"%2\"").arg(QLatin1String(kDesignFormatName), format)};
+        return Error{QCoreApplication::translate("dextra", "format: expected \"%1\", got \"%2\"").arg(QLatin1String(kDesignFormatName), format)};
     const int version = r.integer("version", 1, 1000000);
     if (!r.error().isEmpty())
         return Error{r.error()};
     if (version > kDesignFormatVersion)
-        return Error{tr("version: %1 is newer than this program reads (%2); update Dextra Studio")
+        return Error{QCoreApplication::translate("dextra", "version: %1 is newer than this program reads (%2); update Dextra Studio")
                          .arg(version).arg(kDesignFormatVersion)};
 
     DesignDocument doc;
@@ -172,20 +167,20 @@ Result<DesignDocument> parseDesignDocument(const QByteArray &json)
     if (auto s = solverFromName(solver))
         d.solver = *s;
     else
-        return Error{tr("solver: expected \"exact\" or \"paper\", got \"%1\"").arg(solver)};
+        return Error{QCoreApplication::translate("dextra", "solver: expected \"exact\" or \"paper\", got \"%1\"").arg(solver)};
     if (Status valid = validateDesign(d); !valid)
         return valid.error();
 
     const QJsonValue motors = o.value(QLatin1String("motors"));
     if (!motors.isUndefined()) {
         if (!motors.isArray())
-            return Error{tr("motors: must be an array, got %1").arg(typeName(motors))};
+            return Error{QCoreApplication::translate("dextra", "motors: must be an array, got %1").arg(typeName(motors))};
         QSet<int> ids;
         const QJsonArray list = motors.toArray();
         for (qsizetype i = 0; i < list.size(); ++i) {
             const QString prefix = QStringLiteral("motors[%1].").arg(i);
             if (!list.at(i).isObject())
-                return Error{tr("motors[%1]: must be an object, got %2").arg(i).arg(typeName(list.at(i)))};
+                return Error{QCoreApplication::translate("dextra", "motors[%1]: must be an object, got %2").arg(i).arg(typeName(list.at(i)))};
             const QJsonObject mo = list.at(i).toObject();
             FieldReader m(mo, prefix);
             MotorCalibration c = MotorCalibration::defaultFor(static_cast<int>(i));
@@ -200,7 +195,7 @@ Result<DesignDocument> parseDesignDocument(const QByteArray &json)
             if (Status valid = c.validate(); !valid)
                 return Error{prefix.chopped(1) + QStringLiteral(": ") + valid.errorString()};
             if (ids.contains(c.id))
-                return Error{tr("motors[%1].id: %2 is used twice").arg(i).arg(c.id)};
+                return Error{QCoreApplication::translate("dextra", "motors[%1].id: %2 is used twice").arg(i).arg(c.id)};
             ids.insert(c.id);
             doc.motors.push_back(c);
         }
@@ -215,10 +210,10 @@ Result<DesignDocument> loadDesignDocument(const QString &path)
 {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
-        return Error{tr("%1: cannot open (%2)").arg(path, file.errorString())};
+        return Error{QCoreApplication::translate("dextra", "%1: cannot open (%2)").arg(path, file.errorString())};
     constexpr qint64 kMaxSize = 16 * 1024 * 1024; // a parameter set is a few hundred bytes
     if (file.size() > kMaxSize)
-        return Error{tr("%1: %2 bytes is too large for a design file (limit %3)").arg(path).arg(file.size()).arg(kMaxSize)};
+        return Error{QCoreApplication::translate("dextra", "%1: %2 bytes is too large for a design file (limit %3)").arg(path).arg(file.size()).arg(kMaxSize)};
     Result<DesignDocument> doc = parseDesignDocument(file.readAll());
     if (!doc)
         return Error{QStringLiteral("%1: %2").arg(path, doc.errorString())};
@@ -264,14 +259,14 @@ Status writeFileAtomically(const QString &path, const QByteArray &bytes)
 {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
-        return Error{tr("%1: cannot write (%2)").arg(path, file.errorString())};
+        return Error{QCoreApplication::translate("dextra", "%1: cannot write (%2)").arg(path, file.errorString())};
     if (file.write(bytes) != bytes.size()) {
         const QString why = file.errorString();
         file.cancelWriting();
-        return Error{tr("%1: write failed (%2)").arg(path, why)};
+        return Error{QCoreApplication::translate("dextra", "%1: write failed (%2)").arg(path, why)};
     }
     if (!file.commit())
-        return Error{tr("%1: could not finish writing (%2)").arg(path, file.errorString())};
+        return Error{QCoreApplication::translate("dextra", "%1: could not finish writing (%2)").arg(path, file.errorString())};
     return Ok{};
 }
 
