@@ -122,7 +122,8 @@ DesignCanvas::DesignCanvas(DesignModel *model, QWidget *parent)
     setRenderHint(QPainter::Antialiasing);
     setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
+    setTransformationAnchor(QGraphicsView::NoAnchor);
+    setResizeAnchor(QGraphicsView::AnchorViewCenter);
     setViewportUpdateMode(QGraphicsView::FullViewportUpdate); // the grid labels follow the view
     setMouseTracking(true);
     setMinimumSize(320, 280);
@@ -254,8 +255,6 @@ void DesignCanvas::rebuild()
 
     setPreviewAngle(m_previewAngle);
     updateZoomDependent();
-    if (m_autoFit)
-        fitToView();
     viewport()->update();
 }
 
@@ -360,13 +359,32 @@ void DesignCanvas::fitToView()
     updateZoomDependent();
 }
 
+void DesignCanvas::resetView()
+{
+    m_autoFit = true;
+    fitToView();
+}
+
 void DesignCanvas::zoomBy(double factor)
 {
+    zoomAbout(viewport()->rect().center(), factor);
+}
+
+void DesignCanvas::zoomAbout(const QPoint &viewportPos, double factor)
+{
     const double ppm = pixelsPerMm() * factor;
-    if (ppm < 0.05 || ppm > 2000)
+    if (!(ppm >= 0.05 && ppm <= 2000))
         return;
     m_autoFit = false;
+    const QPointF anchor = mapToScene(viewportPos);
+    const ViewportAnchor previous = transformationAnchor();
+    setTransformationAnchor(QGraphicsView::NoAnchor);
     scale(factor, factor);
+    setTransformationAnchor(previous);
+    // Scroll so that the scene point under the pointer is under it again.
+    const QPoint drift = mapFromScene(anchor) - viewportPos;
+    horizontalScrollBar()->setValue(horizontalScrollBar()->value() + drift.x());
+    verticalScrollBar()->setValue(verticalScrollBar()->value() + drift.y());
     updateZoomDependent();
 }
 
@@ -411,6 +429,7 @@ void DesignCanvas::mousePressEvent(QMouseEvent *event)
         const Handle h = handleAt(pos);
         if (h != Handle::None) {
             m_drag = h;
+            m_autoFit = false; // the view must not reframe under the pointer while dragging
             m_mergeDrag = false;
             // Offset in scene units between the handle and the pointer: the design does not jump.
             const QGraphicsItem *item = h == Handle::PulleyCentre ? m_handlePulley
@@ -523,7 +542,7 @@ void DesignCanvas::wheelEvent(QWheelEvent *event)
 {
     const double steps = event->angleDelta().y() / 120.0;
     if (steps != 0)
-        zoomBy(std::pow(1.2, steps));
+        zoomAbout(event->position().toPoint(), std::pow(1.2, steps));
     event->accept();
 }
 

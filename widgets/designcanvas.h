@@ -61,7 +61,10 @@ public:
 
 public Q_SLOTS:
     void fitToView();
+    /// Fits and keeps fitting on resize until the user zooms, pans or drags (a new document).
+    void resetView();
     void zoomBy(double factor);
+    void zoomAbout(const QPoint &viewportPos, double factor);
 
 Q_SIGNALS:
     /// Pointer position in design coordinates (m) while it is over the canvas.

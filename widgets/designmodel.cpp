@@ -114,7 +114,7 @@ DesignModel::~DesignModel()
 
 void DesignModel::apply(const DesignState &next, const QString &text, int id, bool mergeable)
 {
-    if (next == m_state && !mergeable)
+    if (next == m_state) // also ends a drag that came back to where it started
         return;
     m_undoStack->push(new ChangeDesignCommand(this, m_state, next, text, id, mergeable));
 }

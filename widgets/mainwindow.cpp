@@ -366,7 +366,7 @@ void MainWindow::setAngleUnit(AngleUnit unit)
 void MainWindow::setDocument(const DesignDocument &doc, const QString &path)
 {
     m_model->resetDocument(doc, path);
-    m_canvas->fitToView();
+    m_canvas->resetView();
     updateTitle();
 }
 

@@ -54,3 +54,5 @@ private:
 };
 
 } // namespace dextra
+
+Q_DECLARE_METATYPE(dextra::OptimizationOutcome)

@@ -141,13 +141,17 @@ OptimizeDialog::OptimizeDialog(DesignModel *model, QWidget *parent)
             });
     connect(m_runner, &OptimizationRunner::finished, this, &OptimizeDialog::onFinished);
 
-    setSpec(DesignOptimizationSpec::around(m_model->design().geometry, {DesignVariable::RA}));
+    DesignOptimizationSpec initial = DesignOptimizationSpec::around(
+        m_model->design().geometry, {DesignVariable::RA, DesignVariable::RB, DesignVariable::H, DesignVariable::L});
+    for (int i = 0; i < kDesignVariableCount; ++i)
+        initial.variables[size_t(i)].vary = DesignVariable(i) == DesignVariable::RA;
+    setSpec(initial);
     setRunning(false);
 }
 
 DesignOptimizationSpec OptimizeDialog::spec() const
 {
-    DesignOptimizationSpec s;
+    DesignOptimizationSpec s = m_baseSpec; // keeps the fields without a control (tolerance)
     for (int i = 0; i < kDesignVariableCount; ++i) {
         s.variables[size_t(i)].vary = m_vary[size_t(i)]->isChecked();
         s.variables[size_t(i)].lower = units::fromMm(m_lower[size_t(i)]->value());
@@ -164,6 +168,7 @@ DesignOptimizationSpec OptimizeDialog::spec() const
 
 void OptimizeDialog::setSpec(const DesignOptimizationSpec &s)
 {
+    m_baseSpec = s;
     for (int i = 0; i < kDesignVariableCount; ++i) {
         m_vary[size_t(i)]->setChecked(s.variables[size_t(i)].vary);
         m_lower[size_t(i)]->setValue(units::toMm(s.variables[size_t(i)].lower));
@@ -182,10 +187,9 @@ void OptimizeDialog::setSpec(const DesignOptimizationSpec &s)
 
 void OptimizeDialog::resetBounds()
 {
-    const DesignOptimizationSpec current = spec();
-    DesignOptimizationSpec around = DesignOptimizationSpec::around(m_model->design().geometry, {});
+    const DesignOptimizationSpec around = DesignOptimizationSpec::around(
+        m_model->design().geometry, {DesignVariable::RA, DesignVariable::RB, DesignVariable::H, DesignVariable::L});
     for (int i = 0; i < kDesignVariableCount; ++i) {
-        around.variables[size_t(i)].vary = current.variables[size_t(i)].vary;
         m_lower[size_t(i)]->setValue(units::toMm(around.variables[size_t(i)].lower));
         m_upper[size_t(i)]->setValue(units::toMm(around.variables[size_t(i)].upper));
     }

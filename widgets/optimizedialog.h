@@ -59,6 +59,7 @@ private:
     void setRunning(bool running);
 
     DesignModel *m_model;
+    DesignOptimizationSpec m_baseSpec;
     OptimizationRunner *m_runner;
     std::array<QCheckBox *, kDesignVariableCount> m_vary{};
     std::array<QDoubleSpinBox *, kDesignVariableCount> m_lower{};

@@ -1,0 +1,487 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Design workspace driven as a user would: synthetic mouse and key events on the real
+// window (offscreen), checked against the geometry the core defines (issue #3).
+#include "analysisplots.h"
+#include "comparepanel.h"
+#include "designcanvas.h"
+#include "designmodel.h"
+#include "mainwindow.h"
+#include "optimizationrunner.h"
+#include "optimizedialog.h"
+#include "parameterpanel.h"
+#include "plotwidget.h"
+#include "strokepreview.h"
+
+#include "dextra/core/designfile.h"
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLabel>
+#include <QListWidget>
+#include <QMouseEvent>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QThread>
+#include <QUndoStack>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+using namespace dextra;
+
+namespace {
+
+/// A move with buttons and modifiers held: QTest::mouseMove cannot carry modifiers.
+void moveWith(QWidget *w, QPoint pos, Qt::KeyboardModifiers mods)
+{
+    QMouseEvent e(QEvent::MouseMove, QPointF(pos), QPointF(w->mapToGlobal(pos)), Qt::NoButton, Qt::LeftButton, mods);
+    QApplication::sendEvent(w, &e);
+}
+
+/// Press on `from`, move there in a few steps, release on `to`: a real drag.
+void drag(QWidget *viewport, QPoint from, QPoint to, Qt::KeyboardModifiers mods = {})
+{
+    QTest::mousePress(viewport, Qt::LeftButton, mods, from);
+    constexpr int kSteps = 5;
+    for (int i = 1; i <= kSteps; ++i)
+        moveWith(viewport, from + (to - from) * i / kSteps, mods);
+    QTest::mouseRelease(viewport, Qt::LeftButton, mods, to);
+}
+
+bool containsNan(const QString &s)
+{
+    return s.contains(QStringLiteral("nan"), Qt::CaseInsensitive) || s.contains(QStringLiteral("inf"));
+}
+
+} // namespace
+
+class DesignWorkspaceTest : public ::testing::Test
+{
+protected:
+    void SetUp() override
+    {
+        window = std::make_unique<MainWindow>();
+        window->setMessageSink([this](const QString &title, const QString &text) {
+            messages << (title + QLatin1Char('|') + text);
+        });
+        window->setSaveQuestion([this](const QString &) { return saveAnswer; });
+        window->setSavePathQuestion([this](const QString &, const QString &) { return savePath; });
+        window->newDocument();
+        window->resize(1400, 900);
+        window->show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+        canvas = window->canvas();
+        canvas->fitToView();
+        QApplication::processEvents();
+        model = window->model();
+        ppm = canvas->pixelsPerMm();
+        ASSERT_GT(ppm, 1.0) << "the mechanism should be framed at a usable scale";
+    }
+
+    void TearDown() override
+    {
+        window->setSaveQuestion([](const QString &) { return QMessageBox::Discard; });
+        window.reset();
+    }
+
+    QDoubleSpinBox *spin(ParameterPanel::Field f) const { return window->parameterPanel()->spinBox(f); }
+    Eigen::Vector2d designPointAt(QPoint viewPos) const
+    {
+        return DesignCanvas::fromScene(canvas->mapToScene(viewPos));
+    }
+
+    std::unique_ptr<MainWindow> window;
+    DesignCanvas *canvas = nullptr;
+    DesignModel *model = nullptr;
+    double ppm = 0;
+    QStringList messages;
+    QMessageBox::StandardButton saveAnswer = QMessageBox::Cancel;
+    QString savePath;
+};
+
+TEST_F(DesignWorkspaceTest, OpensOnTheTableIIIDesign)
+{
+    const Geometry &g = model->design().geometry;
+    EXPECT_DOUBLE_EQ(g.rA, 0.1126);
+    EXPECT_DOUBLE_EQ(g.rB, 0.008);
+    EXPECT_DOUBLE_EQ(g.h, 0.1233);
+    EXPECT_DOUBLE_EQ(g.l, 0.0069);
+    EXPECT_TRUE(model->analysis().valid);
+    EXPECT_TRUE(model->analysis().stroke.feasible);
+    EXPECT_FALSE(window->isWindowModified());
+    EXPECT_NEAR(spin(ParameterPanel::RA)->value(), 112.6, 1e-9);
+    EXPECT_TRUE(canvas->warningText().isEmpty());
+}
+
+TEST_F(DesignWorkspaceTest, DraggingThePulleyCentreMovesLAndHAsOneUndoStep)
+{
+    const Geometry before = model->design().geometry;
+    const int steps = model->undoStack()->count();
+    const QPoint from = canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre);
+    const QPoint to = from + QPoint(30, -20); // right and up on screen
+
+    drag(canvas->viewport(), from, to);
+
+    const Geometry &g = model->design().geometry;
+    const double tol = 1.0 / ppm / 1000.0; // one pixel, in metres
+    EXPECT_NEAR(g.l, before.l + 30 / ppm / 1000.0, tol);
+    EXPECT_NEAR(g.h, before.h + 20 / ppm / 1000.0, tol) << "screen up is +y in the design frame";
+    EXPECT_DOUBLE_EQ(g.rA, before.rA);
+    EXPECT_DOUBLE_EQ(g.rB, before.rB);
+    EXPECT_EQ(model->undoStack()->count(), steps + 1) << "a drag is one undo step";
+    EXPECT_NEAR(spin(ParameterPanel::L)->value(), g.l * 1000, 0.006);
+    EXPECT_NEAR(spin(ParameterPanel::H)->value(), g.h * 1000, 0.006);
+    EXPECT_TRUE(window->isWindowModified());
+    EXPECT_TRUE(window->windowTitle().contains(QStringLiteral("[*]")));
+}
+
+TEST_F(DesignWorkspaceTest, DraggingTheLeverTipSetsRadiusAndStartAngleFromThePointer)
+{
+    const QPoint from = canvas->handleViewPos(DesignCanvas::Handle::LeverTip);
+    const QPoint to = from + QPoint(-25, -15);
+    const Eigen::Vector2d target = designPointAt(to) + (model->analysis().startPose.tip - designPointAt(from));
+
+    drag(canvas->viewport(), from, to);
+
+    const double tol = 1.5 / ppm / 1000.0;
+    EXPECT_NEAR(model->design().geometry.rA, target.norm(), tol);
+    ASSERT_TRUE(model->state().startAngle.has_value()) << "dragging the tip chooses the start angle";
+    EXPECT_NEAR(*model->state().startAngle, std::atan2(target.y(), target.x()), tol / target.norm());
+    EXPECT_NEAR(model->analysis().thetaA0, *model->state().startAngle, 1e-12);
+    EXPECT_NEAR(spin(ParameterPanel::RA)->value(), model->design().geometry.rA * 1000, 0.006);
+    EXPECT_NEAR(spin(ParameterPanel::StartAngle)->value(), *model->state().startAngle * 180 / std::numbers::pi, 0.006);
+    EXPECT_FALSE(window->parameterPanel()->optimalStartBox()->isChecked());
+}
+
+TEST_F(DesignWorkspaceTest, ShiftDragOfTheLeverTipChangesOnlyTheRadius)
+{
+    const double theta0 = model->analysis().thetaA0;
+    const QPoint from = canvas->handleViewPos(DesignCanvas::Handle::LeverTip);
+    // Outwards along the lever, plus a sideways component that must be ignored for the angle.
+    const QPoint to = from + QPoint(-6, -40);
+
+    drag(canvas->viewport(), from, to, Qt::ShiftModifier);
+
+    const Eigen::Vector2d target = designPointAt(to) + (model->analysis().startPose.tip - designPointAt(from));
+    EXPECT_FALSE(model->state().startAngle.has_value()) << "the start angle still follows the optimum";
+    EXPECT_GT(model->design().geometry.rA, 0.1126);
+    EXPECT_NEAR(model->design().geometry.rA, designPointAt(to).norm(), 2.0 / ppm / 1000.0);
+    (void)target;
+    (void)theta0;
+}
+
+TEST_F(DesignWorkspaceTest, ControlDragOfTheLeverTipChangesOnlyTheStartAngle)
+{
+    const double rA = model->design().geometry.rA;
+    const QPoint from = canvas->handleViewPos(DesignCanvas::Handle::LeverTip);
+    const QPoint to = from + QPoint(-40, 10);
+
+    drag(canvas->viewport(), from, to, Qt::ControlModifier);
+
+    EXPECT_DOUBLE_EQ(model->design().geometry.rA, rA);
+    ASSERT_TRUE(model->state().startAngle.has_value());
+    const Eigen::Vector2d p = designPointAt(to);
+    EXPECT_NEAR(*model->state().startAngle, std::atan2(p.y(), p.x()), 0.01);
+    EXPECT_GT(*model->state().startAngle, std::numbers::pi / 2) << "dragged to the left: a larger θ_A0";
+}
+
+TEST_F(DesignWorkspaceTest, DraggingThePulleyRimSetsRB)
+{
+    const QPoint from = canvas->handleViewPos(DesignCanvas::Handle::PulleyRim);
+    const QPoint to = from + QPoint(-12, -12); // outwards (the rim handle sits up-left)
+    const Eigen::Vector2d grab = designPointAt(from);
+    const Eigen::Vector2d handle = model->design().geometry.pulleyCentre()
+                                   + model->design().geometry.rB * Eigen::Vector2d(-std::sqrt(0.5), std::sqrt(0.5));
+    const Eigen::Vector2d target = designPointAt(to) + (handle - grab);
+    const Eigen::Vector2d centre = model->design().geometry.pulleyCentre();
+
+    drag(canvas->viewport(), from, to);
+
+    EXPECT_NEAR(model->design().geometry.rB, (target - centre).norm(), 1e-9);
+    EXPECT_GT(model->design().geometry.rB, 0.008);
+    EXPECT_NEAR(spin(ParameterPanel::RB)->value(), model->design().geometry.rB * 1000, 0.006);
+}
+
+TEST_F(DesignWorkspaceTest, EditingASpinBoxMovesTheCanvas)
+{
+    const QPoint before = canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre);
+    const double scale = canvas->pixelsPerMm();
+    QDoubleSpinBox *l = spin(ParameterPanel::L);
+    l->setFocus();
+    l->selectAll();
+    QTest::keyClicks(l, QStringLiteral("20"));
+    QTest::keyClick(l, Qt::Key_Return);
+
+    EXPECT_DOUBLE_EQ(model->design().geometry.l, 0.020);
+    const QPoint after = canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre);
+    if (canvas->pixelsPerMm() == scale) { // auto-fit may reframe; compare in design units then
+        EXPECT_NEAR(after.x() - before.x(), (20 - 6.9) * scale, 1.5);
+    }
+    EXPECT_NEAR(designPointAt(after).x(), 0.020, 1.0 / canvas->pixelsPerMm() / 1000);
+}
+
+TEST_F(DesignWorkspaceTest, UndoAndRedoRestoreExactly)
+{
+    const DesignState initial = model->state();
+    drag(canvas->viewport(), canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre),
+         canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre) + QPoint(17, 9));
+    drag(canvas->viewport(), canvas->handleViewPos(DesignCanvas::Handle::LeverTip),
+         canvas->handleViewPos(DesignCanvas::Handle::LeverTip) + QPoint(-11, 3));
+    QDoubleSpinBox *g = spin(ParameterPanel::Gamma);
+    g->selectAll();
+    QTest::keyClicks(g, QStringLiteral("0.05"));
+    QTest::keyClick(g, Qt::Key_Return);
+    const DesignState edited = model->state();
+    ASSERT_NE(edited, initial);
+    ASSERT_EQ(model->undoStack()->count(), 3);
+
+    for (int i = 0; i < 3; ++i)
+        model->undoStack()->undo();
+    EXPECT_EQ(model->state(), initial) << "undo restores the state bit for bit";
+    EXPECT_FALSE(window->isWindowModified());
+    EXPECT_NEAR(spin(ParameterPanel::L)->value(), 6.9, 1e-9);
+    for (int i = 0; i < 3; ++i)
+        model->undoStack()->redo();
+    EXPECT_EQ(model->state(), edited);
+    EXPECT_DOUBLE_EQ(spin(ParameterPanel::Gamma)->value(), 0.05);
+}
+
+TEST_F(DesignWorkspaceTest, ADragBackToTheStartLeavesNoUndoStep)
+{
+    const QPoint from = canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre);
+    QTest::mousePress(canvas->viewport(), Qt::LeftButton, {}, from);
+    moveWith(canvas->viewport(), from + QPoint(20, 0), {});
+    moveWith(canvas->viewport(), from, {});
+    QTest::mouseRelease(canvas->viewport(), Qt::LeftButton, {}, from);
+    EXPECT_EQ(model->undoStack()->count(), 0);
+}
+
+TEST_F(DesignWorkspaceTest, InfeasiblePoseIsReportedNotDrawnAsNaN)
+{
+    // Pull the pulley onto the lever tip: the tip ends inside the pulley.
+    QDoubleSpinBox *h = spin(ParameterPanel::H);
+    h->selectAll();
+    QTest::keyClicks(h, QStringLiteral("112"));
+    QTest::keyClick(h, Qt::Key_Return);
+    QDoubleSpinBox *l = spin(ParameterPanel::L);
+    l->selectAll();
+    QTest::keyClicks(l, QStringLiteral("0"));
+    QTest::keyClick(l, Qt::Key_Return);
+    QApplication::processEvents();
+
+    EXPECT_FALSE(canvas->warningText().isEmpty());
+    EXPECT_FALSE(model->analysis().problem().isEmpty());
+    for (QLabel *label : {window->cosPhiLabel(), window->strokeLabel(), window->costLabel()})
+        EXPECT_FALSE(containsNan(label->text())) << label->text().toStdString();
+    EXPECT_FALSE(containsNan(window->findChild<QLabel *>(QStringLiteral("resultLabel"))->text()));
+    // And it recovers: undo brings back a feasible design.
+    model->undoStack()->undo();
+    model->undoStack()->undo();
+    EXPECT_TRUE(canvas->warningText().isEmpty());
+}
+
+TEST_F(DesignWorkspaceTest, PlotsFollowTheDesign)
+{
+    PlotWidget *family = window->plots()->familyPlot();
+    const QList<QPointF> before = family->seriesData(0);
+    ASSERT_GT(before.size(), 10);
+    for (const QPointF &p : before) {
+        EXPECT_GT(p.y(), 0.0);
+        EXPECT_LE(p.y(), 1.0);
+    }
+    drag(canvas->viewport(), canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre),
+         canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre) + QPoint(25, 0));
+    EXPECT_NE(family->seriesData(0), before) << "the Fig. 5 curves follow a drag";
+}
+
+TEST_F(DesignWorkspaceTest, StrokePreviewMovesTheLeverToTheEndOfTheStroke)
+{
+    const DesignAnalysis &a = model->analysis();
+    window->strokePreview()->setFraction(1.0);
+    ASSERT_TRUE(canvas->previewAngle().has_value());
+    EXPECT_NEAR(*canvas->previewAngle(), a.thetaA0 + a.stroke.deltaThetaA, 1e-12);
+    window->strokePreview()->setFraction(0.0);
+    EXPECT_FALSE(canvas->previewAngle().has_value());
+}
+
+TEST_F(DesignWorkspaceTest, OptimiserRunsOffTheGuiThreadReportsProgressAndAppliesOneStep)
+{
+    OptimizeDialog *dialog = window->optimizeDialog();
+    window->showOptimizeDialog();
+    dialog->varyBox(DesignVariable::RA)->setChecked(true);
+    OptimizationRunner *runner = dialog->runner();
+    QSignalSpy progress(runner, &OptimizationRunner::progress);
+    QSignalSpy finished(runner, &OptimizationRunner::finished);
+    const int steps = model->undoStack()->count();
+    const Design before = model->design();
+
+    QTest::mouseClick(dialog->runButton(), Qt::LeftButton);
+    EXPECT_TRUE(runner->isRunning());
+    ASSERT_TRUE(finished.wait(20000));
+    ASSERT_TRUE(finished.front().front().value<OptimizationOutcome>().ok)
+        << dialog->statusLabel()->text().toStdString();
+
+    EXPECT_GT(progress.count(), 0);
+    ASSERT_NE(runner->lastWorkerThread(), nullptr);
+    EXPECT_NE(runner->lastWorkerThread(), QThread::currentThread());
+    ASSERT_EQ(window->history().size(), 1u);
+    const DesignOptimizationResult &r = window->history().front();
+    EXPECT_FALSE(r.cancelled);
+    if (r.feasible) {
+        EXPECT_EQ(model->undoStack()->count(), steps + 1) << "the result is one undo step";
+        EXPECT_EQ(model->design(), r.optimized);
+        model->undoStack()->undo();
+        EXPECT_EQ(model->design(), before);
+        // Re-applying from the history.
+        window->historyList()->setCurrentRow(0);
+        QTest::mouseClick(window->findChild<QPushButton *>(QStringLiteral("historyApply")), Qt::LeftButton);
+        EXPECT_EQ(model->design(), r.optimized);
+    }
+    EXPECT_EQ(dialog->progressBar()->value(), dialog->progressBar()->maximum());
+}
+
+TEST_F(DesignWorkspaceTest, CancelStopsTheOptimiser)
+{
+    OptimizeDialog *dialog = window->optimizeDialog();
+    window->showOptimizeDialog();
+    for (DesignVariable v : {DesignVariable::RA, DesignVariable::RB, DesignVariable::H, DesignVariable::L})
+        dialog->varyBox(v)->setChecked(true);
+    DesignOptimizationSpec spec = dialog->spec();
+    spec.maxEvaluations = 100000;
+    spec.relativeTolerance = 0;
+    spec.algorithm = QStringLiteral("isres"); // a global method: keeps evaluating until told to stop
+    if (!designAlgorithms().contains(spec.algorithm))
+        spec.algorithm = designAlgorithms().constFirst();
+    dialog->setSpec(spec);
+    OptimizationRunner *runner = dialog->runner();
+    QSignalSpy progress(runner, &OptimizationRunner::progress);
+    QSignalSpy finished(runner, &OptimizationRunner::finished);
+    const Design before = model->design();
+
+    QTest::mouseClick(dialog->runButton(), Qt::LeftButton);
+    ASSERT_TRUE(progress.wait(10000));
+    QTest::mouseClick(dialog->cancelButton(), Qt::LeftButton);
+    ASSERT_TRUE(finished.wait(10000)) << "Cancel must stop the run";
+
+    ASSERT_EQ(window->history().size(), 1u);
+    EXPECT_TRUE(window->history().front().cancelled);
+    EXPECT_LT(window->history().front().evaluations, 100000);
+    EXPECT_EQ(model->design(), before) << "a cancelled run is listed, not applied";
+    EXPECT_TRUE(dialog->runButton()->isEnabled());
+}
+
+TEST_F(DesignWorkspaceTest, SaveAndOpenRoundTrip)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("hand.json"));
+    drag(canvas->viewport(), canvas->handleViewPos(DesignCanvas::Handle::LeverTip),
+         canvas->handleViewPos(DesignCanvas::Handle::LeverTip) + QPoint(-9, -4));
+    const DesignState edited = model->state();
+    savePath = path;
+
+    ASSERT_TRUE(window->save()); // no file yet: Save asks for a path (injected)
+    EXPECT_FALSE(window->isWindowModified());
+    EXPECT_TRUE(window->windowTitle().startsWith(QStringLiteral("hand.json")));
+
+    window->newDocument();
+    ASSERT_NE(model->state(), edited);
+    ASSERT_TRUE(window->openFile(path));
+    EXPECT_EQ(model->state().document.design, edited.document.design);
+    EXPECT_EQ(model->state().startAngle, edited.startAngle) << "the chosen start angle is kept in the file";
+    EXPECT_EQ(model->filePath(), path);
+    EXPECT_TRUE(messages.isEmpty());
+}
+
+TEST_F(DesignWorkspaceTest, MalformedFileShowsTheCoreMessageAndLeavesTheDesignUntouched)
+{
+    drag(canvas->viewport(), canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre),
+         canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre) + QPoint(10, 0));
+    const DesignState before = model->state();
+    const int steps = model->undoStack()->count();
+    QTemporaryDir dir;
+    for (const QByteArray &bytes : {QByteArray("{ this is not json"),
+                                    QByteArray(R"({"format":"dextra-design","version":1,"R_A":-0.1})")}) {
+        const QString path = dir.filePath(QStringLiteral("bad.json"));
+        QFile f(path);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(bytes);
+        f.close();
+        messages.clear();
+
+        EXPECT_FALSE(window->openFile(path));
+
+        ASSERT_EQ(messages.size(), 1);
+        const QString coreMessage = loadDesignDocument(path).errorString();
+        ASSERT_FALSE(coreMessage.isEmpty());
+        EXPECT_TRUE(messages.front().contains(coreMessage)) << messages.front().toStdString();
+        EXPECT_EQ(model->state(), before);
+        EXPECT_EQ(model->undoStack()->count(), steps);
+        EXPECT_TRUE(window->isWindowModified());
+    }
+}
+
+TEST_F(DesignWorkspaceTest, ClosingAsksBeforeLosingChanges)
+{
+    drag(canvas->viewport(), canvas->handleViewPos(DesignCanvas::Handle::PulleyRim),
+         canvas->handleViewPos(DesignCanvas::Handle::PulleyRim) + QPoint(-5, -5));
+    saveAnswer = QMessageBox::Cancel;
+    EXPECT_FALSE(window->close());
+    EXPECT_TRUE(window->isVisible());
+    saveAnswer = QMessageBox::Discard;
+    EXPECT_TRUE(window->close());
+}
+
+TEST_F(DesignWorkspaceTest, CompareShowsTheReferenceAndRatios)
+{
+    QTest::mouseClick(window->comparePanel()->pinButton(), Qt::LeftButton);
+    ASSERT_TRUE(model->hasReference());
+    QDoubleSpinBox *ra = spin(ParameterPanel::RA);
+    ra->selectAll();
+    QTest::keyClicks(ra, QStringLiteral("58.6"));
+    QTest::keyClick(ra, Qt::Key_Return);
+    QTableWidget *table = window->comparePanel()->table();
+    EXPECT_EQ(table->item(0, 0)->text(), units::mm(0.1126, 2));
+    EXPECT_EQ(table->item(0, 1)->text(), units::mm(0.0586, 2));
+    EXPECT_EQ(table->item(0, 2)->text(), units::number(0.0586 / 0.1126, 3));
+    EXPECT_FALSE(containsNan(table->item(2, 2)->text()));
+    EXPECT_TRUE(window->plots()->familyPlot()->seriesData(AnalysisPlots::kSpread).size() > 1)
+        << "the reference curve is overlaid";
+}
+
+TEST_F(DesignWorkspaceTest, ExportsWriteFiles)
+{
+    QTemporaryDir dir;
+    const auto sizeOf = [](const QString &p) { return QFileInfo(p).size(); };
+    ASSERT_TRUE(window->exportTrajectoryCsv(dir.filePath(QStringLiteral("t.csv"))));
+    ASSERT_TRUE(window->exportSweepCsv(dir.filePath(QStringLiteral("s.csv"))));
+    ASSERT_TRUE(window->exportCanvasPng(dir.filePath(QStringLiteral("c.png"))));
+    ASSERT_TRUE(window->exportCanvasSvg(dir.filePath(QStringLiteral("c.svg"))));
+    ASSERT_TRUE(window->exportPlotsPng(dir.filePath(QStringLiteral("p.png"))));
+    window->exportFirmwareHeader(dir.filePath(QStringLiteral("f.h"))); // may refuse: soft limits
+    for (const char *name : {"t.csv", "s.csv", "c.png", "c.svg", "p.png"})
+        EXPECT_GT(sizeOf(dir.filePath(QString::fromLatin1(name))), 100) << name;
+    QFile svg(dir.filePath(QStringLiteral("c.svg")));
+    ASSERT_TRUE(svg.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(svg.readAll().contains("<svg"));
+}
+
+TEST_F(DesignWorkspaceTest, WheelZoomsAboutThePointer)
+{
+    const QPoint at = canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre);
+    const Eigen::Vector2d under = designPointAt(at);
+    const double before = canvas->pixelsPerMm();
+    QWheelEvent wheel(QPointF(at), QPointF(canvas->viewport()->mapToGlobal(at)), QPoint(), QPoint(0, 120),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(canvas->viewport(), &wheel);
+    EXPECT_NEAR(canvas->pixelsPerMm(), before * 1.2, 1e-9);
+    EXPECT_NEAR((designPointAt(at) - under).norm(), 0, 2.0 / canvas->pixelsPerMm() / 1000)
+        << "the point under the pointer stays put";
+}
