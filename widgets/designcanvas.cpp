@@ -565,6 +565,7 @@ void DesignCanvas::leaveEvent(QEvent *event)
 void DesignCanvas::drawBackground(QPainter *painter, const QRectF &rect)
 {
     painter->fillRect(rect, Qt::white);
+    painter->setRenderHint(QPainter::Antialiasing, false); // crisp and cheap: ~150 lines per frame
     const double ppm = pixelsPerMm();
     if (ppm <= 0)
         return;

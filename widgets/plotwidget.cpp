@@ -48,8 +48,8 @@ PlotWidget::PlotWidget(QWidget *parent)
     d->chart->legend()->setFont(legendFont);
     d->x = new QValueAxis;
     d->y = new QValueAxis;
-    d->x->setLabelFormat(QStringLiteral("%.3g"));
-    d->y->setLabelFormat(QStringLiteral("%.3g"));
+    d->x->setLabelFormat(QStringLiteral("%.4g"));
+    d->y->setLabelFormat(QStringLiteral("%.4g"));
     d->x->setLabelsFont(legendFont);
     d->y->setLabelsFont(legendFont);
     d->chart->addAxis(d->x, Qt::AlignBottom);
@@ -176,17 +176,36 @@ void PlotWidget::setYRange(double lo, double hi)
 
 namespace {
 
-/// Rounds a range outwards to "nice" numbers so small changes do not make the axis jitter.
-std::pair<double, double> niceRange(double lo, double hi)
+/// A "nice" step (1, 2 or 5 × 10^k) for about `ticks` intervals over `span`.
+double niceStep(double span, int ticks)
+{
+    const double raw = span / ticks;
+    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+    for (double m : {1.0, 2.0, 5.0, 10.0}) {
+        if (m * magnitude >= raw)
+            return m * magnitude;
+    }
+    return 10 * magnitude;
+}
+
+/**
+ * The axis range to show for data in [lo, hi], given the current one. Changing an axis makes
+ * Qt Charts lay the whole chart out again (the costly part of a repaint), so the range only
+ * changes when the data leaves it or shrinks to less than half of it; then it is rounded
+ * outwards to nice steps.
+ */
+std::pair<double, double> stableRange(double lo, double hi, double curLo, double curHi)
 {
     if (hi - lo < 1e-12) {
         const double pad = std::max(std::abs(lo) * 0.05, 1e-3);
         lo -= pad;
         hi += pad;
     }
-    const double span = hi - lo;
-    const double magnitude = std::pow(10.0, std::floor(std::log10(span)) - 1);
-    return {std::floor(lo / magnitude) * magnitude, std::ceil(hi / magnitude) * magnitude};
+    const double curSpan = curHi - curLo;
+    if (lo >= curLo && hi <= curHi && (hi - lo) >= 0.5 * curSpan)
+        return {curLo, curHi};
+    const double step = niceStep(hi - lo, 5);
+    return {std::floor(lo / step) * step, std::ceil(hi / step) * step};
 }
 
 } // namespace
@@ -211,8 +230,8 @@ void PlotWidget::fitRanges(double yMargin)
         return;
     }
     const double pad = (yHi - yLo) * yMargin;
-    const auto [x0, x1] = niceRange(xLo, xHi);
-    const auto [y0, y1] = niceRange(yLo - pad, yHi + pad);
+    const auto [x0, x1] = stableRange(xLo, xHi, d->xLo, d->xHi);
+    const auto [y0, y1] = stableRange(yLo - pad, yHi + pad, d->yLo, d->yHi);
     setXRange(x0, x1);
     setYRange(y0, y1);
 }

@@ -81,7 +81,7 @@ int main(int argc, char **argv)
     spec.algorithm = QStringLiteral("isres");
     if (!designAlgorithms().contains(spec.algorithm))
         spec.algorithm = designAlgorithms().constFirst();
-    spec.maxEvaluations = 3000;
+    spec.maxEvaluations = 20000; // a few seconds of work
     dialog->setSpec(spec);
     dialog->show();
     QElapsedTimer sinceTick;
