@@ -32,3 +32,5 @@ target_link_libraries(dextra_core
 # The servo bus, the simulated hand and the flex-sensor input (issue #4) add their
 # sources here.
 include(device.cmake OPTIONAL)
+# The rock-paper-scissors game logic, inputs and outputs (issue #6).
+include(play.cmake OPTIONAL)

@@ -18,6 +18,8 @@ add_library(dextra_widgets STATIC
 )
 # The Control workspace (issue #4) adds its sources from widgets/control/ when present.
 include(control/control.cmake OPTIONAL)
+# The Play workspace (issue #6) adds its sources from widgets/play/ when present.
+include(play/play.cmake OPTIONAL)
 target_include_directories(dextra_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dextra_widgets
     PUBLIC dextra_core Qt6::Widgets Qt6::Concurrent dextra_options

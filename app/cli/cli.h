@@ -27,6 +27,7 @@ struct Command
 
 std::vector<Command> designCommands();
 std::vector<Command> handCommands(); ///< defined by handcommands.cpp when it is built
+std::vector<Command> playCommands(); ///< defined by playcommands.cpp when it is built
 
 /// Prints one line "dextra-cli: <message>" on stderr and returns `code`.
 int fail(ExitCode code, const QString &message);

@@ -18,6 +18,10 @@ std::vector<Command> allCommands()
     for (Command &c : handCommands())
         commands.push_back(std::move(c));
 #endif
+#ifdef DEXTRA_CLI_PLAY_COMMANDS
+    for (Command &c : playCommands())
+        commands.push_back(std::move(c));
+#endif
     return commands;
 }
 
