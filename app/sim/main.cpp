@@ -68,18 +68,23 @@ bool makeLink(const QString &link, const QByteArray &target)
     return true;
 }
 
+/// Writes without ever blocking the simulation: bytes nobody reads (no client, or a flex
+/// stream nobody listens to) are dropped once the pty buffer is full, as on a real wire.
 void writeAll(int fd, const QByteArray &bytes)
 {
     qsizetype done = 0;
+    int retries = 0;
     while (done < bytes.size()) {
         const ssize_t n = ::write(fd, bytes.constData() + done, std::size_t(bytes.size() - done));
         if (n < 0) {
-            if (errno == EAGAIN || errno == EINTR) {
+            if (errno == EINTR)
+                continue;
+            if (errno == EAGAIN && ++retries < 3) {
                 pollfd p{fd, POLLOUT, 0};
-                ::poll(&p, 1, 5);
+                ::poll(&p, 1, 0);
                 continue;
             }
-            return; // the reader is gone: drop, as a real bus would
+            return;
         }
         done += n;
     }

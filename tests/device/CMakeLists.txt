@@ -1,11 +1,23 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Hand-control tests (issue #4): protocol vectors, parser, simulator, bus, logger, speed test.
+# Hand-control tests (issue #4): protocol vectors, parser, simulator, bus, logger, speed test,
+# and the QSerialPort path against dextra-sim on a pty.
 add_executable(device_tests
+    testutil.h
+    simprocess.h
     tst_stsprotocol.cpp
     tst_stsparser.cpp
     tst_simhand.cpp
     tst_buscontroller.cpp
     tst_logger.cpp
+    tst_serialpty.cpp
 )
 target_link_libraries(device_tests PRIVATE dextra_core dextra_test_main_core)
-gtest_discover_tests(device_tests DISCOVERY_TIMEOUT 30)
+target_compile_definitions(device_tests PRIVATE DEXTRA_SIM_PATH="$<TARGET_FILE:dextra-sim>")
+add_dependencies(device_tests dextra-sim)
+gtest_discover_tests(device_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)
+
+# Sync-read rate against dextra-sim over a pty: a benchmark, not a test (not run by ctest).
+add_executable(bench_syncread bench_syncread.cpp simprocess.h)
+target_link_libraries(bench_syncread PRIVATE dextra_core)
+target_compile_definitions(bench_syncread PRIVATE DEXTRA_SIM_PATH="$<TARGET_FILE:dextra-sim>")
+add_dependencies(bench_syncread dextra-sim)

@@ -1,0 +1,502 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The hand-control subcommands of dextra-cli: ports, scan, jog, log, speedtest (issue #4).
+// `--port sim` is the built-in simulated hand on a virtual clock (fast, deterministic).
+#include "cli.h"
+
+#include "dextra/core/device/buscontroller.h"
+#include "dextra/core/device/controltable.h"
+#include "dextra/core/device/datalogger.h"
+#include "dextra/core/device/speedtest.h"
+#include "dextra/core/device/stsprotocol.h"
+#include "dextra/core/device/transport.h"
+
+#include <QJsonArray>
+
+#include <cmath>
+
+namespace dextra::cli {
+
+namespace {
+
+const QString kPort = QStringLiteral("port");
+const QString kBaud = QStringLiteral("baud");
+const QString kDesign = QStringLiteral("design");
+const QString kEcho = QStringLiteral("echo");
+const QString kTimeout = QStringLiteral("timeout");
+
+void addPortOptions(QCommandLineParser &p)
+{
+    p.addOption({kPort, QStringLiteral("Serial port (e.g. /dev/ttyACM0, a dextra-sim pty) or 'sim'."), QStringLiteral("PORT")});
+    p.addOption({kBaud, QStringLiteral("Baud rate (default 1000000)."), QStringLiteral("BAUD")});
+    p.addOption({kEcho, QStringLiteral("The adapter echoes what it sends (echo cancel).")});
+    p.addOption({kTimeout, QStringLiteral("Per-transaction timeout, ms (default 5)."), QStringLiteral("MS")});
+    p.addOption({kDesign, QStringLiteral("Design file whose 'motors' calibrations give the soft limits."), QStringLiteral("FILE")});
+}
+
+/// An open bus on --port, with the design's calibrations. Exit code on failure.
+struct Session
+{
+    std::unique_ptr<Transport> transport;
+    std::unique_ptr<BusController> bus;
+    std::optional<DesignDocument> doc;
+    QString port;
+    int baud = sts::kDefaultBaud;
+};
+
+std::optional<int> openSession(const QCommandLineParser &p, Session &s, bool needDesignLimits = true)
+{
+    if (!p.isSet(kPort))
+        return fail(ExitUsage, QStringLiteral("--port is required (a serial port, a dextra-sim pty, or 'sim')"));
+    s.port = p.value(kPort);
+    if (p.isSet(kBaud)) {
+        auto b = intOption(p, kBaud, 1200, 4000000);
+        if (!b)
+            return ExitUsage;
+        s.baud = *b;
+    }
+    BusOptions options;
+    options.echo = p.isSet(kEcho);
+    if (p.isSet(kTimeout)) {
+        auto t = doubleOption(p, kTimeout);
+        if (!t)
+            return ExitUsage;
+        if (*t < 0.5 || *t > 2000)
+            return fail(ExitUsage, QStringLiteral("--timeout: must be in [0.5, 2000] ms, got %1").arg(*t));
+        options.timeout = *t / 1000.0;
+    }
+    if (p.isSet(kDesign)) {
+        int code = 0;
+        s.doc = loadOrFail(p.value(kDesign), &code);
+        if (!s.doc)
+            return code;
+    }
+    s.transport = makeTransport(s.port, s.baud);
+    if (Status st = s.transport->open(); !st)
+        return fail(ExitInvalid, st.errorString());
+    s.bus = std::make_unique<BusController>(*s.transport, options);
+    if (needDesignLimits) {
+        if (s.doc && !s.doc->motors.empty())
+            s.bus->setCalibrations(s.doc->motors);
+        else
+            s.bus->setCalibrations({MotorCalibration::defaultFor(0), MotorCalibration::defaultFor(1)});
+    }
+    return std::nullopt;
+}
+
+QJsonObject countersJson(const BusCounters &c)
+{
+    return {{QStringLiteral("transactions"), number(double(c.transactions))},
+            {QStringLiteral("timeouts"), number(double(c.timeouts))},
+            {QStringLiteral("retries"), number(double(c.retries))},
+            {QStringLiteral("wrong_id"), number(double(c.wrongId))},
+            {QStringLiteral("implausible"), number(double(c.implausible))},
+            {QStringLiteral("refused"), number(double(c.refused))},
+            {QStringLiteral("bad_checksum"), number(double(c.parser.badChecksum))},
+            {QStringLiteral("bad_header"), number(double(c.parser.badHeader))},
+            {QStringLiteral("bad_length"), number(double(c.parser.badLength))},
+            {QStringLiteral("garbage_bytes"), number(double(c.parser.garbageBytes))}};
+}
+
+std::optional<std::vector<int>> parseIds(const QString &text)
+{
+    std::vector<int> ids;
+    for (const QString &part : text.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+        bool ok = false;
+        const int id = part.trimmed().toInt(&ok);
+        if (!ok || id < 0 || id > sts::kMaxId)
+            return std::nullopt;
+        ids.push_back(id);
+    }
+    if (ids.empty())
+        return std::nullopt;
+    return ids;
+}
+
+// ---- ports ---------------------------------------------------------------------------------
+
+int runPorts(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral("List the serial ports of this machine."));
+    if (auto exit = parseOrExit(p, args, {}))
+        return *exit;
+    QJsonArray ports;
+    for (const PortInfo &i : availablePorts()) {
+        QJsonObject o{{QStringLiteral("name"), i.name},
+                      {QStringLiteral("port"), i.location},
+                      {QStringLiteral("description"), i.description},
+                      {QStringLiteral("manufacturer"), i.manufacturer}};
+        if (i.vendorId >= 0)
+            o.insert(QStringLiteral("vid"), QStringLiteral("%1").arg(i.vendorId, 4, 16, QLatin1Char('0')));
+        if (i.productId >= 0)
+            o.insert(QStringLiteral("pid"), QStringLiteral("%1").arg(i.productId, 4, 16, QLatin1Char('0')));
+        if (!i.advice.isEmpty())
+            o.insert(QStringLiteral("advice"), i.advice);
+        ports.append(o);
+    }
+    printJson({{QStringLiteral("ports"), ports}});
+    return ExitOk;
+}
+
+// ---- scan ----------------------------------------------------------------------------------
+
+int runScan(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral("Ping IDs on the bus; list each servo with id, model and firmware."));
+    addPortOptions(p);
+    p.addOption({QStringLiteral("first"), QStringLiteral("First ID (default 0)."), QStringLiteral("ID")});
+    p.addOption({QStringLiteral("last"), QStringLiteral("Last ID (default 253)."), QStringLiteral("ID")});
+    p.addOption({QStringLiteral("all-bauds"), QStringLiteral("Try every Feetech baud rate (1M … 38400).")});
+    if (auto exit = parseOrExit(p, args, {}))
+        return *exit;
+    int first = 0, last = sts::kMaxId;
+    if (p.isSet(QStringLiteral("first"))) {
+        auto v = intOption(p, QStringLiteral("first"), 0, sts::kMaxId);
+        if (!v)
+            return ExitUsage;
+        first = *v;
+    }
+    if (p.isSet(QStringLiteral("last"))) {
+        auto v = intOption(p, QStringLiteral("last"), 0, sts::kMaxId);
+        if (!v)
+            return ExitUsage;
+        last = *v;
+    }
+    if (first > last)
+        return fail(ExitUsage, QStringLiteral("--first %1 is after --last %2").arg(first).arg(last));
+
+    Session s;
+    if (auto exit = openSession(p, s))
+        return *exit;
+    std::vector<int> bauds{s.baud};
+    if (p.isSet(QStringLiteral("all-bauds")) && s.port != QLatin1String("sim")) {
+        bauds.clear();
+        for (int i = 0; i < 8; ++i)
+            bauds.push_back(sts::baudForIndex(i));
+    }
+    QJsonArray servos;
+    for (int baud : bauds) {
+        if (baud != s.baud) {
+            s.bus.reset();
+            s.transport->close();
+            s.transport = makeTransport(s.port, baud);
+            if (Status st = s.transport->open(); !st)
+                return fail(ExitInvalid, st.errorString());
+            s.bus = std::make_unique<BusController>(*s.transport);
+            s.baud = baud;
+        }
+        for (const ServoInfo &info : s.bus->scan(first, last, 0.003)) {
+            servos.append(QJsonObject{
+                {QStringLiteral("id"), info.id},
+                {QStringLiteral("model"), info.model},
+                {QStringLiteral("firmware"), QStringLiteral("%1.%2").arg(info.firmwareMajor).arg(info.firmwareMinor)},
+                {QStringLiteral("baud"), baud},
+                {QStringLiteral("st3025"), info.model == sts::kSt3025Model}});
+        }
+        if (s.bus->linkLost())
+            return fail(ExitInvalid, QStringLiteral("%1: the link failed during the scan").arg(s.port));
+    }
+    printJson({{QStringLiteral("port"), s.port},
+               {QStringLiteral("first"), first},
+               {QStringLiteral("last"), last},
+               {QStringLiteral("servos"), servos},
+               {QStringLiteral("bus"), countersJson(s.bus->counters())}});
+    return ExitOk;
+}
+
+// ---- jog -----------------------------------------------------------------------------------
+
+int runJog(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Drive one servo to a step (torque on with goal = present first). The goal is refused if it "
+        "is outside the servo's soft limits (from --design, else the encoder range 0…4095)."));
+    addPortOptions(p);
+    p.addOption({QStringLiteral("id"), QStringLiteral("Servo ID."), QStringLiteral("N")});
+    p.addOption({QStringLiteral("to"), QStringLiteral("Goal step (0…4095)."), QStringLiteral("STEP")});
+    p.addOption({QStringLiteral("speed"), QStringLiteral("Goal speed, steps/s (0 = maximum)."), QStringLiteral("S")});
+    p.addOption({QStringLiteral("acc"), QStringLiteral("Acceleration register (100 steps/s² per count, 0 = maximum)."), QStringLiteral("A")});
+    p.addOption({QStringLiteral("wait"), QStringLiteral("Seconds to wait for the servo to arrive (default 2)."), QStringLiteral("S")});
+    p.addOption({QStringLiteral("release"), QStringLiteral("Switch torque off after the move.")});
+    if (auto exit = parseOrExit(p, args, {}))
+        return *exit;
+    if (!p.isSet(QStringLiteral("id")) || !p.isSet(QStringLiteral("to")))
+        return fail(ExitUsage, QStringLiteral("jog needs --id N and --to STEP"));
+    auto id = intOption(p, QStringLiteral("id"), 0, sts::kMaxId);
+    if (!id)
+        return ExitUsage;
+    auto to = intOption(p, QStringLiteral("to"), -32767, 32767);
+    if (!to)
+        return ExitUsage;
+    int speed = 0, acc = 0;
+    double wait = 2;
+    if (p.isSet(QStringLiteral("speed"))) {
+        auto v = intOption(p, QStringLiteral("speed"), 0, 32767);
+        if (!v)
+            return ExitUsage;
+        speed = *v;
+    }
+    if (p.isSet(QStringLiteral("acc"))) {
+        auto v = intOption(p, QStringLiteral("acc"), 0, 254);
+        if (!v)
+            return ExitUsage;
+        acc = *v;
+    }
+    if (p.isSet(QStringLiteral("wait"))) {
+        auto v = doubleOption(p, QStringLiteral("wait"));
+        if (!v)
+            return ExitUsage;
+        if (*v < 0 || *v > 60)
+            return fail(ExitUsage, QStringLiteral("--wait: must be in [0, 60] s, got %1").arg(*v));
+        wait = *v;
+    }
+    Session s;
+    if (auto exit = openSession(p, s))
+        return *exit;
+    BusController &bus = *s.bus;
+    if (Status st = bus.checkGoal(*id, *to); !st)
+        return fail(ExitInvalid, st.errorString());
+    auto before = bus.read(*id, sts::RegPresentPosition, 2);
+    if (!before)
+        return fail(ExitInvalid, before.errorString());
+    const int from = sts::wordAt(*before, 0);
+    if (Status st = bus.setTorque(*id, true); !st)
+        return fail(ExitInvalid, st.errorString());
+    Transport &t = *s.transport;
+    const double start = t.now();
+    if (Status st = bus.setGoal(*id, *to, speed, acc); !st)
+        return fail(ExitInvalid, st.errorString());
+    int position = from;
+    bool reached = false;
+    double lastChange = t.now();
+    while (t.now() - start < wait) {
+        t.waitUntil(t.now() + 0.01);
+        auto pos = bus.read(*id, sts::RegPresentPosition, 2);
+        if (!pos) {
+            bus.emergencyStop();
+            return fail(ExitInvalid, pos.errorString());
+        }
+        const int now = sts::wordAt(*pos, 0);
+        if (now != position)
+            lastChange = t.now();
+        position = now;
+        if (std::abs(position - *to) <= 2) {
+            reached = true;
+            break;
+        }
+        if (t.now() - lastChange > 0.2 && t.now() - start > 0.1)
+            break; // stalled (e.g. the finger on the palm)
+    }
+    const double elapsed = t.now() - start;
+    if (p.isSet(QStringLiteral("release")))
+        (void)bus.setTorque(*id, false);
+    const auto cal = bus.calibration(*id);
+    QJsonObject out{{QStringLiteral("port"), s.port},
+                    {QStringLiteral("id"), *id},
+                    {QStringLiteral("from"), from},
+                    {QStringLiteral("to"), *to},
+                    {QStringLiteral("position"), position},
+                    {QStringLiteral("reached"), reached},
+                    {QStringLiteral("time_s"), number(elapsed)},
+                    {QStringLiteral("torque"), !p.isSet(QStringLiteral("release"))}};
+    if (cal)
+        out.insert(QStringLiteral("theta_a"), number(cal->stepToTheta(position)));
+    printJson(out);
+    return ExitOk;
+}
+
+// ---- log -----------------------------------------------------------------------------------
+
+int runLog(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Sync-read the servos at a fixed rate and write CSV (header with units, design and calibration; "
+        "flushed every 50 ms)."));
+    addPortOptions(p);
+    p.addOption({QStringLiteral("rate"), QStringLiteral("Sync reads per second (default 500)."), QStringLiteral("HZ")});
+    p.addOption({QStringLiteral("duration"), QStringLiteral("Seconds to log."), QStringLiteral("S")});
+    p.addOption({QStringLiteral("out"), QStringLiteral("CSV file to write."), QStringLiteral("FILE.csv")});
+    p.addOption({QStringLiteral("ids"), QStringLiteral("Servo IDs (default 1,2)."), QStringLiteral("LIST")});
+    p.addOption({QStringLiteral("block"), QStringLiteral("position, motion (default: + speed, load) or full."), QStringLiteral("WHAT")});
+    if (auto exit = parseOrExit(p, args, {}))
+        return *exit;
+    if (!p.isSet(QStringLiteral("duration")) || !p.isSet(QStringLiteral("out")))
+        return fail(ExitUsage, QStringLiteral("log needs --duration S and --out FILE.csv"));
+    LogOptions o;
+    if (p.isSet(QStringLiteral("rate"))) {
+        auto v = doubleOption(p, QStringLiteral("rate"));
+        if (!v)
+            return ExitUsage;
+        if (*v <= 0 || *v > 5000)
+            return fail(ExitUsage, QStringLiteral("--rate: must be in (0, 5000] Hz, got %1").arg(*v));
+        o.rate = *v;
+    }
+    auto duration = doubleOption(p, QStringLiteral("duration"));
+    if (!duration)
+        return ExitUsage;
+    if (*duration <= 0 || *duration > 86400)
+        return fail(ExitUsage, QStringLiteral("--duration: must be in (0, 86400] s, got %1").arg(*duration));
+    o.duration = *duration;
+    if (p.isSet(QStringLiteral("ids"))) {
+        auto ids = parseIds(p.value(QStringLiteral("ids")));
+        if (!ids)
+            return fail(ExitUsage, QStringLiteral("--ids: expected IDs 0…253 separated by commas, got '%1'").arg(p.value(QStringLiteral("ids"))));
+        o.ids = *ids;
+    }
+    if (p.isSet(QStringLiteral("block"))) {
+        const QString b = p.value(QStringLiteral("block"));
+        if (b == QLatin1String("position"))
+            o.block = LogBlock::Position;
+        else if (b == QLatin1String("motion"))
+            o.block = LogBlock::Motion;
+        else if (b == QLatin1String("full"))
+            o.block = LogBlock::Full;
+        else
+            return fail(ExitUsage, QStringLiteral("--block: expected position, motion or full, got '%1'").arg(b));
+    }
+    Session s;
+    if (auto exit = openSession(p, s))
+        return *exit;
+    DataLogger logger(*s.bus, o);
+    if (s.doc)
+        logger.setDesign(*s.doc);
+    if (Status st = logger.openCsv(p.value(QStringLiteral("out"))); !st)
+        return fail(ExitInvalid, st.errorString());
+    const LogSummary sum = logger.run();
+    const QJsonObject out{{QStringLiteral("port"), s.port},
+                          {QStringLiteral("out"), p.value(QStringLiteral("out"))},
+                          {QStringLiteral("rate_hz"), number(o.rate)},
+                          {QStringLiteral("rows"), number(double(sum.rows))},
+                          {QStringLiteral("samples"), number(double(sum.samples))},
+                          {QStringLiteral("lost"), number(double(sum.lost))},
+                          {QStringLiteral("late_ticks"), number(double(sum.lateTicks))},
+                          {QStringLiteral("duration_s"), number(sum.duration)},
+                          {QStringLiteral("achieved_rate_hz"), number(sum.achievedRate)},
+                          {QStringLiteral("max_interval_s"), number(sum.maxInterval)},
+                          {QStringLiteral("bus"), countersJson(s.bus->counters())}};
+    if (!sum.stopReason.isEmpty()) {
+        printJson(out);
+        return fail(ExitInvalid, QStringLiteral("log stopped early: %1 (the CSV is complete up to there)").arg(sum.stopReason));
+    }
+    s.bus->shutdown();
+    printJson(out);
+    return ExitOk;
+}
+
+// ---- speedtest -----------------------------------------------------------------------------
+
+QJsonObject meanStdJson(const MeanStd &m)
+{
+    return {{QStringLiteral("mean_ms"), number(m.mean * 1e3)}, {QStringLiteral("std_ms"), number(m.std * 1e3)}};
+}
+
+int runSpeedTestCommand(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Fig. 9 speed test: N trials of flexion then extension; per trial the response latency, motor "
+        "travel times and (with a flex sensor) limit-to-limit flexion/extension and backlash latency."));
+    addPortOptions(p);
+    p.addOption({QStringLiteral("trials"), QStringLiteral("Number of trials (default 20)."), QStringLiteral("N")});
+    p.addOption({QStringLiteral("id"), QStringLiteral("Servo ID (default 1)."), QStringLiteral("N")});
+    p.addOption({QStringLiteral("extension"), QStringLiteral("Extension step (default: the firmware's)."), QStringLiteral("STEP")});
+    p.addOption({QStringLiteral("flexion"), QStringLiteral("Flexion step (default: the firmware's)."), QStringLiteral("STEP")});
+    p.addOption({QStringLiteral("poll-rate"), QStringLiteral("Encoder polls per second (default 1000)."), QStringLiteral("HZ")});
+    if (auto exit = parseOrExit(p, args, {}))
+        return *exit;
+    SpeedTestOptions o;
+    if (p.isSet(QStringLiteral("trials"))) {
+        auto v = intOption(p, QStringLiteral("trials"), 1, 1000);
+        if (!v)
+            return ExitUsage;
+        o.trials = *v;
+    }
+    if (p.isSet(QStringLiteral("id"))) {
+        auto v = intOption(p, QStringLiteral("id"), 0, sts::kMaxId);
+        if (!v)
+            return ExitUsage;
+        o.id = *v;
+    }
+    for (const auto &[name, field] : {std::pair{QStringLiteral("extension"), &o.extensionStep},
+                                      std::pair{QStringLiteral("flexion"), &o.flexionStep}}) {
+        if (p.isSet(name)) {
+            auto v = intOption(p, name, 0, 4095);
+            if (!v)
+                return ExitUsage;
+            *field = *v;
+        }
+    }
+    if (p.isSet(QStringLiteral("poll-rate"))) {
+        auto v = doubleOption(p, QStringLiteral("poll-rate"));
+        if (!v)
+            return ExitUsage;
+        if (*v <= 0 || *v > 5000)
+            return fail(ExitUsage, QStringLiteral("--poll-rate: must be in (0, 5000] Hz, got %1").arg(*v));
+        o.pollRate = *v;
+    }
+    Session s;
+    if (auto exit = openSession(p, s))
+        return *exit;
+    auto r = runSpeedTest(*s.bus, o);
+    if (!r) {
+        s.bus->emergencyStop();
+        return fail(ExitInvalid, r.errorString());
+    }
+    QJsonArray trials;
+    for (const TrialTimings &t : r->trials) {
+        QJsonObject o2{{QStringLiteral("latency_ms"), number(t.latency * 1e3)},
+                       {QStringLiteral("extension_latency_ms"), number(t.extensionLatency * 1e3)},
+                       {QStringLiteral("motor_flexion_ms"), number(t.motorFlexion * 1e3)},
+                       {QStringLiteral("motor_extension_ms"), number(t.motorExtension * 1e3)}};
+        if (t.hasFlex) {
+            o2.insert(QStringLiteral("flexion_ms"), number(t.flexion * 1e3));
+            o2.insert(QStringLiteral("extension_ms"), number(t.extension * 1e3));
+            o2.insert(QStringLiteral("backlash_ms"), number(t.backlash * 1e3));
+        }
+        trials.append(o2);
+    }
+    QJsonObject summary{{QStringLiteral("latency"), meanStdJson(r->latency)},
+                        {QStringLiteral("extension_latency"), meanStdJson(r->extensionLatency)},
+                        {QStringLiteral("motor_flexion"), meanStdJson(r->motorFlexion)},
+                        {QStringLiteral("motor_extension"), meanStdJson(r->motorExtension)}};
+    if (r->hasFlex) {
+        summary.insert(QStringLiteral("flexion"), meanStdJson(r->flexion));
+        summary.insert(QStringLiteral("extension"), meanStdJson(r->extension));
+        summary.insert(QStringLiteral("backlash"), meanStdJson(r->backlash));
+        summary.insert(QStringLiteral("flexion_with_latency"),
+                       QJsonObject{{QStringLiteral("mean_ms"), number((r->latency.mean + r->flexion.mean) * 1e3)}});
+        summary.insert(QStringLiteral("extension_with_latency"),
+                       QJsonObject{{QStringLiteral("mean_ms"),
+                                    number((r->extensionLatency.mean + r->backlash.mean + r->extension.mean) * 1e3)}});
+    }
+    QJsonObject out{{QStringLiteral("port"), s.port},
+                    {QStringLiteral("id"), o.id},
+                    {QStringLiteral("trials"), trials},
+                    {QStringLiteral("summary"), summary},
+                    {QStringLiteral("flex_sensor"), r->hasFlex},
+                    {QStringLiteral("thresholds"), QJsonObject{{QStringLiteral("low"), number(o.low)}, {QStringLiteral("high"), number(o.high)}}},
+                    {QStringLiteral("lost_samples"), number(double(r->lostSamples))},
+                    {QStringLiteral("bus"), countersJson(s.bus->counters())}};
+    if (auto *hand = s.transport->simulator())
+        out.insert(QStringLiteral("simulator_latency_ms"), number(hand->trueLatency() * 1e3));
+    printJson(out);
+    return ExitOk;
+}
+
+} // namespace
+
+std::vector<Command> handCommands()
+{
+    return {
+        {QStringLiteral("ports"), QStringLiteral("List serial ports"), runPorts},
+        {QStringLiteral("scan"), QStringLiteral("Find servos on the bus (id, model, firmware)"), runScan},
+        {QStringLiteral("jog"), QStringLiteral("Drive one servo to a step within its soft limits"), runJog},
+        {QStringLiteral("log"), QStringLiteral("Log encoder (and flex) data to CSV at a fixed rate"), runLog},
+        {QStringLiteral("speedtest"), QStringLiteral("Fig. 9 speed test: latency, flexion, extension timings"), runSpeedTestCommand},
+    };
+}
+
+} // namespace dextra::cli
