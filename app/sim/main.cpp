@@ -114,6 +114,10 @@ int main(int argc, char **argv)
     const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed (noise, faults)."), QStringLiteral("N"), QStringLiteral("1"));
     parser.addOptions({link, flex, flexLink, corrupt, drop, delay, echo, seed});
     parser.process(app);
+    // Handlers before anything is announced, so a SIGTERM right after start is a clean exit.
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    std::signal(SIGPIPE, SIG_IGN);
 
     sim::HandConfig config = sim::HandConfig::builtHand();
     bool ok1 = false, ok2 = false, ok3 = false, ok4 = false;
@@ -139,18 +143,15 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "dextra-sim: openpty (flex): %s\n", std::strerror(errno));
         return 1;
     }
-    std::printf("%s\n", bus.path.constData());
-    if (withFlex)
-        std::printf("%s\n", flexPty.path.constData());
-    std::fflush(stdout);
+    // Links first, then the path: whoever reads the first line may use either at once.
     if (parser.isSet(link) && !makeLink(parser.value(link), bus.path))
         return 1;
     if (parser.isSet(flexLink) && !makeLink(parser.value(flexLink), flexPty.path))
         return 1;
-
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
-    std::signal(SIGPIPE, SIG_IGN);
+    std::printf("%s\n", bus.path.constData());
+    if (withFlex)
+        std::printf("%s\n", flexPty.path.constData());
+    std::fflush(stdout);
 
     sim::SimulatedHand hand(config);
     const auto start = std::chrono::steady_clock::now();
