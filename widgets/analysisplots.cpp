@@ -58,6 +58,7 @@ AnalysisPlots::AnalysisPlots(DesignModel *model, QWidget *parent)
 
     m_family->setObjectName(QStringLiteral("familyPlot"));
     m_family->setTitle(tr("Pulling efficiency along the stroke (Fig. 5)"));
+    m_family->setYCeiling(1.0);
     for (int i = 0; i < kSpread; ++i) {
         const int s = m_family->addSeries(i == 0 ? tr("candidates (θ_A0 ↑ blue → orange)") : QString(),
                                           spreadColour(i, kSpread), PlotWidget::Style::Thin, i == 0);

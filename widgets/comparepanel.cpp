@@ -28,7 +28,11 @@ ComparePanel::ComparePanel(DesignModel *model, QWidget *parent)
     m_table->setVerticalHeaderLabels({tr("R_A"), tr("cos φ0"), tr("Δθ_A"), tr("J")});
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-    m_table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_table->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    m_table->verticalHeader()->setDefaultSectionSize(m_table->fontMetrics().height() + 6);
+    m_table->setMinimumHeight(m_table->horizontalHeader()->sizeHint().height()
+                              + 4 * (m_table->fontMetrics().height() + 6) + 4);
+    m_table->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     m_message->setWordWrap(true);
 
     auto *buttons = new QHBoxLayout;
@@ -77,8 +81,7 @@ void ComparePanel::refresh()
         set(1, 1, ok ? units::number(s.cosPhi0, 4) : QStringLiteral("—"));
         set(2, 1, ok ? units::angle(s.deltaThetaA, m_unit) : QStringLiteral("—"));
         set(3, 1, ok ? units::number(s.costJ, 5) : QStringLiteral("—"));
-        m_message->setText(tr("Pin a design, then edit or optimise: the table, the ghost on the canvas and the "
-                              "dashed plot curves compare against it."));
+        m_message->setText(tr("Pin a design, then edit it: canvas ghost, dashed curves and this table compare."));
         return;
     }
     const Design &ref = m_model->reference().document.design;
@@ -106,7 +109,7 @@ void ComparePanel::refresh()
     set(1, 2, tr("%1 (difference)").arg(units::number(k.cosPhi0Difference, 4)));
     set(2, 2, units::number(k.deltaThetaARatio, 3));
     set(3, 2, units::number(k.costJRatio, 3));
-    m_message->setText(tr("Ratios are current over reference; each design at its own optimal start angle."));
+    m_message->setText(tr("Ratios: current over reference, each at its optimal start angle."));
 }
 
 } // namespace dextra

@@ -156,7 +156,7 @@ DesignCanvas::DesignCanvas(DesignModel *model, QWidget *parent)
 
     m_phiLabel = makeLabel(m_scene, {}, {10, 4});
     m_labelOA = makeLabel(m_scene, tr("O_A motor"), {10, 4});
-    m_labelOB = makeLabel(m_scene, tr("O_B"), {-26, -20});
+    m_labelOB = makeLabel(m_scene, tr("O_B"), {8, -2});
     m_labelPA = makeLabel(m_scene, tr("P_A"), {-28, -20});
     m_labelPB = makeLabel(m_scene, tr("P_B"), {8, 2});
     m_labelFinger = makeLabel(m_scene, tr("to finger"), {6, -8});
@@ -626,7 +626,7 @@ void DesignCanvas::drawForeground(QPainter *painter, const QRectF &rect)
             const int vy = mapFromScene(QPointF(0, y)).y();
             painter->drawText(4, vy - 3, units::number(-y, step < 1 ? 1 : 0));
         }
-        painter->drawText(area.adjusted(0, 0, -6, -4), Qt::AlignRight | Qt::AlignBottom, tr("mm"));
+        painter->drawText(area.adjusted(0, 4, -6, 0), Qt::AlignRight | Qt::AlignTop, tr("grid: mm"));
     }
 
     painter->setFont(font());

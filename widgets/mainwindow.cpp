@@ -139,13 +139,14 @@ void MainWindow::createDocks()
         m_designDocks.push_back(dock);
         return dock;
     };
+    m_preview->addSideWidget(m_panel->resultBox());
     auto *scroll = new QScrollArea(this);
     scroll->setWidget(m_panel);
     scroll->setWidgetResizable(true);
     scroll->setMinimumWidth(m_panel->sizeHint().width() + 24);
     makeDock(tr("Parameters"), QStringLiteral("parametersDock"), scroll, Qt::LeftDockWidgetArea);
     makeDock(tr("Plots"), QStringLiteral("plotsDock"), m_plots, Qt::RightDockWidgetArea);
-    QDockWidget *preview = makeDock(tr("Stroke preview"), QStringLiteral("previewDock"), m_preview,
+    QDockWidget *preview = makeDock(tr("Stroke"), QStringLiteral("previewDock"), m_preview,
                                     Qt::BottomDockWidgetArea);
 
     m_history->setObjectName(QStringLiteral("historyList"));
@@ -169,7 +170,7 @@ void MainWindow::createDocks()
     splitDockWidget(preview, compare, Qt::Horizontal);
     tabifyDockWidget(compare, history);
     compare->raise();
-    resizeDocks({preview}, {210}, Qt::Vertical);
+    resizeDocks({preview}, {235}, Qt::Vertical);
     resizeDocks({preview, compare}, {700, 560}, Qt::Horizontal);
 }
 

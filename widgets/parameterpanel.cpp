@@ -140,7 +140,10 @@ ParameterPanel::ParameterPanel(DesignModel *model, QWidget *parent)
     m_result->setObjectName(QStringLiteral("resultLabel"));
     m_result->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_result->setWordWrap(true);
+    m_result->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    res->setMinimumWidth(340);
     resLayout->addWidget(m_result);
+    m_resultBox = res;
 
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(mech);

@@ -43,6 +43,8 @@ public:
     QCheckBox *optimalStartBox() const { return m_optimalStart; }
 
     void setAngleUnit(AngleUnit unit);
+    /// The box with the core's numbers for the current stroke; the window may place it elsewhere.
+    QWidget *resultBox() const { return m_resultBox; }
 
 public Q_SLOTS:
     void syncFromModel();
@@ -58,6 +60,7 @@ private:
     QComboBox *m_solver;
     QCheckBox *m_optimalStart;
     QLabel *m_result;
+    QWidget *m_resultBox = nullptr;
     QElapsedTimer m_lastEdit;
     int m_lastField = -1;
     bool m_syncing = false;

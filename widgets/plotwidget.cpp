@@ -29,6 +29,7 @@ struct PlotWidgetPrivate
     std::vector<QXYSeries *> series;
     std::vector<bool> inLegend;
     double xLo = 0, xHi = 1, yLo = 0, yHi = 1;
+    double yCeiling = std::numeric_limits<double>::infinity();
 };
 
 } // namespace detail
@@ -152,28 +153,6 @@ QList<QPointF> PlotWidget::seriesData(int series) const
     return d->series.at(size_t(series))->points();
 }
 
-void PlotWidget::setXRange(double lo, double hi)
-{
-    if (!(std::isfinite(lo) && std::isfinite(hi)) || !(hi > lo))
-        return;
-    if (lo == d->xLo && hi == d->xHi)
-        return;
-    d->xLo = lo;
-    d->xHi = hi;
-    d->x->setRange(lo, hi);
-}
-
-void PlotWidget::setYRange(double lo, double hi)
-{
-    if (!(std::isfinite(lo) && std::isfinite(hi)) || !(hi > lo))
-        return;
-    if (lo == d->yLo && hi == d->yHi)
-        return;
-    d->yLo = lo;
-    d->yHi = hi;
-    d->y->setRange(lo, hi);
-}
-
 namespace {
 
 /// A "nice" step (1, 2 or 5 × 10^k) for about `ticks` intervals over `span`.
@@ -208,7 +187,41 @@ std::pair<double, double> stableRange(double lo, double hi, double curLo, double
     return {std::floor(lo / step) * step, std::ceil(hi / step) * step};
 }
 
+/// Ticks on the nice steps of a range (so labels read 0, 5, 10 rather than 0, 5.25, 10.5).
+int tickCountFor(double lo, double hi)
+{
+    const double step = niceStep(hi - lo, 5);
+    const double n = std::round((hi - lo) / step);
+    if (std::abs((hi - lo) / step - n) > 1e-6)
+        return 5;
+    return std::clamp(int(n) + 1, 2, 11);
+}
+
 } // namespace
+
+void PlotWidget::setXRange(double lo, double hi)
+{
+    if (!(std::isfinite(lo) && std::isfinite(hi)) || !(hi > lo))
+        return;
+    if (lo == d->xLo && hi == d->xHi)
+        return;
+    d->xLo = lo;
+    d->xHi = hi;
+    d->x->setRange(lo, hi);
+    d->x->setTickCount(tickCountFor(lo, hi));
+}
+
+void PlotWidget::setYRange(double lo, double hi)
+{
+    if (!(std::isfinite(lo) && std::isfinite(hi)) || !(hi > lo))
+        return;
+    if (lo == d->yLo && hi == d->yHi)
+        return;
+    d->yLo = lo;
+    d->yHi = hi;
+    d->y->setRange(lo, hi);
+    d->y->setTickCount(tickCountFor(lo, hi));
+}
 
 void PlotWidget::fitRanges(double yMargin)
 {
@@ -231,9 +244,14 @@ void PlotWidget::fitRanges(double yMargin)
     }
     const double pad = (yHi - yLo) * yMargin;
     const auto [x0, x1] = stableRange(xLo, xHi, d->xLo, d->xHi);
-    const auto [y0, y1] = stableRange(yLo - pad, yHi + pad, d->yLo, d->yHi);
+    const auto [y0, y1] = stableRange(yLo - pad, std::min(yHi + pad, d->yCeiling), d->yLo, d->yHi);
     setXRange(x0, x1);
-    setYRange(y0, y1);
+    setYRange(y0, std::min(y1, d->yCeiling));
+}
+
+void PlotWidget::setYCeiling(double ceiling)
+{
+    d->yCeiling = ceiling;
 }
 
 QImage PlotWidget::toImage(double scale) const

@@ -51,6 +51,8 @@ public:
     void setYRange(double lo, double hi);
     /// Ranges that fit every visible series (with a margin), falling back to [0, 1].
     void fitRanges(double yMargin = 0.05);
+    /// fitRanges() never shows y above this (cos φ plots: 1).
+    void setYCeiling(double ceiling);
 
     QImage toImage(double scale = 2.0) const;
     bool savePng(const QString &path) const;

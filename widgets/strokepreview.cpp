@@ -49,11 +49,13 @@ StrokePreview::StrokePreview(DesignModel *model, QWidget *parent)
     row->addWidget(m_play);
     row->addWidget(m_slider, 1);
     row->addWidget(m_slowdown);
-    auto *layout = new QVBoxLayout(this);
-    layout->setContentsMargins(6, 4, 6, 4);
-    layout->addLayout(row);
-    layout->addWidget(m_readout);
-    layout->addStretch();
+    auto *column = new QVBoxLayout;
+    column->addLayout(row);
+    column->addWidget(m_readout);
+    column->addStretch();
+    m_outer = new QHBoxLayout(this);
+    m_outer->setContentsMargins(6, 4, 6, 4);
+    m_outer->addLayout(column, 1);
 
     connect(m_slider, &QSlider::valueChanged, this, &StrokePreview::refresh);
     connect(m_play, &QToolButton::toggled, this, [this](bool on) { on ? play() : stop(); });
@@ -82,6 +84,11 @@ bool StrokePreview::isPlaying() const
 int StrokePreview::slowdown() const
 {
     return m_slowdown->value();
+}
+
+void StrokePreview::addSideWidget(QWidget *w)
+{
+    m_outer->insertWidget(0, w);
 }
 
 void StrokePreview::setAngleUnit(AngleUnit unit)

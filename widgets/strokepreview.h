@@ -8,6 +8,7 @@
 
 #include <optional>
 
+class QHBoxLayout;
 class QLabel;
 class QSlider;
 class QSpinBox;
@@ -39,6 +40,8 @@ public:
     bool isPlaying() const;
     void setAngleUnit(AngleUnit unit);
     int slowdown() const;
+    /// Places a widget (the stroke's numbers) beside the preview controls.
+    void addSideWidget(QWidget *w);
 
     static constexpr int kSliderSteps = 1000;
 
@@ -59,6 +62,7 @@ private:
     QToolButton *m_play;
     QSpinBox *m_slowdown;
     QLabel *m_readout;
+    QHBoxLayout *m_outer = nullptr;
     QTimer *m_timer;
     QElapsedTimer m_clock;
     double m_playFrom = 0;
