@@ -10,12 +10,19 @@
 #include "optimizedialog.h"
 #include "parameterpanel.h"
 #include "plotwidget.h"
+#include "settings.h"
 #include "strokepreview.h"
 
 #include "dextra/core/designfile.h"
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QMimeData>
+#include <QSpinBox>
+#include <QToolButton>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
@@ -484,4 +491,135 @@ TEST_F(DesignWorkspaceTest, WheelZoomsAboutThePointer)
     EXPECT_NEAR(canvas->pixelsPerMm(), before * 1.2, 1e-9);
     EXPECT_NEAR((designPointAt(at) - under).norm(), 0, 2.0 / canvas->pixelsPerMm() / 1000)
         << "the point under the pointer stays put";
+}
+
+TEST_F(DesignWorkspaceTest, DraggingThePulleyOntoTheLeverShowsTheCoreReasonAndStaysUsable)
+{
+    const QPoint tip = canvas->handleViewPos(DesignCanvas::Handle::LeverTip);
+    drag(canvas->viewport(), canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre), tip);
+
+    EXPECT_FALSE(canvas->warningText().isEmpty()) << "tip inside the pulley is reported";
+    EXPECT_EQ(canvas->warningText(), model->analysis().problem()) << "the core's reason, verbatim";
+    for (int f = 0; f < ParameterPanel::DoubleFieldCount; ++f)
+        EXPECT_TRUE(std::isfinite(spin(ParameterPanel::Field(f))->value()));
+    EXPECT_FALSE(containsNan(window->strokePreview()->findChild<QLabel *>(QStringLiteral("previewReadout"))->text()));
+    // Dragging on out of it works: the canvas did not lock up.
+    drag(canvas->viewport(), canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre), tip + QPoint(60, -60));
+    EXPECT_EQ(model->undoStack()->count(), 2);
+}
+
+TEST_F(DesignWorkspaceTest, DraggingTheBackgroundPansWithoutEditing)
+{
+    const QPoint before = canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre);
+    const QPoint empty(canvas->viewport()->width() - 30, canvas->viewport()->height() / 2);
+    ASSERT_EQ(canvas->handleAt(empty), DesignCanvas::Handle::None);
+    drag(canvas->viewport(), empty, empty + QPoint(-40, 25));
+    EXPECT_EQ(canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre), before + QPoint(-40, 25));
+    EXPECT_EQ(model->undoStack()->count(), 0);
+}
+
+TEST_F(DesignWorkspaceTest, HoverShowsThePointerPositionAndHighlightsHandles)
+{
+    const QPoint at = canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre);
+    QMouseEvent move(QEvent::MouseMove, QPointF(at), QPointF(canvas->viewport()->mapToGlobal(at)), Qt::NoButton,
+                     Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(canvas->viewport(), &move);
+    EXPECT_EQ(canvas->hoveredHandle(), DesignCanvas::Handle::PulleyCentre);
+    const Eigen::Vector2d p = designPointAt(at);
+    EXPECT_EQ(window->pointerLabel()->text(),
+              MainWindow::tr("x %1  y %2").arg(units::mm(p.x(), 1), units::mm(p.y(), 1)));
+}
+
+TEST_F(DesignWorkspaceTest, PaperSolverRunsOnAWorkerAndReplacesTheExactPreview)
+{
+    const double exactDelta = model->analysis().stroke.deltaThetaA;
+    QSignalSpy analysed(model, &DesignModel::analysisChanged);
+    QComboBox *solver = window->parameterPanel()->solverBox();
+    QElapsedTimer clock;
+    clock.start();
+    solver->setCurrentIndex(solver->findData(int(Solver::Paper)));
+    const qint64 blocked = clock.elapsed();
+    EXPECT_EQ(model->design().solver, Solver::Paper);
+    EXPECT_TRUE(model->analysisPending()) << "the paper sweep runs off the GUI thread";
+    EXPECT_LT(blocked, 200) << "the GUI shows the exact answer at once";
+    for (int i = 0; i < 200 && model->analysisPending(); ++i)
+        analysed.wait(100);
+    ASSERT_FALSE(model->analysisPending());
+    EXPECT_EQ(model->analysis().sweep.design.solver, Solver::Paper);
+    EXPECT_NEAR(model->analysis().stroke.deltaThetaA, exactDelta, 0.02) << "the paper's method is close to exact";
+}
+
+TEST_F(DesignWorkspaceTest, DroppingAFileOpensIt)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("dropped.json"));
+    DesignDocument doc = model->state().document;
+    doc.design.geometry.rA = 0.0586;
+    ASSERT_TRUE(saveDesignDocument(doc, path).ok());
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(path)});
+    const QPoint at = window->rect().center();
+    QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(window.get(), &enter);
+    EXPECT_TRUE(enter.isAccepted());
+    QDropEvent drop(QPointF(at), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(window.get(), &drop);
+    EXPECT_DOUBLE_EQ(model->design().geometry.rA, 0.0586);
+    EXPECT_EQ(model->filePath(), path);
+}
+
+TEST_F(DesignWorkspaceTest, SavedFilesAreRecentAndTheLayoutIsRemembered)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("recent.json"));
+    ASSERT_TRUE(window->saveTo(path));
+    EXPECT_EQ(settings::value(settings::kRecentFiles).toStringList().value(0), QFileInfo(path).absoluteFilePath());
+    EXPECT_EQ(settings::value(settings::kLastFolder).toString(), QFileInfo(path).absolutePath());
+
+    auto *plotsDock = window->findChild<QDockWidget *>(QStringLiteral("plotsDock"));
+    ASSERT_NE(plotsDock, nullptr);
+    plotsDock->hide();
+    window->setAngleUnit(AngleUnit::Radians);
+    ASSERT_TRUE(window->close());
+
+    MainWindow second;
+    second.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&second));
+    EXPECT_TRUE(second.findChild<QDockWidget *>(QStringLiteral("plotsDock"))->isHidden());
+    EXPECT_EQ(second.angleUnit(), AngleUnit::Radians);
+    // Restore the defaults for the other tests.
+    second.findChild<QDockWidget *>(QStringLiteral("plotsDock"))->show();
+    second.setAngleUnit(AngleUnit::Degrees);
+    second.close();
+}
+
+TEST_F(DesignWorkspaceTest, RadiansShowEverywhere)
+{
+    window->setAngleUnit(AngleUnit::Radians);
+    EXPECT_NEAR(spin(ParameterPanel::StartAngle)->value(), model->analysis().thetaA0, 1e-4);
+    EXPECT_TRUE(window->strokeLabel()->text().contains(QStringLiteral("rad")));
+    QDoubleSpinBox *tmin = spin(ParameterPanel::ThetaMin);
+    tmin->selectAll();
+    QTest::keyClicks(tmin, QStringLiteral("1.6"));
+    QTest::keyClick(tmin, Qt::Key_Return);
+    EXPECT_DOUBLE_EQ(model->design().thetaMin, 1.6);
+    window->setAngleUnit(AngleUnit::Degrees);
+}
+
+TEST_F(DesignWorkspaceTest, PlayRunsTheStrokeToItsEnd)
+{
+    StrokePreview *preview = window->strokePreview();
+    auto *slowdown = preview->findChild<QSpinBox *>();
+    ASSERT_NE(slowdown, nullptr);
+    slowdown->setValue(2); // 2 × the predicted motion time
+    QTest::mouseClick(preview->playButton(), Qt::LeftButton);
+    EXPECT_TRUE(preview->isPlaying());
+    QElapsedTimer clock;
+    clock.start();
+    while (preview->isPlaying() && clock.elapsed() < 3000)
+        QTest::qWait(10);
+    EXPECT_FALSE(preview->isPlaying());
+    EXPECT_DOUBLE_EQ(preview->fraction(), 1.0);
+    ASSERT_TRUE(canvas->previewAngle().has_value());
+    EXPECT_NEAR(*canvas->previewAngle(), model->analysis().thetaA0 + model->analysis().stroke.deltaThetaA, 1e-12);
 }
