@@ -19,5 +19,7 @@ target_sources(dextra_core PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/src/device/datalogger.cpp
     ${CMAKE_CURRENT_LIST_DIR}/include/dextra/core/device/speedtest.h
     ${CMAKE_CURRENT_LIST_DIR}/src/device/speedtest.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/include/dextra/core/device/busworker.h
+    ${CMAKE_CURRENT_LIST_DIR}/src/device/busworker.cpp
 )
 target_link_libraries(dextra_core PUBLIC Qt6::SerialPort)

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Hand-control tests (issue #4): protocol vectors, parser, simulator, bus, logger, speed test,
 # and the QSerialPort path against dextra-sim on a pty.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test) # QSignalSpy; QtTest needs no GUI
 add_executable(device_tests
     testutil.h
     simprocess.h
@@ -10,8 +11,9 @@ add_executable(device_tests
     tst_buscontroller.cpp
     tst_logger.cpp
     tst_serialpty.cpp
+    tst_busworker.cpp
 )
-target_link_libraries(device_tests PRIVATE dextra_core dextra_test_main_core)
+target_link_libraries(device_tests PRIVATE dextra_core dextra_test_main_core Qt6::Test)
 target_compile_definitions(device_tests PRIVATE DEXTRA_SIM_PATH="$<TARGET_FILE:dextra-sim>")
 add_dependencies(device_tests dextra-sim)
 gtest_discover_tests(device_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "dextra/core/device/buscontroller.h"
+#include "dextra/core/device/datalogger.h"
+#include "dextra/core/servo.h"
+
+#include <QList>
+#include <QObject>
+#include <QString>
+#include <QThread>
+
+#include <atomic>
+#include <memory>
+
+class QTimer;
+
+namespace dextra {
+
+/**
+ * The servo bus off the GUI thread. A BusWorker lives in its own QThread (BusThread sets
+ * that up); every request is a queued slot, every result a signal, so one transaction at a
+ * time runs on the bus and the GUI never waits. Samples come in batches (about every 20 ms).
+ *
+ * Safety: disconnect and a lost link switch torque off where the link still allows it; an
+ * emergency stop latches in the BusController until clearEmergencyStop(). The emergency stop
+ * is also reachable without the event loop (requestEmergencyStop(), thread-safe): a running
+ * speed test polls the flag between samples.
+ */
+class BusWorker : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit BusWorker(QObject *parent = nullptr);
+    ~BusWorker() override;
+
+    /// Thread-safe: aborts long operations and queues emergencyStop().
+    void requestEmergencyStop();
+
+public Q_SLOTS:
+    /// "sim" = the simulated hand in real time; anything else a serial port.
+    void connectBus(const QString &port, int baud = 1000000);
+    void disconnectBus();
+    void setCalibrations(const QList<dextra::MotorCalibration> &calibrations);
+    void scan(int first = 0, int last = 20);
+    void setTorque(int id, bool on);
+    void setGoal(int id, int step, int speed = 0, int acceleration = 0);
+    void setGoals(const QList<int> &ids, const QList<int> &steps, int speed = 0, int acceleration = 0);
+    void emergencyStop();
+    void clearEmergencyStop();
+    /// Starts sync-read polling of `ids` at `rate` Hz; records CSV when csvPath is not empty.
+    void startPolling(double rate, const QList<int> &ids, const QString &csvPath = {});
+    void stopPolling();
+    void readRegister(int id, int address);
+    void writeRegister(int id, int address, int value);
+    void changeId(int oldId, int newId);
+    void calibrateMidpoint(int id);
+
+Q_SIGNALS:
+    void connected(const QString &description);
+    void disconnected(const QString &reason);
+    void servosFound(const QList<dextra::ServoInfo> &servos);
+    void samples(const QList<dextra::LogRow> &rows);
+    void registerRead(int id, int address, int value);
+    /// A command that failed or was refused; the text says what and why.
+    void commandFailed(const QString &message);
+    void info(const QString &message);
+    void emergencyStopDone(bool confirmed, const QString &message);
+    void countersChanged(const dextra::BusCounters &counters);
+    void pollingChanged(bool running);
+
+private:
+    void pollOnce();
+    void flushBatch();
+    bool ready();
+    void linkFailed(const QString &why);
+
+    std::unique_ptr<Transport> m_transport;
+    std::unique_ptr<BusController> m_bus;
+    std::unique_ptr<DataLogger> m_logger;
+    QList<MotorCalibration> m_calibrations;
+    QTimer *m_pollTimer = nullptr;
+    QList<LogRow> m_batch;
+    double m_lastEmit = 0;
+    std::atomic<bool> m_abort{false};
+};
+
+/// Owns a BusWorker and its thread; destruction disconnects (torque off) and joins.
+class BusThread : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit BusThread(QObject *parent = nullptr);
+    ~BusThread() override;
+    BusWorker *worker() const { return m_worker; }
+
+private:
+    QThread m_thread;
+    BusWorker *m_worker;
+};
+
+} // namespace dextra
+
+Q_DECLARE_METATYPE(dextra::ServoInfo)
+Q_DECLARE_METATYPE(dextra::LogRow)
+Q_DECLARE_METATYPE(dextra::BusCounters)
+Q_DECLARE_METATYPE(dextra::MotorCalibration)

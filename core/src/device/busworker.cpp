@@ -1,0 +1,293 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "dextra/core/device/busworker.h"
+
+#include "dextra/core/device/controltable.h"
+#include "dextra/core/device/stsprotocol.h"
+
+#include <QMetaObject>
+#include <QTimer>
+
+namespace dextra {
+
+BusWorker::BusWorker(QObject *parent)
+    : QObject(parent)
+{
+    qRegisterMetaType<dextra::ServoInfo>();
+    qRegisterMetaType<dextra::LogRow>();
+    qRegisterMetaType<dextra::BusCounters>();
+    qRegisterMetaType<dextra::MotorCalibration>();
+    qRegisterMetaType<QList<dextra::ServoInfo>>();
+    qRegisterMetaType<QList<dextra::LogRow>>();
+    qRegisterMetaType<QList<dextra::MotorCalibration>>();
+}
+
+BusWorker::~BusWorker()
+{
+    if (m_bus)
+        m_bus->shutdown();
+}
+
+void BusWorker::requestEmergencyStop()
+{
+    m_abort = true;
+    QMetaObject::invokeMethod(this, &BusWorker::emergencyStop, Qt::QueuedConnection);
+}
+
+bool BusWorker::ready()
+{
+    if (m_bus && !m_bus->linkLost())
+        return true;
+    Q_EMIT commandFailed(tr("Not connected to the hand."));
+    return false;
+}
+
+void BusWorker::linkFailed(const QString &why)
+{
+    stopPolling();
+    if (m_bus)
+        m_bus->shutdown(); // torque off if the link still carries it
+    m_bus.reset();
+    m_transport.reset();
+    Q_EMIT disconnected(why);
+}
+
+void BusWorker::connectBus(const QString &port, int baud)
+{
+    if (m_bus)
+        disconnectBus();
+    m_transport = makeTransport(port, baud, SimTransport::Clock::RealTime);
+    if (Status s = m_transport->open(); !s) {
+        m_transport.reset();
+        Q_EMIT disconnected(s.errorString());
+        return;
+    }
+    m_bus = std::make_unique<BusController>(*m_transport);
+    m_bus->setCalibrations(std::vector<MotorCalibration>(m_calibrations.begin(), m_calibrations.end()));
+    Q_EMIT connected(m_transport->description());
+}
+
+void BusWorker::disconnectBus()
+{
+    stopPolling();
+    if (!m_bus)
+        return;
+    m_bus->shutdown();
+    m_bus.reset();
+    m_transport.reset();
+    Q_EMIT disconnected(tr("Disconnected; torque switched off."));
+}
+
+void BusWorker::setCalibrations(const QList<MotorCalibration> &calibrations)
+{
+    m_calibrations = calibrations;
+    if (m_bus)
+        m_bus->setCalibrations(std::vector<MotorCalibration>(calibrations.begin(), calibrations.end()));
+}
+
+void BusWorker::scan(int first, int last)
+{
+    if (!ready())
+        return;
+    const std::vector<ServoInfo> found = m_bus->scan(first, last, 0.003);
+    if (m_bus->linkLost())
+        return linkFailed(tr("The link failed during the scan."));
+    Q_EMIT servosFound(QList<ServoInfo>(found.begin(), found.end()));
+    Q_EMIT countersChanged(m_bus->counters());
+}
+
+void BusWorker::setTorque(int id, bool on)
+{
+    if (!ready())
+        return;
+    if (Status s = m_bus->setTorque(id, on); !s) {
+        Q_EMIT commandFailed(s.errorString());
+        if (m_bus->linkLost())
+            linkFailed(s.errorString());
+    }
+}
+
+void BusWorker::setGoal(int id, int step, int speed, int acceleration)
+{
+    if (!ready())
+        return;
+    if (Status s = m_bus->setGoal(id, step, speed, acceleration); !s) {
+        Q_EMIT commandFailed(s.errorString());
+        if (m_bus->linkLost())
+            return linkFailed(s.errorString());
+        return;
+    }
+    if (m_logger)
+        m_logger->addEvent(QStringLiteral("goal %1 %2").arg(id).arg(step));
+}
+
+void BusWorker::setGoals(const QList<int> &ids, const QList<int> &steps, int speed, int acceleration)
+{
+    if (!ready())
+        return;
+    if (ids.size() != steps.size())
+        return Q_EMIT commandFailed(QStringLiteral("setGoals: %1 ids but %2 steps").arg(ids.size()).arg(steps.size()));
+    std::vector<GoalCommand> goals;
+    QStringList event;
+    for (qsizetype i = 0; i < ids.size(); ++i) {
+        goals.push_back({ids[i], steps[i]});
+        event << QStringLiteral("goal %1 %2").arg(ids[i]).arg(steps[i]);
+    }
+    if (Status s = m_bus->setGoals(goals, speed, acceleration); !s) {
+        Q_EMIT commandFailed(s.errorString());
+        if (m_bus->linkLost())
+            linkFailed(s.errorString());
+        return;
+    }
+    if (m_logger)
+        m_logger->addEvent(event.join(QStringLiteral("; ")));
+}
+
+void BusWorker::emergencyStop()
+{
+    m_abort = true;
+    if (!m_bus) {
+        Q_EMIT emergencyStopDone(false, tr("Not connected: nothing to stop."));
+        return;
+    }
+    const Status s = m_bus->emergencyStop();
+    if (m_logger)
+        m_logger->addEvent(QStringLiteral("emergency stop"));
+    Q_EMIT emergencyStopDone(bool(s), s ? tr("Emergency stop: torque off on every servo.") : s.errorString());
+    if (m_bus->linkLost())
+        linkFailed(s.errorString());
+}
+
+void BusWorker::clearEmergencyStop()
+{
+    m_abort = false;
+    if (m_bus)
+        m_bus->clearEmergencyStop();
+}
+
+void BusWorker::startPolling(double rate, const QList<int> &ids, const QString &csvPath)
+{
+    if (!ready())
+        return;
+    stopPolling();
+    LogOptions o;
+    o.rate = rate;
+    o.ids = std::vector<int>(ids.begin(), ids.end());
+    m_logger = std::make_unique<DataLogger>(*m_bus, o);
+    if (!csvPath.isEmpty()) {
+        if (Status s = m_logger->openCsv(csvPath); !s) {
+            m_logger.reset();
+            return Q_EMIT commandFailed(s.errorString());
+        }
+    }
+    if (!m_pollTimer) {
+        m_pollTimer = new QTimer(this);
+        m_pollTimer->setTimerType(Qt::PreciseTimer);
+        connect(m_pollTimer, &QTimer::timeout, this, &BusWorker::pollOnce);
+    }
+    // The logger keeps its own schedule; the timer only hands it the thread between
+    // queued commands.
+    m_pollTimer->start(std::max(1, int(500.0 / rate)));
+    m_lastEmit = m_transport->now();
+    Q_EMIT pollingChanged(true);
+}
+
+void BusWorker::stopPolling()
+{
+    if (m_pollTimer)
+        m_pollTimer->stop();
+    if (m_logger) {
+        flushBatch();
+        m_logger->finish(QStringLiteral("stopped"));
+        m_logger.reset();
+        Q_EMIT pollingChanged(false);
+    }
+}
+
+void BusWorker::pollOnce()
+{
+    if (!m_logger || !m_bus)
+        return;
+    auto row = m_logger->step();
+    if (!row)
+        return linkFailed(tr("The link failed while logging: %1").arg(row.errorString()));
+    m_batch.append(*row);
+    if (m_transport->now() - m_lastEmit >= 0.02)
+        flushBatch();
+}
+
+void BusWorker::flushBatch()
+{
+    if (!m_transport)
+        return;
+    m_lastEmit = m_transport->now();
+    if (m_batch.isEmpty())
+        return;
+    Q_EMIT samples(m_batch);
+    m_batch.clear();
+    if (m_bus)
+        Q_EMIT countersChanged(m_bus->counters());
+}
+
+void BusWorker::readRegister(int id, int address)
+{
+    if (!ready())
+        return;
+    const sts::Register *reg = sts::findRegister(address);
+    if (!reg)
+        return Q_EMIT commandFailed(QStringLiteral("no register at address %1").arg(address));
+    auto v = m_bus->readRegister(id, *reg);
+    if (!v)
+        return Q_EMIT commandFailed(v.errorString());
+    Q_EMIT registerRead(id, address, *v);
+}
+
+void BusWorker::writeRegister(int id, int address, int value)
+{
+    if (!ready())
+        return;
+    const sts::Register *reg = sts::findRegister(address);
+    if (!reg)
+        return Q_EMIT commandFailed(QStringLiteral("no register at address %1").arg(address));
+    if (reg->address == sts::RegGoalPosition)
+        return setGoal(id, value);
+    if (Status s = m_bus->writeRegister(id, *reg, value); !s)
+        return Q_EMIT commandFailed(s.errorString());
+    readRegister(id, address);
+}
+
+void BusWorker::changeId(int oldId, int newId)
+{
+    if (!ready())
+        return;
+    if (Status s = m_bus->changeId(oldId, newId); !s)
+        return Q_EMIT commandFailed(s.errorString());
+    Q_EMIT info(tr("Servo %1 is now ID %2.").arg(oldId).arg(newId));
+}
+
+void BusWorker::calibrateMidpoint(int id)
+{
+    if (!ready())
+        return;
+    if (Status s = m_bus->calibrateMidpoint(id); !s)
+        return Q_EMIT commandFailed(s.errorString());
+    Q_EMIT info(tr("Servo %1: the present position is now 2048.").arg(id));
+}
+
+BusThread::BusThread(QObject *parent)
+    : QObject(parent)
+    , m_worker(new BusWorker)
+{
+    m_thread.setObjectName(QStringLiteral("dextra-bus"));
+    m_worker->moveToThread(&m_thread);
+    connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
+    m_thread.start(QThread::HighPriority);
+}
+
+BusThread::~BusThread()
+{
+    QMetaObject::invokeMethod(m_worker, &BusWorker::disconnectBus, Qt::BlockingQueuedConnection);
+    m_thread.quit();
+    m_thread.wait();
+}
+
+} // namespace dextra

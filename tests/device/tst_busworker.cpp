@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The bus in its own thread (the GUI's path), against the simulated hand in real time.
+#include "dextra/core/device/busworker.h"
+
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QFile>
+
+#include <gtest/gtest.h>
+
+using namespace dextra;
+
+TEST(BusWorker, RunsOffTheCallingThreadAndEmergencyStopTurnsTorqueOff)
+{
+    BusThread thread;
+    BusWorker *w = thread.worker();
+    EXPECT_NE(w->thread(), QThread::currentThread());
+    QSignalSpy connected(w, &BusWorker::connected);
+    QSignalSpy found(w, &BusWorker::servosFound);
+    QSignalSpy samples(w, &BusWorker::samples);
+    QSignalSpy failed(w, &BusWorker::commandFailed);
+    QSignalSpy stopped(w, &BusWorker::emergencyStopDone);
+    QSignalSpy disconnected(w, &BusWorker::disconnected);
+
+    QMetaObject::invokeMethod(w, "connectBus", Q_ARG(QString, QStringLiteral("sim")), Q_ARG(int, 1000000));
+    ASSERT_TRUE(connected.wait(2000));
+    QMetaObject::invokeMethod(w, "scan", Q_ARG(int, 0), Q_ARG(int, 3));
+    ASSERT_TRUE(found.wait(2000));
+    EXPECT_EQ(found.at(0).at(0).value<QList<ServoInfo>>().size(), 2);
+
+    QTemporaryDir dir;
+    const QString csv = dir.filePath(QStringLiteral("gui.csv"));
+    QMetaObject::invokeMethod(w, "startPolling", Q_ARG(double, 500.0), Q_ARG(QList<int>, (QList<int>{1, 2})),
+                              Q_ARG(QString, csv));
+    QMetaObject::invokeMethod(w, "setTorque", Q_ARG(int, 1), Q_ARG(bool, true));
+    QMetaObject::invokeMethod(w, "setGoal", Q_ARG(int, 1), Q_ARG(int, 2300), Q_ARG(int, 0), Q_ARG(int, 0));
+    // A goal outside the limits is refused with a message, the polling goes on.
+    QMetaObject::invokeMethod(w, "setGoal", Q_ARG(int, 1), Q_ARG(int, 9000), Q_ARG(int, 0), Q_ARG(int, 0));
+    ASSERT_TRUE(failed.wait(2000));
+    EXPECT_TRUE(failed.at(0).at(0).toString().contains(QStringLiteral("soft limits")));
+    ASSERT_TRUE(samples.wait(2000));
+    // Wait for the move to show up in the samples.
+    int position = 0;
+    for (int i = 0; i < 50 && std::abs(position - 2300) > 2; ++i) {
+        if (samples.isEmpty())
+            samples.wait(200);
+        while (!samples.isEmpty()) {
+            const auto rows = samples.takeFirst().at(0).value<QList<LogRow>>();
+            if (!rows.isEmpty() && rows.last().servos[0].ok)
+                position = rows.last().servos[0].position;
+        }
+    }
+    EXPECT_NEAR(position, 2300, 2);
+
+    w->requestEmergencyStop(); // thread-safe, from this thread
+    ASSERT_TRUE(stopped.wait(2000));
+    EXPECT_TRUE(stopped.at(0).at(0).toBool()) << stopped.at(0).at(1).toString().toStdString();
+    // After the stop, torque-on is refused.
+    failed.clear();
+    QMetaObject::invokeMethod(w, "setTorque", Q_ARG(int, 1), Q_ARG(bool, true));
+    ASSERT_TRUE(failed.wait(2000));
+    EXPECT_TRUE(failed.at(0).at(0).toString().contains(QStringLiteral("emergency stop")));
+
+    QMetaObject::invokeMethod(w, "disconnectBus");
+    ASSERT_TRUE(disconnected.wait(2000));
+    QFile f(csv);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QByteArray all = f.readAll();
+    EXPECT_TRUE(all.contains("emergency stop"));
+    EXPECT_TRUE(all.contains("goal 1 2300"));
+    EXPECT_TRUE(all.endsWith('\n'));
+}
+
+TEST(BusWorker, ConnectFailureSaysWhy)
+{
+    BusThread thread;
+    QSignalSpy disconnected(thread.worker(), &BusWorker::disconnected);
+    QMetaObject::invokeMethod(thread.worker(), "connectBus", Q_ARG(QString, QStringLiteral("/dev/no-such-port")),
+                              Q_ARG(int, 1000000));
+    ASSERT_TRUE(disconnected.wait(2000));
+    EXPECT_TRUE(disconnected.at(0).at(0).toString().contains(QStringLiteral("/dev/no-such-port")));
+}
