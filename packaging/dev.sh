@@ -11,7 +11,7 @@ cd "$here"
 
 # Build and test dependencies, all Debian 12 packages.
 packages=(
-    build-essential cmake ninja-build pkg-config git file dpkg-dev
+    build-essential cmake ninja-build pkg-config git file dpkg-dev appstream desktop-file-utils
     qt6-base-dev qt6-base-dev-tools qt6-serialport-dev qt6-charts-dev qt6-svg-dev
     qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-qpa-plugins libgl-dev
     libeigen3-dev libnlopt-cxx-dev libgtest-dev libgmock-dev libbenchmark-dev

@@ -25,3 +25,9 @@ if(DEXTRA_BUILD_GUI)
              COMMAND bash ${PROJECT_SOURCE_DIR}/packaging/check-package.sh ${CMAKE_BINARY_DIR})
     set_tests_properties(package_contents PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
+
+# The desktop file and the AppStream metainfo validate (issue #5).
+add_test(NAME desktop_files_valid
+         COMMAND sh -c "desktop-file-validate \"$0\" && appstreamcli validate --no-net --pedantic \"$1\""
+                 ${PROJECT_SOURCE_DIR}/packaging/linux/org.dextra.Studio.desktop
+                 ${PROJECT_SOURCE_DIR}/packaging/linux/org.dextra.Studio.metainfo.xml)
