@@ -38,7 +38,7 @@ QString DesignAnalysis::problem() const
     return {};
 }
 
-DesignAnalysis analyzeDesign(const DesignState &state, int curveSamples)
+DesignAnalysis analyzeDesign(const DesignState &state, int curveSamples, const std::atomic_bool *cancel)
 {
     DesignAnalysis a;
     const Design &d = state.document.design;
@@ -53,6 +53,7 @@ DesignAnalysis analyzeDesign(const DesignState &state, int curveSamples)
     } else {
         SweepOptions options;
         options.curveSamples = curveSamples;
+        options.cancel = cancel;
         Result<SweepResult> swept = sweep(d, options);
         if (!swept.ok()) {
             a.error = swept.errorString();
@@ -91,7 +92,14 @@ DesignModel::DesignModel(QObject *parent)
     : QObject(parent)
     , m_undoStack(new QUndoStack(this))
     , m_watcher(new QFutureWatcher<DesignAnalysis>(this))
+    , m_referenceWatcher(new QFutureWatcher<DesignAnalysis>(this))
 {
+    connect(m_referenceWatcher, &QFutureWatcher<DesignAnalysis>::finished, this, [this] {
+        if (m_reference) {
+            m_referenceAnalysis = m_referenceWatcher->result();
+            Q_EMIT referenceChanged();
+        }
+    });
     connect(m_undoStack, &QUndoStack::cleanChanged, this, [this](bool clean) { Q_EMIT modifiedChanged(!clean); });
     connect(m_watcher, &QFutureWatcher<DesignAnalysis>::finished, this, [this] {
         m_pending = false;
@@ -101,7 +109,8 @@ DesignModel::DesignModel(QObject *parent)
         }
         if (m_rerun) {
             m_rerun = false;
-            startAsync();
+            if (design().solver == Solver::Paper)
+                startAsync();
         }
     });
     recompute();
@@ -109,7 +118,10 @@ DesignModel::DesignModel(QObject *parent)
 
 DesignModel::~DesignModel()
 {
+    if (m_cancelRun)
+        m_cancelRun->store(true);
     m_watcher->waitForFinished();
+    m_referenceWatcher->waitForFinished();
 }
 
 void DesignModel::apply(const DesignState &next, const QString &text, int id, bool mergeable)
@@ -172,6 +184,8 @@ void DesignModel::recompute()
     ++m_generation;
     const bool paper = design().solver == Solver::Paper;
     if (!paper) {
+        if (m_pending && m_cancelRun) // a paper run in flight is now stale
+            m_cancelRun->store(true);
         m_analysis = analyzeDesign(m_state, kCurveSamples);
         Q_EMIT analysisChanged();
         return;
@@ -181,26 +195,36 @@ void DesignModel::recompute()
     exact.document.design.solver = Solver::Exact;
     m_analysis = analyzeDesign(exact, kCurveSamples);
     Q_EMIT analysisChanged();
-    if (m_pending)
-        m_rerun = true;
-    else
+    if (m_pending) {
+        m_rerun = true; // the latest request runs next; the one in flight is stopped
+        if (m_cancelRun)
+            m_cancelRun->store(true);
+    } else {
         startAsync();
+    }
 }
 
 void DesignModel::startAsync()
 {
     m_pending = true;
     m_runningGeneration = m_generation;
-    m_watcher->setFuture(QtConcurrent::run(
-        [state = m_state] { return analyzeDesign(state, kCurveSamples); }));
+    m_cancelRun = std::make_shared<std::atomic_bool>(false);
+    m_watcher->setFuture(QtConcurrent::run([state = m_state, cancel = m_cancelRun] {
+        return analyzeDesign(state, kCurveSamples, cancel.get());
+    }));
 }
 
 void DesignModel::pinReference()
 {
+    m_referenceWatcher->waitForFinished();
     m_reference = m_state;
     DesignState exact = m_state;
+    exact.document.design.solver = Solver::Exact;
     m_referenceAnalysis = analyzeDesign(exact, kCurveSamples);
     Q_EMIT referenceChanged();
+    if (m_state.document.design.solver == Solver::Paper) // the paper's numbers follow from a worker
+        m_referenceWatcher->setFuture(
+            QtConcurrent::run([state = m_state] { return analyzeDesign(state, kCurveSamples); }));
 }
 
 void DesignModel::clearReference()

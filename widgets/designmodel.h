@@ -51,8 +51,8 @@ struct DesignAnalysis
     QString problem() const;
 };
 
-/// Computes an analysis on any thread (pure; inputs by value).
-DesignAnalysis analyzeDesign(const DesignState &state, int curveSamples);
+/// Computes an analysis on any thread (pure; inputs by value). `cancel` stops the sweep early.
+DesignAnalysis analyzeDesign(const DesignState &state, int curveSamples, const std::atomic_bool *cancel = nullptr);
 
 /**
  * The open design and its undo history. All edits go through apply() (one QUndoCommand each,
@@ -132,6 +132,8 @@ private:
     QString m_filePath;
 
     QFutureWatcher<DesignAnalysis> *m_watcher = nullptr;
+    std::shared_ptr<std::atomic_bool> m_cancelRun; ///< set when a newer request supersedes the run
+    QFutureWatcher<DesignAnalysis> *m_referenceWatcher = nullptr;
     bool m_pending = false;
     bool m_rerun = false;
     quint64 m_generation = 0;
