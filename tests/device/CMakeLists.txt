@@ -12,10 +12,12 @@ add_executable(device_tests
     tst_logger.cpp
     tst_serialpty.cpp
     tst_busworker.cpp
+    tst_handcli.cpp
 )
 target_link_libraries(device_tests PRIVATE dextra_core dextra_test_main_core Qt6::Test)
-target_compile_definitions(device_tests PRIVATE DEXTRA_SIM_PATH="$<TARGET_FILE:dextra-sim>")
-add_dependencies(device_tests dextra-sim)
+target_compile_definitions(device_tests PRIVATE DEXTRA_SIM_PATH="$<TARGET_FILE:dextra-sim>"
+                                                DEXTRA_CLI_PATH="$<TARGET_FILE:dextra-cli>")
+add_dependencies(device_tests dextra-sim dextra-cli)
 gtest_discover_tests(device_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)
 
 # Sync-read rate against dextra-sim over a pty: a benchmark, not a test (not run by ctest).
