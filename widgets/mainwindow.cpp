@@ -245,7 +245,7 @@ void MainWindow::createActions()
     });
     QAction *play = design->addAction(st->standardIcon(QStyle::SP_MediaPlay), tr("&Play stroke"), m_preview,
                                       &StrokePreview::play);
-    play->setShortcut(Qt::Key_Space);
+    play->setShortcut(Qt::Key_F5);
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     QAction *fit = m_viewMenu->addAction(st->standardIcon(QStyle::SP_TitleBarMaxButton), tr("&Fit to view"),

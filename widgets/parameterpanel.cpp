@@ -241,6 +241,11 @@ void ParameterPanel::syncFromModel()
                          units::number(s.cosPhi0, 4), units::number(s.cosPhiEnd, 4), units::number(s.cosPhiMin, 4),
                          units::number(s.costJ, 5), units::mm(s.pullLength, 2), units::mm(s.minClearance, 2),
                          s.feasible ? units::milliseconds(servo.strokeTime(s.deltaThetaA)) : QStringLiteral("—"));
+        if (d.solver == Solver::Paper && !m_model->analysisPending() && a.sweep.feasible()
+            && a.sweep.bestIndex < int(a.sweep.candidates.size())) {
+            const double err = a.sweep.candidates[size_t(a.sweep.bestIndex)].paperDeltaThetaAError;
+            text += QStringLiteral("<br>") + tr("paper method − exact: Δθ_A %1").arg(units::angle(err, m_unit, 4));
+        }
         if (m_model->analysisPending())
             text += QStringLiteral("<br><i>%1</i>").arg(tr("paper solver running…"));
     }

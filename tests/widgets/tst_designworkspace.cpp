@@ -22,6 +22,7 @@
 #include <QElapsedTimer>
 #include <QMimeData>
 #include <QSpinBox>
+#include <QTabWidget>
 #include <QToolButton>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -622,4 +623,17 @@ TEST_F(DesignWorkspaceTest, PlayRunsTheStrokeToItsEnd)
     EXPECT_DOUBLE_EQ(preview->fraction(), 1.0);
     ASSERT_TRUE(canvas->previewAngle().has_value());
     EXPECT_NEAR(*canvas->previewAngle(), model->analysis().thetaA0 + model->analysis().stroke.deltaThetaA, 1e-12);
+}
+
+TEST_F(DesignWorkspaceTest, AnotherWorkspaceTabHidesTheDesignDocks)
+{
+    // The hook the Control workspace (issue #4) plugs into.
+    auto *control = new QLabel(QStringLiteral("control"));
+    const int index = window->addWorkspace(control, QStringLiteral("Control"));
+    auto *plotsDock = window->findChild<QDockWidget *>(QStringLiteral("plotsDock"));
+    ASSERT_TRUE(plotsDock->isVisible());
+    window->workspaces()->setCurrentIndex(index);
+    EXPECT_FALSE(plotsDock->isVisible());
+    window->workspaces()->setCurrentIndex(0);
+    EXPECT_TRUE(plotsDock->isVisible());
 }
