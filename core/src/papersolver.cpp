@@ -79,7 +79,7 @@ PaperStroke evaluatePaperStroke(const Design &d, double thetaA0)
 
     // Initial exit point from Eq. 8: the shortest tangent segment, in closed form.
     const Pose start = evaluatePose(g, thetaA0);
-    if (!start.valid || !(start.clearance > d.minClearance) || !(start.cosPhi > 0)) {
+    if (!std::isfinite(thetaA0) || !start.valid || !(start.clearance > d.minClearance) || !(start.cosPhi > 0)) {
         s = out.exact; // same reason as the exact solver: nothing to roll out
         return out;
     }

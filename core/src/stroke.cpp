@@ -117,6 +117,9 @@ Stroke evaluateStroke(const Design &d, double thetaA0)
 {
     const Geometry &g = d.geometry;
     Stroke s;
+    if (!std::isfinite(thetaA0))
+        return infeasible(s, Infeasibility::InvalidDesign,
+                          QCoreApplication::translate("dextra", "θ_A0: must be a finite angle"));
     s.thetaA0 = thetaA0;
     const Pose start = evaluatePose(g, thetaA0);
     s.minClearance = start.clearance;

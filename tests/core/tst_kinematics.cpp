@@ -108,6 +108,17 @@ TEST(Kinematics, TipInsidePulleyIsReportedNotNaN)
     EXPECT_FALSE(s.reason.isEmpty());
 }
 
+TEST(Kinematics, NonFiniteStartAngleIsInfeasibleAndFinite)
+{
+    for (double bad : {std::nan(""), double(INFINITY), -double(INFINITY)}) {
+        const Stroke s = evaluateStroke(tableIII(), bad);
+        EXPECT_FALSE(s.feasible);
+        EXPECT_EQ(s.code, Infeasibility::InvalidDesign);
+        EXPECT_TRUE(std::isfinite(s.thetaA0) && std::isfinite(s.minClearance) && std::isfinite(s.costJ));
+        EXPECT_FALSE(s.reason.contains(QStringLiteral("nan")));
+    }
+}
+
 TEST(Kinematics, UnreachablePullIsInfeasibleWithReason)
 {
     Design d = tableIII();
