@@ -17,6 +17,27 @@ namespace dextra {
 namespace {
 
 constexpr int kSamplesPerStroke = 64;
+/// Up to this many candidates every one gets its Fig. 5 curve from the sweep.
+constexpr int kCurvesForAll = 500;
+constexpr int kCurveSpread = 12;
+/// Above this many candidates an exact sweep is no longer "instant": it runs on a worker.
+constexpr int kSyncCandidates = 2000;
+/// Candidates of the instant preview shown while a heavy sweep runs.
+constexpr int kPreviewCandidates = 200;
+
+/// A sweep that would stall the GUI: the paper solver, or a very fine grid.
+bool isHeavy(const Design &d)
+{
+    return d.solver == Solver::Paper || d.candidates > kSyncCandidates;
+}
+
+/// The quick stand-in for a heavy sweep: exact solver, a coarser grid.
+DesignState previewOf(DesignState s)
+{
+    s.document.design.solver = Solver::Exact;
+    s.document.design.candidates = std::min(s.document.design.candidates, kPreviewCandidates);
+    return s;
+}
 
 std::vector<TrajectorySample> samplesOf(const Design &d, double theta0, double delta)
 {
@@ -52,7 +73,8 @@ DesignAnalysis analyzeDesign(const DesignState &state, int curveSamples, const s
         a.error = valid.errorString();
     } else {
         SweepOptions options;
-        options.curveSamples = curveSamples;
+        // Fig. 5 draws a spread of about ten curves: for a fine grid, sample only those (below).
+        options.curveSamples = d.candidates <= kCurvesForAll ? curveSamples : 0;
         options.cancel = cancel;
         Result<SweepResult> swept = sweep(d, options);
         if (!swept.ok()) {
@@ -60,6 +82,20 @@ DesignAnalysis analyzeDesign(const DesignState &state, int curveSamples, const s
         } else {
             a.valid = true;
             a.sweep = std::move(swept).value();
+            if (options.curveSamples == 0 && curveSamples > 1) {
+                const int n = int(a.sweep.candidates.size());
+                for (int k = 0; k < kCurveSpread && n > 0; ++k) {
+                    SweepCandidate &c = a.sweep.candidates[size_t(k * (n - 1) / std::max(kCurveSpread - 1, 1))];
+                    if (!c.stroke.feasible || !(c.stroke.deltaThetaA > 0))
+                        continue;
+                    auto samples = sampleTrajectory(d, c.stroke.thetaA0, c.stroke.deltaThetaA,
+                                                    c.stroke.deltaThetaA / (curveSamples - 1) * (1 + 1e-9), curveSamples + 1);
+                    if (!samples.ok() || int(samples->size()) != curveSamples)
+                        continue;
+                    for (const TrajectorySample &t : samples.value())
+                        c.cosPhiCurve.push_back(t.pose.cosPhi);
+                }
+            }
         }
     }
 
@@ -109,7 +145,7 @@ DesignModel::DesignModel(QObject *parent)
         }
         if (m_rerun) {
             m_rerun = false;
-            if (design().solver == Solver::Paper)
+            if (isHeavy(design()))
                 startAsync();
         }
     });
@@ -182,18 +218,15 @@ void DesignModel::setStateDirect(const DesignState &state)
 void DesignModel::recompute()
 {
     ++m_generation;
-    const bool paper = design().solver == Solver::Paper;
-    if (!paper) {
-        if (m_pending && m_cancelRun) // a paper run in flight is now stale
+    if (!isHeavy(design())) {
+        if (m_pending && m_cancelRun) // a heavy run in flight is now stale
             m_cancelRun->store(true);
         m_analysis = analyzeDesign(m_state, kCurveSamples);
         Q_EMIT analysisChanged();
         return;
     }
-    // Paper solver: show the exact answer at once, replace it when the paper's arrives.
-    DesignState exact = m_state;
-    exact.document.design.solver = Solver::Exact;
-    m_analysis = analyzeDesign(exact, kCurveSamples);
+    // Heavy: show the exact answer on a coarser grid at once, replace it when the full one arrives.
+    m_analysis = analyzeDesign(previewOf(m_state), kCurveSamples);
     Q_EMIT analysisChanged();
     if (m_pending) {
         m_rerun = true; // the latest request runs next; the one in flight is stopped
@@ -218,11 +251,9 @@ void DesignModel::pinReference()
 {
     m_referenceWatcher->waitForFinished();
     m_reference = m_state;
-    DesignState exact = m_state;
-    exact.document.design.solver = Solver::Exact;
-    m_referenceAnalysis = analyzeDesign(exact, kCurveSamples);
+    m_referenceAnalysis = analyzeDesign(isHeavy(design()) ? previewOf(m_state) : m_state, kCurveSamples);
     Q_EMIT referenceChanged();
-    if (m_state.document.design.solver == Solver::Paper) // the paper's numbers follow from a worker
+    if (isHeavy(design())) // the full numbers follow from a worker
         m_referenceWatcher->setFuture(
             QtConcurrent::run([state = m_state] { return analyzeDesign(state, kCurveSamples); }));
 }

@@ -104,7 +104,7 @@ ParameterPanel::ParameterPanel(DesignModel *model, QWidget *parent)
     spinBox(Gamma)->setSingleStep(0.005);
 
     m_candidates->setObjectName(QStringLiteral("spinCandidates"));
-    m_candidates->setRange(DesignLimits::minCandidates, 100000);
+    m_candidates->setRange(DesignLimits::minCandidates, 20000);
     m_candidates->setKeyboardTracking(false);
     m_solver->setObjectName(QStringLiteral("solverCombo"));
     m_solver->addItem(tr("exact (closed form)"), QVariant::fromValue(int(Solver::Exact)));
@@ -247,7 +247,7 @@ void ParameterPanel::syncFromModel()
             text += QStringLiteral("<br>") + tr("paper method − exact: Δθ_A %1").arg(units::angle(err, m_unit, 4));
         }
         if (m_model->analysisPending())
-            text += QStringLiteral("<br><i>%1</i>").arg(tr("paper solver running…"));
+            text += QStringLiteral("<br><i>%1</i>").arg(tr("full sweep running… (showing a quick exact preview)"));
     }
     m_result->setText(text);
     m_syncing = false;

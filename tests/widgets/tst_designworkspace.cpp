@@ -637,3 +637,21 @@ TEST_F(DesignWorkspaceTest, AnotherWorkspaceTabHidesTheDesignDocks)
     window->workspaces()->setCurrentIndex(0);
     EXPECT_TRUE(plotsDock->isVisible());
 }
+
+TEST_F(DesignWorkspaceTest, AVeryFineGridSweepsOnAWorkerAndStillDrawsTheFamily)
+{
+    QSignalSpy analysed(model, &DesignModel::analysisChanged);
+    QSpinBox *k = window->parameterPanel()->candidatesBox();
+    k->selectAll();
+    QTest::keyClicks(k, QStringLiteral("20000"));
+    QTest::keyClick(k, Qt::Key_Return);
+    ASSERT_EQ(model->design().candidates, 20000);
+    EXPECT_TRUE(model->analysisPending());
+    EXPECT_GT(window->plots()->familyPlot()->seriesData(0).size(), 10) << "the quick preview is drawn at once";
+    for (int i = 0; i < 300 && model->analysisPending(); ++i)
+        analysed.wait(100);
+    ASSERT_FALSE(model->analysisPending());
+    EXPECT_EQ(model->analysis().sweep.candidates.size(), 20000u);
+    EXPECT_GT(window->plots()->familyPlot()->seriesData(0).size(), 10);
+    EXPECT_GT(window->plots()->familyPlot()->seriesData(AnalysisPlots::kSpread - 1).size(), 10);
+}
