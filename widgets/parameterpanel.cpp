@@ -178,7 +178,7 @@ ParameterPanel::ParameterPanel(DesignModel *model, QWidget *parent)
         m_model->apply(next, optimal ? tr("Use the optimal start angle") : tr("Choose the start angle"));
     });
     m_syncing = false;
-    connect(m_model, &DesignModel::stateChanged, this, &ParameterPanel::syncFromModel);
+    // Every state change is followed by an analysis (at least the quick preview): sync once then.
     connect(m_model, &DesignModel::analysisChanged, this, &ParameterPanel::syncFromModel);
     setAngleUnit(AngleUnit::Degrees);
 }
@@ -215,9 +215,10 @@ void ParameterPanel::syncFromModel()
         const double shown = isAngle(f) ? units::toAngle(si, m_unit)
                              : f == Gamma ? si
                                           : units::toMm(si);
-        QSignalBlocker block(m_spins[size_t(i)]);
-        if (std::isfinite(shown))
-            m_spins[size_t(i)]->setValue(shown);
+        QDoubleSpinBox *spin = m_spins[size_t(i)];
+        QSignalBlocker block(spin);
+        if (std::isfinite(shown) && spin->value() != shown)
+            spin->setValue(shown);
     }
     {
         QSignalBlocker b1(m_candidates);
@@ -249,7 +250,8 @@ void ParameterPanel::syncFromModel()
         if (m_model->analysisPending())
             text += QStringLiteral("<br><i>%1</i>").arg(tr("full sweep running… (showing a quick exact preview)"));
     }
-    m_result->setText(text);
+    if (m_result->text() != text)
+        m_result->setText(text);
     m_syncing = false;
 }
 
