@@ -473,8 +473,9 @@ TEST_F(DesignWorkspaceTest, ExportsWriteFiles)
     ASSERT_TRUE(window->exportCanvasPng(dir.filePath(QStringLiteral("c.png"))));
     ASSERT_TRUE(window->exportCanvasSvg(dir.filePath(QStringLiteral("c.svg"))));
     ASSERT_TRUE(window->exportPlotsPng(dir.filePath(QStringLiteral("p.png"))));
-    window->exportFirmwareHeader(dir.filePath(QStringLiteral("f.h"))); // may refuse: soft limits
-    for (const char *name : {"t.csv", "s.csv", "c.png", "c.svg", "p.png"})
+    ASSERT_TRUE(window->exportFirmwareHeader(dir.filePath(QStringLiteral("f.h"))))
+        << messages.join(QLatin1Char('\n')).toStdString();
+    for (const char *name : {"t.csv", "s.csv", "c.png", "c.svg", "p.png", "f.h"})
         EXPECT_GT(sizeOf(dir.filePath(QString::fromLatin1(name))), 100) << name;
     QFile svg(dir.filePath(QStringLiteral("c.svg")));
     ASSERT_TRUE(svg.open(QIODevice::ReadOnly));
