@@ -319,9 +319,7 @@ OptimizeDialog *MainWindow::optimizeDialog()
 
 void MainWindow::showOptimizeDialog()
 {
-    OptimizeDialog *dialog = optimizeDialog();
-    if (!dialog->runner()->isRunning())
-        dialog->resetBounds();
+    OptimizeDialog *dialog = optimizeDialog(); // bounds start around the design it was first opened on
     dialog->show();
     dialog->raise();
     dialog->activateWindow();
