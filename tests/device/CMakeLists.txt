@@ -25,3 +25,11 @@ add_executable(bench_syncread bench_syncread.cpp simprocess.h)
 target_link_libraries(bench_syncread PRIVATE dextra_core)
 target_compile_definitions(bench_syncread PRIVATE DEXTRA_SIM_PATH="$<TARGET_FILE:dextra-sim>")
 add_dependencies(bench_syncread dextra-sim)
+
+# The Control workspace (widgets/control/) under a QApplication on the offscreen platform.
+if(DEXTRA_BUILD_GUI)
+    add_executable(control_tests main_gui.cpp tst_controlworkspace.cpp)
+    target_link_libraries(control_tests PRIVATE dextra_widgets GTest::gtest Qt6::Test Qt6::Widgets)
+    gtest_discover_tests(control_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60
+        ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_MODE PRE_TEST)
+endif()

@@ -7,6 +7,8 @@
 #include <QMetaObject>
 #include <QTimer>
 
+#include <algorithm>
+
 namespace dextra {
 
 BusWorker::BusWorker(QObject *parent)
@@ -164,7 +166,7 @@ void BusWorker::clearEmergencyStop()
         m_bus->clearEmergencyStop();
 }
 
-void BusWorker::startPolling(double rate, const QList<int> &ids, const QString &csvPath)
+void BusWorker::startPolling(double rate, const QList<int> &ids, const QString &csvPath, int block)
 {
     if (!ready())
         return;
@@ -172,6 +174,7 @@ void BusWorker::startPolling(double rate, const QList<int> &ids, const QString &
     LogOptions o;
     o.rate = rate;
     o.ids = std::vector<int>(ids.begin(), ids.end());
+    o.block = std::clamp(LogBlock(block), LogBlock::Position, LogBlock::Full);
     m_logger = std::make_unique<DataLogger>(*m_bus, o);
     if (!csvPath.isEmpty()) {
         if (Status s = m_logger->openCsv(csvPath); !s) {

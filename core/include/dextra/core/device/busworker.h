@@ -50,7 +50,8 @@ public Q_SLOTS:
     void emergencyStop();
     void clearEmergencyStop();
     /// Starts sync-read polling of `ids` at `rate` Hz; records CSV when csvPath is not empty.
-    void startPolling(double rate, const QList<int> &ids, const QString &csvPath = {});
+    void startPolling(double rate, const QList<int> &ids, const QString &csvPath = {},
+                      int block = int(dextra::LogBlock::Motion));
     void stopPolling();
     void readRegister(int id, int address);
     void writeRegister(int id, int address, int value);

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Control workspace against the simulated hand (real time, bus in its own thread).
+#include "control/controlworkspace.h"
+#include "control/servopanel.h"
+
+#include "dextra/core/device/simhand.h"
+
+#include <QCheckBox>
+#include <QFile>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+using namespace dextra;
+
+namespace {
+
+/// Waits (processing events) until `done` holds or `ms` pass.
+template<typename F>
+bool waitFor(F done, int ms = 3000)
+{
+    for (int waited = 0; waited < ms; waited += 10) {
+        if (done())
+            return true;
+        QTest::qWait(10);
+    }
+    return done();
+}
+
+int shownPosition(ControlWorkspace &w, int motor)
+{
+    return w.servoPanel(motor)->lastPosition();
+}
+
+} // namespace
+
+TEST(ControlWorkspace, ConnectsToTheSimulatedHandAndDrivesIt)
+{
+    ControlWorkspace w;
+    w.resize(1000, 700);
+    w.show();
+    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
+    w.connectToHand(QStringLiteral("sim"));
+    ASSERT_TRUE(connection.wait(3000));
+    EXPECT_TRUE(w.isConnected());
+    const int ext = sim::firmwarePositions(0).extension;
+    ASSERT_TRUE(waitFor([&] { return shownPosition(w, 0) == ext; })) << shownPosition(w, 0);
+
+    // Torque on, then flexion with the panel's button: the finger ends on the palm.
+    ServoPanel *p = w.servoPanel(0);
+    p->findChild<QCheckBox *>(QStringLiteral("torque"))->click();
+    QTest::qWait(50);
+    p->findChild<QPushButton *>(QStringLiteral("flexion"))->click();
+    // It stalls on the palm short of the flexion goal.
+    ASSERT_TRUE(waitFor([&] { return shownPosition(w, 0) > ext + 150; })) << shownPosition(w, 0);
+    EXPECT_FALSE(w.plotData(0).isEmpty());
+    if (const QByteArray shot = qgetenv("DEXTRA_SCREENSHOT"); !shot.isEmpty()) {
+        QTest::qWait(200); // let the plot catch up
+        w.grab().save(QString::fromLocal8Bit(shot));
+    }
+
+    // Arrow keys jog the selected motor.
+    p->findChild<QPushButton *>(QStringLiteral("extension"))->click();
+    ASSERT_TRUE(waitFor([&] { return std::abs(shownPosition(w, 0) - ext) <= 1; }));
+    w.setFocus();
+    QTest::keyClick(&w, Qt::Key_Right); // +10 steps
+    ASSERT_TRUE(waitFor([&] { return std::abs(shownPosition(w, 0) - (ext + 10)) <= 1; })) << shownPosition(w, 0);
+}
+
+TEST(ControlWorkspace, RefusedGoalIsShownAndEscapeStops)
+{
+    ControlWorkspace w;
+    MotorCalibration m1 = MotorCalibration::defaultFor(0);
+    m1.maxStep = 2300; // flexion (2465) is outside
+    w.setCalibrations({m1, MotorCalibration::defaultFor(1)});
+    w.show();
+    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
+    QSignalSpy messages(&w, &ControlWorkspace::statusMessage);
+    w.connectToHand(QStringLiteral("sim"));
+    ASSERT_TRUE(connection.wait(3000));
+    ASSERT_TRUE(waitFor([&] { return shownPosition(w, 0) > 0; }));
+    ServoPanel *p = w.servoPanel(0);
+    p->findChild<QCheckBox *>(QStringLiteral("torque"))->click();
+    p->findChild<QPushButton *>(QStringLiteral("flexion"))->click();
+    const auto said = [&](const char *what) {
+        for (const auto &m : messages)
+            if (m.at(0).toString().contains(QLatin1String(what)))
+                return true;
+        return false;
+    };
+    ASSERT_TRUE(waitFor([&] { return said("soft limits"); }));
+    QTest::qWait(100);
+    EXPECT_EQ(shownPosition(w, 0), sim::firmwarePositions(0).extension); // it did not move
+
+    w.setFocus();
+    QTest::keyClick(&w, Qt::Key_Escape);
+    ASSERT_TRUE(waitFor([&] { return said("torque off on every servo"); }));
+    // Torque-on is refused until Resume.
+    p->findChild<QCheckBox *>(QStringLiteral("torque"))->click();
+    ASSERT_TRUE(waitFor([&] { return said("emergency stop is active"); }));
+}
+
+TEST(ControlWorkspace, RecordsACsvWithCommandMarkers)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("rec.csv"));
+    {
+        ControlWorkspace w;
+        w.setRecordPathProvider([path] { return path; });
+        w.show();
+        QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
+        w.connectToHand(QStringLiteral("sim"));
+        ASSERT_TRUE(connection.wait(3000));
+        ASSERT_TRUE(waitFor([&] { return shownPosition(w, 1) > 0; }));
+        w.findChild<QPushButton *>(QStringLiteral("record"))->click();
+        QTest::qWait(100);
+        w.servoPanel(1)->findChild<QCheckBox *>(QStringLiteral("torque"))->click();
+        w.rock();
+        QTest::qWait(300);
+        w.findChild<QPushButton *>(QStringLiteral("record"))->click(); // stop
+        QTest::qWait(100);
+    } // destruction disconnects and switches torque off
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QByteArray all = f.readAll();
+    EXPECT_TRUE(all.contains("goal 1 2465; goal 2 1672"));
+    EXPECT_TRUE(all.contains("id1_voltage"));
+    EXPECT_TRUE(all.endsWith('\n'));
+}

@@ -1,0 +1,8 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The Control workspace (issue #4): included by widgets/CMakeLists.txt.
+target_sources(dextra_widgets PRIVATE
+    ${CMAKE_CURRENT_LIST_DIR}/controlworkspace.h
+    ${CMAKE_CURRENT_LIST_DIR}/controlworkspace.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/servopanel.h
+    ${CMAKE_CURRENT_LIST_DIR}/servopanel.cpp
+)

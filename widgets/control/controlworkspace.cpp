@@ -1,0 +1,533 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "control/controlworkspace.h"
+
+#include "control/servopanel.h"
+#include "plotwidget.h"
+
+#include "dextra/core/device/busworker.h"
+#include "dextra/core/device/controltable.h"
+#include "dextra/core/device/simhand.h"
+#include "dextra/core/device/transport.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QPushButton>
+#include <QSettings>
+#include <QShortcut>
+#include <QSpinBox>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace dextra {
+
+namespace {
+
+const QString kPortKey = QStringLiteral("control/port");
+const QString kSim = QStringLiteral("sim");
+constexpr double kPlotWindow = 5.0;  ///< s of history shown
+constexpr int kPlotPoints = 600;     ///< at most this many points per series (decimated)
+constexpr double kKeep = 12.0;       ///< s of history kept
+
+} // namespace
+
+ControlWorkspace::ControlWorkspace(QWidget *parent)
+    : QWidget(parent)
+    , m_bus(new BusThread(this))
+    , m_plotTimer(new QTimer(this))
+{
+    setObjectName(QStringLiteral("controlWorkspace"));
+    setFocusPolicy(Qt::StrongFocus);
+    for (int i = 0; i < 2; ++i)
+        m_calibrations << MotorCalibration::defaultFor(i);
+    buildUi();
+    for (int i = 0; i < 2; ++i) {
+        const sim::FirmwarePositions fw = sim::firmwarePositions(i);
+        setStrokeSteps(i, fw.extension, fw.flexion);
+    }
+    setCalibrations(m_calibrations);
+
+    BusWorker *w = m_bus->worker();
+    connect(w, &BusWorker::connected, this, &ControlWorkspace::onConnected);
+    connect(w, &BusWorker::disconnected, this, &ControlWorkspace::onDisconnected);
+    connect(w, &BusWorker::servosFound, this, &ControlWorkspace::onServosFound);
+    connect(w, &BusWorker::samples, this, &ControlWorkspace::onSamples);
+    connect(w, &BusWorker::countersChanged, this, &ControlWorkspace::onCounters);
+    connect(w, &BusWorker::commandFailed, this, &ControlWorkspace::say);
+    connect(w, &BusWorker::info, this, &ControlWorkspace::say);
+    connect(w, &BusWorker::emergencyStopDone, this, [this](bool confirmed, const QString &text) {
+        say(text);
+        m_resume->setEnabled(m_connected);
+        if (!confirmed)
+            m_status->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold;"));
+    });
+    connect(w, &BusWorker::pollingChanged, this, [this](bool running) {
+        m_record->setText(running && m_recording ? tr("Stop recording") : tr("Record CSV…"));
+    });
+    m_plotTimer->setInterval(40);
+    connect(m_plotTimer, &QTimer::timeout, this, &ControlWorkspace::refreshPlot);
+    m_plotTimer->start();
+}
+
+ControlWorkspace::~ControlWorkspace() = default; // BusThread (a child) disconnects and joins
+
+void ControlWorkspace::buildUi()
+{
+    m_port = new QComboBox;
+    m_port->setEditable(true);
+    m_port->setObjectName(QStringLiteral("port"));
+    m_port->setToolTip(tr("A serial port (the bus adapter), a dextra-sim pseudo-terminal, or the simulated hand"));
+    auto *refresh = new QPushButton(tr("Refresh"));
+    connect(refresh, &QPushButton::clicked, this, &ControlWorkspace::refreshPorts);
+    m_baud = new QComboBox;
+    for (int i = 0; i < 8; ++i)
+        m_baud->addItem(QString::number(sts::baudForIndex(i)), sts::baudForIndex(i));
+    m_connect = new QPushButton(tr("Connect"));
+    m_connect->setObjectName(QStringLiteral("connect"));
+    connect(m_connect, &QPushButton::clicked, this, [this] {
+        if (m_connected)
+            return disconnectFromHand();
+        const int index = m_port->currentIndex();
+        const QString text = m_port->currentText();
+        const QString port = index >= 0 && m_port->itemText(index) == text ? m_port->itemData(index).toString() : text;
+        connectToHand(port.isEmpty() ? text : port);
+    });
+    m_scan = new QPushButton(tr("Scan"));
+    connect(m_scan, &QPushButton::clicked, this, [this] {
+        BusWorker *w = m_bus->worker();
+        QMetaObject::invokeMethod(w, [w] { w->stopPolling(); w->scan(0, 253); }, Qt::QueuedConnection);
+    });
+    m_stop = new QPushButton(tr("EMERGENCY STOP (Esc)"));
+    m_stop->setObjectName(QStringLiteral("emergencyStop"));
+    m_stop->setToolTip(tr("Torque off on every servo"));
+    m_stop->setStyleSheet(QStringLiteral("QPushButton { background: #c62828; color: white; font-weight: bold; "
+                                         "padding: 10px 18px; }"));
+    m_stop->setFocusPolicy(Qt::NoFocus);
+    connect(m_stop, &QPushButton::clicked, this, &ControlWorkspace::emergencyStop);
+    m_resume = new QPushButton(tr("Resume"));
+    m_resume->setToolTip(tr("Allow goals and torque again after an emergency stop"));
+    m_resume->setEnabled(false);
+    connect(m_resume, &QPushButton::clicked, this, [this] {
+        BusWorker *w = m_bus->worker();
+        QMetaObject::invokeMethod(w, [w] { w->clearEmergencyStop(); }, Qt::QueuedConnection);
+        m_resume->setEnabled(false);
+        m_status->setStyleSheet(QString());
+        say(tr("Emergency stop cleared: switch torque on to move again."));
+    });
+    auto *escape = new QShortcut(QKeySequence(Qt::Key_Escape), this);
+    escape->setContext(Qt::WidgetWithChildrenShortcut);
+    connect(escape, &QShortcut::activated, this, &ControlWorkspace::emergencyStop);
+
+    auto *top = new QHBoxLayout;
+    top->addWidget(new QLabel(tr("Port")));
+    top->addWidget(m_port, 1);
+    top->addWidget(refresh);
+    top->addWidget(new QLabel(tr("Baud")));
+    top->addWidget(m_baud);
+    top->addWidget(m_connect);
+    top->addWidget(m_scan);
+    top->addStretch();
+    top->addWidget(m_resume);
+    top->addWidget(m_stop);
+
+    auto *panels = new QHBoxLayout;
+    for (int i = 0; i < 2; ++i) {
+        m_panels[i] = new ServoPanel(i);
+        connect(m_panels[i], &ServoPanel::goalRequested, this, &ControlWorkspace::sendGoal);
+        connect(m_panels[i], &ServoPanel::torqueRequested, this, [this](int id, bool on) {
+            BusWorker *w = m_bus->worker();
+            QMetaObject::invokeMethod(w, [w, id, on] { w->setTorque(id, on); }, Qt::QueuedConnection);
+        });
+        panels->addWidget(m_panels[i]);
+    }
+
+    m_speed = new QSpinBox;
+    m_speed->setRange(0, 4000);
+    m_speed->setSuffix(tr(" steps/s"));
+    m_speed->setSpecialValueText(tr("maximum"));
+    m_acceleration = new QSpinBox;
+    m_acceleration->setRange(0, 254);
+    m_acceleration->setSpecialValueText(tr("maximum"));
+    m_acceleration->setToolTip(tr("Register 41: 100 steps/s² per count; 0 = the servo's maximum"));
+    m_jogStep = new QComboBox;
+    for (int s : {1, 10, 50, 100})
+        m_jogStep->addItem(tr("%n step(s)", nullptr, s), s);
+    m_jogStep->setCurrentIndex(1);
+    m_jogStep->setToolTip(tr("Arrow keys: ←/→ jog the selected motor, ↑/↓ select motor 1/2"));
+    auto *motion = new QHBoxLayout;
+    motion->addWidget(new QLabel(tr("Speed")));
+    motion->addWidget(m_speed);
+    motion->addWidget(new QLabel(tr("Acceleration")));
+    motion->addWidget(m_acceleration);
+    motion->addWidget(new QLabel(tr("Arrow-key step")));
+    motion->addWidget(m_jogStep);
+    motion->addStretch();
+    const struct { QString text; void (ControlWorkspace::*slot)(); } gestures[] = {
+        {tr("Rock"), &ControlWorkspace::rock}, {tr("Paper"), &ControlWorkspace::paper}, {tr("Scissors"), &ControlWorkspace::scissors}};
+    for (const auto &g : gestures) {
+        auto *b = new QPushButton(g.text);
+        b->setFocusPolicy(Qt::NoFocus);
+        connect(b, &QPushButton::clicked, this, g.slot);
+        motion->addWidget(b);
+        m_gestures << b;
+    }
+
+    m_plot = new PlotWidget;
+    m_plot->setTitle(tr("Encoder positions"));
+    m_plot->setAxisTitles(tr("time (s)"), tr("position (steps)"));
+    m_series[0] = m_plot->addSeries(tr("Motor 1"), QColor(0x1565c0), PlotWidget::Style::Bold);
+    m_series[1] = m_plot->addSeries(tr("Motor 2"), QColor(0xef6c00), PlotWidget::Style::Bold);
+    m_markerSeries = m_plot->addSeries(tr("Commands"), QColor(0x2e7d32), PlotWidget::Style::Marker);
+    m_plot->setMinimumHeight(220);
+
+    m_rate = new QDoubleSpinBox;
+    m_rate->setRange(1, 1000);
+    m_rate->setValue(500);
+    m_rate->setDecimals(0);
+    m_rate->setSuffix(tr(" Hz"));
+    m_rate->setToolTip(tr("Sync-read rate of both servos (applies when polling restarts)"));
+    m_record = new QPushButton(tr("Record CSV…"));
+    m_record->setObjectName(QStringLiteral("record"));
+    connect(m_record, &QPushButton::clicked, this, &ControlWorkspace::toggleRecording);
+    m_pausePlot = new QCheckBox(tr("Pause plot"));
+    m_status = new QLabel(tr("Not connected. The simulated hand is the default port."));
+    m_status->setObjectName(QStringLiteral("status"));
+    m_status->setWordWrap(true);
+    m_counters = new QLabel;
+    auto *logRow = new QHBoxLayout;
+    logRow->addWidget(new QLabel(tr("Rate")));
+    logRow->addWidget(m_rate);
+    logRow->addWidget(m_record);
+    logRow->addWidget(m_pausePlot);
+    logRow->addStretch();
+    logRow->addWidget(m_counters);
+
+    auto *layout = new QVBoxLayout(this);
+    layout->addLayout(top);
+    layout->addLayout(panels);
+    layout->addLayout(motion);
+    layout->addWidget(m_plot, 1);
+    layout->addLayout(logRow);
+    layout->addWidget(m_status);
+
+    refreshPorts();
+    onDisconnected({});
+    m_status->setText(tr("Not connected. The simulated hand is the default port."));
+    selectMotor(0);
+}
+
+void ControlWorkspace::refreshPorts()
+{
+    const QString remembered = QSettings().value(kPortKey, kSim).toString();
+    m_port->clear();
+    m_port->addItem(tr("Simulated hand"), kSim);
+    for (const PortInfo &p : availablePorts()) {
+        QString label = p.location;
+        if (!p.description.isEmpty())
+            label += QStringLiteral(" — ") + p.description;
+        m_port->addItem(label, p.location);
+        if (!p.advice.isEmpty())
+            m_port->setItemData(m_port->count() - 1, p.advice, Qt::ToolTipRole);
+    }
+    const int index = m_port->findData(remembered);
+    if (index >= 0)
+        m_port->setCurrentIndex(index);
+    else
+        m_port->setEditText(remembered);
+}
+
+ServoPanel *ControlWorkspace::servoPanel(int motor) const
+{
+    return m_panels[std::clamp(motor, 0, 1)];
+}
+
+QList<QPointF> ControlWorkspace::plotData(int motor) const
+{
+    return m_trace[std::clamp(motor, 0, 1)];
+}
+
+void ControlWorkspace::setCalibrations(const QList<MotorCalibration> &calibrations)
+{
+    if (calibrations.size() >= 2)
+        m_calibrations = calibrations.mid(0, 2);
+    for (int i = 0; i < 2; ++i)
+        m_panels[i]->setCalibration(m_calibrations[i]);
+    BusWorker *w = m_bus->worker();
+    const QList<MotorCalibration> c = m_calibrations;
+    QMetaObject::invokeMethod(w, [w, c] { w->setCalibrations(c); }, Qt::QueuedConnection);
+}
+
+void ControlWorkspace::setStrokeSteps(int motor, int extension, int flexion)
+{
+    m_panels[std::clamp(motor, 0, 1)]->setStrokeSteps(extension, flexion);
+}
+
+void ControlWorkspace::connectToHand(const QString &port)
+{
+    QSettings().setValue(kPortKey, port);
+    const int baud = m_baud->currentData().toInt();
+    say(port == kSim ? tr("Connecting to the simulated hand…") : tr("Connecting to %1…").arg(port));
+    m_connect->setEnabled(false);
+    BusWorker *w = m_bus->worker();
+    QMetaObject::invokeMethod(w, [w, port, baud] { w->connectBus(port, baud); }, Qt::QueuedConnection);
+}
+
+void ControlWorkspace::disconnectFromHand()
+{
+    BusWorker *w = m_bus->worker();
+    QMetaObject::invokeMethod(w, [w] { w->disconnectBus(); }, Qt::QueuedConnection);
+}
+
+void ControlWorkspace::emergencyStop()
+{
+    m_bus->worker()->requestEmergencyStop(); // thread-safe: aborts long operations too
+    for (ServoPanel *p : m_panels)
+        p->findChild<QCheckBox *>(QStringLiteral("torque"))->setChecked(false);
+    say(tr("Emergency stop: switching torque off…"));
+}
+
+void ControlWorkspace::onConnected(const QString &description)
+{
+    m_connected = true;
+    m_connect->setEnabled(true);
+    m_connect->setText(tr("Disconnect"));
+    m_scan->setEnabled(true);
+    say(tr("Connected: %1. Scanning…").arg(description));
+    Q_EMIT connectionChanged(true);
+    BusWorker *w = m_bus->worker();
+    QMetaObject::invokeMethod(w, [w] { w->scan(0, 20); }, Qt::QueuedConnection);
+}
+
+void ControlWorkspace::onDisconnected(const QString &reason)
+{
+    const bool was = m_connected;
+    m_connected = false;
+    m_recording = false;
+    m_connect->setEnabled(true);
+    m_connect->setText(tr("Connect"));
+    m_scan->setEnabled(false);
+    m_resume->setEnabled(false);
+    m_record->setEnabled(false);
+    m_record->setText(tr("Record CSV…"));
+    for (QPushButton *b : m_gestures)
+        b->setEnabled(false);
+    for (ServoPanel *p : m_panels)
+        p->setLinkUp(false);
+    if (!reason.isEmpty())
+        say(reason);
+    if (was)
+        Q_EMIT connectionChanged(false);
+}
+
+void ControlWorkspace::onServosFound(const QList<ServoInfo> &servos)
+{
+    m_ids.clear();
+    QStringList names;
+    for (const ServoInfo &s : servos) {
+        m_ids << s.id;
+        names << tr("ID %1 (model %2, firmware %3.%4)").arg(s.id).arg(s.model).arg(s.firmwareMajor).arg(s.firmwareMinor);
+    }
+    bool any = false;
+    for (ServoPanel *p : m_panels) {
+        const bool present = m_ids.contains(p->id());
+        p->setLinkUp(present);
+        any = any || present;
+    }
+    for (QPushButton *b : m_gestures)
+        b->setEnabled(any);
+    m_record->setEnabled(!m_ids.isEmpty());
+    if (servos.isEmpty()) {
+        say(tr("No servo answered on IDs 0–20. Check power, wiring and baud rate."));
+        return;
+    }
+    QStringList missing;
+    for (ServoPanel *p : m_panels)
+        if (!m_ids.contains(p->id()))
+            missing << QString::number(p->id());
+    say(tr("Found %1.").arg(names.join(QStringLiteral(", ")))
+        + (missing.isEmpty() ? QString() : tr(" Calibrated ID(s) %1 did not answer.").arg(missing.join(QStringLiteral(", ")))));
+    restartPolling({});
+}
+
+void ControlWorkspace::restartPolling(const QString &csvPath)
+{
+    if (m_ids.isEmpty())
+        return;
+    m_timeOffset = m_lastTime; // the logger's clock restarts at 0
+    const double rate = m_rate->value();
+    const QList<int> ids = m_ids;
+    BusWorker *w = m_bus->worker();
+    QMetaObject::invokeMethod(w, [w, rate, ids, csvPath] { w->startPolling(rate, ids, csvPath, int(LogBlock::Full)); },
+                              Qt::QueuedConnection);
+}
+
+void ControlWorkspace::toggleRecording()
+{
+    if (m_recording) {
+        m_recording = false;
+        restartPolling({});
+        say(tr("Recording stopped."));
+        return;
+    }
+    const QString path = m_recordPath ? m_recordPath()
+                                      : QFileDialog::getSaveFileName(this, tr("Record to CSV"), QString(), tr("CSV files (*.csv)"));
+    if (path.isEmpty())
+        return;
+    m_recording = true;
+    restartPolling(path);
+    say(tr("Recording to %1 (flushed every 50 ms).").arg(path));
+}
+
+void ControlWorkspace::onSamples(const QList<LogRow> &rows)
+{
+    for (const LogRow &row : rows) {
+        const double t = row.time + m_timeOffset;
+        m_lastTime = t;
+        for (const ServoSample &s : row.servos) {
+            for (int i = 0; i < 2; ++i) {
+                if (m_panels[i]->id() != s.id || !s.ok)
+                    continue;
+                m_trace[i].append(QPointF(t, s.position));
+                m_latestTheta[i] = s.theta;
+                m_haveTheta[i] = true;
+            }
+        }
+        if (!row.event.isEmpty() && !row.servos.empty() && row.servos.front().ok)
+            m_markers.append(QPointF(t, row.servos.front().position));
+    }
+    if (!rows.isEmpty()) {
+        for (const ServoSample &s : rows.last().servos)
+            for (ServoPanel *p : m_panels)
+                if (p->id() == s.id)
+                    p->showSample(s);
+    }
+    const auto trim = [this](QList<QPointF> &list) {
+        const auto it = std::find_if(list.begin(), list.end(), [this](const QPointF &p) { return p.x() >= m_lastTime - kKeep; });
+        list.erase(list.begin(), it);
+    };
+    trim(m_trace[0]);
+    trim(m_trace[1]);
+    trim(m_markers);
+}
+
+void ControlWorkspace::refreshPlot()
+{
+    for (int i = 0; i < 2; ++i)
+        if (m_haveTheta[i])
+            Q_EMIT leverAngleMeasured(i, m_latestTheta[i]);
+    if (m_pausePlot->isChecked() || !isVisible())
+        return;
+    const double from = m_lastTime - kPlotWindow;
+    double lo = 1e9, hi = -1e9;
+    for (int i = 0; i < 2; ++i) {
+        const QList<QPointF> &trace = m_trace[i];
+        const auto first = std::find_if(trace.begin(), trace.end(), [from](const QPointF &p) { return p.x() >= from; });
+        const qsizetype n = trace.end() - first;
+        const qsizetype stride = std::max<qsizetype>(1, (n + kPlotPoints - 1) / kPlotPoints);
+        QList<QPointF> shown;
+        shown.reserve(n / stride + 1);
+        for (auto it = first; it < trace.end(); it += stride) {
+            shown.append(*it);
+            lo = std::min(lo, it->y());
+            hi = std::max(hi, it->y());
+            if (trace.end() - it <= stride)
+                break;
+        }
+        if (n > 0 && shown.last() != trace.last())
+            shown.append(trace.last());
+        m_plot->setSeriesData(m_series[i], shown);
+    }
+    QList<QPointF> marks;
+    for (const QPointF &m : m_markers)
+        if (m.x() >= from)
+            marks.append(m);
+    m_plot->setSeriesData(m_markerSeries, marks);
+    m_plot->setXRange(std::max(0.0, from), std::max(kPlotWindow, m_lastTime));
+    if (lo <= hi)
+        m_plot->setYRange(lo - 20, hi + 20);
+}
+
+void ControlWorkspace::onCounters(const BusCounters &c)
+{
+    m_counters->setText(tr("timeouts %1 · checksum errors %2 · refused %3")
+                            .arg(c.timeouts)
+                            .arg(c.parser.badChecksum + c.parser.badHeader + c.parser.badLength)
+                            .arg(c.refused));
+}
+
+void ControlWorkspace::say(const QString &text)
+{
+    m_status->setText(text);
+    Q_EMIT statusMessage(text);
+}
+
+void ControlWorkspace::sendGoal(int id, int step)
+{
+    const int speed = m_speed->value();
+    const int acc = m_acceleration->value();
+    BusWorker *w = m_bus->worker();
+    QMetaObject::invokeMethod(w, [w, id, step, speed, acc] { w->setGoal(id, step, speed, acc); }, Qt::QueuedConnection);
+}
+
+void ControlWorkspace::sendGoals(const QList<int> &ids, const QList<int> &steps)
+{
+    const int speed = m_speed->value();
+    const int acc = m_acceleration->value();
+    BusWorker *w = m_bus->worker();
+    QMetaObject::invokeMethod(w, [w, ids, steps, speed, acc] { w->setGoals(ids, steps, speed, acc); },
+                              Qt::QueuedConnection);
+}
+
+void ControlWorkspace::rock()
+{
+    sendGoals({m_panels[0]->id(), m_panels[1]->id()}, {m_panels[0]->flexionStep(), m_panels[1]->flexionStep()});
+}
+
+void ControlWorkspace::paper()
+{
+    sendGoals({m_panels[0]->id(), m_panels[1]->id()}, {m_panels[0]->extensionStep(), m_panels[1]->extensionStep()});
+}
+
+void ControlWorkspace::scissors()
+{
+    // Motor 1 drives index and middle (extended: the two blades), motor 2 the others (flexed).
+    sendGoals({m_panels[0]->id(), m_panels[1]->id()}, {m_panels[0]->extensionStep(), m_panels[1]->flexionStep()});
+}
+
+void ControlWorkspace::selectMotor(int motor)
+{
+    m_selected = std::clamp(motor, 0, 1);
+    for (int i = 0; i < 2; ++i)
+        m_panels[i]->setSelected(i == m_selected);
+}
+
+void ControlWorkspace::keyPressEvent(QKeyEvent *event)
+{
+    const int step = m_jogStep->currentData().toInt();
+    switch (event->key()) {
+    case Qt::Key_Left:
+        m_panels[m_selected]->jog(-step);
+        return;
+    case Qt::Key_Right:
+        m_panels[m_selected]->jog(step);
+        return;
+    case Qt::Key_Up:
+        selectMotor(0);
+        return;
+    case Qt::Key_Down:
+        selectMotor(1);
+        return;
+    default:
+        QWidget::keyPressEvent(event);
+    }
+}
+
+} // namespace dextra

@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "dextra/core/device/datalogger.h"
+#include "dextra/core/servo.h"
+
+#include <QList>
+#include <QPointF>
+#include <QWidget>
+
+#include <functional>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+class QTimer;
+
+namespace dextra {
+
+class BusThread;
+class PlotWidget;
+class ServoPanel;
+struct BusCounters;
+struct ServoInfo;
+
+/**
+ * The Control workspace (issue #4): connect to the hand (a serial port or the simulated hand,
+ * the default), scan, one panel per servo (live feedback, torque, jog, slider, extension /
+ * flexion), Rock / Paper / Scissors (motor 1 drives index and middle, motor 2 the others),
+ * speed and acceleration, a live position plot with command markers, CSV recording, and an
+ * emergency stop (Esc or the red button) that switches torque off on every servo.
+ *
+ * The bus runs in its own thread (BusThread); this widget only sends requests and shows
+ * results, so a busy bus never stalls the GUI. Soft limits are enforced by the bus: a goal
+ * outside them is refused and the message shown. GUI thread only.
+ */
+class ControlWorkspace : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit ControlWorkspace(QWidget *parent = nullptr);
+    ~ControlWorkspace() override;
+
+    /// Calibrations (soft limits, step ↔ θ_A) of the two motors, e.g. from the design file.
+    void setCalibrations(const QList<MotorCalibration> &calibrations);
+    /// Extension / flexion goals of a motor (0 or 1); default: the published firmware's.
+    void setStrokeSteps(int motor, int extension, int flexion);
+    bool isConnected() const { return m_connected; }
+    /// Where "Record…" writes (default: a file dialog); empty = cancelled. For tests.
+    void setRecordPathProvider(std::function<QString()> provider) { m_recordPath = std::move(provider); }
+    ServoPanel *servoPanel(int motor) const;
+    /// Plot points (time s, position steps) of a motor, for tests.
+    QList<QPointF> plotData(int motor) const;
+
+public Q_SLOTS:
+    /// "sim" (the simulated hand) or a serial port path.
+    void connectToHand(const QString &port = QStringLiteral("sim"));
+    void disconnectFromHand();
+    void emergencyStop();
+    void rock();
+    void paper();
+    void scissors();
+
+Q_SIGNALS:
+    void statusMessage(const QString &text);
+    void connectionChanged(bool connected);
+    /// The measured lever angle of a motor (the live twin on the design canvas), ≤ 25 Hz.
+    void leverAngleMeasured(int motor, double thetaA);
+
+protected:
+    void keyPressEvent(QKeyEvent *event) override;
+
+private:
+    void buildUi();
+    void refreshPorts();
+    void onConnected(const QString &description);
+    void onDisconnected(const QString &reason);
+    void onServosFound(const QList<ServoInfo> &servos);
+    void onSamples(const QList<LogRow> &rows);
+    void onCounters(const BusCounters &c);
+    void say(const QString &text);
+    void sendGoal(int id, int step);
+    void sendGoals(const QList<int> &ids, const QList<int> &steps);
+    void restartPolling(const QString &csvPath);
+    void toggleRecording();
+    void refreshPlot();
+    void selectMotor(int motor);
+
+    BusThread *m_bus;
+    QList<MotorCalibration> m_calibrations;
+    ServoPanel *m_panels[2];
+    QComboBox *m_port;
+    QComboBox *m_baud;
+    QPushButton *m_connect;
+    QPushButton *m_scan;
+    QPushButton *m_stop;
+    QPushButton *m_resume;
+    QSpinBox *m_speed;
+    QSpinBox *m_acceleration;
+    QComboBox *m_jogStep;
+    QDoubleSpinBox *m_rate;
+    QPushButton *m_record;
+    QCheckBox *m_pausePlot;
+    QLabel *m_status;
+    QLabel *m_counters;
+    QList<QPushButton *> m_gestures;
+    PlotWidget *m_plot;
+    int m_series[2] = {0, 0};
+    int m_markerSeries = 0;
+    QTimer *m_plotTimer;
+    QList<QPointF> m_trace[2];
+    QList<QPointF> m_markers;
+    double m_latestTheta[2] = {0, 0};
+    bool m_haveTheta[2] = {false, false};
+    double m_timeOffset = 0;
+    double m_lastTime = 0;
+    bool m_connected = false;
+    bool m_recording = false;
+    int m_selected = 0;
+    QList<int> m_ids;
+    std::function<QString()> m_recordPath;
+};
+
+} // namespace dextra

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "dextra/core/device/datalogger.h"
+#include "dextra/core/servo.h"
+
+#include <QGroupBox>
+
+class QCheckBox;
+class QLabel;
+class QPushButton;
+class QSlider;
+
+namespace dextra {
+
+/**
+ * One servo in the Control workspace: live position, θ_A, speed, load, voltage and
+ * temperature; torque; jog buttons and a slider limited to the calibration's soft limits;
+ * go to extension / flexion. It only asks (signals); the workspace sends. GUI thread only.
+ */
+class ServoPanel : public QGroupBox
+{
+    Q_OBJECT
+
+public:
+    ServoPanel(int motorIndex, QWidget *parent = nullptr);
+
+    int motorIndex() const { return m_motor; }
+    int id() const { return m_calibration.id; }
+    void setCalibration(const MotorCalibration &c);
+    void setStrokeSteps(int extension, int flexion);
+    int extensionStep() const { return m_extension; }
+    int flexionStep() const { return m_flexion; }
+    void showSample(const ServoSample &s);
+    void setLinkUp(bool up);
+    void setSelected(bool selected);
+    /// Jogs from the last goal (or the present position) by `delta` steps.
+    void jog(int delta);
+    int lastPosition() const { return m_position; }
+
+Q_SIGNALS:
+    void goalRequested(int id, int step);
+    void torqueRequested(int id, bool on);
+
+private:
+    void requestGoal(int step);
+
+    int m_motor;
+    MotorCalibration m_calibration;
+    int m_extension = 0;
+    int m_flexion = 0;
+    int m_position = -1;
+    int m_goal = -1;
+    QLabel *m_positionLabel;
+    QLabel *m_thetaLabel;
+    QLabel *m_speedLabel;
+    QLabel *m_loadLabel;
+    QLabel *m_voltageLabel;
+    QLabel *m_temperatureLabel;
+    QLabel *m_limitsLabel;
+    QCheckBox *m_torque;
+    QSlider *m_slider;
+    QPushButton *m_extend;
+    QPushButton *m_flex;
+    QList<QPushButton *> m_jogButtons;
+};
+
+} // namespace dextra
