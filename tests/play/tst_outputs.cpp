@@ -1,0 +1,183 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Hand outputs: the gesture firmware's exact bytes, bus/simulator poses from the design and
+// the calibration, soft limits that keep every refused goal off the bus.
+#include "dextra/core/device/stsprotocol.h"
+#include "dextra/core/device/transport.h"
+#include "dextra/core/play/handoutput.h"
+
+#include <QBuffer>
+
+#include <gtest/gtest.h>
+
+using namespace dextra;
+using namespace dextra::play;
+
+namespace {
+
+HandPositions defaultPositions()
+{
+    auto p = handPositionsFor(DesignDocument{});
+    EXPECT_TRUE(p) << p.errorString().toStdString();
+    return *p;
+}
+
+std::unique_ptr<BusHandOutput> simOutput(SimTransport **sim = nullptr)
+{
+    auto t = std::make_unique<SimTransport>(sim::HandConfig::builtHand(), SimTransport::Clock::Virtual);
+    if (sim)
+        *sim = t.get();
+    return std::make_unique<BusHandOutput>(std::move(t), calibrationsFor(DesignDocument{}), defaultPositions());
+}
+
+/// Polls until arrival (virtual clock: instant in wall time).
+std::optional<Arrival> waitArrival(HandOutput &out)
+{
+    for (int i = 0; i < 2000; ++i) {
+        auto r = out.poll();
+        if (!r)
+            return std::nullopt;
+        if (*r)
+            return **r;
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
+TEST(GestureOutput, WritesExactlyTheFirmwareBytes)
+{
+    QBuffer buffer;
+    GestureOutput out(&buffer, QStringLiteral("buffer"));
+    ASSERT_TRUE(out.open());
+    EXPECT_EQ(buffer.data(), QByteArray("1")); // safe state: open hand
+    buffer.buffer().clear();
+    buffer.seek(0);
+    for (Symbol s : {Symbol::Rock, Symbol::Paper, Symbol::Scissors, Symbol::Rock})
+        ASSERT_TRUE(out.show(s));
+    EXPECT_EQ(buffer.data(), QByteArray("3123")); // no newline, nothing else
+    EXPECT_FALSE(out.tracksArrival());
+    EXPECT_EQ(out.kind(), QStringLiteral("gesture"));
+}
+
+TEST(GestureOutput, ClosedDeviceIsReportedNotWritten)
+{
+    QBuffer buffer;
+    GestureOutput out(&buffer, QStringLiteral("buffer"));
+    ASSERT_TRUE(out.open());
+    buffer.close();
+    EXPECT_FALSE(out.isOpen());
+    auto s = out.show(Symbol::Rock);
+    ASSERT_FALSE(s);
+    EXPECT_TRUE(s.errorString().contains(QLatin1String("buffer")));
+}
+
+TEST(HandPositions, FromTheDesignStrokeAndCalibration)
+{
+    const HandPositions p = defaultPositions();
+    const auto cals = calibrationsFor(DesignDocument{});
+    for (std::size_t i = 0; i < 2; ++i) {
+        EXPECT_EQ(p.motors[i].id, int(i) + 1);
+        EXPECT_EQ(p.motors[i].extension, cals[i].thetaToStep(p.thetaA0));
+        EXPECT_EQ(p.motors[i].flexion, cals[i].thetaToStep(p.thetaA0 + p.deltaThetaA + p.overFlex));
+    }
+    // Motor 2 is mirrored: flexion lowers its step.
+    EXPECT_GT(p.motors[0].flexion, p.motors[0].extension);
+    EXPECT_LT(p.motors[1].flexion, p.motors[1].extension);
+    const auto rock = p.goalsFor(Symbol::Rock), paper = p.goalsFor(Symbol::Paper), sc = p.goalsFor(Symbol::Scissors);
+    EXPECT_EQ(rock[0].step, p.motors[0].flexion);
+    EXPECT_EQ(rock[1].step, p.motors[1].flexion);
+    EXPECT_EQ(paper[0].step, p.motors[0].extension);
+    EXPECT_EQ(paper[1].step, p.motors[1].extension);
+    EXPECT_EQ(sc[0].step, p.motors[0].extension);
+    EXPECT_EQ(sc[1].step, p.motors[1].flexion);
+}
+
+TEST(HandPositions, OutsideTheSoftLimitsIsRefusedWithTheNumbers)
+{
+    DesignDocument doc;
+    doc.motors = {MotorCalibration::defaultFor(0), MotorCalibration::defaultFor(1)};
+    doc.motors[0].maxStep = 2100; // flexion of motor 1 lies beyond
+    auto p = handPositionsFor(doc);
+    ASSERT_FALSE(p);
+    const QString e = p.errorString();
+    EXPECT_TRUE(e.contains(QLatin1String("motor 1")) && e.contains(QLatin1String("2100"))) << e.toStdString();
+    EXPECT_FALSE(handPositionsFor(DesignDocument{}, std::nan("")));
+    EXPECT_FALSE(handPositionsFor(DesignDocument{}, std::nullopt, -1));
+}
+
+TEST(BusHandOutput, ShowsEverySymbolOnTheSimulator)
+{
+    SimTransport *sim = nullptr;
+    auto out = simOutput(&sim);
+    ASSERT_TRUE(out->open());
+    EXPECT_EQ(out->kind(), QStringLiteral("sim"));
+    EXPECT_FALSE(out->torqueOn()); // torque-safe after open
+    EXPECT_FALSE(sim->simulator()->servo(0).torqueOn());
+    const HandPositions &p = out->positions();
+    for (Symbol s : {Symbol::Rock, Symbol::Scissors, Symbol::Paper}) {
+        ASSERT_TRUE(out->show(s));
+        const auto a = waitArrival(*out);
+        ASSERT_TRUE(a);
+        EXPECT_FALSE(a->timedOut);
+        const double took = a->time - out->lastCommandTime();
+        // Response latency 18 ms plus motion: 20–300 ms on the simulated hand.
+        EXPECT_GT(took, 0.018) << symbolName(s).toStdString();
+        EXPECT_LT(took, 0.3);
+        const auto goals = p.goalsFor(s);
+        for (int m = 0; m < 2; ++m) {
+            const double raw = sim->simulator()->servo(m).rawPosition();
+            // Flexion may stop on the palm (stalled); extension arrives within tolerance.
+            if (!poseOf(s).flexed(m)) {
+                EXPECT_NEAR(raw, goals[std::size_t(m)].step, 4) << m;
+            }
+        }
+    }
+    EXPECT_TRUE(out->torqueOn());
+    ASSERT_TRUE(out->safeState());
+    EXPECT_FALSE(sim->simulator()->servo(0).torqueOn());
+    EXPECT_FALSE(sim->simulator()->servo(1).torqueOn());
+}
+
+TEST(BusHandOutput, AGoalOutsideTheLimitsNeverReachesTheBus)
+{
+    // Positions made by hand that bypass handPositionsFor(): the bus controller refuses them.
+    HandPositions p = defaultPositions();
+    p.motors[0].flexion = 4000;
+    std::vector<MotorCalibration> cals = calibrationsFor(DesignDocument{});
+    cals[0].maxStep = 2600;
+    auto t = std::make_unique<SimTransport>(sim::HandConfig::builtHand(), SimTransport::Clock::Virtual);
+    SimTransport *sim = t.get();
+    BusHandOutput out(std::move(t), cals, p);
+    ASSERT_TRUE(out.open());
+    const double before = sim->simulator()->servo(0).rawPosition();
+    const int goalBefore = sim->simulator()->servo(0).regWord(sts::RegGoalPosition);
+    auto s = out.show(Symbol::Rock);
+    ASSERT_FALSE(s);
+    EXPECT_TRUE(s.errorString().contains(QLatin1String("4000"))) << s.errorString().toStdString();
+    EXPECT_FALSE(out.torqueOn()); // refused before torque-on
+    EXPECT_TRUE(out.isOpen());   // a refusal is not a link failure
+    sim->waitUntil(sim->now() + 0.2);
+    EXPECT_DOUBLE_EQ(sim->simulator()->servo(0).rawPosition(), before);
+    EXPECT_EQ(sim->simulator()->servo(0).regWord(sts::RegGoalPosition), goalBefore);
+    // Paper is within the limits and still works.
+    EXPECT_TRUE(out.show(Symbol::Paper));
+}
+
+TEST(BusHandOutput, DisconnectIsAFailureAndReopenRecovers)
+{
+    SimTransport *sim = nullptr;
+    auto out = simOutput(&sim);
+    ASSERT_TRUE(out->open());
+    ASSERT_TRUE(out->show(Symbol::Rock));
+    sim->simulator()->setConnected(false);
+    auto r = out->poll();
+    EXPECT_FALSE(r);
+    EXPECT_FALSE(out->isOpen());
+    EXPECT_FALSE(out->open()); // still unplugged
+    sim->simulator()->setConnected(true);
+    ASSERT_TRUE(out->open());
+    EXPECT_FALSE(out->torqueOn());
+    EXPECT_FALSE(sim->simulator()->servo(0).torqueOn());
+    ASSERT_TRUE(out->show(Symbol::Paper));
+    EXPECT_TRUE(waitArrival(*out));
+}

@@ -1,0 +1,261 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The whole loop: inputs → vote → policy → hand, with latency figures, the CSV log and
+// recovery after a simulated disconnect.
+#include "dextra/core/device/transport.h"
+#include "dextra/core/play/keyinput.h"
+#include "dextra/core/play/playsession.h"
+#include "dextra/core/play/replayinput.h"
+#include "dextra/core/play/udpinput.h"
+
+#include <QBuffer>
+#include <QFile>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUdpSocket>
+
+#include <gtest/gtest.h>
+
+using namespace dextra;
+using namespace dextra::play;
+
+namespace {
+
+struct SimSession
+{
+    PlaySession session;
+    SimTransport *sim = nullptr;
+
+    explicit SimSession(GameOptions o = beatFast())
+    {
+        auto t = std::make_unique<SimTransport>(sim::HandConfig::builtHand(), SimTransport::Clock::Virtual);
+        sim = t.get();
+        auto positions = handPositionsFor(DesignDocument{});
+        EXPECT_TRUE(positions);
+        session.setOutput(std::make_unique<BusHandOutput>(std::move(t), calibrationsFor(DesignDocument{}), *positions));
+        PlaySession::Options so;
+        so.pollIntervalMs = 0;        // virtual clock: poll every turn
+        so.reconnectInterval = 0.02;
+        session.setOptions(so);
+        EXPECT_TRUE(session.setGameOptions(o));
+    }
+    static GameOptions beatFast()
+    {
+        GameOptions o;
+        o.policy = Policy::Beat;
+        o.holdOff = 0;
+        return o;
+    }
+    /// Waits (bounded) for `n` completed latency records.
+    bool waitLatencies(std::size_t n, int ms = 5000)
+    {
+        QElapsedTimer t;
+        t.start();
+        while (session.latencies().size() < n && t.elapsed() < ms)
+            QTest::qWait(2);
+        return session.latencies().size() >= n;
+    }
+};
+
+Prediction now(Symbol s)
+{
+    Prediction p;
+    p.symbol = s;
+    p.receivedAt = monotonicSeconds();
+    return p;
+}
+
+} // namespace
+
+TEST(PlaySession, KeysDriveTheSimulatedHandAndLatencyIsMeasured)
+{
+    SimSession s;
+    KeyPredictionInput keys;
+    keys.setBurst(5);
+    s.session.addInput(&keys);
+    ASSERT_TRUE(s.session.start());
+    ASSERT_EQ(s.session.outputState(), OutputState::Connected);
+    QSignalSpy throws(&s.session, &PlaySession::throwMade);
+    const QString seq = QStringLiteral("rpsrps");
+    for (int i = 0; i < seq.size(); ++i) {
+        ASSERT_TRUE(keys.press(seq.at(i)));
+        ASSERT_TRUE(s.waitLatencies(std::size_t(i) + 1)) << i;
+    }
+    ASSERT_EQ(throws.count(), 6);
+    EXPECT_EQ(s.session.engine().score().handWins, 6);
+    for (const ThrowLatency &l : s.session.latencies()) {
+        EXPECT_TRUE(l.sent) << l.error.toStdString();
+        EXPECT_EQ(l.hand, beaterOf(l.human));
+        EXPECT_EQ(l.output, QStringLiteral("sim"));
+        ASSERT_TRUE(l.toArrival) << "throw " << l.throwIndex;
+        EXPECT_FALSE(l.timedOut);
+        EXPECT_GE(l.toCommand, 0.0);
+        EXPECT_LT(l.toCommand, 0.05);   // host: parse → vote → bus write
+        // The simulated hand: 18 ms response latency + motion (kinematics.md).
+        EXPECT_GT(*l.toArrival, 0.018);
+        EXPECT_LT(*l.toArrival, 0.25);
+        EXPECT_NEAR(*l.total(), l.toCommand + *l.toArrival, 1e-12);
+    }
+    EXPECT_EQ(s.session.arrivalLatency().count(), 6u);
+    EXPECT_GT(s.session.arrivalLatency().mean(), 0.018);
+    const auto h = histogram(s.session.totalLatency().samples(), 0.005, 60);
+    int total = 0;
+    for (int c : h)
+        total += c;
+    EXPECT_EQ(total, 6);
+    s.session.stop();
+    EXPECT_FALSE(s.sim->simulator()->servo(0).torqueOn()); // stop leaves the hand torque-free
+}
+
+TEST(PlaySession, ReplayThroughTheWholeLoopWritesTheCsv)
+{
+    QTemporaryDir dir;
+    SimSession s;
+    QByteArray text = "# test\n";
+    double t = 0;
+    for (Symbol sym : {Symbol::Rock, Symbol::Paper, Symbol::Scissors}) {
+        for (int i = 0; i < 5; ++i) {
+            Prediction p;
+            p.symbol = sym;
+            p.confidence = 0.9;
+            p.senderTime = t * 1000;
+            text += formatReplayLine(t, p);
+            t += 0.01;
+        }
+        t += 0.3;
+    }
+    text += "12000 bogus line\n5 paper\n";
+    ReplayPredictionInput replay(parseReplayLog(text), QStringLiteral("test"));
+    replay.setSpeed(3); // 0.1 s between symbols: each throw arrives before the next
+    EXPECT_EQ(replay.counters().unknownSymbol + replay.counters().malformed, 2u);
+    s.session.addInput(&replay);
+    const QString csv = dir.filePath(QStringLiteral("lat.csv"));
+    ASSERT_TRUE(s.session.openLatencyLog(csv, {QStringLiteral("test run")}));
+    QSignalSpy done(&replay, &PredictionInput::finished);
+    ASSERT_TRUE(s.session.start());
+    ASSERT_TRUE(done.wait(5000));
+    ASSERT_TRUE(s.waitLatencies(3));
+    s.session.stop();
+    QFile f(csv);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = f.readAll().split('\n');
+    ASSERT_GE(lines.size(), 6);
+    EXPECT_TRUE(lines.at(1).startsWith("# test run"));
+    EXPECT_EQ(lines.at(2), latencyCsvHeader().trimmed());
+    int rows = 0;
+    for (int i = 3; i < lines.size(); ++i) {
+        if (lines.at(i).isEmpty())
+            continue;
+        ++rows;
+        EXPECT_FALSE(lines.at(i).contains("nan")) << lines.at(i).toStdString();
+        const QList<QByteArray> f2 = lines.at(i).split(',');
+        ASSERT_EQ(f2.size(), 16) << lines.at(i).toStdString();
+        EXPECT_EQ(f2.at(7), "1");                  // sent
+        EXPECT_FALSE(f2.at(9).isEmpty());          // to_arrival_ms
+        EXPECT_GT(f2.at(9).toDouble(), 18.0);
+    }
+    EXPECT_EQ(rows, 3);
+}
+
+TEST(PlaySession, UdpPredictionsPlayTheGame)
+{
+    SimSession s;
+    UdpPredictionInput udp(0, QHostAddress::LocalHost);
+    s.session.addInput(&udp);
+    ASSERT_TRUE(s.session.start());
+    QUdpSocket sender;
+    for (int i = 0; i < 5; ++i)
+        sender.writeDatagram(QByteArray("scissors 0.9 ") + QByteArray::number(i), QHostAddress::LocalHost, udp.boundPort());
+    sender.writeDatagram("garbage", QHostAddress::LocalHost, udp.boundPort());
+    ASSERT_TRUE(s.waitLatencies(1));
+    const ThrowLatency l = s.session.latencies().front();
+    EXPECT_EQ(l.human, Symbol::Scissors);
+    EXPECT_EQ(l.hand, Symbol::Rock);
+    ASSERT_TRUE(l.senderTime);
+    EXPECT_DOUBLE_EQ(*l.senderTime, 4.0);
+    QTest::qWait(20);
+    EXPECT_EQ(udp.counters().unknownSymbol, 1u); // "garbage" is a word, not a symbol
+    EXPECT_EQ(s.session.engine().score().throws(), 1);
+}
+
+TEST(PlaySession, RecoversAfterASimulatedDisconnect)
+{
+    SimSession s;
+    QSignalSpy states(&s.session, &PlaySession::outputStateChanged);
+    ASSERT_TRUE(s.session.start());
+    for (int i = 0; i < 5; ++i)
+        s.session.feed(now(Symbol::Rock));
+    ASSERT_TRUE(s.waitLatencies(1));
+    EXPECT_TRUE(s.sim->simulator()->servo(0).torqueOn());
+
+    // Unplug: the next throw fails, the session goes to Reconnecting and keeps trying.
+    s.sim->simulator()->setConnected(false);
+    for (int i = 0; i < 5; ++i)
+        s.session.feed(now(Symbol::Paper));
+    ASSERT_EQ(s.session.outputState(), OutputState::Reconnecting);
+    ASSERT_TRUE(s.waitLatencies(2));
+    EXPECT_FALSE(s.session.latencies().back().sent);
+    EXPECT_FALSE(s.session.latencies().back().error.isEmpty());
+    QTest::qWait(60); // several reconnect attempts, all failing
+    EXPECT_EQ(s.session.outputState(), OutputState::Reconnecting);
+    // Predictions while away are voted but not thrown.
+    const int throwsBefore = s.session.engine().score().throws();
+    for (int i = 0; i < 5; ++i)
+        s.session.feed(now(Symbol::Scissors));
+    EXPECT_EQ(s.session.engine().score().throws(), throwsBefore);
+
+    // Plug back in: reconnect, torque-safe, then play on.
+    s.sim->simulator()->setConnected(true);
+    QElapsedTimer t;
+    t.start();
+    while (s.session.outputState() != OutputState::Connected && t.elapsed() < 3000)
+        QTest::qWait(5);
+    ASSERT_EQ(s.session.outputState(), OutputState::Connected) << s.session.outputMessage().toStdString();
+    EXPECT_EQ(s.session.reconnects(), 1u);
+    EXPECT_FALSE(s.sim->simulator()->servo(0).torqueOn());
+    EXPECT_FALSE(s.sim->simulator()->servo(1).torqueOn());
+    for (int i = 0; i < 5; ++i)
+        s.session.feed(now(Symbol::Scissors));
+    ASSERT_TRUE(s.waitLatencies(3));
+    const ThrowLatency &l = s.session.latencies().back();
+    EXPECT_TRUE(l.sent) << l.error.toStdString();
+    EXPECT_EQ(l.hand, Symbol::Rock);
+    EXPECT_TRUE(l.toArrival);
+    EXPECT_GE(states.count(), 3);
+}
+
+TEST(PlaySession, GestureOutputThroughTheSession)
+{
+    QBuffer buffer;
+    PlaySession session;
+    session.setOutput(std::make_unique<GestureOutput>(&buffer, QStringLiteral("buffer")));
+    GameOptions o;
+    o.policy = Policy::Tie;
+    o.holdOff = 0;
+    ASSERT_TRUE(session.setGameOptions(o));
+    ASSERT_TRUE(session.start());
+    for (Symbol sym : {Symbol::Rock, Symbol::Scissors, Symbol::Paper})
+        for (int i = 0; i < 5; ++i)
+            session.feed(now(sym));
+    EXPECT_EQ(buffer.data(), QByteArray("1321")); // safe '1', then rock, scissors, paper
+    ASSERT_EQ(session.latencies().size(), 3u);
+    EXPECT_FALSE(session.latencies().front().toArrival); // the firmware reports nothing back
+    EXPECT_TRUE(session.latencies().front().sent);
+}
+
+TEST(PlaySession, HoldOffTimerDeliversTheDeferredThrow)
+{
+    GameOptions o = SimSession::beatFast();
+    o.holdOff = 0.05;
+    SimSession s(o);
+    ASSERT_TRUE(s.session.start());
+    QSignalSpy throws(&s.session, &PlaySession::throwMade);
+    for (int i = 0; i < 5; ++i)
+        s.session.feed(now(Symbol::Rock));
+    for (int i = 0; i < 5; ++i)
+        s.session.feed(now(Symbol::Paper)); // within the hold-off: deferred
+    ASSERT_EQ(throws.count(), 1);
+    ASSERT_TRUE(throws.wait(1000)); // the timer fires at the end of the hold-off
+    EXPECT_EQ(throws.last().at(0).value<Throw>().human, Symbol::Paper);
+    EXPECT_GE(throws.last().at(0).value<Throw>().time - throws.first().at(0).value<Throw>().time, 0.05 - 1e-3);
+}
