@@ -7,12 +7,17 @@
 #include "mainwindow.h"
 #include "optimizationrunner.h"
 #include "optimizedialog.h"
+#include "analysisplots.h"
+#include "designcanvas.h"
 #include "parameterpanel.h"
 
 #include <QApplication>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QGraphicsView>
+#include <QMouseEvent>
+#include <QSet>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -24,6 +29,19 @@
 using namespace dextra;
 
 namespace {
+
+/// Notes which widgets received a paint event.
+class PaintCounter : public QObject
+{
+public:
+    QSet<QObject *> painted;
+    bool eventFilter(QObject *o, QEvent *e) override
+    {
+        if (e->type() == QEvent::Paint)
+            painted.insert(o);
+        return false;
+    }
+};
 
 double percentile(std::vector<double> v, double p)
 {
@@ -53,25 +71,65 @@ int main(int argc, char **argv)
     QApplication::processEvents();
     window.repaint();
 
-    // 1. A spin-box edit of L (as typing + Enter does), then everything the event loop would do,
-    //    then a synchronous repaint of the whole window (canvas, three charts, panels).
+    // 1. A spin-box edit of L (as typing + Enter does), then the event loop runs until idle: Qt
+    //    repaints every dirty region (canvas, the three charts, the changed spin boxes), as it
+    //    would on screen. A paint counter on the canvas and chart viewports checks that they did
+    //    repaint on every change. Second figure: the worst case, a forced repaint of the whole window.
     QDoubleSpinBox *spin = window.parameterPanel()->spinBox(ParameterPanel::L);
-    std::vector<double> ms;
+    PaintCounter counter;
+    window.canvas()->viewport()->installEventFilter(&counter);
+    const auto views = window.plots()->findChildren<QGraphicsView *>();
+    for (QGraphicsView *v : views)
+        v->viewport()->installEventFilter(&counter);
+    std::vector<double> ms, full;
     ms.reserve(size_t(iterations));
+    full.reserve(size_t(iterations));
     QElapsedTimer clock;
+    int missed = 0;
     for (int i = 0; i < iterations; ++i) {
-        const double value = 6.9 + 4.0 * ((i % 20) / 20.0); // mm
+        const double value = 6.9 + 4.0 * ((i % 20 + 1) / 20.0); // mm, never the current value
+        counter.painted.clear();
         clock.start();
         spin->setValue(value);
         QApplication::processEvents();
-        window.repaint();
-        QApplication::processEvents();
         ms.push_back(double(clock.nsecsElapsed()) / 1e6);
+        if (counter.painted.size() < views.size() + 1)
+            ++missed;
+        clock.start();
+        window.repaint();
+        full.push_back(ms.back() + double(clock.nsecsElapsed()) / 1e6);
     }
-    std::printf("parameter change -> canvas + plots repainted (%d candidates, %d runs): median %.2f ms, "
-                "p95 %.2f ms, max %.2f ms (target median <= 16 ms)\n",
-                window.model()->design().candidates, iterations, percentile(ms, 0.5), percentile(ms, 0.95),
-                percentile(ms, 1.0));
+    std::printf("parameter change -> canvas + %d charts repainted (%d candidates, %d runs): median %.2f ms, "
+                "p95 %.2f ms, max %.2f ms (target median <= 16 ms); runs where a view did not repaint: %d\n",
+                int(views.size()), window.model()->design().candidates, iterations, percentile(ms, 0.5),
+                percentile(ms, 0.95), percentile(ms, 1.0), missed);
+    std::printf("  worst case, plus a forced repaint of the whole 1400x900 window: median %.2f ms, p95 %.2f ms\n",
+                percentile(full, 0.5), percentile(full, 0.95));
+
+    // 1b. A drag of the pulley centre: per mouse move, design change + analysis + repaint.
+    {
+        DesignCanvas *canvas = window.canvas();
+        QWidget *vp = canvas->viewport();
+        const QPoint start = canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre);
+        QMouseEvent press(QEvent::MouseButtonPress, QPointF(start), QPointF(vp->mapToGlobal(start)), Qt::LeftButton,
+                          Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(vp, &press);
+        std::vector<double> moves;
+        for (int i = 1; i <= iterations; ++i) {
+            const QPoint p = start + QPoint((i % 40) - 20, (i % 30) / 3);
+            QMouseEvent move(QEvent::MouseMove, QPointF(p), QPointF(vp->mapToGlobal(p)), Qt::NoButton, Qt::LeftButton,
+                             Qt::NoModifier);
+            clock.start();
+            QApplication::sendEvent(vp, &move);
+            QApplication::processEvents();
+            moves.push_back(double(clock.nsecsElapsed()) / 1e6);
+        }
+        QMouseEvent release(QEvent::MouseButtonRelease, QPointF(start), QPointF(vp->mapToGlobal(start)),
+                            Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(vp, &release);
+        std::printf("drag of the pulley centre, per mouse move -> repainted: median %.2f ms, p95 %.2f ms, max %.2f ms\n",
+                    percentile(moves, 0.5), percentile(moves, 0.95), percentile(moves, 1.0));
+    }
 
     // 2. Event-loop stalls while the optimiser runs: a 1 ms timer notes the longest gap between
     //    its ticks, while the GUI keeps repainting the window (as a user watching it would).
