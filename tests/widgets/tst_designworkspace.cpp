@@ -30,6 +30,7 @@
 #include <QListWidget>
 #include <QMouseEvent>
 #include <QProgressBar>
+#include <QRegularExpression>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -42,6 +43,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 using namespace dextra;
 
@@ -66,7 +68,10 @@ void drag(QWidget *viewport, QPoint from, QPoint to, Qt::KeyboardModifiers mods 
 
 bool containsNan(const QString &s)
 {
-    return s.contains(QStringLiteral("nan"), Qt::CaseInsensitive) || s.contains(QStringLiteral("inf"));
+    // Whole words: "infeasible" is a fine word, "inf" and "nan" are not numbers.
+    static const QRegularExpression bad(QStringLiteral("\\b(nan|inf|-inf)\\b"),
+                                        QRegularExpression::CaseInsensitiveOption);
+    return s.contains(bad);
 }
 
 } // namespace
@@ -655,4 +660,37 @@ TEST_F(DesignWorkspaceTest, AVeryFineGridSweepsOnAWorkerAndStillDrawsTheFamily)
     EXPECT_EQ(model->analysis().sweep.candidates.size(), 20000u);
     EXPECT_GT(window->plots()->familyPlot()->seriesData(0).size(), 10);
     EXPECT_GT(window->plots()->familyPlot()->seriesData(AnalysisPlots::kSpread - 1).size(), 10);
+}
+
+TEST_F(DesignWorkspaceTest, RandomDragsNeverShowNaNAndUndoAllTheWayBack)
+{
+    // Seeded: any failure reproduces. Handles are thrown anywhere on the canvas, including
+    // onto each other and onto the motor axis.
+    std::mt19937 rng(20240603);
+    const DesignState initial = model->state();
+    const QRect area = canvas->viewport()->rect().adjusted(5, 5, -5, -5);
+    std::uniform_int_distribution<int> x(area.left(), area.right()), y(area.top(), area.bottom()), pick(0, 2),
+        mod(0, 2);
+    const DesignCanvas::Handle handles[] = {DesignCanvas::Handle::PulleyCentre, DesignCanvas::Handle::LeverTip,
+                                            DesignCanvas::Handle::PulleyRim};
+    const Qt::KeyboardModifiers mods[] = {Qt::NoModifier, Qt::ShiftModifier, Qt::ControlModifier};
+    int drags = 0;
+    for (int i = 0; i < 60; ++i) {
+        canvas->fitToView(); // keep the handles reachable
+        const QPoint from = canvas->handleViewPos(handles[pick(rng)]);
+        if (!area.contains(from) || canvas->handleAt(from) == DesignCanvas::Handle::None)
+            continue;
+        drag(canvas->viewport(), from, QPoint(x(rng), y(rng)), mods[mod(rng)]);
+        ++drags;
+        for (QLabel *label : {window->cosPhiLabel(), window->strokeLabel(), window->costLabel()})
+            ASSERT_FALSE(containsNan(label->text())) << label->text().toStdString();
+        for (int f = 0; f < ParameterPanel::DoubleFieldCount; ++f)
+            ASSERT_TRUE(std::isfinite(spin(ParameterPanel::Field(f))->value()));
+        const Pose &p = model->analysis().startPose;
+        ASSERT_TRUE(std::isfinite(p.cosPhi) && p.tip.allFinite() && p.exit.allFinite());
+    }
+    EXPECT_GT(drags, 20);
+    while (model->undoStack()->canUndo())
+        model->undoStack()->undo();
+    EXPECT_EQ(model->state(), initial);
 }
