@@ -21,5 +21,7 @@ target_sources(dextra_core PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/src/device/speedtest.cpp
     ${CMAKE_CURRENT_LIST_DIR}/include/dextra/core/device/busworker.h
     ${CMAKE_CURRENT_LIST_DIR}/src/device/busworker.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/include/dextra/core/device/calibration.h
+    ${CMAKE_CURRENT_LIST_DIR}/src/device/calibration.cpp
 )
 target_link_libraries(dextra_core PUBLIC Qt6::SerialPort)

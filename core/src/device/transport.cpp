@@ -97,7 +97,11 @@ double QIODeviceTransport::now() const
 
 void QIODeviceTransport::waitUntil(double t)
 {
-    sleepSeconds(t - now());
+    // Sleep most of the way, then yield-spin the last 300 µs: a plain sleep overshoots by
+    // the scheduler's slack, which shows up as jitter in a 1 kHz log.
+    sleepSeconds(t - now() - 300e-6);
+    while (now() < t)
+        std::this_thread::yield();
 }
 
 // ---- serial ports -------------------------------------------------------------------------
