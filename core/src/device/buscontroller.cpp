@@ -3,6 +3,7 @@
 
 #include "dextra/core/device/stsprotocol.h"
 
+#include <QCoreApplication>
 #include <QStringList>
 
 #include <algorithm>
@@ -53,13 +54,13 @@ std::optional<MotorCalibration> BusController::calibration(int id) const
 Status BusController::checkGoal(int id, int step) const
 {
     if (m_stopped)
-        return Error{QStringLiteral("goal %1 for servo %2 refused: emergency stop is active").arg(step).arg(id)};
+        return Error{QCoreApplication::translate("dextra", "goal %1 for servo %2 refused: emergency stop is active").arg(step).arg(id)};
     if (id == kBroadcastId) {
         if (m_calibrations.empty() && (step < 0 || step > 4095))
-            return Error{QStringLiteral("broadcast goal %1 outside the encoder range 0…4095; not sent").arg(step)};
+            return Error{QCoreApplication::translate("dextra", "broadcast goal %1 outside the encoder range 0…4095; not sent").arg(step)};
         for (const auto &[cid, c] : m_calibrations)
             if (!c.withinLimits(step))
-                return Error{QStringLiteral("broadcast goal %1 outside servo %2's soft limits %3…%4; not sent")
+                return Error{QCoreApplication::translate("dextra", "broadcast goal %1 outside servo %2's soft limits %3…%4; not sent")
                                  .arg(step).arg(cid).arg(c.minStep).arg(c.maxStep)};
         return Ok{};
     }
@@ -67,7 +68,7 @@ Status BusController::checkGoal(int id, int step) const
     const int lo = c ? c->minStep : 0;
     const int hi = c ? c->maxStep : 4095;
     if (step < lo || step > hi)
-        return Error{QStringLiteral("goal %1 for servo %2 outside its soft limits %3…%4 (%5); not sent")
+        return Error{QCoreApplication::translate("dextra", "goal %1 for servo %2 outside its soft limits %3…%4 (%5); not sent")
                          .arg(step).arg(id).arg(lo).arg(hi)
                          .arg(c ? QStringLiteral("calibration") : QStringLiteral("encoder range, no calibration"))};
     return Ok{};
@@ -76,7 +77,7 @@ Status BusController::checkGoal(int id, int step) const
 Status BusController::checkPacket(const QByteArray &packet) const
 {
     if (packet.size() < 6)
-        return Error{QStringLiteral("malformed packet (%1 bytes); not sent").arg(packet.size())};
+        return Error{QCoreApplication::translate("dextra", "malformed packet (%1 bytes); not sent").arg(packet.size())};
     const int id = std::uint8_t(packet[2]);
     const auto instr = Instruction(std::uint8_t(packet[4]));
     const QByteArray params = packet.mid(5, packet.size() - 6);
@@ -86,28 +87,28 @@ Status BusController::checkPacket(const QByteArray &packet) const
         const bool touchesGoal = address <= RegGoalPosition + 1 && end > RegGoalPosition;
         if (touchesGoal) {
             if (address > RegGoalPosition || end < RegGoalPosition + 2)
-                return Error{QStringLiteral("write of half the goal-position register for servo %1; not sent").arg(target)};
+                return Error{QCoreApplication::translate("dextra", "write of half the goal-position register for servo %1; not sent").arg(target)};
             const int goal = decodeSignMagnitude(wordAt(data, RegGoalPosition - address), kPositionSignBit);
             if (Status s = checkGoal(target, goal); !s)
                 return s;
         }
         const bool touchesTorque = address <= RegTorqueEnable && end > RegTorqueEnable;
         if (touchesTorque && m_stopped && data[RegTorqueEnable - address] != 0)
-            return Error{QStringLiteral("torque on for servo %1 refused: emergency stop is active").arg(target)};
+            return Error{QCoreApplication::translate("dextra", "torque on for servo %1 refused: emergency stop is active").arg(target)};
         return Ok{};
     };
     if (instr == Instruction::Write || instr == Instruction::RegWrite) {
         if (params.isEmpty())
-            return Error{QStringLiteral("write without address; not sent")};
+            return Error{QCoreApplication::translate("dextra", "write without address; not sent")};
         return checkBlock(id, std::uint8_t(params[0]), params.mid(1));
     }
     if (instr == Instruction::SyncWrite) {
         if (params.size() < 2)
-            return Error{QStringLiteral("sync write without address; not sent")};
+            return Error{QCoreApplication::translate("dextra", "sync write without address; not sent")};
         const int address = std::uint8_t(params[0]);
         const int length = std::uint8_t(params[1]);
         if (length == 0 || (params.size() - 2) % (length + 1) != 0)
-            return Error{QStringLiteral("sync write with ragged records; not sent")};
+            return Error{QCoreApplication::translate("dextra", "sync write with ragged records; not sent")};
         for (qsizetype k = 2; k < params.size(); k += length + 1)
             if (Status s = checkBlock(std::uint8_t(params[k]), address, params.mid(k + 1, length)); !s)
                 return s;
@@ -222,7 +223,7 @@ Result<Packet> BusController::request(const QByteArray &packet, int id, int data
             return *r.value()[0];
         }
     }
-    return Error{QStringLiteral("servo %1 did not answer within %2 ms (%3 attempts)").arg(id).arg(ms(t)).arg(attempts)};
+    return Error{QCoreApplication::translate("dextra", "servo %1 did not answer within %2 ms (%3 attempts)").arg(id).arg(ms(t)).arg(attempts)};
 }
 
 Status BusController::ping(int id)
@@ -236,15 +237,15 @@ Status BusController::ping(int id)
 Result<QByteArray> BusController::read(int id, int address, int length)
 {
     if (id < 0 || id > kMaxId)
-        return Error{QStringLiteral("id: %1 outside 0…253").arg(id)};
+        return Error{QCoreApplication::translate("dextra", "id: %1 outside 0…253").arg(id)};
     if (length < 1 || length > 128 || address < 0 || address + length > 256)
-        return Error{QStringLiteral("read of %1 bytes at %2: outside the control table").arg(length).arg(address)};
+        return Error{QCoreApplication::translate("dextra", "read of %1 bytes at %2: outside the control table").arg(length).arg(address)};
     auto r = request(readPacket(std::uint8_t(id), std::uint8_t(address), std::uint8_t(length)), id, length);
     if (!r)
         return r.error();
     if (!plausiblePosition(r->params, address)) {
         ++m_counters.implausible;
-        return Error{QStringLiteral("servo %1 reported an impossible position %2").arg(id).arg(wordAt(r->params, RegPresentPosition - address))};
+        return Error{QCoreApplication::translate("dextra", "servo %1 reported an impossible position %2").arg(id).arg(wordAt(r->params, RegPresentPosition - address))};
     }
     return r->params;
 }
@@ -285,7 +286,7 @@ Status BusController::syncWrite(int address, int length, const std::vector<std::
 {
     const QByteArray packet = syncWritePacket(std::uint8_t(address), std::uint8_t(length), records);
     if (packet.isEmpty())
-        return Error{QStringLiteral("sync write: every record must hold %1 bytes and the frame ≤ 250").arg(length)};
+        return Error{QCoreApplication::translate("dextra", "sync write: every record must hold %1 bytes and the frame ≤ 250").arg(length)};
     auto r = exchange(packet, {}, 0, 0);
     return r ? Status(Ok{}) : Status(r.error());
 }
@@ -293,7 +294,7 @@ Status BusController::syncWrite(int address, int length, const std::vector<std::
 Result<std::vector<SyncReadItem>> BusController::syncRead(int address, int length, const std::vector<int> &ids)
 {
     if (ids.empty() || ids.size() > 30)
-        return Error{QStringLiteral("sync read of %1 servos: 1…30 allowed").arg(ids.size())};
+        return Error{QCoreApplication::translate("dextra", "sync read of %1 servos: 1…30 allowed").arg(ids.size())};
     std::vector<std::uint8_t> raw;
     for (int id : ids)
         raw.push_back(std::uint8_t(id));
@@ -372,7 +373,7 @@ Status BusController::writeRegister(int id, const Register &reg, int value)
         return changeId(id, value);
     const auto raw = reg.encode(value);
     if (!raw)
-        return Error{QStringLiteral("%1: %2 cannot be encoded").arg(QLatin1String(reg.name)).arg(value)};
+        return Error{QCoreApplication::translate("dextra", "%1: %2 cannot be encoded").arg(QLatin1String(reg.name)).arg(value)};
     const QByteArray bytes = reg.size == 2 ? word(*raw) : QByteArray(1, char(*raw));
     if (reg.area == Area::Ram)
         return write(id, reg.address, bytes);
@@ -389,13 +390,13 @@ Status BusController::writeRegister(int id, const Register &reg, int value)
     if (!written)
         return written;
     if (!locked)
-        return Error{QStringLiteral("servo %1: %2 written but the EEPROM lock failed: %3")
+        return Error{QCoreApplication::translate("dextra", "servo %1: %2 written but the EEPROM lock failed: %3")
                          .arg(id).arg(QLatin1String(reg.name)).arg(locked.errorString())};
     auto back = readRegister(id, reg);
     if (!back)
         return back.error();
     if (*back != value)
-        return Error{QStringLiteral("servo %1: %2 reads back %3 after writing %4")
+        return Error{QCoreApplication::translate("dextra", "servo %1: %2 reads back %3 after writing %4")
                          .arg(id).arg(QLatin1String(reg.name)).arg(*back).arg(value)};
     return Ok{};
 }
@@ -408,7 +409,7 @@ Status BusController::setGoal(int id, int step, int speed, int acceleration)
     }
     const auto record = posExRecord(step, speed, acceleration);
     if (!record)
-        return Error{QStringLiteral("speed %1 (0…32767) or acceleration %2 (0…254) out of range").arg(speed).arg(acceleration)};
+        return Error{QCoreApplication::translate("dextra", "speed %1 (0…32767) or acceleration %2 (0…254) out of range").arg(speed).arg(acceleration)};
     Status s = write(id, RegAcceleration, *record);
     if (!s && !m_linkLost)
         failSafe();
@@ -425,7 +426,7 @@ Status BusController::setGoals(const std::vector<GoalCommand> &goals, int speed,
         }
         const auto record = posExRecord(g.step, speed, acceleration);
         if (!record)
-            return Error{QStringLiteral("speed %1 or acceleration %2 out of range").arg(speed).arg(acceleration)};
+            return Error{QCoreApplication::translate("dextra", "speed %1 or acceleration %2 out of range").arg(speed).arg(acceleration)};
         records.emplace_back(std::uint8_t(g.id), *record);
     }
     return syncWrite(RegAcceleration, 7, records);
@@ -437,7 +438,7 @@ Status BusController::setTorque(int id, bool on)
         return write(id, RegTorqueEnable, QByteArray(1, 0));
     if (m_stopped) {
         ++m_counters.refused;
-        return Error{QStringLiteral("torque on for servo %1 refused: emergency stop is active").arg(id)};
+        return Error{QCoreApplication::translate("dextra", "torque on for servo %1 refused: emergency stop is active").arg(id)};
     }
     // Safe start: the goal register may hold anything (0 after power-up); make it the
     // present position so torque-on does not move the arm.
@@ -447,7 +448,7 @@ Status BusController::setTorque(int id, bool on)
     const int present = decodeSignMagnitude(wordAt(*pos, 0), kPositionSignBit);
     if (Status s = checkGoal(id, present); !s) {
         ++m_counters.refused;
-        return Error{QStringLiteral("torque on refused: servo %1 is at step %2, %3")
+        return Error{QCoreApplication::translate("dextra", "torque on refused: servo %1 is at step %2, %3")
                          .arg(id).arg(present).arg(s.errorString())};
     }
     if (Status s = write(id, RegGoalPosition, word(std::uint16_t(present))); !s)
@@ -462,18 +463,18 @@ Result<Feedback> BusController::feedback(int id)
         return r.error();
     const auto f = decodeFeedback(*r);
     if (!f)
-        return Error{QStringLiteral("servo %1: short feedback block").arg(id)};
+        return Error{QCoreApplication::translate("dextra", "servo %1: short feedback block").arg(id)};
     return *f;
 }
 
 Status BusController::changeId(int oldId, int newId)
 {
     if (newId < 0 || newId > kMaxId)
-        return Error{QStringLiteral("id: %1 outside 0…253").arg(newId)};
+        return Error{QCoreApplication::translate("dextra", "id: %1 outside 0…253").arg(newId)};
     if (newId == oldId)
         return Ok{};
     if (auto clash = exchange(pingPacket(std::uint8_t(newId)), {newId}, 0, m_options.timeout); clash && clash.value()[0])
-        return Error{QStringLiteral("id %1 is already used by another servo on the bus; refused").arg(newId)};
+        return Error{QCoreApplication::translate("dextra", "id %1 is already used by another servo on the bus; refused").arg(newId)};
     if (Status s = ping(oldId); !s)
         return s;
     if (Status s = write(oldId, RegLock, QByteArray(1, 0), true, m_options.slowTimeout); !s)
@@ -482,7 +483,7 @@ Status BusController::changeId(int oldId, int newId)
     if (Status s = write(oldId, RegId, QByteArray(1, char(newId)), true, m_options.slowTimeout); !s)
         return s;
     if (Status s = write(newId, RegLock, QByteArray(1, 1), true, m_options.slowTimeout); !s)
-        return Error{QStringLiteral("servo now at id %1 did not confirm the EEPROM lock: %2").arg(newId).arg(s.errorString())};
+        return Error{QCoreApplication::translate("dextra", "servo now at id %1 did not confirm the EEPROM lock: %2").arg(newId).arg(s.errorString())};
     m_known.erase(std::remove(m_known.begin(), m_known.end(), oldId), m_known.end());
     return ping(newId);
 }
@@ -501,7 +502,7 @@ Status BusController::calibrateMidpoint(int id)
         if (previous >= 0 && std::abs(p - previous) <= 1)
             break;
         if (attempt == 19)
-            return Error{QStringLiteral("servo %1 kept moving; hold it still for the calibration").arg(id)};
+            return Error{QCoreApplication::translate("dextra", "servo %1 kept moving; hold it still for the calibration").arg(id)};
         previous = p;
         m_transport.waitUntil(m_transport.now() + 0.1);
     }
@@ -518,7 +519,7 @@ Status BusController::calibrateMidpoint(int id)
         return pos.error();
     const int p = wordAt(*pos, 0);
     if (std::abs(p - kCentreStep) > 3)
-        return Error{QStringLiteral("servo %1 reads %2 after midpoint calibration, expected 2048 ± 3").arg(id).arg(p)};
+        return Error{QCoreApplication::translate("dextra", "servo %1 reads %2 after midpoint calibration, expected 2048 ± 3").arg(id).arg(p)};
     return Ok{};
 }
 
@@ -529,7 +530,7 @@ Status BusController::emergencyStop()
     // Broadcast twice (no reply to wait for), then confirm each known servo.
     for (int i = 0; i < 2; ++i)
         if (Status s = send(off); !s)
-            return Error{QStringLiteral("emergency stop could not be sent: %1").arg(s.errorString())};
+            return Error{QCoreApplication::translate("dextra", "emergency stop could not be sent: %1").arg(s.errorString())};
     QStringList unconfirmed;
     for (int id : m_known) {
         auto r = request(writePacket(std::uint8_t(id), RegTorqueEnable, QByteArray(1, 0)), id, 0);
@@ -537,7 +538,7 @@ Status BusController::emergencyStop()
             unconfirmed << QString::number(id);
     }
     if (!unconfirmed.isEmpty())
-        return Error{QStringLiteral("emergency stop sent; servo(s) %1 did not confirm torque off").arg(unconfirmed.join(QStringLiteral(", ")))};
+        return Error{QCoreApplication::translate("dextra", "emergency stop sent; servo(s) %1 did not confirm torque off").arg(unconfirmed.join(QStringLiteral(", ")))};
     return Ok{};
 }
 

@@ -3,6 +3,8 @@
 
 #include "dextra/core/device/stsprotocol.h"
 
+#include <QCoreApplication>
+
 #include <algorithm>
 
 namespace dextra::sts {
@@ -109,9 +111,9 @@ const Register *findRegister(const QString &name)
 std::optional<QString> checkWrite(const Register &reg, int value)
 {
     if (!reg.writable())
-        return QStringLiteral("%1 (%2): read-only").arg(QLatin1String(reg.name)).arg(reg.address);
+        return QCoreApplication::translate("dextra", "%1 (%2): read-only").arg(QLatin1String(reg.name)).arg(reg.address);
     if (!reg.inRange(value))
-        return QStringLiteral("%1 (%2): %3 outside %4…%5")
+        return QCoreApplication::translate("dextra", "%1 (%2): %3 outside %4…%5")
             .arg(QLatin1String(reg.name))
             .arg(reg.address)
             .arg(value)

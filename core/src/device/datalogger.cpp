@@ -3,6 +3,7 @@
 
 #include "dextra/core/device/stsprotocol.h"
 
+#include <QCoreApplication>
 #include <QDateTime>
 #include <QJsonDocument>
 
@@ -61,10 +62,10 @@ QByteArray DataLogger::columnHeader(const LogOptions &options)
 Status DataLogger::openCsv(const QString &path)
 {
     if (m_options.rate <= 0 || !std::isfinite(m_options.rate) || m_options.rate > 10000)
-        return Error{QStringLiteral("rate: must be in (0, 10000] Hz, got %1").arg(m_options.rate)};
+        return Error{QCoreApplication::translate("dextra", "rate: must be in (0, 10000] Hz, got %1").arg(m_options.rate)};
     m_file.setFileName(path);
     if (!m_file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text))
-        return Error{QStringLiteral("%1: cannot write: %2").arg(path, m_file.errorString())};
+        return Error{QCoreApplication::translate("dextra", "%1: cannot write: %2").arg(path, m_file.errorString())};
     QByteArray h;
     h += "# dextra-log 1\n";
     h += "# started_utc: " + QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toUtf8() + '\n';
@@ -88,7 +89,7 @@ Status DataLogger::openCsv(const QString &path)
     h += columnHeader(m_options);
     writeLines(h, true);
     if (m_file.error() != QFileDevice::NoError)
-        return Error{QStringLiteral("%1: write failed: %2").arg(path, m_file.errorString())};
+        return Error{QCoreApplication::translate("dextra", "%1: write failed: %2").arg(path, m_file.errorString())};
     return Ok{};
 }
 

@@ -4,6 +4,7 @@
 #include "dextra/core/device/simhand.h"
 #include "dextra/core/device/stsprotocol.h"
 
+#include <QCoreApplication>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -124,17 +125,17 @@ Result<SpeedTestResult> runSpeedTest(BusController &bus, const SpeedTestOptions 
                                      const std::function<void(int)> &progress)
 {
     if (o.trials < 1 || o.trials > 1000)
-        return Error{QStringLiteral("trials: must be 1…1000, got %1").arg(o.trials)};
+        return Error{QCoreApplication::translate("dextra", "trials: must be 1…1000, got %1").arg(o.trials)};
     if (!(o.pollRate > 0 && o.pollRate <= 5000))
-        return Error{QStringLiteral("poll rate: must be in (0, 5000] Hz, got %1").arg(o.pollRate)};
+        return Error{QCoreApplication::translate("dextra", "poll rate: must be in (0, 5000] Hz, got %1").arg(o.pollRate)};
     if (!(o.window > 0.05 && o.window <= 5) || !(o.settle >= 0.05 && o.settle <= 10))
-        return Error{QStringLiteral("window must be in (0.05, 5] s and settle in [0.05, 10] s")};
+        return Error{QCoreApplication::translate("dextra", "window must be in (0.05, 5] s and settle in [0.05, 10] s")};
     const int motorIndex = o.id == 2 ? 1 : 0;
     const sim::FirmwarePositions fw = sim::firmwarePositions(motorIndex);
     const int ext = o.extensionStep >= 0 ? o.extensionStep : fw.extension;
     const int flex = o.flexionStep >= 0 ? o.flexionStep : fw.flexion;
     if (ext == flex)
-        return Error{QStringLiteral("extension and flexion positions are both %1").arg(ext)};
+        return Error{QCoreApplication::translate("dextra", "extension and flexion positions are both %1").arg(ext)};
     if (Status s = bus.checkGoal(o.id, ext); !s)
         return s.error();
     if (Status s = bus.checkGoal(o.id, flex); !s)
@@ -155,7 +156,7 @@ Result<SpeedTestResult> runSpeedTest(BusController &bus, const SpeedTestOptions 
         double next = t.now();
         while (t.now() < end) {
             if (cancelled())
-                return Error{QStringLiteral("speed test cancelled")};
+                return Error{QCoreApplication::translate("dextra", "speed test cancelled")};
             t.waitUntil(next);
             next += period;
             const double sampled = t.now() + requestWire;
@@ -216,7 +217,7 @@ Result<SpeedTestResult> runSpeedTest(BusController &bus, const SpeedTestOptions 
         const auto startUp = motionStart(up.position, up.commandTime, o.rampSteps);
         const auto startDown = motionStart(down.position, down.commandTime, o.rampSteps);
         if (!startUp || !startDown)
-            return Error{QStringLiteral("servo %1 did not move during trial %2 (torque, limits or wiring?)").arg(o.id).arg(trial + 1)};
+            return Error{QCoreApplication::translate("dextra", "servo %1 did not move during trial %2 (torque, limits or wiring?)").arg(o.id).arg(trial + 1)};
         tt.latency = *startUp - up.commandTime;
         tt.extensionLatency = *startDown - down.commandTime;
         const auto arrival = [](const Series &s, double from, double to) -> std::optional<double> {

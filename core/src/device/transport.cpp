@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dextra/core/device/transport.h"
 
+#include <QCoreApplication>
 #include <QIODevice>
 #include <QSerialPort>
 #include <QSerialPortInfo>
@@ -34,9 +35,9 @@ QIODeviceTransport::QIODeviceTransport(QIODevice *device, QString description)
 Status QIODeviceTransport::open()
 {
     if (!m_device)
-        return Error{QStringLiteral("no device")};
+        return Error{QCoreApplication::translate("dextra", "no device")};
     if (!m_device->isOpen() && !m_device->open(QIODevice::ReadWrite))
-        return Error{QStringLiteral("%1: cannot open: %2").arg(m_description, m_device->errorString())};
+        return Error{QCoreApplication::translate("dextra", "%1: cannot open: %2").arg(m_description, m_device->errorString())};
     return Ok{};
 }
 
@@ -54,13 +55,13 @@ bool QIODeviceTransport::isOpen() const
 Status QIODeviceTransport::write(const QByteArray &bytes)
 {
     if (!isOpen())
-        return Error{QStringLiteral("%1: not open").arg(m_description)};
+        return Error{QCoreApplication::translate("dextra", "%1: not open").arg(m_description)};
     if (m_device->write(bytes) != bytes.size())
-        return Error{QStringLiteral("%1: write failed: %2").arg(m_description, m_device->errorString())};
+        return Error{QCoreApplication::translate("dextra", "%1: write failed: %2").arg(m_description, m_device->errorString())};
     // Push the bytes out now; a serial port otherwise waits for the event loop.
     while (m_device->bytesToWrite() > 0) {
         if (!m_device->waitForBytesWritten(100))
-            return Error{QStringLiteral("%1: write timed out: %2").arg(m_description, m_device->errorString())};
+            return Error{QCoreApplication::translate("dextra", "%1: write timed out: %2").arg(m_description, m_device->errorString())};
     }
     return Ok{};
 }
@@ -68,7 +69,7 @@ Status QIODeviceTransport::write(const QByteArray &bytes)
 Result<QByteArray> QIODeviceTransport::read(double timeout)
 {
     if (!isOpen())
-        return Error{QStringLiteral("%1: not open").arg(m_description)};
+        return Error{QCoreApplication::translate("dextra", "%1: not open").arg(m_description)};
     QByteArray out = m_device->readAll();
     if (!out.isEmpty())
         return out;
@@ -84,7 +85,7 @@ Result<QByteArray> QIODeviceTransport::read(double timeout)
                 return out;
         } else if (auto *port = qobject_cast<QSerialPort *>(m_device);
                    port && port->error() != QSerialPort::NoError && port->error() != QSerialPort::TimeoutError) {
-            return Error{QStringLiteral("%1: %2").arg(m_description, port->errorString())};
+            return Error{QCoreApplication::translate("dextra", "%1: %2").arg(m_description, port->errorString())};
         }
     }
     return QByteArray();
@@ -146,16 +147,16 @@ SerialTransport::~SerialTransport()
 Status SerialTransport::open()
 {
     if (m_settings.baud <= 0)
-        return Error{QStringLiteral("baud: must be > 0, got %1").arg(m_settings.baud)};
+        return Error{QCoreApplication::translate("dextra", "baud: must be > 0, got %1").arg(m_settings.baud)};
     m_port->setPortName(m_settings.port);
     if (!m_port->open(QIODevice::ReadWrite))
-        return Error{QStringLiteral("%1: cannot open: %2").arg(m_settings.port, m_port->errorString())};
+        return Error{QCoreApplication::translate("dextra", "%1: cannot open: %2").arg(m_settings.port, m_port->errorString())};
     if (!m_port->setBaudRate(m_settings.baud) || !m_port->setDataBits(QSerialPort::Data8)
         || !m_port->setParity(QSerialPort::NoParity) || !m_port->setStopBits(QSerialPort::OneStop)
         || !m_port->setFlowControl(QSerialPort::NoFlowControl)) {
         const QString why = m_port->errorString();
         m_port->close();
-        return Error{QStringLiteral("%1: cannot set %2 baud 8N1: %3").arg(m_settings.port).arg(m_settings.baud).arg(why)};
+        return Error{QCoreApplication::translate("dextra", "%1: cannot set %2 baud 8N1: %3").arg(m_settings.port).arg(m_settings.baud).arg(why)};
     }
     m_port->clear();
     return Ok{};
@@ -205,9 +206,9 @@ void SimTransport::advance(double t)
 Status SimTransport::write(const QByteArray &bytes)
 {
     if (!m_open)
-        return Error{QStringLiteral("simulated hand: not open")};
+        return Error{QCoreApplication::translate("dextra", "simulated hand: not open")};
     if (!m_hand.connected())
-        return Error{QStringLiteral("simulated hand: device disconnected")};
+        return Error{QCoreApplication::translate("dextra", "simulated hand: device disconnected")};
     if (m_overhead > 0)
         advance(now() + m_overhead);
     m_hand.advanceTo(now());
@@ -218,13 +219,13 @@ Status SimTransport::write(const QByteArray &bytes)
 Result<QByteArray> SimTransport::read(double timeout)
 {
     if (!m_open)
-        return Error{QStringLiteral("simulated hand: not open")};
+        return Error{QCoreApplication::translate("dextra", "simulated hand: not open")};
     if (m_overhead > 0)
         advance(now() + m_overhead);
     const double deadline = now() + std::max(0.0, timeout);
     for (;;) {
         if (!m_hand.connected())
-            return Error{QStringLiteral("simulated hand: device disconnected")};
+            return Error{QCoreApplication::translate("dextra", "simulated hand: device disconnected")};
         const auto next = m_hand.nextOutputTime();
         if (next && *next <= now())
             return m_hand.takeOutput(now());
