@@ -164,14 +164,15 @@ void AnalysisPlots::refresh()
     m_family->setSeriesData(m_familyReference,
                             ref ? strokeCurve(m_model->referenceAnalysis().optimumSamples, m_unit) : QList<QPointF>{});
     m_family->setSeriesVisible(m_familyReference, ref);
-    m_family->setSeriesData(m_familyThreshold, {});
-    m_family->fitRanges();
-    // The threshold spans the x range the data chose; it does not take part in fitting.
+    // The threshold line spans the longest stroke drawn.
     {
         double xHi = 0;
         for (int s = 0; s < m_family->seriesCount(); ++s) {
-            for (const QPointF &p : m_family->seriesData(s))
-                xHi = std::max(xHi, p.x());
+            if (s == m_familyThreshold)
+                continue;
+            const QList<QPointF> pts = m_family->seriesData(s);
+            if (!pts.isEmpty())
+                xHi = std::max(xHi, pts.constLast().x());
         }
         if (xHi <= 0)
             xHi = 1;

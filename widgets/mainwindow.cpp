@@ -653,6 +653,9 @@ void MainWindow::restoreSettings()
 
 void MainWindow::saveSettings()
 {
+    // The dock layout is the Design workspace's: record it as shown there, not as hidden by
+    // another workspace tab.
+    m_workspaces->setCurrentWidget(m_canvas);
     settings::setValue(settings::kWindowGeometry, saveGeometry());
     settings::setValue(settings::kWindowState, saveState());
     settings::setValue(settings::kThreshold, m_plots->threshold());

@@ -694,3 +694,16 @@ TEST_F(DesignWorkspaceTest, RandomDragsNeverShowNaNAndUndoAllTheWayBack)
         model->undoStack()->undo();
     EXPECT_EQ(model->state(), initial);
 }
+
+TEST_F(DesignWorkspaceTest, ClosingOnAnotherWorkspaceKeepsTheDesignDockLayout)
+{
+    const int index = window->addWorkspace(new QLabel(QStringLiteral("control")), QStringLiteral("Control"));
+    window->workspaces()->setCurrentIndex(index);
+    ASSERT_TRUE(window->close());
+    MainWindow second;
+    second.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&second));
+    EXPECT_TRUE(second.findChild<QDockWidget *>(QStringLiteral("plotsDock"))->isVisible());
+    EXPECT_TRUE(second.findChild<QDockWidget *>(QStringLiteral("parametersDock"))->isVisible());
+    second.close();
+}
