@@ -9,6 +9,7 @@ add_executable(play_tests
     tst_udpinput.cpp
     tst_outputs.cpp
     tst_session.cpp
+    tst_playcli.cpp
 )
 target_link_libraries(play_tests PRIVATE dextra_core dextra_test_main_core Qt6::Test Qt6::Network)
 target_compile_definitions(play_tests PRIVATE DEXTRA_CLI_PATH="$<TARGET_FILE:dextra-cli>")

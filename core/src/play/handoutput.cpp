@@ -244,11 +244,21 @@ Result<std::optional<Arrival>> BusHandOutput::poll()
             all = false;
     }
     if (complete) {
-        if (!m_lastPositions.empty() && positions != m_lastPositions) {
-            m_moved = true;
-            m_lastMove = t;
+        // Movement counts only beyond the tolerance from where the motors last were seen
+        // moving: a motor pressing the finger on the palm creeps a step now and then, and
+        // that must not postpone "stalled".
+        if (m_lastPositions.empty()) {
+            m_lastPositions = positions;
+        } else {
+            for (std::size_t i = 0; i < positions.size(); ++i) {
+                if (std::abs(positions[i] - m_lastPositions[i]) > m_options.arrivalTolerance) {
+                    m_moved = true;
+                    m_lastMove = t;
+                    m_lastPositions = positions;
+                    break;
+                }
+            }
         }
-        m_lastPositions = positions;
     }
     if (all) {
         m_inFlight = false;

@@ -97,7 +97,8 @@ struct BusOutputOptions
 {
     double pollInterval = 0.002;   ///< s between encoder polls while a throw is in flight
     int arrivalTolerance = 3;      ///< steps
-    double stallTime = 0.03;       ///< s without movement (after it began) = stalled
+    double stallTime = 0.03;       ///< s without movement beyond the tolerance (after it began) = stalled;
+                                   ///< the arrival is then the last movement
     double arrivalTimeout = 1.0;   ///< s
     BusOptions bus;
 };

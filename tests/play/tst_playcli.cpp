@@ -1,0 +1,216 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// dextra-cli play, run as a kiosk script would: exit codes, the JSON summary, the CSV, the
+// gesture firmware's bytes on a pty, keys on stdin and UDP on loopback.
+#include <QByteArray>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUdpSocket>
+
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <pty.h>
+#include <unistd.h>
+
+namespace {
+
+struct CliRun
+{
+    int exitCode = -1;
+    QByteArray out;
+    QByteArray err;
+    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
+};
+
+CliRun runCli(const QStringList &args, const QByteArray &stdinData = {}, int timeoutMs = 20000)
+{
+    QProcess p;
+    p.start(QStringLiteral(DEXTRA_CLI_PATH), QStringList{QStringLiteral("play")} + args);
+    EXPECT_TRUE(p.waitForStarted(5000));
+    if (!stdinData.isNull()) {
+        p.write(stdinData);
+        p.closeWriteChannel();
+    }
+    EXPECT_TRUE(p.waitForFinished(timeoutMs)) << "dextra-cli play did not finish";
+    CliRun r;
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+QByteArray threeThrowLog()
+{
+    return "# three symbols, five frames each, 0.3 s apart\n"
+           "0 rock 0.9 0\n10 rock\n20 rock\n30 rock\n40 rock\n"
+           "300 paper\n310 paper\n320 paper\n330 paper\n340 paper\n"
+           "600 lizard\n610 {\"symbol\":\"scissors\",\"confidence\":0.8,\"t\":610}\n"
+           "620 s\n630 s\n640 s\n650 s\n";
+}
+
+QString writeFile(const QTemporaryDir &dir, const QString &name, const QByteArray &bytes)
+{
+    const QString path = dir.filePath(name);
+    QFile f(path);
+    EXPECT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(bytes);
+    return path;
+}
+
+} // namespace
+
+TEST(PlayCli, ReplayOnTheSimulatorReportsScoreAndLatency)
+{
+    QTemporaryDir dir;
+    const QString log = writeFile(dir, QStringLiteral("run.log"), threeThrowLog());
+    const QString csv = dir.filePath(QStringLiteral("lat.csv"));
+    const CliRun r = runCli({QStringLiteral("--input"), QStringLiteral("replay:") + log, QStringLiteral("--output"),
+                          QStringLiteral("sim"), QStringLiteral("--policy"), QStringLiteral("beat"),
+                          QStringLiteral("--log"), csv, QStringLiteral("--replay-speed"), QStringLiteral("1")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_FALSE(r.out.contains("nan")) << r.out.toStdString();
+    const QJsonObject o = r.json();
+    EXPECT_EQ(o.value(QStringLiteral("throws")).toInt(), 3);
+    EXPECT_EQ(o.value(QStringLiteral("score")).toObject().value(QStringLiteral("hand")).toInt(), 3);
+    EXPECT_EQ(o.value(QStringLiteral("output_kind")).toString(), QStringLiteral("sim"));
+    const QJsonObject pred = o.value(QStringLiteral("predictions")).toObject();
+    EXPECT_EQ(pred.value(QStringLiteral("valid")).toInt(), 15);
+    EXPECT_EQ(pred.value(QStringLiteral("unknown_symbol")).toInt(), 1);
+    const QJsonObject lat = o.value(QStringLiteral("latency")).toObject();
+    const QJsonObject arrival = lat.value(QStringLiteral("to_arrival")).toObject();
+    EXPECT_EQ(arrival.value(QStringLiteral("count")).toInt(), 3) << r.out.toStdString();
+    EXPECT_GT(arrival.value(QStringLiteral("min_ms")).toDouble(), 18.0);
+    EXPECT_LT(arrival.value(QStringLiteral("max_ms")).toDouble(), 300.0);
+    EXPECT_LT(lat.value(QStringLiteral("to_command")).toObject().value(QStringLiteral("max_ms")).toDouble(), 100.0);
+    int histogramTotal = 0;
+    for (const QJsonValue &v : o.value(QStringLiteral("histogram")).toObject().value(QStringLiteral("counts")).toArray())
+        histogramTotal += v.toInt();
+    EXPECT_EQ(histogramTotal, 3);
+    QFile f(csv);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    int rows = 0;
+    for (const QByteArray &line : f.readAll().split('\n'))
+        if (!line.isEmpty() && !line.startsWith('#') && !line.startsWith("throw,"))
+            ++rows;
+    EXPECT_EQ(rows, 3);
+}
+
+TEST(PlayCli, UsageErrorsExitTwoWithOneLine)
+{
+    const QStringList base{QStringLiteral("--input"), QStringLiteral("keys"), QStringLiteral("--output"), QStringLiteral("sim")};
+    for (const QStringList &args : {QStringList{QStringLiteral("--input"), QStringLiteral("keys")},
+                                    QStringList{QStringLiteral("--input"), QStringLiteral("camera"), QStringLiteral("--output"), QStringLiteral("sim")},
+                                    QStringList{QStringLiteral("--input"), QStringLiteral("udp:70000"), QStringLiteral("--output"), QStringLiteral("sim")},
+                                    base + QStringList{QStringLiteral("--window"), QStringLiteral("0")},
+                                    base + QStringList{QStringLiteral("--policy"), QStringLiteral("cheat")},
+                                    base + QStringList{QStringLiteral("--hold-off"), QStringLiteral("nan")},
+                                    base + QStringList{QStringLiteral("--beat-probability"), QStringLiteral("2")},
+                                    base + QStringList{QStringLiteral("--rule"), QStringLiteral("most")}}) {
+        const CliRun r = runCli(args, QByteArray(""));
+        EXPECT_EQ(r.exitCode, 2) << args.join(QLatin1Char(' ')).toStdString();
+        EXPECT_EQ(r.err.count('\n'), 1) << r.err.toStdString();
+        EXPECT_TRUE(r.err.startsWith("dextra-cli: ")) << r.err.toStdString();
+        EXPECT_TRUE(r.out.isEmpty());
+    }
+}
+
+TEST(PlayCli, InvalidInputsExitOneNamingTheProblem)
+{
+    QTemporaryDir dir;
+    CliRun r = runCli({QStringLiteral("--input"), QStringLiteral("replay:/nonexistent/run.log"), QStringLiteral("--output"), QStringLiteral("sim")});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains("/nonexistent/run.log")) << r.err.toStdString();
+
+    // Soft limits that the design's flexion would leave: refused before any port is opened.
+    const QString design = writeFile(dir, QStringLiteral("tight.json"), R"({"format":"dextra-design","version":1,
+        "R_A":0.1126,"R_B":0.008,"H":0.1233,"L":0.0069,"target_pull":0.03131,"theta_min":1.5707963267948966,
+        "theta_max":2.6,"gamma":0.01,
+        "motors":[{"id":1,"step_ref":2048,"theta_ref":1.5707963267948966,"direction":1,"min_step":1900,"max_step":2200},
+                  {"id":2,"step_ref":2048,"theta_ref":1.5707963267948966,"direction":-1,"min_step":0,"max_step":4095}]})");
+    r = runCli({QStringLiteral("--input"), QStringLiteral("keys"), QStringLiteral("--output"), QStringLiteral("sim"),
+                QStringLiteral("--design"), design}, QByteArray(""));
+    EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("soft limits") && r.err.contains("2200")) << r.err.toStdString();
+
+    r = runCli({QStringLiteral("--input"), QStringLiteral("keys"), QStringLiteral("--output"), QStringLiteral("/dev/nonexistent-port")}, QByteArray(""));
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains("nonexistent-port")) << r.err.toStdString();
+}
+
+TEST(PlayCli, KeysOnStdinPlayUntilEndOfInput)
+{
+    const CliRun r = runCli({QStringLiteral("--input"), QStringLiteral("keys"), QStringLiteral("--output"), QStringLiteral("sim"),
+                          QStringLiteral("--hold-off"), QStringLiteral("0"), QStringLiteral("--policy"), QStringLiteral("tie")},
+                         QByteArray("r\np\nx\ns\n"));
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonObject o = r.json();
+    EXPECT_EQ(o.value(QStringLiteral("throws")).toInt(), 3);
+    EXPECT_EQ(o.value(QStringLiteral("score")).toObject().value(QStringLiteral("tie")).toInt(), 3);
+    EXPECT_EQ(o.value(QStringLiteral("predictions")).toObject().value(QStringLiteral("unknown_symbol")).toInt(), 1);
+}
+
+TEST(PlayCli, GestureFirmwareGetsExactlyItsBytesOnAPty)
+{
+    int master = -1, slave = -1;
+    char name[256] = {};
+    ASSERT_EQ(openpty(&master, &slave, name, nullptr, nullptr), 0);
+    QTemporaryDir dir;
+    const QString log = writeFile(dir, QStringLiteral("run.log"), threeThrowLog());
+    const CliRun r = runCli({QStringLiteral("--input"), QStringLiteral("replay:") + log, QStringLiteral("--output"),
+                          QStringLiteral("gesture:") + QString::fromLocal8Bit(name), QStringLiteral("--policy"),
+                          QStringLiteral("beat"), QStringLiteral("--hold-off"), QStringLiteral("0"),
+                          QStringLiteral("--replay-speed"), QStringLiteral("4")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    fcntl(master, F_SETFL, fcntl(master, F_GETFL) | O_NONBLOCK);
+    QByteArray got;
+    char buf[256];
+    for (ssize_t n; (n = ::read(master, buf, sizeof buf)) > 0;)
+        got.append(buf, qsizetype(n));
+    ::close(slave);
+    ::close(master);
+    // Open hand on connect, paper/scissors/rock beating rock/paper/scissors, open hand on exit.
+    EXPECT_EQ(got, QByteArray("11231")) << got.toHex(' ').toStdString();
+    const QJsonObject o = r.json();
+    EXPECT_EQ(o.value(QStringLiteral("output_kind")).toString(), QStringLiteral("gesture"));
+    EXPECT_EQ(o.value(QStringLiteral("latency")).toObject().value(QStringLiteral("to_arrival")).toObject().value(QStringLiteral("count")).toInt(), 0);
+}
+
+TEST(PlayCli, UdpOnLoopbackCountsGoodAndBadDatagrams)
+{
+    quint16 port = 0;
+    {
+        QUdpSocket probe;
+        ASSERT_TRUE(probe.bind(QHostAddress::LocalHost, 0));
+        port = probe.localPort();
+    }
+    QProcess p;
+    p.start(QStringLiteral(DEXTRA_CLI_PATH),
+            {QStringLiteral("play"), QStringLiteral("--input"), QStringLiteral("udp:%1").arg(port), QStringLiteral("--bind"),
+             QStringLiteral("127.0.0.1"), QStringLiteral("--output"), QStringLiteral("sim"), QStringLiteral("--duration"),
+             QStringLiteral("1.5"), QStringLiteral("--policy"), QStringLiteral("beat")});
+    ASSERT_TRUE(p.waitForStarted(5000));
+    QUdpSocket sender;
+    QElapsedTimer t;
+    t.start();
+    while (p.state() == QProcess::Running && t.elapsed() < 10000) {
+        for (int i = 0; i < 5; ++i)
+            sender.writeDatagram(R"({"symbol":"rock","confidence":0.9,"t":1})", QHostAddress::LocalHost, port);
+        sender.writeDatagram("{\"symbol\":", QHostAddress::LocalHost, port);
+        p.waitForFinished(100);
+    }
+    ASSERT_EQ(p.exitStatus(), QProcess::NormalExit);
+    ASSERT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+    const QJsonObject pred = o.value(QStringLiteral("predictions")).toObject();
+    EXPECT_GT(pred.value(QStringLiteral("valid")).toInt(), 0);
+    EXPECT_GT(pred.value(QStringLiteral("malformed")).toInt(), 0);
+    EXPECT_EQ(o.value(QStringLiteral("throws")).toInt(), 1); // rock all along: one answer
+    EXPECT_EQ(o.value(QStringLiteral("history")).toArray().at(0).toObject().value(QStringLiteral("hand")).toString(),
+              QStringLiteral("paper"));
+}
