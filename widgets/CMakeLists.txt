@@ -3,6 +3,7 @@
 # Qt Charts is used by plotwidget.cpp only (deprecated from Qt 6.10: one wrapper to replace).
 add_library(dextra_widgets STATIC
     settings.h settings.cpp
+    language.h language.cpp
     units.h units.cpp
     designmodel.h designmodel.cpp
     designcommands.h designcommands.cpp
