@@ -707,3 +707,22 @@ TEST_F(DesignWorkspaceTest, ClosingOnAnotherWorkspaceKeepsTheDesignDockLayout)
     EXPECT_TRUE(second.findChild<QDockWidget *>(QStringLiteral("parametersDock"))->isVisible());
     second.close();
 }
+
+TEST_F(DesignWorkspaceTest, TypingAStartAngleTurnsTheLeverOnTheCanvas)
+{
+    QDoubleSpinBox *theta = spin(ParameterPanel::StartAngle);
+    theta->selectAll();
+    QTest::keyClicks(theta, QStringLiteral("120"));
+    QTest::keyClick(theta, Qt::Key_Return);
+
+    ASSERT_TRUE(model->state().startAngle.has_value());
+    const double t = 120.0 * std::numbers::pi / 180.0;
+    EXPECT_DOUBLE_EQ(*model->state().startAngle, t);
+    const double rA = model->design().geometry.rA;
+    const QPoint expected = canvas->mapFromScene(DesignCanvas::toScene({rA * std::cos(t), rA * std::sin(t)}));
+    EXPECT_EQ(canvas->handleViewPos(DesignCanvas::Handle::LeverTip), expected);
+    // Back to the optimum with the check box.
+    QTest::mouseClick(window->parameterPanel()->optimalStartBox(), Qt::LeftButton);
+    EXPECT_FALSE(model->state().startAngle.has_value());
+    EXPECT_NEAR(model->analysis().thetaA0, model->analysis().sweep.best.thetaA0, 1e-15);
+}
