@@ -23,5 +23,7 @@ target_sources(dextra_core PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/src/device/busworker.cpp
     ${CMAKE_CURRENT_LIST_DIR}/include/dextra/core/device/calibration.h
     ${CMAKE_CURRENT_LIST_DIR}/src/device/calibration.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/include/dextra/core/device/flexinput.h
+    ${CMAKE_CURRENT_LIST_DIR}/src/device/flexinput.cpp
 )
 target_link_libraries(dextra_core PUBLIC Qt6::SerialPort)

@@ -6,6 +6,7 @@
 #include "dextra/core/device/buscontroller.h"
 #include "dextra/core/device/controltable.h"
 #include "dextra/core/device/datalogger.h"
+#include "dextra/core/device/flexinput.h"
 #include "dextra/core/device/speedtest.h"
 #include "dextra/core/device/stsprotocol.h"
 #include "dextra/core/device/transport.h"
@@ -321,6 +322,10 @@ int runLog(const QStringList &args)
     p.addOption({QStringLiteral("out"), QStringLiteral("CSV file to write."), QStringLiteral("FILE.csv")});
     p.addOption({QStringLiteral("ids"), QStringLiteral("Servo IDs (default 1,2)."), QStringLiteral("LIST")});
     p.addOption({QStringLiteral("block"), QStringLiteral("position, motion (default: + speed, load) or full."), QStringLiteral("WHAT")});
+    p.addOption({QStringLiteral("flex"), QStringLiteral("Serial port streaming flex-sensor lines (e.g. an Arduino's micros(),analogRead())."), QStringLiteral("PORT")});
+    p.addOption({QStringLiteral("flex-baud"), QStringLiteral("Baud rate of the flex port (default 115200)."), QStringLiteral("BAUD")});
+    p.addOption({QStringLiteral("flex-columns"), QStringLiteral("Time column and value column(s), 0-based; time -1 = arrival time (default 0,1)."), QStringLiteral("T,V[,V2]")});
+    p.addOption({QStringLiteral("flex-scale"), QStringLiteral("Multiplier from the printed value to mV (default 1; 10-bit ADC at 5 V: 4.8876)."), QStringLiteral("K")});
     if (auto exit = parseOrExit(p, args, {}))
         return *exit;
     if (!p.isSet(QStringLiteral("duration")) || !p.isSet(QStringLiteral("out")))
@@ -363,6 +368,46 @@ int runLog(const QStringList &args)
     DataLogger logger(*s.bus, o);
     if (s.doc)
         logger.setDesign(*s.doc);
+    std::unique_ptr<FlexSerialInput> flex;
+    if (p.isSet(QStringLiteral("flex"))) {
+        FlexLineFormat format;
+        if (p.isSet(QStringLiteral("flex-columns"))) {
+            const QStringList cols = p.value(QStringLiteral("flex-columns")).split(QLatin1Char(','));
+            bool ok = cols.size() >= 2 && cols.size() <= 3;
+            std::vector<int> v;
+            for (const QString &c : cols) {
+                bool good = false;
+                v.push_back(c.trimmed().toInt(&good));
+                ok = ok && good && v.back() >= -1 && v.back() < 64;
+            }
+            if (!ok || v[1] < 0 || (v.size() == 3 && v[2] < 0))
+                return fail(ExitUsage, QStringLiteral("--flex-columns: expected T,V[,V2] (0-based, T may be -1), got '%1'")
+                                           .arg(p.value(QStringLiteral("flex-columns"))));
+            format.timeColumn = v[0];
+            format.valueColumns[0] = v[1];
+            format.valueColumns[1] = v.size() == 3 ? v[2] : -1;
+        }
+        if (p.isSet(QStringLiteral("flex-scale"))) {
+            auto k = doubleOption(p, QStringLiteral("flex-scale"));
+            if (!k)
+                return ExitUsage;
+            format.valueScale = *k;
+        }
+        int flexBaud = 115200;
+        if (p.isSet(QStringLiteral("flex-baud"))) {
+            auto b = intOption(p, QStringLiteral("flex-baud"), 1200, 4000000);
+            if (!b)
+                return ExitUsage;
+            flexBaud = *b;
+        }
+        flex = std::make_unique<FlexSerialInput>(
+            std::make_unique<SerialTransport>(PortSettings{p.value(QStringLiteral("flex")), flexBaud}), format);
+        if (Status st = flex->open(); !st)
+            return fail(ExitInvalid, st.errorString());
+        Transport *clock = s.transport.get();
+        FlexSerialInput *input = flex.get();
+        logger.setFlexSource([input, clock] { return input->poll(clock); });
+    }
     if (Status st = logger.openCsv(p.value(QStringLiteral("out"))); !st)
         return fail(ExitInvalid, st.errorString());
     const LogSummary sum = logger.run();
@@ -376,7 +421,9 @@ int runLog(const QStringList &args)
                           {QStringLiteral("duration_s"), number(sum.duration)},
                           {QStringLiteral("achieved_rate_hz"), number(sum.achievedRate)},
                           {QStringLiteral("max_interval_s"), number(sum.maxInterval)},
-                          {QStringLiteral("bus"), countersJson(s.bus->counters())}};
+                          {QStringLiteral("bus"), countersJson(s.bus->counters())},
+                          {QStringLiteral("flex_lines"), number(flex ? double(flex->lines()) : 0.0)},
+                          {QStringLiteral("flex_bad_lines"), number(flex ? double(flex->badLines()) : 0.0)}};
     if (!sum.stopReason.isEmpty()) {
         printJson(out);
         return fail(ExitInvalid, QStringLiteral("log stopped early: %1 (the CSV is complete up to there)").arg(sum.stopReason));

@@ -188,7 +188,7 @@ Result<LogRow> DataLogger::step()
         ++m_summary.samples;
         row.servos.push_back(s);
     }
-    for (const sim::FlexSample &f : t.takeFlexSamples()) {
+    for (const sim::FlexSample &f : m_flexSource ? m_flexSource() : t.takeFlexSamples()) {
         m_lastFlex = f;
         m_hasLastFlex = true;
     }

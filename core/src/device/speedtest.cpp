@@ -169,7 +169,7 @@ Result<SpeedTestResult> runSpeedTest(BusController &bus, const SpeedTestOptions 
             } else {
                 ++result.lostSamples;
             }
-            for (const sim::FlexSample &f : t.takeFlexSamples()) {
+            for (const sim::FlexSample &f : o.flexSource ? o.flexSource() : t.takeFlexSamples()) {
                 rec.flex.t.push_back(f.time);
                 rec.flex.v.push_back(f.mv[motorIndex]);
             }

@@ -73,12 +73,12 @@ Result<QByteArray> QIODeviceTransport::read(double timeout)
     QByteArray out = m_device->readAll();
     if (!out.isEmpty())
         return out;
+    // A serial port only pulls bytes from the OS inside the event loop or waitForReadyRead(),
+    // so even read(0) has to ask it once (a zero wait polls without blocking).
     const double deadline = now() + std::max(0.0, timeout);
     for (;;) {
         const double left = deadline - now();
-        if (left <= 0)
-            break;
-        const int ms = std::max(1, int(std::ceil(left * 1000)));
+        const int ms = left > 0 ? std::max(1, int(std::ceil(left * 1000))) : 0;
         if (m_device->waitForReadyRead(ms)) {
             out = m_device->readAll();
             if (!out.isEmpty())
@@ -87,6 +87,8 @@ Result<QByteArray> QIODeviceTransport::read(double timeout)
                    port && port->error() != QSerialPort::NoError && port->error() != QSerialPort::TimeoutError) {
             return Error{QCoreApplication::translate("dextra", "%1: %2").arg(m_description, port->errorString())};
         }
+        if (deadline - now() <= 0)
+            break;
     }
     return QByteArray();
 }

@@ -84,6 +84,9 @@ public:
 
     /// Design and calibrations go into the CSV header (optional).
     void setDesign(const DesignDocument &doc) { m_doc = doc; }
+    /// Where flex samples come from (e.g. a FlexSerialInput); default: the bus transport's
+    /// own stream (the simulator's flex sensors).
+    void setFlexSource(std::function<std::vector<sim::FlexSample>()> source) { m_flexSource = std::move(source); }
     /// Opens the CSV (truncating) and writes the header. Without it, rows are only returned.
     Status openCsv(const QString &path);
 
@@ -107,6 +110,7 @@ private:
     BusController &m_bus;
     LogOptions m_options;
     std::optional<DesignDocument> m_doc;
+    std::function<std::vector<sim::FlexSample>()> m_flexSource;
     QFile m_file;
     QByteArray m_pending;
     double m_start = -1;

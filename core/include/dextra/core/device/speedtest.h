@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dextra/core/device/buscontroller.h"
+#include "dextra/core/device/simhand.h"
 #include "dextra/core/result.h"
 
 #include <QString>
@@ -45,6 +46,8 @@ struct SpeedTestOptions
     double rampSteps = 12;   ///< displacement range used for the √d fit
     int speed = 0;           ///< goal speed register (0 = maximum)
     int acceleration = 0;    ///< register 41 (0 = the servo's maximum)
+    /// Flex samples on the bus clock (e.g. a FlexSerialInput); default: the bus transport's.
+    std::function<std::vector<sim::FlexSample>()> flexSource;
 };
 
 struct TrialTimings
