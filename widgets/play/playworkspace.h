@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "dextra/core/designfile.h"
+#include "dextra/core/play/playsession.h"
+
+#include <QWidget>
+
+#include <memory>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QGroupBox;
+class QLabel;
+class QLineEdit;
+class QListWidget;
+class QPushButton;
+class QSpinBox;
+class QTimer;
+
+namespace dextra {
+
+namespace play {
+class KeyPredictionInput;
+class ReplayPredictionInput;
+class UdpPredictionInput;
+} // namespace play
+
+class LatencyHistogram;
+class SymbolDisplay;
+
+/**
+ * The Play workspace (issue #6): rock-paper-scissors against the hand.
+ *
+ * Big live displays of the human's detected symbol, the vote window and the hand's answer;
+ * policy, window, majority rule, hold-off and confidence controls; score, history, the
+ * latency histogram and the input counters (malformed and unknown messages are counted and
+ * shown, never acted on). Inputs: the keyboard (R/P/S, always on while the workspace has
+ * focus), UDP (message format in dextra/core/play/message.h) and replay of a prediction log.
+ * Outputs: the simulated hand (default), the servo bus on a serial port, or the published
+ * gesture firmware on its serial port — the same PlaySession drives all three.
+ *
+ * Exhibition mode: the window goes full screen, the controls hide, the symbols grow; the
+ * session reconnects on its own after a disconnect (the hand comes back torque-off), and an
+ * idle animation plays after the idle timeout. Esc leaves it.
+ *
+ * Self-contained: it owns its session, inputs and output and needs nothing but an optional
+ * design (setDesign) for the servo positions. Lives in the GUI thread; the bus transactions
+ * of a throw are short and synchronous (see PlaySession).
+ */
+class PlayWorkspace : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit PlayWorkspace(QWidget *parent = nullptr);
+    ~PlayWorkspace() override;
+
+    /// The design whose stroke and motor calibrations place the servos (bus and simulator);
+    /// applied at the next connect. Default: the built hand (Table III, default calibrations).
+    void setDesign(const DesignDocument &doc);
+
+    /// Connects the output chosen in the panel (simulated hand, bus port, gesture port).
+    void connectOutput();
+    /// Uses `output` instead (tests; a caller with its own transport).
+    void connectOutput(std::unique_ptr<play::HandOutput> output);
+    void disconnectOutput();
+
+    /// Listens for UDP predictions on `port` (0 picks a free one: udpPort()).
+    Status listenUdp(quint16 port);
+    void stopUdp();
+    quint16 udpPort() const;
+    Status startReplay(const QString &path, double speed = 1.0);
+
+    void setExhibitionMode(bool on);
+    bool exhibitionMode() const { return m_exhibition; }
+    /// Seconds without predictions before the idle animation starts (> 0).
+    void setIdleTimeout(double seconds);
+    bool idleAnimating() const;
+
+    play::PlaySession &session() { return *m_session; }
+    play::KeyPredictionInput &keys() { return *m_keys; }
+    /// The big displays (tests, screenshots).
+    const SymbolDisplay &humanDisplay() const { return *m_human; }
+    const SymbolDisplay &handDisplay() const { return *m_hand; }
+    QString scoreText() const;
+    QString stateText() const;
+    QString countersText() const;
+
+Q_SIGNALS:
+    /// The lead's main window may hide its own chrome (menus, tabs) in exhibition mode.
+    void exhibitionModeChanged(bool on);
+    void statusMessage(const QString &text);
+
+protected:
+    void keyPressEvent(QKeyEvent *event) override;
+
+private:
+    QWidget *buildControls();
+    void applyGameOptions();
+    void refresh();
+    void scheduleRefresh();
+    void onThrow(const play::Throw &t);
+    void onLatency(const play::ThrowLatency &l);
+    void onState(play::OutputState s, const QString &message);
+    void onPrediction(const play::Prediction &p);
+    void idleTick();
+    void applyExhibitionLook();
+
+    std::unique_ptr<play::PlaySession> m_session;
+    play::KeyPredictionInput *m_keys;
+    play::UdpPredictionInput *m_udp = nullptr;
+    play::ReplayPredictionInput *m_replay = nullptr;
+    DesignDocument m_design;
+    bool m_exhibition = false;
+    double m_idleTimeout = 30;
+
+    SymbolDisplay *m_human;
+    SymbolDisplay *m_vote;
+    SymbolDisplay *m_hand;
+    QLabel *m_windowStrip;
+    QLabel *m_score;
+    QLabel *m_state;
+    QLabel *m_counters;
+    QLabel *m_latencyText;
+    QListWidget *m_history;
+    LatencyHistogram *m_histogram;
+    QWidget *m_controls;
+    QWidget *m_details;
+    QComboBox *m_policy;
+    QSpinBox *m_window;
+    QComboBox *m_rule;
+    QSpinBox *m_holdOff;
+    QDoubleSpinBox *m_beatProbability;
+    QDoubleSpinBox *m_minConfidence;
+    QSpinBox *m_udpPort;
+    QPushButton *m_udpListen;
+    QComboBox *m_outputKind;
+    QLineEdit *m_port;
+    QPushButton *m_connect;
+    QSpinBox *m_idleSeconds;
+    QTimer *m_refreshTimer;
+    QTimer *m_idleTimer;
+    QTimer *m_animationTimer;
+    int m_animationStep = 0;
+};
+
+} // namespace dextra
