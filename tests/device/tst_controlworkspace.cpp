@@ -2,6 +2,7 @@
 // The Control workspace against the simulated hand (real time, bus in its own thread).
 #include "control/controlworkspace.h"
 #include "control/servopanel.h"
+#include "control/speedtestpanel.h"
 
 #include "dextra/core/device/simhand.h"
 
@@ -10,6 +11,8 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSpinBox>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -130,4 +133,33 @@ TEST(ControlWorkspace, RecordsACsvWithCommandMarkers)
     EXPECT_TRUE(all.contains("goal 1 2465; goal 2 1672"));
     EXPECT_TRUE(all.contains("id1_voltage"));
     EXPECT_TRUE(all.endsWith('\n'));
+}
+
+TEST(ControlWorkspace, SpeedTestTabRunsAndExports)
+{
+    ControlWorkspace w;
+    w.show();
+    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
+    w.connectToHand(QStringLiteral("sim"));
+    ASSERT_TRUE(connection.wait(3000));
+    ASSERT_TRUE(waitFor([&] { return shownPosition(w, 0) > 0; }));
+    SpeedTestPanel *panel = w.speedTestPanel();
+    panel->findChild<QSpinBox *>()->setValue(1);
+    QPushButton *run = panel->findChild<QPushButton *>(QStringLiteral("runSpeedTest"));
+    ASSERT_TRUE(run->isEnabled());
+    run->click();
+    ASSERT_TRUE(waitFor([&] { return !panel->result().trials.empty(); }, 10000));
+    const SpeedTestResult &r = panel->result();
+    if (const QByteArray shot = qgetenv("DEXTRA_SCREENSHOT"); !shot.isEmpty()) {
+        w.findChild<QTabWidget *>()->setCurrentWidget(panel);
+        QTest::qWait(100);
+        w.grab().save(QString::fromLocal8Bit(shot));
+    }
+    EXPECT_TRUE(r.hasFlex);
+    EXPECT_NEAR(r.latency.mean, 0.018, 0.003); // real time: a loaded machine adds jitter
+    EXPECT_NEAR(r.flexion.mean, 0.054, 0.006);
+    const QByteArray text = SpeedTestPanel::resultCsv(r);
+    EXPECT_TRUE(text.contains("trial,latency_ms"));
+    EXPECT_TRUE(text.contains("\nmean,"));
+    EXPECT_FALSE(text.contains("nan"));
 }

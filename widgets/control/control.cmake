@@ -5,4 +5,6 @@ target_sources(dextra_widgets PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/controlworkspace.cpp
     ${CMAKE_CURRENT_LIST_DIR}/servopanel.h
     ${CMAKE_CURRENT_LIST_DIR}/servopanel.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/speedtestpanel.h
+    ${CMAKE_CURRENT_LIST_DIR}/speedtestpanel.cpp
 )

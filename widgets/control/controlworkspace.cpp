@@ -2,6 +2,7 @@
 #include "control/controlworkspace.h"
 
 #include "control/servopanel.h"
+#include "control/speedtestpanel.h"
 #include "plotwidget.h"
 
 #include "dextra/core/device/busworker.h"
@@ -21,6 +22,7 @@
 #include <QSettings>
 #include <QShortcut>
 #include <QSpinBox>
+#include <QTabWidget>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -68,6 +70,16 @@ ControlWorkspace::ControlWorkspace(QWidget *parent)
         m_resume->setEnabled(m_connected);
         if (!confirmed)
             m_status->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold;"));
+    });
+    connect(w, &BusWorker::speedTestProgress, this, [this](int done, int total) { m_speedTest->setProgress(done, total); });
+    connect(w, &BusWorker::speedTestDone, this, [this](const SpeedTestResult &r) {
+        m_speedTest->showResult(r);
+        m_speedTest->setLinkUp(true);
+        restartPolling({});
+    });
+    connect(w, &BusWorker::commandFailed, this, [this](const QString &) {
+        if (m_connected && !m_ids.isEmpty())
+            m_speedTest->setLinkUp(true);
     });
     connect(w, &BusWorker::pollingChanged, this, [this](bool running) {
         m_record->setText(running && m_recording ? tr("Stop recording") : tr("Record CSV…"));
@@ -214,7 +226,18 @@ void ControlWorkspace::buildUi()
     layout->addLayout(top);
     layout->addLayout(panels);
     layout->addLayout(motion);
-    layout->addWidget(m_plot, 1);
+    m_speedTest = new SpeedTestPanel;
+    connect(m_speedTest, &SpeedTestPanel::message, this, &ControlWorkspace::say);
+    connect(m_speedTest, &SpeedTestPanel::runRequested, this, [this](int id, int trials) {
+        say(tr("Speed test running on servo %1 (%n trial(s)); Esc stops it.", nullptr, trials).arg(id));
+        m_speedTest->setLinkUp(false);
+        BusWorker *w = m_bus->worker();
+        QMetaObject::invokeMethod(w, [w, id, trials] { w->runSpeedTest(id, trials); }, Qt::QueuedConnection);
+    });
+    auto *tabs = new QTabWidget;
+    tabs->addTab(m_plot, tr("Live"));
+    tabs->addTab(m_speedTest, tr("Speed test"));
+    layout->addWidget(tabs, 1);
     layout->addLayout(logRow);
     layout->addWidget(m_status);
 
@@ -321,6 +344,7 @@ void ControlWorkspace::onDisconnected(const QString &reason)
         b->setEnabled(false);
     for (ServoPanel *p : m_panels)
         p->setLinkUp(false);
+    m_speedTest->setLinkUp(false);
     if (!reason.isEmpty())
         say(reason);
     if (was)
@@ -343,6 +367,7 @@ void ControlWorkspace::onServosFound(const QList<ServoInfo> &servos)
     }
     for (QPushButton *b : m_gestures)
         b->setEnabled(any);
+    m_speedTest->setLinkUp(any);
     m_record->setEnabled(!m_ids.isEmpty());
     if (servos.isEmpty()) {
         say(tr("No servo answered on IDs 0–20. Check power, wiring and baud rate."));

@@ -23,6 +23,7 @@ namespace dextra {
 class BusThread;
 class PlotWidget;
 class ServoPanel;
+class SpeedTestPanel;
 struct BusCounters;
 struct ServoInfo;
 
@@ -53,6 +54,7 @@ public:
     /// Where "Record…" writes (default: a file dialog); empty = cancelled. For tests.
     void setRecordPathProvider(std::function<QString()> provider) { m_recordPath = std::move(provider); }
     ServoPanel *servoPanel(int motor) const;
+    SpeedTestPanel *speedTestPanel() const { return m_speedTest; }
     /// Plot points (time s, position steps) of a motor, for tests.
     QList<QPointF> plotData(int motor) const;
 
@@ -109,6 +111,7 @@ private:
     QLabel *m_counters;
     QList<QPushButton *> m_gestures;
     PlotWidget *m_plot;
+    SpeedTestPanel *m_speedTest;
     int m_series[2] = {0, 0};
     int m_markerSeries = 0;
     QTimer *m_plotTimer;

@@ -18,6 +18,7 @@ BusWorker::BusWorker(QObject *parent)
     qRegisterMetaType<dextra::LogRow>();
     qRegisterMetaType<dextra::BusCounters>();
     qRegisterMetaType<dextra::MotorCalibration>();
+    qRegisterMetaType<dextra::SpeedTestResult>();
     qRegisterMetaType<QList<dextra::ServoInfo>>();
     qRegisterMetaType<QList<dextra::LogRow>>();
     qRegisterMetaType<QList<dextra::MotorCalibration>>();
@@ -274,6 +275,27 @@ void BusWorker::calibrateMidpoint(int id)
     if (Status s = m_bus->calibrateMidpoint(id); !s)
         return Q_EMIT commandFailed(s.errorString());
     Q_EMIT info(tr("Servo %1: the present position is now 2048.").arg(id));
+}
+
+void BusWorker::runSpeedTest(int id, int trials)
+{
+    if (!ready())
+        return;
+    stopPolling();
+    m_abort = false;
+    SpeedTestOptions o;
+    o.id = id;
+    o.trials = trials;
+    auto r = dextra::runSpeedTest(*m_bus, o, &m_abort, [this, trials](int done) {
+        Q_EMIT speedTestProgress(done, trials);
+    });
+    if (!r) {
+        Q_EMIT commandFailed(tr("Speed test: %1").arg(r.errorString()));
+        if (m_bus && m_bus->linkLost())
+            linkFailed(r.errorString());
+        return;
+    }
+    Q_EMIT speedTestDone(*r);
 }
 
 BusThread::BusThread(QObject *parent)

@@ -3,6 +3,7 @@
 
 #include "dextra/core/device/buscontroller.h"
 #include "dextra/core/device/datalogger.h"
+#include "dextra/core/device/speedtest.h"
 #include "dextra/core/servo.h"
 
 #include <QList>
@@ -57,8 +58,12 @@ public Q_SLOTS:
     void writeRegister(int id, int address, int value);
     void changeId(int oldId, int newId);
     void calibrateMidpoint(int id);
+    /// The Fig. 9 speed test (polling pauses meanwhile); an emergency stop cancels it.
+    void runSpeedTest(int id, int trials);
 
 Q_SIGNALS:
+    void speedTestProgress(int trialsDone, int trials);
+    void speedTestDone(const dextra::SpeedTestResult &result);
     void connected(const QString &description);
     void disconnected(const QString &reason);
     void servosFound(const QList<dextra::ServoInfo> &servos);
@@ -108,3 +113,4 @@ Q_DECLARE_METATYPE(dextra::ServoInfo)
 Q_DECLARE_METATYPE(dextra::LogRow)
 Q_DECLARE_METATYPE(dextra::BusCounters)
 Q_DECLARE_METATYPE(dextra::MotorCalibration)
+Q_DECLARE_METATYPE(dextra::SpeedTestResult)

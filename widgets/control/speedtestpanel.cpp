@@ -1,0 +1,195 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "control/speedtestpanel.h"
+
+#include "plotwidget.h"
+
+#include "dextra/core/designfile.h"
+
+#include <QComboBox>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+namespace dextra {
+
+SpeedTestPanel::SpeedTestPanel(QWidget *parent)
+    : QWidget(parent)
+    , m_motor(new QComboBox)
+    , m_trials(new QSpinBox)
+    , m_run(new QPushButton(tr("Run speed test")))
+    , m_csv(new QPushButton(tr("Export CSV…")))
+    , m_png(new QPushButton(tr("Export PNG…")))
+    , m_progress(new QProgressBar)
+    , m_plot(new PlotWidget)
+    , m_table(new QTableWidget(0, 3))
+{
+    setObjectName(QStringLiteral("speedTestPanel"));
+    m_motor->addItem(tr("Motor 1 (ID 1)"), 1);
+    m_motor->addItem(tr("Motor 2 (ID 2)"), 2);
+    m_trials->setRange(1, 200);
+    m_trials->setValue(20);
+    m_trials->setSuffix(tr(" trials"));
+    m_run->setObjectName(QStringLiteral("runSpeedTest"));
+    m_run->setToolTip(tr("Flexion then extension, N times, between the motor's extension and flexion goals. "
+                         "Esc stops it."));
+    connect(m_run, &QPushButton::clicked, this, [this] {
+        m_progress->setValue(0);
+        m_progress->setMaximum(m_trials->value());
+        Q_EMIT runRequested(m_motor->currentData().toInt(), m_trials->value());
+    });
+    connect(m_csv, &QPushButton::clicked, this, &SpeedTestPanel::exportCsv);
+    connect(m_png, &QPushButton::clicked, this, &SpeedTestPanel::exportPng);
+    m_csv->setEnabled(false);
+    m_png->setEnabled(false);
+
+    m_plot->setTitle(tr("Normalised flex signal, mean ± std over the trials (Fig. 9)"));
+    m_plot->setAxisTitles(tr("time since the command (ms)"), tr("flexion (0–1)"));
+    m_series[0] = m_plot->addSeries(tr("Flexion"), QColor(0x1565c0), PlotWidget::Style::Bold);
+    m_series[1] = m_plot->addSeries(tr("± std"), QColor(0x90caf9), PlotWidget::Style::Thin);
+    m_series[2] = m_plot->addSeries(QString(), QColor(0x90caf9), PlotWidget::Style::Thin, false);
+    m_series[3] = m_plot->addSeries(tr("Extension"), QColor(0xef6c00), PlotWidget::Style::Bold);
+    m_series[4] = m_plot->addSeries(tr("± std"), QColor(0xffcc80), PlotWidget::Style::Thin);
+    m_series[5] = m_plot->addSeries(QString(), QColor(0xffcc80), PlotWidget::Style::Thin, false);
+
+    m_table->setHorizontalHeaderLabels({tr("Quantity"), tr("Mean (ms)"), tr("Std (ms)")});
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_table->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    m_table->verticalHeader()->setVisible(false);
+    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_table->setMinimumWidth(380);
+    m_table->setMaximumWidth(460);
+
+    auto *controls = new QHBoxLayout;
+    controls->addWidget(m_motor);
+    controls->addWidget(m_trials);
+    controls->addWidget(m_run);
+    controls->addWidget(m_progress, 1);
+    controls->addWidget(m_csv);
+    controls->addWidget(m_png);
+    auto *body = new QHBoxLayout;
+    body->addWidget(m_plot, 1);
+    body->addWidget(m_table);
+    auto *layout = new QVBoxLayout(this);
+    layout->addLayout(controls);
+    layout->addLayout(body, 1);
+    layout->addWidget(new QLabel(tr("Thresholds: flexion from 5 % to 95 % of the flex signal, extension from 95 % to 5 %; "
+                                    "latency from the encoder (√d extrapolation of the first motion).")));
+    setLinkUp(false);
+}
+
+void SpeedTestPanel::setLinkUp(bool up)
+{
+    m_run->setEnabled(up);
+}
+
+void SpeedTestPanel::setProgress(int done, int total)
+{
+    m_progress->setMaximum(total);
+    m_progress->setValue(done);
+}
+
+void SpeedTestPanel::showResult(const SpeedTestResult &r)
+{
+    m_result = r;
+    m_haveResult = true;
+    m_csv->setEnabled(true);
+    m_png->setEnabled(true);
+    const auto band = [this, &r](const std::vector<MeanStd> &b, int first) {
+        QList<QPointF> mean, lo, hi;
+        for (std::size_t i = 0; i < b.size() && i < r.bandTime.size(); ++i) {
+            const double t = r.bandTime[i] * 1000;
+            mean.append({t, b[i].mean});
+            lo.append({t, b[i].mean - b[i].std});
+            hi.append({t, b[i].mean + b[i].std});
+        }
+        m_plot->setSeriesData(m_series[first], mean);
+        m_plot->setSeriesData(m_series[first + 1], lo);
+        m_plot->setSeriesData(m_series[first + 2], hi);
+    };
+    band(r.flexionBand, 0);
+    band(r.extensionBand, 3);
+    m_plot->fitRanges();
+    const struct { QString name; MeanStd value; bool flex; } rows[] = {
+        {tr("Response latency"), r.latency, false},
+        {tr("Extension latency"), r.extensionLatency, false},
+        {tr("Flexion (limit to limit)"), r.flexion, true},
+        {tr("Extension (limit to limit)"), r.extension, true},
+        {tr("Backlash latency"), r.backlash, true},
+        {tr("Motor travel, flexion"), r.motorFlexion, false},
+        {tr("Motor travel, extension"), r.motorExtension, false},
+    };
+    m_table->setRowCount(0);
+    for (const auto &row : rows) {
+        if (row.flex && !r.hasFlex)
+            continue;
+        const int i = m_table->rowCount();
+        m_table->insertRow(i);
+        m_table->setItem(i, 0, new QTableWidgetItem(row.name));
+        m_table->setItem(i, 1, new QTableWidgetItem(QString::number(row.value.mean * 1000, 'f', 1)));
+        m_table->setItem(i, 2, new QTableWidgetItem(QString::number(row.value.std * 1000, 'f', 1)));
+    }
+    Q_EMIT message(r.hasFlex ? tr("Speed test done: latency %1 ms, flexion %2 ms, extension %3 ms.")
+                                   .arg(r.latency.mean * 1000, 0, 'f', 1)
+                                   .arg(r.flexion.mean * 1000, 0, 'f', 1)
+                                   .arg(r.extension.mean * 1000, 0, 'f', 1)
+                             : tr("Speed test done (no flex sensor): latency %1 ms.").arg(r.latency.mean * 1000, 0, 'f', 1));
+}
+
+QByteArray SpeedTestPanel::resultCsv(const SpeedTestResult &r)
+{
+    const auto ms = [](double s) { return QByteArray::number(s * 1000, 'f', 3); };
+    QByteArray out = "# dextra speed test (Fig. 9); times in ms; thresholds 5 % / 95 % of the flex signal\n";
+    out += "trial,latency_ms,extension_latency_ms,flexion_ms,extension_ms,backlash_ms,motor_flexion_ms,motor_extension_ms\n";
+    for (std::size_t i = 0; i < r.trials.size(); ++i) {
+        const TrialTimings &t = r.trials[i];
+        out += QByteArray::number(qulonglong(i + 1)) + ',' + ms(t.latency) + ',' + ms(t.extensionLatency) + ','
+               + (t.hasFlex ? ms(t.flexion) + ',' + ms(t.extension) + ',' + ms(t.backlash) : QByteArray(",,")) + ','
+               + ms(t.motorFlexion) + ',' + ms(t.motorExtension) + '\n';
+    }
+    const auto stat = [&](const char *name, double (MeanStd::*field)) {
+        QByteArray line = name;
+        line += ',' + ms(r.latency.*field) + ',' + ms(r.extensionLatency.*field) + ',';
+        line += r.hasFlex ? ms(r.flexion.*field) + ',' + ms(r.extension.*field) + ',' + ms(r.backlash.*field) : QByteArray(",,");
+        line += ',' + ms(r.motorFlexion.*field) + ',' + ms(r.motorExtension.*field) + '\n';
+        return line;
+    };
+    out += stat("mean", &MeanStd::mean);
+    out += stat("std", &MeanStd::std);
+    out += "\ntime_ms,flexion_mean,flexion_std,extension_mean,extension_std\n";
+    for (std::size_t i = 0; i < r.bandTime.size() && i < r.flexionBand.size() && i < r.extensionBand.size(); ++i)
+        out += ms(r.bandTime[i]) + ',' + QByteArray::number(r.flexionBand[i].mean, 'f', 5) + ','
+               + QByteArray::number(r.flexionBand[i].std, 'f', 5) + ',' + QByteArray::number(r.extensionBand[i].mean, 'f', 5)
+               + ',' + QByteArray::number(r.extensionBand[i].std, 'f', 5) + '\n';
+    return out;
+}
+
+void SpeedTestPanel::exportCsv()
+{
+    if (!m_haveResult)
+        return;
+    const QString filter = tr("CSV files (*.csv)");
+    const QString path = m_path ? m_path(filter) : QFileDialog::getSaveFileName(this, tr("Export speed test"), QString(), filter);
+    if (path.isEmpty())
+        return;
+    const Status s = writeFileAtomically(path, resultCsv(m_result));
+    Q_EMIT message(s ? tr("Saved %1.").arg(path) : s.errorString());
+}
+
+void SpeedTestPanel::exportPng()
+{
+    if (!m_haveResult)
+        return;
+    const QString filter = tr("PNG images (*.png)");
+    const QString path = m_path ? m_path(filter) : QFileDialog::getSaveFileName(this, tr("Export speed-test plot"), QString(), filter);
+    if (path.isEmpty())
+        return;
+    Q_EMIT message(m_plot->savePng(path) ? tr("Saved %1.").arg(path) : tr("Could not write %1.").arg(path));
+}
+
+} // namespace dextra
