@@ -18,5 +18,6 @@ target_sources(dextra_core PRIVATE
     ${_dextra_play}/replayinput.h ${_dextra_play_src}/replayinput.cpp
     ${_dextra_play}/handoutput.h ${_dextra_play_src}/handoutput.cpp
     ${_dextra_play}/playsession.h ${_dextra_play_src}/playsession.cpp
+    ${_dextra_play}/predictionrecorder.h ${_dextra_play_src}/predictionrecorder.cpp
 )
 target_link_libraries(dextra_core PUBLIC Qt6::Network Qt6::SerialPort)

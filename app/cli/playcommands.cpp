@@ -7,6 +7,7 @@
 #include "dextra/core/device/transport.h"
 #include "dextra/core/play/keyinput.h"
 #include "dextra/core/play/playsession.h"
+#include "dextra/core/play/predictionrecorder.h"
 #include "dextra/core/play/replayinput.h"
 #include "dextra/core/play/udpinput.h"
 
@@ -75,6 +76,7 @@ int runPlay(const QStringList &args)
     p.addOption({QStringLiteral("theta0"), QStringLiteral("Start angle θ_A0 of the stroke (rad; default: the design's optimum)."), QStringLiteral("RAD")});
     p.addOption({QStringLiteral("duration"), QStringLiteral("Seconds to run (default: until the input ends or a signal)."), QStringLiteral("S")});
     p.addOption({QStringLiteral("log"), QStringLiteral("Latency CSV, one line per throw, flushed as it goes."), QStringLiteral("FILE.csv")});
+    p.addOption({QStringLiteral("record"), QStringLiteral("Write every valid prediction to a replay log (for --input replay:FILE later)."), QStringLiteral("FILE")});
     p.addOption({QStringLiteral("policy"), QStringLiteral("beat, tie, tie-or-beat (default) or random."), QStringLiteral("P")});
     p.addOption({QStringLiteral("beat-probability"), QStringLiteral("tie-or-beat: probability of beating (default 0.5)."), QStringLiteral("X")});
     p.addOption({QStringLiteral("window"), QStringLiteral("Vote window length (default 5)."), QStringLiteral("N")});
@@ -224,6 +226,19 @@ int runPlay(const QStringList &args)
         if (Status s = session.openLatencyLog(p.value(QStringLiteral("log")), comments); !s)
             return fail(ExitInvalid, s.errorString());
     }
+    PredictionRecorder recorder;
+    if (p.isSet(QStringLiteral("record"))) {
+        if (Status s = recorder.open(p.value(QStringLiteral("record"))); !s)
+            return fail(ExitInvalid, s.errorString());
+        QObject::connect(&session, &PlaySession::predictionAccepted, [&recorder](const Prediction &pr) {
+            if (!recorder.isOpen())
+                return;
+            if (Status s = recorder.record(pr); !s) {
+                std::fprintf(stderr, "dextra-cli: %s\n", s.errorString().toLocal8Bit().constData());
+                recorder.close();
+            }
+        });
+    }
     QObject::connect(&session, &PlaySession::errorOccurred, [](const QString &m) {
         std::fprintf(stderr, "dextra-cli: %s\n", m.toLocal8Bit().constData());
     });
@@ -349,6 +364,8 @@ int runPlay(const QStringList &args)
                                    {QStringLiteral("over_flex"), number(positions->overFlex)},
                                    {QStringLiteral("motors"), motors}});
     }
+    if (p.isSet(QStringLiteral("record")))
+        summary.insert(QStringLiteral("recorded"), number(double(recorder.lines())));
     if (p.isSet(QStringLiteral("log")))
         summary.insert(QStringLiteral("log"), p.value(QStringLiteral("log")));
     printJson(summary);

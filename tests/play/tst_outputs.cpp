@@ -138,6 +138,26 @@ TEST(BusHandOutput, ShowsEverySymbolOnTheSimulator)
     EXPECT_FALSE(sim->simulator()->servo(1).torqueOn());
 }
 
+TEST(BusHandOutput, TheSamePoseAgainIsNoMotionNotAnEndlessWait)
+{
+    // Regression: scissors after scissors (a tie after a beat with the same answer) leaves
+    // motor 2 stalled on the palm, short of its goal, and nothing moves; the throw used to
+    // wait for the 1 s timeout and be superseded instead of being reported.
+    SimTransport *sim = nullptr;
+    auto out = simOutput(&sim);
+    ASSERT_TRUE(out->open());
+    ASSERT_TRUE(out->show(Symbol::Scissors));
+    const auto first = waitArrival(*out);
+    ASSERT_TRUE(first);
+    EXPECT_FALSE(first->noMotion);
+    ASSERT_TRUE(out->show(Symbol::Scissors));
+    const auto again = waitArrival(*out);
+    ASSERT_TRUE(again);
+    EXPECT_TRUE(again->noMotion);
+    EXPECT_FALSE(again->timedOut);
+    EXPECT_LT(again->time - out->lastCommandTime(), 0.2);
+}
+
 TEST(BusHandOutput, AGoalOutsideTheLimitsNeverReachesTheBus)
 {
     // Positions made by hand that bypass handPositionsFor(): the bus controller refuses them.

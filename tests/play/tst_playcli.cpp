@@ -155,6 +155,24 @@ TEST(PlayCli, KeysOnStdinPlayUntilEndOfInput)
     EXPECT_EQ(o.value(QStringLiteral("predictions")).toObject().value(QStringLiteral("unknown_symbol")).toInt(), 1);
 }
 
+TEST(PlayCli, RecordedPredictionsReplayToTheSameGame)
+{
+    QTemporaryDir dir;
+    const QString rec = dir.filePath(QStringLiteral("rec.log"));
+    const CliRun first = runCli({QStringLiteral("--input"), QStringLiteral("keys"), QStringLiteral("--output"), QStringLiteral("sim"),
+                                 QStringLiteral("--hold-off"), QStringLiteral("0"), QStringLiteral("--policy"), QStringLiteral("beat"),
+                                 QStringLiteral("--record"), rec},
+                                QByteArray("rps"));
+    ASSERT_EQ(first.exitCode, 0) << first.err.toStdString();
+    EXPECT_EQ(first.json().value(QStringLiteral("recorded")).toInt(), 15);
+    const CliRun again = runCli({QStringLiteral("--input"), QStringLiteral("replay:") + rec, QStringLiteral("--output"),
+                                 QStringLiteral("sim"), QStringLiteral("--hold-off"), QStringLiteral("0"),
+                                 QStringLiteral("--policy"), QStringLiteral("beat"), QStringLiteral("--replay-speed"), QStringLiteral("0")});
+    ASSERT_EQ(again.exitCode, 0) << again.err.toStdString();
+    EXPECT_EQ(again.json().value(QStringLiteral("throws")).toInt(), 3);
+    EXPECT_EQ(again.json().value(QStringLiteral("predictions")).toObject().value(QStringLiteral("malformed")).toInt(), 0);
+}
+
 TEST(PlayCli, GestureFirmwareGetsExactlyItsBytesOnAPty)
 {
     int master = -1, slave = -1;

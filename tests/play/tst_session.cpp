@@ -149,7 +149,7 @@ TEST(PlaySession, ReplayThroughTheWholeLoopWritesTheCsv)
         ++rows;
         EXPECT_FALSE(lines.at(i).contains("nan")) << lines.at(i).toStdString();
         const QList<QByteArray> f2 = lines.at(i).split(',');
-        ASSERT_EQ(f2.size(), 16) << lines.at(i).toStdString();
+        ASSERT_EQ(f2.size(), 17) << lines.at(i).toStdString();
         EXPECT_EQ(f2.at(7), "1");                  // sent
         EXPECT_FALSE(f2.at(9).isEmpty());          // to_arrival_ms
         EXPECT_GT(f2.at(9).toDouble(), 18.0);

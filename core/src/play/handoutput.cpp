@@ -264,6 +264,14 @@ Result<std::optional<Arrival>> BusHandOutput::poll()
         m_inFlight = false;
         return std::optional<Arrival>(Arrival{t, false, false});
     }
+    if (!m_moved && t - m_commandTime >= m_options.noMotionTime) {
+        // Nothing moved well past the response latency: the hand already showed this pose
+        // (e.g. a tie after a beat with the same answer), stopped short on the palm.
+        m_inFlight = false;
+        Arrival a{t, false, false};
+        a.noMotion = true;
+        return std::optional<Arrival>(a);
+    }
     if (m_moved && t - m_lastMove >= m_options.stallTime) {
         m_inFlight = false;
         return std::optional<Arrival>(Arrival{m_lastMove, true, false});

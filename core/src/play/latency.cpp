@@ -73,7 +73,7 @@ std::vector<int> histogram(const std::vector<double> &samples, double binWidth, 
 QByteArray latencyCsvHeader()
 {
     return "throw,human,hand,outcome,confidence,sender_t_ms,received_s,sent,to_command_ms,"
-           "to_arrival_ms,total_ms,stalled,superseded,timed_out,output,error\n";
+           "to_arrival_ms,total_ms,stalled,superseded,timed_out,no_motion,output,error\n";
 }
 
 namespace {
@@ -107,7 +107,7 @@ QByteArray latencyCsvRow(const ThrowLatency &l)
     row += (l.sent ? ms(l.toCommand) : QByteArray()) + ',';
     row += ms(l.toArrival) + ',' + ms(l.total()) + ',';
     row += QByteArray(l.stalled ? "1" : "0") + ',' + QByteArray(l.superseded ? "1" : "0") + ','
-        + QByteArray(l.timedOut ? "1" : "0") + ',';
+        + QByteArray(l.timedOut ? "1" : "0") + ',' + QByteArray(l.noMotion ? "1" : "0") + ',';
     row += l.output.toUtf8() + ',' + (l.error.isEmpty() ? QByteArray() : csvText(l.error)) + '\n';
     return row;
 }

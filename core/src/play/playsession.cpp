@@ -252,7 +252,8 @@ void PlaySession::pollOutput()
     m_pollTimer->stop();
     l.timedOut = a.timedOut;
     l.stalled = a.stalled;
-    if (!a.timedOut)
+    l.noMotion = a.noMotion;
+    if (!a.timedOut && !a.noMotion)
         l.toArrival = std::max(0.0, a.time - m_output->lastCommandTime());
     record(l);
 }

@@ -58,6 +58,7 @@ struct Arrival
     double time = 0;
     bool stalled = false;  ///< stopped moving short of the goal (finger on the palm)
     bool timedOut = false; ///< neither within the arrival timeout
+    bool noMotion = false; ///< the motors never moved: the pose was already held (same symbol)
 };
 
 /**
@@ -99,6 +100,7 @@ struct BusOutputOptions
     int arrivalTolerance = 3;      ///< steps
     double stallTime = 0.03;       ///< s without movement beyond the tolerance (after it began) = stalled;
                                    ///< the arrival is then the last movement
+    double noMotionTime = 0.1;     ///< s without any movement after the command = the pose was held
     double arrivalTimeout = 1.0;   ///< s
     BusOptions bus;
 };

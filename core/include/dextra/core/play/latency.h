@@ -24,7 +24,8 @@ namespace dextra::play {
  *   monotonic clock.
  * - toArrival: command → the encoders reached the target pose (or stalled on the palm), on
  *   the output's own clock: the wall clock for a serial bus, the simulator's clock for the
- *   simulated hand (its virtual clock in tests). Only outputs with encoders have it.
+ *   simulated hand (its virtual clock in tests). Only outputs with encoders have it, and
+ *   not when the pose was already held (noMotion).
  * - total = toCommand + toArrival.
  */
 struct ThrowLatency
@@ -42,6 +43,7 @@ struct ThrowLatency
     bool stalled = false;              ///< arrival = the motors stopped short (palm contact)
     bool superseded = false;           ///< a newer throw came before arrival
     bool timedOut = false;             ///< no arrival within the output's arrival timeout
+    bool noMotion = false;             ///< the pose was already held: nothing to measure
     QString output;                    ///< "sim", "bus", "gesture"
     QString error;                     ///< why it was not sent
 
