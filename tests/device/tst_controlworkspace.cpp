@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Control workspace against the simulated hand (real time, bus in its own thread).
 #include "control/controlworkspace.h"
+#include "control/controltablepanel.h"
 #include "control/servopanel.h"
 #include "control/speedtestpanel.h"
 
@@ -13,6 +14,7 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTabWidget>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -162,4 +164,41 @@ TEST(ControlWorkspace, SpeedTestTabRunsAndExports)
     EXPECT_TRUE(text.contains("trial,latency_ms"));
     EXPECT_TRUE(text.contains("\nmean,"));
     EXPECT_FALSE(text.contains("nan"));
+}
+
+TEST(ControlWorkspace, ControlTableReadsAndWritesEepromWithReadBack)
+{
+    ControlWorkspace w;
+    w.show();
+    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
+    QSignalSpy messages(&w, &ControlWorkspace::statusMessage);
+    w.connectToHand(QStringLiteral("sim"));
+    ASSERT_TRUE(connection.wait(3000));
+    ASSERT_TRUE(waitFor([&] { return shownPosition(w, 0) > 0; }));
+    ControlTablePanel *panel = w.controlTablePanel();
+    QTableWidget *table = panel->table();
+    const auto valueOf = [table](const char *name) -> QTableWidgetItem * {
+        for (int row = 0; row < table->rowCount(); ++row)
+            if (table->item(row, 1)->text() == QLatin1String(name))
+                return table->item(row, 5);
+        return nullptr;
+    };
+    panel->findChild<QPushButton *>()->click(); // "Read all"
+    // Reads come back in address order: wait for the last one.
+    ASSERT_TRUE(waitFor([&] { return valueOf("present_current")->text() != QStringLiteral("—"); }));
+    EXPECT_EQ(valueOf("model_high")->text(), QStringLiteral("25"));
+    EXPECT_EQ(valueOf("firmware_minor")->text(), QStringLiteral("20"));
+    EXPECT_EQ(valueOf("lock")->text(), QStringLiteral("1"));
+    // Edit an EEPROM register: written unlocked, locked again, and read back.
+    valueOf("return_delay")->setText(QStringLiteral("4"));
+    ASSERT_TRUE(waitFor([&] { return valueOf("return_delay")->text() == QLatin1String("4"); }));
+    // An out-of-range value is refused with the register's range.
+    valueOf("max_angle_limit")->setText(QStringLiteral("9000"));
+    ASSERT_TRUE(waitFor([&] {
+        for (const auto &m : messages)
+            if (m.at(0).toString().contains(QStringLiteral("max_angle_limit (11): 9000 outside 1…4095")))
+                return true;
+        return false;
+    }));
+    EXPECT_FALSE(valueOf("present_position")->flags() & Qt::ItemIsEditable);
 }

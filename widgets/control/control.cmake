@@ -7,4 +7,6 @@ target_sources(dextra_widgets PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/servopanel.cpp
     ${CMAKE_CURRENT_LIST_DIR}/speedtestpanel.h
     ${CMAKE_CURRENT_LIST_DIR}/speedtestpanel.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/controltablepanel.h
+    ${CMAKE_CURRENT_LIST_DIR}/controltablepanel.cpp
 )

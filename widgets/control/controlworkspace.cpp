@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "control/controlworkspace.h"
 
+#include "control/controltablepanel.h"
 #include "control/servopanel.h"
 #include "control/speedtestpanel.h"
 #include "plotwidget.h"
@@ -71,6 +72,7 @@ ControlWorkspace::ControlWorkspace(QWidget *parent)
         if (!confirmed)
             m_status->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold;"));
     });
+    connect(w, &BusWorker::registerRead, m_table, &ControlTablePanel::showValue);
     connect(w, &BusWorker::speedTestProgress, this, [this](int done, int total) { m_speedTest->setProgress(done, total); });
     connect(w, &BusWorker::speedTestDone, this, [this](const SpeedTestResult &r) {
         m_speedTest->showResult(r);
@@ -234,9 +236,27 @@ void ControlWorkspace::buildUi()
         BusWorker *w = m_bus->worker();
         QMetaObject::invokeMethod(w, [w, id, trials] { w->runSpeedTest(id, trials); }, Qt::QueuedConnection);
     });
+    m_table = new ControlTablePanel;
+    const auto onBus = [this](auto call) {
+        BusWorker *w = m_bus->worker();
+        QMetaObject::invokeMethod(w, [w, call] { call(w); }, Qt::QueuedConnection);
+    };
+    connect(m_table, &ControlTablePanel::readRequested, this, [onBus](int id, int address) {
+        onBus([id, address](BusWorker *w) { w->readRegister(id, address); });
+    });
+    connect(m_table, &ControlTablePanel::writeRequested, this, [onBus](int id, int address, int value) {
+        onBus([id, address, value](BusWorker *w) { w->writeRegister(id, address, value); });
+    });
+    connect(m_table, &ControlTablePanel::changeIdRequested, this, [onBus](int oldId, int newId) {
+        onBus([oldId, newId](BusWorker *w) { w->changeId(oldId, newId); });
+    });
+    connect(m_table, &ControlTablePanel::midpointRequested, this, [onBus](int id) {
+        onBus([id](BusWorker *w) { w->calibrateMidpoint(id); });
+    });
     auto *tabs = new QTabWidget;
     tabs->addTab(m_plot, tr("Live"));
     tabs->addTab(m_speedTest, tr("Speed test"));
+    tabs->addTab(m_table, tr("Control table"));
     layout->addWidget(tabs, 1);
     layout->addLayout(logRow);
     layout->addWidget(m_status);
@@ -345,6 +365,7 @@ void ControlWorkspace::onDisconnected(const QString &reason)
     for (ServoPanel *p : m_panels)
         p->setLinkUp(false);
     m_speedTest->setLinkUp(false);
+    m_table->setLinkUp(false);
     if (!reason.isEmpty())
         say(reason);
     if (was)
@@ -368,6 +389,7 @@ void ControlWorkspace::onServosFound(const QList<ServoInfo> &servos)
     for (QPushButton *b : m_gestures)
         b->setEnabled(any);
     m_speedTest->setLinkUp(any);
+    m_table->setLinkUp(true); // also for servos that are not calibrated motors
     m_record->setEnabled(!m_ids.isEmpty());
     if (servos.isEmpty()) {
         say(tr("No servo answered on IDs 0–20. Check power, wiring and baud rate."));

@@ -24,6 +24,7 @@ class BusThread;
 class PlotWidget;
 class ServoPanel;
 class SpeedTestPanel;
+class ControlTablePanel;
 struct BusCounters;
 struct ServoInfo;
 
@@ -55,6 +56,7 @@ public:
     void setRecordPathProvider(std::function<QString()> provider) { m_recordPath = std::move(provider); }
     ServoPanel *servoPanel(int motor) const;
     SpeedTestPanel *speedTestPanel() const { return m_speedTest; }
+    ControlTablePanel *controlTablePanel() const { return m_table; }
     /// Plot points (time s, position steps) of a motor, for tests.
     QList<QPointF> plotData(int motor) const;
 
@@ -112,6 +114,7 @@ private:
     QList<QPushButton *> m_gestures;
     PlotWidget *m_plot;
     SpeedTestPanel *m_speedTest;
+    ControlTablePanel *m_table;
     int m_series[2] = {0, 0};
     int m_markerSeries = 0;
     QTimer *m_plotTimer;
