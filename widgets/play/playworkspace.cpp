@@ -300,6 +300,25 @@ QWidget *PlayWorkspace::buildControls()
             connectOutput();
     });
     handForm->addRow(m_connect);
+    auto *csv = new QPushButton(tr("Log latency to CSV…"), hand);
+    csv->setCheckable(true);
+    csv->setToolTip(tr("One line per throw, written as it happens"));
+    connect(csv, &QPushButton::toggled, this, [this, csv](bool on) {
+        if (!on) {
+            m_session->closeLatencyLog();
+            return;
+        }
+        const QString path = QFileDialog::getSaveFileName(this, tr("Latency log"), QStringLiteral("latency.csv"),
+                                                          tr("CSV files (*.csv)"));
+        Status s = path.isEmpty() ? Status(Error{tr("no file chosen")}) : m_session->openLatencyLog(path);
+        if (!s) {
+            if (!path.isEmpty())
+                Q_EMIT statusMessage(s.errorString());
+            const QSignalBlocker block(csv);
+            csv->setChecked(false);
+        }
+    });
+    handForm->addRow(csv);
     auto *exhibition = new QPushButton(tr("Exhibition mode"), hand);
     connect(exhibition, &QPushButton::clicked, this, [this] { setExhibitionMode(true); });
     handForm->addRow(exhibition);
