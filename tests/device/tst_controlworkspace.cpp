@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Control workspace against the simulated hand (real time, bus in its own thread).
 #include "control/controlworkspace.h"
+#include "control/calibrationpanel.h"
 #include "control/controltablepanel.h"
 #include "control/servopanel.h"
 #include "control/speedtestpanel.h"
 
+#include "dextra/core/device/busworker.h"
 #include "dextra/core/device/simhand.h"
 
 #include <QCheckBox>
@@ -201,4 +203,49 @@ TEST(ControlWorkspace, ControlTableReadsAndWritesEepromWithReadBack)
         return false;
     }));
     EXPECT_FALSE(valueOf("present_position")->flags() & Qt::ItemIsEditable);
+}
+
+TEST(ControlWorkspace, CalibrationTabBuildsCalibrationsAndAppliesTheDesign)
+{
+    ControlWorkspace w;
+    w.show();
+    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
+    QSignalSpy calibrated(&w, &ControlWorkspace::calibrationsChanged);
+    QSignalSpy messages(&w, &ControlWorkspace::statusMessage);
+    w.connectToHand(QStringLiteral("sim"));
+    ASSERT_TRUE(connection.wait(3000));
+    const int ext = sim::firmwarePositions(0).extension;
+    ASSERT_TRUE(waitFor([&] { return shownPosition(w, 0) == ext; }));
+    CalibrationPanel *cal = w.calibrationPanel();
+    cal->findChild<QPushButton *>(QStringLiteral("recordExtension1"))->click();
+    ServoPanel *p = w.servoPanel(0);
+    p->findChild<QCheckBox *>(QStringLiteral("torque"))->click();
+    p->jog(150);
+    ASSERT_TRUE(waitFor([&] { return std::abs(shownPosition(w, 0) - (ext + 150)) <= 1; }));
+    QTest::qWait(50);
+    cal->findChild<QPushButton *>(QStringLiteral("recordFlexion1"))->click();
+    cal->findChild<QPushButton *>(QStringLiteral("build1"))->click();
+    ASSERT_EQ(calibrated.size(), 1);
+    const auto c = calibrated.at(0).at(0).value<QList<MotorCalibration>>();
+    EXPECT_EQ(c[0].direction, 1);
+    EXPECT_EQ(c[0].stepRef, ext);
+    EXPECT_NEAR(c[0].minStep, ext - 20, 1);
+    EXPECT_NEAR(c[0].maxStep, ext + 170, 1);
+    // The new limits hold at once: a jog past them is refused.
+    p->jog(400);
+    ASSERT_TRUE(waitFor([&] {
+        for (const auto &m : messages)
+            if (m.at(0).toString().contains(QStringLiteral("soft limits")))
+                return true;
+        return false;
+    }));
+    // Apply design: a stroke that fits motor 1's recorded travel (motor 2 keeps its default).
+    Stroke s;
+    s.feasible = true;
+    s.thetaA0 = c[0].thetaRef + 10 * kRadPerStep;
+    s.deltaThetaA = 40 * kRadPerStep; // + the default 0.15 rad over-flex (98 steps) stays inside
+    w.setDesignStroke(s);
+    cal->findChild<QPushButton *>(QStringLiteral("applyDesign"))->click();
+    ASSERT_TRUE(waitFor([&] { return std::abs(shownPosition(w, 0) - (ext + 10)) <= 1; })) << shownPosition(w, 0);
+    EXPECT_EQ(p->flexionStep(), c[0].thetaToStep(s.thetaA0 + s.deltaThetaA + 0.15));
 }

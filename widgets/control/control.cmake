@@ -9,4 +9,6 @@ target_sources(dextra_widgets PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/speedtestpanel.cpp
     ${CMAKE_CURRENT_LIST_DIR}/controltablepanel.h
     ${CMAKE_CURRENT_LIST_DIR}/controltablepanel.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/calibrationpanel.h
+    ${CMAKE_CURRENT_LIST_DIR}/calibrationpanel.cpp
 )

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "control/controlworkspace.h"
 
+#include "control/calibrationpanel.h"
 #include "control/controltablepanel.h"
 #include "control/servopanel.h"
 #include "control/speedtestpanel.h"
@@ -257,6 +258,15 @@ void ControlWorkspace::buildUi()
     tabs->addTab(m_plot, tr("Live"));
     tabs->addTab(m_speedTest, tr("Speed test"));
     tabs->addTab(m_table, tr("Control table"));
+    m_calibration = new CalibrationPanel;
+    connect(m_calibration, &CalibrationPanel::message, this, &ControlWorkspace::say);
+    connect(m_calibration, &CalibrationPanel::goalsRequested, this, &ControlWorkspace::sendGoals);
+    connect(m_calibration, &CalibrationPanel::designStepsChanged, this, &ControlWorkspace::setStrokeSteps);
+    connect(m_calibration, &CalibrationPanel::calibrationsReady, this, [this](const QList<MotorCalibration> &c) {
+        setCalibrations(c);
+        Q_EMIT calibrationsChanged(c);
+    });
+    tabs->addTab(m_calibration, tr("Calibration"));
     layout->addWidget(tabs, 1);
     layout->addLayout(logRow);
     layout->addWidget(m_status);
@@ -303,9 +313,15 @@ void ControlWorkspace::setCalibrations(const QList<MotorCalibration> &calibratio
         m_calibrations = calibrations.mid(0, 2);
     for (int i = 0; i < 2; ++i)
         m_panels[i]->setCalibration(m_calibrations[i]);
+    m_calibration->setCalibrations(m_calibrations);
     BusWorker *w = m_bus->worker();
     const QList<MotorCalibration> c = m_calibrations;
     QMetaObject::invokeMethod(w, [w, c] { w->setCalibrations(c); }, Qt::QueuedConnection);
+}
+
+void ControlWorkspace::setDesignStroke(const Stroke &stroke)
+{
+    m_calibration->setDesignStroke(stroke);
 }
 
 void ControlWorkspace::setStrokeSteps(int motor, int extension, int flexion)
@@ -366,6 +382,7 @@ void ControlWorkspace::onDisconnected(const QString &reason)
         p->setLinkUp(false);
     m_speedTest->setLinkUp(false);
     m_table->setLinkUp(false);
+    m_calibration->setLinkUp(false);
     if (!reason.isEmpty())
         say(reason);
     if (was)
@@ -390,6 +407,7 @@ void ControlWorkspace::onServosFound(const QList<ServoInfo> &servos)
         b->setEnabled(any);
     m_speedTest->setLinkUp(any);
     m_table->setLinkUp(true); // also for servos that are not calibrated motors
+    m_calibration->setLinkUp(any);
     m_record->setEnabled(!m_ids.isEmpty());
     if (servos.isEmpty()) {
         say(tr("No servo answered on IDs 0–20. Check power, wiring and baud rate."));
@@ -443,6 +461,7 @@ void ControlWorkspace::onSamples(const QList<LogRow> &rows)
                 if (m_panels[i]->id() != s.id || !s.ok)
                     continue;
                 m_trace[i].append(QPointF(t, s.position));
+                m_calibration->setPresentPosition(i, s.position);
                 m_latestTheta[i] = s.theta;
                 m_haveTheta[i] = true;
             }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dextra/core/device/datalogger.h"
+#include "dextra/core/design.h"
 #include "dextra/core/servo.h"
 
 #include <QList>
@@ -25,6 +26,7 @@ class PlotWidget;
 class ServoPanel;
 class SpeedTestPanel;
 class ControlTablePanel;
+class CalibrationPanel;
 struct BusCounters;
 struct ServoInfo;
 
@@ -57,6 +59,9 @@ public:
     ServoPanel *servoPanel(int motor) const;
     SpeedTestPanel *speedTestPanel() const { return m_speedTest; }
     ControlTablePanel *controlTablePanel() const { return m_table; }
+    CalibrationPanel *calibrationPanel() const { return m_calibration; }
+    /// The design's stroke, for the calibration's reference angle and "apply design".
+    void setDesignStroke(const Stroke &stroke);
     /// Plot points (time s, position steps) of a motor, for tests.
     QList<QPointF> plotData(int motor) const;
 
@@ -74,6 +79,8 @@ Q_SIGNALS:
     void connectionChanged(bool connected);
     /// The measured lever angle of a motor (the live twin on the design canvas), ≤ 25 Hz.
     void leverAngleMeasured(int motor, double thetaA);
+    /// New calibrations built in the Calibration tab: for the design file's `motors` section.
+    void calibrationsChanged(const QList<dextra::MotorCalibration> &calibrations);
 
 protected:
     void keyPressEvent(QKeyEvent *event) override;
@@ -115,6 +122,7 @@ private:
     PlotWidget *m_plot;
     SpeedTestPanel *m_speedTest;
     ControlTablePanel *m_table;
+    CalibrationPanel *m_calibration;
     int m_series[2] = {0, 0};
     int m_markerSeries = 0;
     QTimer *m_plotTimer;
