@@ -5,6 +5,7 @@
 #include "comparepanel.h"
 #include "designcanvas.h"
 #include "designmodel.h"
+#include "language.h"
 #include "optimizationrunner.h"
 #include "optimizedialog.h"
 #include "parameterpanel.h"
@@ -269,6 +270,21 @@ void MainWindow::createActions()
     deg->setChecked(true);
     connect(m_unitGroup, &QActionGroup::triggered, this,
             [this](QAction *a) { setAngleUnit(units::angleUnitFromName(a->data().toString())); });
+    QMenu *languageMenu = m_viewMenu->addMenu(tr("&Language"));
+    auto *languages = new QActionGroup(this);
+    const QString savedLanguage = settings::value(settings::kLanguage).toString();
+    const QList<Language> available = availableLanguages();
+    for (const Language &l : available) {
+        QAction *a = languageMenu->addAction(l.nativeName);
+        a->setCheckable(true);
+        a->setChecked(l.code == savedLanguage);
+        a->setData(l.code);
+        languages->addAction(a);
+    }
+    connect(languages, &QActionGroup::triggered, this, [this](QAction *a) {
+        settings::setValue(settings::kLanguage, a->data().toString());
+        statusBar()->showMessage(tr("The language changes when Dextra Studio starts again."), 6000);
+    });
     m_viewMenu->addSeparator();
     for (QDockWidget *dock : m_designDocks)
         m_viewMenu->addAction(dock->toggleViewAction());

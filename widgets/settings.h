@@ -24,6 +24,7 @@ inline const SettingKey kWindowGeometry{"window/geometry", QByteArray()};
 inline const SettingKey kWindowState{"window/state", QByteArray()}; ///< dock layout
 inline const SettingKey kLastFolder{"files/lastFolder", QString()};
 inline const SettingKey kRecentFiles{"files/recent", QStringList()};
+inline const SettingKey kLanguage{"ui/language", QString()}; ///< "" = the system's; applies at start
 inline const SettingKey kAngleUnit{"units/angle", QStringLiteral("deg")}; ///< "deg" or "rad"
 inline const SettingKey kThreshold{"plots/threshold", 0.95};
 inline const SettingKey kPreviewSlowdown{"preview/slowdown", 10};

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // dextra-studio: opens on the built hand's design (Table III), or on the file given.
+#include "language.h"
 #include "mainwindow.h"
+#include "settings.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -11,6 +13,8 @@ int main(int argc, char **argv)
     QApplication::setApplicationName(QStringLiteral("Dextra Studio"));
     QApplication::setOrganizationName(QStringLiteral("Dextra"));
     QApplication::setApplicationVersion(QStringLiteral(DEXTRA_VERSION));
+    // Before any window exists: View ▸ Language takes effect at the next start.
+    dextra::installTranslators(app, dextra::uiLocale(dextra::settings::value(dextra::settings::kLanguage).toString()));
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QApplication::translate("main", "Design and control the Dextra hand"));
