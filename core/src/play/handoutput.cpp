@@ -317,6 +317,10 @@ Status GestureOutput::open()
         port->setFlowControl(QSerialPort::NoFlowControl);
         if (!port->open(QIODevice::ReadWrite))
             return Error{tr("%1: cannot open (%2)").arg(port->portName(), port->errorString())};
+        // Whatever the firmware prints (boot messages, debug) is read and dropped, so the
+        // port's read buffer cannot grow without bound during a long exhibition.
+        QObject::disconnect(port, &QSerialPort::readyRead, nullptr, nullptr);
+        QObject::connect(port, &QSerialPort::readyRead, port, [port] { port->readAll(); });
     } else if (!m_device->isOpen() && !m_device->open(QIODevice::WriteOnly)) {
         return Error{tr("%1: cannot open (%2)").arg(m_description, m_device->errorString())};
     }

@@ -157,7 +157,9 @@ private:
 /**
  * The published ESP32 gesture firmware: one byte per throw, '1' paper, '2' scissors,
  * '3' rock (no newline), 115200 baud. The firmware reports nothing back, so there is no
- * arrival time. Safe state: '1' (open hand, tendons slack).
+ * arrival time. Safe state: '1' (open hand, tendons slack). Many ESP32 boards reset when
+ * the port is opened (DTR/RTS auto-reset) and boot for about a second: the first byte after
+ * open() may be lost, which only affects that safe '1'.
  */
 class GestureOutput : public HandOutput
 {
