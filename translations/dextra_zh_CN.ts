@@ -5,1850 +5,1854 @@
     <name>dextra</name>
     <message>
         <source>cos φ0: must be in [−1, 1], got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>cos φ0：必须在 [−1, 1] 内，实际为 %1</translation>
     </message>
     <message>
         <source>cos φ0 never reaches %1 for θ_A0 in [%2, %3] rad</source>
-        <translation type="unfinished"></translation>
+        <translation>当 θ_A0 在 [%2, %3] rad 内时，cos φ0 始终达不到 %1</translation>
     </message>
     <message>
         <source>reference: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>参考：%1</translation>
     </message>
     <message>
         <source>candidate: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>候选：%1</translation>
     </message>
     <message>
         <source>must be a finite number, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>必须是有限数，实际为 %1</translation>
     </message>
     <message>
         <source>must be &gt; 0 m, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>必须 &gt; 0 m，实际为 %1</translation>
     </message>
     <message>
         <source>must be at most %1 m, got %2</source>
-        <translation type="unfinished"></translation>
+        <translation>最大为 %1 m，实际为 %2</translation>
     </message>
     <message>
         <source>must be within ±%1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>必须在 ±%1 m 以内</translation>
     </message>
     <message>
         <source>theta_min..theta_max: empty start-angle range (%1 &gt; %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>theta_min..theta_max：起始角范围为空（%1 &gt; %2）</translation>
     </message>
     <message>
         <source>theta_min..theta_max: range wider than one turn (%1 rad)</source>
-        <translation type="unfinished"></translation>
+        <translation>theta_min..theta_max：范围超过一整圈（%1 rad）</translation>
     </message>
     <message>
         <source>must be in [0, %1], got %2</source>
-        <translation type="unfinished"></translation>
+        <translation>必须在 [0, %1] 内，实际为 %2</translation>
     </message>
     <message>
         <source>must be in [%1, %2], got %3</source>
-        <translation type="unfinished"></translation>
+        <translation>必须在 [%1, %2] 内，实际为 %3</translation>
     </message>
     <message>
         <source>must be in [%1, %2] rad, got %3</source>
-        <translation type="unfinished"></translation>
+        <translation>必须在 [%1, %2] rad 内，实际为 %3</translation>
     </message>
     <message>
         <source>must be in (0, 2π] rad, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>必须在 (0, 2π] rad 内，实际为 %1</translation>
     </message>
     <message>
         <source>must be ≥ 0 m, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>必须 ≥ 0 m，实际为 %1</translation>
     </message>
     <message>
         <source>lever tip inside the pulley at θ_A = %1 rad (tip %2 m from the pulley centre, pulley radius R_B = %3 m): move the pulley or change R_A</source>
-        <translation type="unfinished"></translation>
+        <translation>在 θ_A = %1 rad 时杠杆末端位于滑轮内部（末端距滑轮中心 %2 m，滑轮半径 R_B = %3 m）：请移动滑轮或修改 R_A</translation>
     </message>
     <message>
         <source>missing (a number is required)</source>
-        <translation type="unfinished"></translation>
+        <translation>缺失（需要一个数字）</translation>
     </message>
     <message>
         <source>must be a number, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>必须是数字，实际为 %1</translation>
     </message>
     <message>
         <source>must be finite</source>
-        <translation type="unfinished"></translation>
+        <translation>必须是有限值</translation>
     </message>
     <message>
         <source>must be an integer in [%1, %2], got %3</source>
-        <translation type="unfinished"></translation>
+        <translation>必须是 [%1, %2] 内的整数，实际为 %3</translation>
     </message>
     <message>
         <source>missing (a string is required)</source>
-        <translation type="unfinished"></translation>
+        <translation>缺失（需要一个字符串）</translation>
     </message>
     <message>
         <source>must be a string, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>必须是字符串，实际为 %1</translation>
     </message>
     <message>
         <source>line %1, column %2</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 行，第 %2 列</translation>
     </message>
     <message>
         <source>not valid JSON at %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 处不是有效的 JSON：%2</translation>
     </message>
     <message>
         <source>the file must hold one JSON object (a dextra-design parameter set)</source>
-        <translation type="unfinished"></translation>
+        <translation>文件必须包含一个 JSON 对象（一组 dextra-design 参数）</translation>
     </message>
     <message>
         <source>format: expected &quot;%1&quot;, got &quot;%2&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>format：应为 &quot;%1&quot;，实际为 &quot;%2&quot;</translation>
     </message>
     <message>
         <source>version: %1 is newer than this program reads (%2); update Dextra Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>version：%1 比本程序可读取的版本（%2）更新；请更新 Dextra Studio</translation>
     </message>
     <message>
         <source>solver: expected &quot;exact&quot; or &quot;paper&quot;, got &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>solver：应为 &quot;exact&quot; 或 &quot;paper&quot;，实际为 &quot;%1&quot;</translation>
     </message>
     <message>
         <source>motors: must be an array, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>motors：必须是数组，实际为 %1</translation>
     </message>
     <message>
         <source>motors[%1]: must be an object, got %2</source>
-        <translation type="unfinished"></translation>
+        <translation>motors[%1]：必须是对象，实际为 %2</translation>
     </message>
     <message>
         <source>motors[%1].id: %2 is used twice</source>
-        <translation type="unfinished"></translation>
+        <translation>motors[%1].id：%2 被重复使用</translation>
     </message>
     <message>
         <source>%1: cannot open (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：无法打开（%2）</translation>
     </message>
     <message>
         <source>%1: %2 bytes is too large for a design file (limit %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2 字节，对设计文件而言过大（上限 %3）</translation>
     </message>
     <message>
         <source>%1: cannot write (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：无法写入（%2）</translation>
     </message>
     <message>
         <source>%1: write failed (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：写入失败（%2）</translation>
     </message>
     <message>
         <source>%1: could not finish writing (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：未能完成写入（%2）</translation>
     </message>
     <message>
         <source>converged</source>
-        <translation type="unfinished"></translation>
+        <translation>已收敛</translation>
     </message>
     <message>
         <source>target cost reached</source>
-        <translation type="unfinished"></translation>
+        <translation>已达到目标代价</translation>
     </message>
     <message>
         <source>converged (cost tolerance)</source>
-        <translation type="unfinished"></translation>
+        <translation>已收敛（代价容差）</translation>
     </message>
     <message>
         <source>converged (parameter tolerance)</source>
-        <translation type="unfinished"></translation>
+        <translation>已收敛（参数容差）</translation>
     </message>
     <message>
         <source>evaluation limit reached</source>
-        <translation type="unfinished"></translation>
+        <translation>已达到评估次数上限</translation>
     </message>
     <message>
         <source>time limit reached</source>
-        <translation type="unfinished"></translation>
+        <translation>已达到时间上限</translation>
     </message>
     <message>
         <source>cancelled</source>
-        <translation type="unfinished"></translation>
+        <translation>已取消</translation>
     </message>
     <message>
         <source>stopped (NLopt code %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>已停止（NLopt 代码 %1）</translation>
     </message>
     <message>
         <source>algorithm: unknown &apos;%1&apos; (one of %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>algorithm：未知的 &apos;%1&apos;（可选：%2）</translation>
     </message>
     <message>
         <source>%1 bounds: need finite lower &lt; upper, got [%2, %3]</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 边界：需要有限的下界 &lt; 上界，实际为 [%2, %3]</translation>
     </message>
     <message>
         <source>%1 bounds: lower bound must be &gt; 0 m, got %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 边界：下界必须 &gt; 0 m，实际为 %2</translation>
     </message>
     <message>
         <source>variables: choose at least one of R_A, R_B, H, L to vary</source>
-        <translation type="unfinished"></translation>
+        <translation>variables：请至少选择 R_A、R_B、H、L 中的一个作为变量</translation>
     </message>
     <message>
         <source>max_evaluations: must be in [1, 1000000], got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>max_evaluations：必须在 [1, 1000000] 内，实际为 %1</translation>
     </message>
     <message>
         <source>inner_candidates: must be in [2, 100000], got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>inner_candidates：必须在 [2, 100000] 内，实际为 %1</translation>
     </message>
     <message>
         <source>constraints: need min cos φ ≤ 1, max stroke &gt; 0 and a finite clearance, got %1, %2, %3</source>
-        <translation type="unfinished"></translation>
+        <translation>constraints：需要最小 cos φ ≤ 1、最大行程 &gt; 0 且间隙为有限值，实际为 %1、%2、%3</translation>
     </message>
     <message>
         <source>NLopt failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>NLopt 失败：%1</translation>
     </message>
     <message>
         <source>no design met every constraint</source>
-        <translation type="unfinished"></translation>
+        <translation>没有设计满足全部约束</translation>
     </message>
     <message>
         <source>goal %1 for servo %2 refused: emergency stop is active</source>
-        <translation type="unfinished"></translation>
+        <translation>舵机 %2 的目标 %1 被拒绝：急停处于激活状态</translation>
     </message>
     <message>
         <source>broadcast goal %1 outside the encoder range 0…4095; not sent</source>
-        <translation type="unfinished"></translation>
+        <translation>广播目标 %1 超出编码器范围 0…4095；未发送</translation>
     </message>
     <message>
         <source>broadcast goal %1 outside servo %2&apos;s soft limits %3…%4; not sent</source>
-        <translation type="unfinished"></translation>
+        <translation>广播目标 %1 超出舵机 %2 的软限位 %3…%4；未发送</translation>
     </message>
     <message>
         <source>goal %1 for servo %2 outside its soft limits %3…%4 (%5); not sent</source>
-        <translation type="unfinished"></translation>
+        <translation>舵机 %2 的目标 %1 超出其软限位 %3…%4（%5）；未发送</translation>
     </message>
     <message>
         <source>malformed packet (%1 bytes); not sent</source>
-        <translation type="unfinished"></translation>
+        <translation>数据包格式错误（%1 字节）；未发送</translation>
     </message>
     <message>
         <source>write of half the goal-position register for servo %1; not sent</source>
-        <translation type="unfinished"></translation>
+        <translation>仅写入舵机 %1 目标位置寄存器的一半；未发送</translation>
     </message>
     <message>
         <source>torque on for servo %1 refused: emergency stop is active</source>
-        <translation type="unfinished"></translation>
+        <translation>打开舵机 %1 的扭矩被拒绝：急停处于激活状态</translation>
     </message>
     <message>
         <source>write without address; not sent</source>
-        <translation type="unfinished"></translation>
+        <translation>写入缺少地址；未发送</translation>
     </message>
     <message>
         <source>sync write without address; not sent</source>
-        <translation type="unfinished"></translation>
+        <translation>同步写入缺少地址；未发送</translation>
     </message>
     <message>
         <source>sync write with ragged records; not sent</source>
-        <translation type="unfinished"></translation>
+        <translation>同步写入的记录长度不一致；未发送</translation>
     </message>
     <message>
         <source>servo %1 did not answer within %2 ms (%3 attempts)</source>
-        <translation type="unfinished"></translation>
+        <translation>舵机 %1 在 %2 ms 内无应答（尝试 %3 次）</translation>
     </message>
     <message>
         <source>id: %1 outside 0…253</source>
-        <translation type="unfinished"></translation>
+        <translation>id：%1 超出 0…253</translation>
     </message>
     <message>
         <source>read of %1 bytes at %2: outside the control table</source>
-        <translation type="unfinished"></translation>
+        <translation>在 %2 处读取 %1 字节：超出控制表范围</translation>
     </message>
     <message>
         <source>servo %1 reported an impossible position %2</source>
-        <translation type="unfinished"></translation>
+        <translation>舵机 %1 报告了不可能的位置 %2</translation>
     </message>
     <message>
         <source>sync write: every record must hold %1 bytes and the frame ≤ 250</source>
-        <translation type="unfinished"></translation>
+        <translation>同步写入：每条记录必须为 %1 字节，且帧长 ≤ 250</translation>
     </message>
     <message>
         <source>sync read of %1 servos: 1…30 allowed</source>
-        <translation type="unfinished"></translation>
+        <translation>同步读取 %1 个舵机：允许 1…30 个</translation>
     </message>
     <message>
         <source>%1: %2 cannot be encoded</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2 无法编码</translation>
     </message>
     <message>
         <source>servo %1: %2 written but the EEPROM lock failed: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>舵机 %1：已写入 %2，但 EEPROM 锁定失败：%3</translation>
     </message>
     <message>
         <source>servo %1: %2 reads back %3 after writing %4</source>
-        <translation type="unfinished"></translation>
+        <translation>舵机 %1：写入 %4 后 %2 读回 %3</translation>
     </message>
     <message>
         <source>speed %1 (0…32767) or acceleration %2 (0…254) out of range</source>
-        <translation type="unfinished"></translation>
+        <translation>速度 %1（0…32767）或加速度 %2（0…254）超出范围</translation>
     </message>
     <message>
         <source>speed %1 or acceleration %2 out of range</source>
-        <translation type="unfinished"></translation>
+        <translation>速度 %1 或加速度 %2 超出范围</translation>
     </message>
     <message>
         <source>torque on refused: servo %1 is at step %2, %3</source>
-        <translation type="unfinished"></translation>
+        <translation>打开扭矩被拒绝：舵机 %1 位于 %2 步，%3</translation>
     </message>
     <message>
         <source>servo %1: short feedback block</source>
-        <translation type="unfinished"></translation>
+        <translation>舵机 %1：反馈数据块过短</translation>
     </message>
     <message>
         <source>id %1 is already used by another servo on the bus; refused</source>
-        <translation type="unfinished"></translation>
+        <translation>ID %1 已被总线上的另一个舵机使用；已拒绝</translation>
     </message>
     <message>
         <source>servo now at id %1 did not confirm the EEPROM lock: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>现为 ID %1 的舵机未确认 EEPROM 锁定：%2</translation>
     </message>
     <message>
         <source>servo %1 kept moving; hold it still for the calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>舵机 %1 仍在运动；校准时请保持静止</translation>
     </message>
     <message>
         <source>servo %1 reads %2 after midpoint calibration, expected 2048 ± 3</source>
-        <translation type="unfinished"></translation>
+        <translation>中点校准后舵机 %1 读数为 %2，应为 2048 ± 3</translation>
     </message>
     <message>
         <source>emergency stop could not be sent: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法发送急停：%1</translation>
     </message>
     <message>
         <source>emergency stop sent; servo(s) %1 did not confirm torque off</source>
-        <translation type="unfinished"></translation>
+        <translation>急停已发送；舵机 %1 未确认扭矩已关闭</translation>
     </message>
     <message>
         <source>reference angle: must be finite</source>
-        <translation type="unfinished"></translation>
+        <translation>参考角：必须是有限值</translation>
     </message>
     <message>
         <source>flexion step %1 and extension step %2 are only %3 steps apart (at least 10 needed)</source>
-        <translation type="unfinished"></translation>
+        <translation>屈曲位置 %1 步与伸展位置 %2 步仅相差 %3 步（至少需要 10 步）</translation>
     </message>
     <message>
         <source>margin: %1 outside 0…1000 steps</source>
-        <translation type="unfinished"></translation>
+        <translation>余量：%1 超出 0…1000 步</translation>
     </message>
     <message>
         <source>the travel %1…%2 (with the %3-step margin) crosses the encoder&apos;s 0/4095 wrap; re-centre the servo with the midpoint calibration first</source>
-        <translation type="unfinished"></translation>
+        <translation>运动范围 %1…%2（含 %3 步余量）跨越了编码器的 0/4095 回绕点；请先用中点校准使舵机重新居中</translation>
     </message>
     <message>
         <source>the design&apos;s stroke is infeasible: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>该设计的行程不可行：%1</translation>
     </message>
     <message>
         <source>over-flex: must be in [0, 1] rad, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>过屈曲量：必须在 [0, 1] rad 内，实际为 %1</translation>
     </message>
     <message>
         <source>%1 goal %2 for servo %3 outside its soft limits %4…%5</source>
-        <translation type="unfinished"></translation>
+        <translation>舵机 %3 的 %1 目标 %2 超出其软限位 %4…%5</translation>
     </message>
     <message>
         <source>%1 (%2): read-only</source>
-        <translation type="unfinished"></translation>
+        <translation>%1（%2）：只读</translation>
     </message>
     <message>
         <source>%1 (%2): %3 outside %4…%5</source>
-        <translation type="unfinished"></translation>
+        <translation>%1（%2）：%3 超出 %4…%5</translation>
     </message>
     <message>
         <source>rate: must be in (0, 10000] Hz, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>频率：必须在 (0, 10000] Hz 内，实际为 %1</translation>
     </message>
     <message>
         <source>%1: cannot write: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：无法写入：%2</translation>
     </message>
     <message>
         <source>%1: write failed: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：写入失败：%2</translation>
     </message>
     <message>
         <source>trials: must be 1…1000, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>试验次数：必须为 1…1000，实际为 %1</translation>
     </message>
     <message>
         <source>poll rate: must be in (0, 5000] Hz, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>轮询频率：必须在 (0, 5000] Hz 内，实际为 %1</translation>
     </message>
     <message>
         <source>window must be in (0.05, 5] s and settle in [0.05, 10] s</source>
-        <translation type="unfinished"></translation>
+        <translation>窗口必须在 (0.05, 5] s 内，稳定时间必须在 [0.05, 10] s 内</translation>
     </message>
     <message>
         <source>extension and flexion positions are both %1</source>
-        <translation type="unfinished"></translation>
+        <translation>伸展位置和屈曲位置均为 %1</translation>
     </message>
     <message>
         <source>speed test cancelled</source>
-        <translation type="unfinished"></translation>
+        <translation>速度测试已取消</translation>
     </message>
     <message>
         <source>servo %1 did not move during trial %2 (torque, limits or wiring?)</source>
-        <translation type="unfinished"></translation>
+        <translation>舵机 %1 在第 %2 次试验中未运动（扭矩、限位或接线？）</translation>
     </message>
     <message>
         <source>no device</source>
-        <translation type="unfinished"></translation>
+        <translation>无设备</translation>
     </message>
     <message>
         <source>%1: cannot open: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：无法打开：%2</translation>
     </message>
     <message>
         <source>%1: not open</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：未打开</translation>
     </message>
     <message>
         <source>%1: write timed out: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：写入超时：%2</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2</translation>
     </message>
     <message>
         <source>baud: must be &gt; 0, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>baud：必须 &gt; 0，实际为 %1</translation>
     </message>
     <message>
         <source>%1: cannot set %2 baud 8N1: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：无法设置为 %2 波特 8N1：%3</translation>
     </message>
     <message>
         <source>simulated hand: not open</source>
-        <translation type="unfinished"></translation>
+        <translation>模拟机械手：未打开</translation>
     </message>
     <message>
         <source>simulated hand: device disconnected</source>
-        <translation type="unfinished"></translation>
+        <translation>模拟机械手：设备已断开</translation>
     </message>
     <message>
         <source>firmware: the stroke is infeasible (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>firmware：该行程不可行（%1）</translation>
     </message>
     <message>
         <source>over_flex: must be in [0, 1] rad, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>over_flex：必须在 [0, 1] rad 内，实际为 %1</translation>
     </message>
     <message>
         <source>firmware: motor %1 position %2 outside its soft limits [%3, %4]</source>
-        <translation type="unfinished"></translation>
+        <translation>firmware：电机 %1 的位置 %2 超出其软限位 [%3, %4]</translation>
     </message>
     <message>
         <source>paper solver: cos φ fell to %1 after %2 steps before the target pull</source>
-        <translation type="unfinished"></translation>
+        <translation>论文求解器：在达到目标拉动长度之前，cos φ 在 %2 步后降至 %1</translation>
     </message>
     <message>
         <source>paper solver: NLopt failed at step %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>论文求解器：NLopt 在第 %1 步失败（%2）</translation>
     </message>
     <message>
         <source>paper solver: non-finite exit angle at step %1</source>
-        <translation type="unfinished"></translation>
+        <translation>论文求解器：第 %1 步的出射角不是有限值</translation>
     </message>
     <message>
         <source>paper solver: target pull %1 m not reached within max_stroke = %2 rad</source>
-        <translation type="unfinished"></translation>
+        <translation>论文求解器：在 max_stroke = %2 rad 内未达到目标拉动长度 %1 m</translation>
     </message>
     <message>
         <source>key &apos;%1&apos; is not R, P or S</source>
-        <translation type="unfinished"></translation>
+        <translation>按键 &apos;%1&apos; 不是 R、P 或 S</translation>
     </message>
     <message>
         <source>%1: cannot write the latency log (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：无法写入延迟日志（%2）</translation>
     </message>
     <message>
         <source>latency log: not open</source>
-        <translation type="unfinished"></translation>
+        <translation>延迟日志：未打开</translation>
     </message>
     <message>
         <source>malformed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>格式错误：%1</translation>
     </message>
     <message>
         <source>%1: cannot write the prediction log (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：无法写入预测日志（%2）</translation>
     </message>
     <message>
         <source>prediction log: not open</source>
-        <translation type="unfinished"></translation>
+        <translation>预测日志：未打开</translation>
     </message>
     <message>
         <source>replay %1: the log has no valid prediction (%2 malformed lines)</source>
-        <translation type="unfinished"></translation>
+        <translation>回放 %1：日志中没有有效的预测（%2 行格式错误）</translation>
     </message>
     <message>
         <source>UDP %1:%2: cannot bind (%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>UDP %1:%2：无法绑定（%3）</translation>
     </message>
     <message>
         <source>datagram: %1 bytes, the limit is %2</source>
-        <translation type="unfinished"></translation>
+        <translation>数据报：%1 字节，上限为 %2</translation>
     </message>
     <message>
         <source>datagram could not be read (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>无法读取数据报（%1）</translation>
     </message>
     <message>
         <source>motor %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>电机 %1：%2</translation>
     </message>
     <message>
         <source>id must be in [0, 253], got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>id 必须在 [0, 253] 内，实际为 %1</translation>
     </message>
     <message>
         <source>direction must be 1 or -1, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>direction 必须为 1 或 -1，实际为 %1</translation>
     </message>
     <message>
         <source>step_ref must be in [0, 4095], got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>step_ref 必须在 [0, 4095] 内，实际为 %1</translation>
     </message>
     <message>
         <source>theta_ref must be finite</source>
-        <translation type="unfinished"></translation>
+        <translation>theta_ref 必须是有限值</translation>
     </message>
     <message>
         <source>soft limits need 0 ≤ min_step ≤ max_step ≤ 4095, got [%1, %2]</source>
-        <translation type="unfinished"></translation>
+        <translation>软限位需满足 0 ≤ min_step ≤ max_step ≤ 4095，实际为 [%1, %2]</translation>
     </message>
     <message>
         <source>θ_A0: must be a finite angle</source>
-        <translation type="unfinished"></translation>
+        <translation>θ_A0：必须是有限角度</translation>
     </message>
     <message>
         <source>lever tip %1 m from the pulley rim at θ_A0 = %2 rad (required &gt; %3 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>在 θ_A0 = %2 rad 时杠杆末端距滑轮边缘 %1 m（要求 &gt; %3 m）</translation>
     </message>
     <message>
         <source>cos φ0 = %1 ≤ 0 at θ_A0 = %2 rad: the lever does not pull the tendon from here</source>
-        <translation type="unfinished"></translation>
+        <translation>在 θ_A0 = %2 rad 时 cos φ0 = %1 ≤ 0：杠杆从此处无法拉动肌腱</translation>
     </message>
     <message>
         <source>target pull %1 m unreachable from θ_A0 = %2 rad: at most %3 m before cos φ reaches 0, the tip meets the pulley or the stroke exceeds max_stroke = %4 rad</source>
-        <translation type="unfinished"></translation>
+        <translation>从 θ_A0 = %2 rad 无法达到目标拉动长度 %1 m：在 cos φ 降至 0、末端碰到滑轮或行程超过 max_stroke = %4 rad 之前，最多只能拉动 %3 m</translation>
     </message>
     <message>
         <source>lever tip comes within %1 m of the pulley rim during the stroke (required &gt; %2 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>行程中杠杆末端距滑轮边缘最近为 %1 m（要求 &gt; %2 m）</translation>
     </message>
     <message>
         <source>cos φ falls to %1 during the stroke: the pull is not monotone</source>
-        <translation type="unfinished"></translation>
+        <translation>行程中 cos φ 降至 %1：拉动不单调</translation>
     </message>
     <message>
         <source>exit point leaves θ_B ∈ [−π/2, 0] during the stroke (θ_B from %1 to %2 rad)</source>
-        <translation type="unfinished"></translation>
+        <translation>行程中出射点离开 θ_B ∈ [−π/2, 0]（θ_B 从 %1 到 %2 rad）</translation>
     </message>
     <message>
         <source>step: must be a positive finite angle, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>step：必须是正的有限角度，实际为 %1</translation>
     </message>
     <message>
         <source>stroke: θ_A0 = %1, Δθ_A = %2 is not a stroke</source>
-        <translation type="unfinished"></translation>
+        <translation>stroke：θ_A0 = %1、Δθ_A = %2 不构成行程</translation>
     </message>
     <message>
         <source>step: %1 rad gives %2 samples, more than the limit %3</source>
-        <translation type="unfinished"></translation>
+        <translation>step：%1 rad 产生 %2 个采样点，超过上限 %3</translation>
     </message>
 </context>
 <context>
     <name>dextra::AnalysisPlots</name>
     <message>
         <source>cos φ threshold line of the Fig. 5 plot</source>
-        <translation type="unfinished"></translation>
+        <translation>图 5 曲线中的 cos φ 阈值线</translation>
     </message>
     <message>
         <source>Pulling efficiency along the stroke (Fig. 5)</source>
-        <translation type="unfinished"></translation>
+        <translation>沿行程的拉动效率（图 5）</translation>
     </message>
     <message>
         <source>candidates (θ_A0 ↑ blue → orange)</source>
-        <translation type="unfinished"></translation>
+        <translation>候选（θ_A0 ↑ 蓝 → 橙）</translation>
     </message>
     <message>
         <source>reference</source>
-        <translation type="unfinished"></translation>
+        <translation>参考</translation>
     </message>
     <message>
         <source>current</source>
-        <translation type="unfinished"></translation>
+        <translation>当前</translation>
     </message>
     <message>
         <source>optimum</source>
-        <translation type="unfinished"></translation>
+        <translation>最优</translation>
     </message>
     <message>
         <source>threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>阈值</translation>
     </message>
     <message>
         <source>Cost J over the start angle</source>
-        <translation type="unfinished"></translation>
+        <translation>代价 J 随起始角的变化</translation>
     </message>
     <message>
         <source>J</source>
-        <translation type="unfinished"></translation>
+        <translation>J</translation>
     </message>
     <message>
         <source>Stroke Δθ_A over the start angle</source>
-        <translation type="unfinished"></translation>
+        <translation>行程 Δθ_A 随起始角的变化</translation>
     </message>
     <message>
         <source>Δθ_A</source>
-        <translation type="unfinished"></translation>
+        <translation>Δθ_A</translation>
     </message>
     <message>
         <source>Threshold cos φ</source>
-        <translation type="unfinished"></translation>
+        <translation>阈值 cos φ</translation>
     </message>
     <message>
         <source>°</source>
-        <translation type="unfinished"></translation>
+        <translation>°</translation>
     </message>
     <message>
         <source>rad</source>
-        <translation type="unfinished"></translation>
+        <translation>rad</translation>
     </message>
     <message>
         <source>Δθ_A from the start (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>自起点的 Δθ_A（%1）</translation>
     </message>
     <message>
         <source>cos φ</source>
-        <translation type="unfinished"></translation>
+        <translation>cos φ</translation>
     </message>
     <message>
         <source>θ_A0 (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>θ_A0（%1）</translation>
     </message>
     <message>
         <source>Δθ_A (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Δθ_A（%1）</translation>
     </message>
 </context>
 <context>
     <name>dextra::BusWorker</name>
     <message>
         <source>Not connected to the hand.</source>
-        <translation type="unfinished"></translation>
+        <translation>未连接到机械手。</translation>
     </message>
     <message>
         <source>Disconnected; torque switched off.</source>
-        <translation type="unfinished"></translation>
+        <translation>已断开连接；扭矩已关闭。</translation>
     </message>
     <message>
         <source>The link failed during the scan.</source>
-        <translation type="unfinished"></translation>
+        <translation>扫描期间连接失败。</translation>
     </message>
     <message>
         <source>Not connected: nothing to stop.</source>
-        <translation type="unfinished"></translation>
+        <translation>未连接：没有可停止的对象。</translation>
     </message>
     <message>
         <source>Emergency stop: torque off on every servo.</source>
-        <translation type="unfinished"></translation>
+        <translation>急停：所有舵机的扭矩已关闭。</translation>
     </message>
     <message>
         <source>The link failed while logging: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>记录期间连接失败：%1</translation>
     </message>
     <message>
         <source>Servo %1 is now ID %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>舵机 %1 的 ID 现为 %2。</translation>
     </message>
     <message>
         <source>Servo %1: the present position is now 2048.</source>
-        <translation type="unfinished"></translation>
+        <translation>舵机 %1：当前位置现为 2048。</translation>
     </message>
     <message>
         <source>Speed test: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>速度测试：%1</translation>
     </message>
 </context>
 <context>
     <name>dextra::CalibrationPanel</name>
     <message>
         <source>Motor %1</source>
-        <translation type="unfinished"></translation>
+        <translation>电机 %1</translation>
     </message>
     <message>
         <source>Record extension</source>
-        <translation type="unfinished"></translation>
+        <translation>记录伸展位置</translation>
     </message>
     <message>
         <source>Record flexion</source>
-        <translation type="unfinished"></translation>
+        <translation>记录屈曲位置</translation>
     </message>
     <message>
         <source>Build calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>生成校准</translation>
     </message>
     <message>
         <source>Jog the finger to full extension first</source>
-        <translation type="unfinished"></translation>
+        <translation>请先将手指点动到完全伸展</translation>
     </message>
     <message>
         <source>Jog the finger onto the palm first</source>
-        <translation type="unfinished"></translation>
+        <translation>请先将手指点动到贴住手掌</translation>
     </message>
     <message>
         <source>Lever angle θ_A at the recorded extension (the reference pose)</source>
-        <translation type="unfinished"></translation>
+        <translation>所记录伸展位置处的杠杆角 θ_A（参考姿态）</translation>
     </message>
     <message>
         <source>θ_A at extension</source>
-        <translation type="unfinished"></translation>
+        <translation>伸展时的 θ_A</translation>
     </message>
     <message>
         <source> rad</source>
-        <translation type="unfinished"></translation>
+        <translation> rad</translation>
     </message>
     <message>
         <source>Beyond Δθ_A so the finger presses on the palm (the firmware&apos;s 280 steps ≈ 0.43 rad)</source>
-        <translation type="unfinished"></translation>
+        <translation>超出 Δθ_A 的量，使手指压在手掌上（固件的 280 步 ≈ 0.43 rad）</translation>
     </message>
     <message>
         <source>Apply design</source>
-        <translation type="unfinished"></translation>
+        <translation>应用设计</translation>
     </message>
     <message>
         <source>Drive both motors to θ_A0 (extension), then use Flexion for θ_A0 + Δθ_A + over-flex</source>
-        <translation type="unfinished"></translation>
+        <translation>将两个电机驱动到 θ_A0（伸展），之后用“屈曲”运动到 θ_A0 + Δθ_A + 过屈曲量</translation>
     </message>
     <message>
         <source>Over-flex</source>
-        <translation type="unfinished"></translation>
+        <translation>过屈曲量</translation>
     </message>
     <message>
         <source>1. Give each servo its ID and run the midpoint calibration (Control table tab), one servo on the bus at a time. 2. Jog to extension and record, jog to flexion and record. 3. Build: the direction and soft limits follow. 4. Apply the design.</source>
-        <translation type="unfinished"></translation>
+        <translation>1. 为每个舵机设置 ID 并执行中点校准（“控制表”选项卡），总线上每次只连接一个舵机。2. 点动到伸展位置并记录，点动到屈曲位置并记录。3. 生成：方向和软限位随之确定。4. 应用设计。</translation>
     </message>
     <message>
         <source>No position from motor %1 yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>尚未收到电机 %1 的位置。</translation>
     </message>
     <message>
         <source>Motor %1: record extension and flexion first.</source>
-        <translation type="unfinished"></translation>
+        <translation>电机 %1：请先记录伸展和屈曲位置。</translation>
     </message>
     <message>
         <source>Motor %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>电机 %1：%2</translation>
     </message>
     <message>
         <source>Motor %1 calibrated: direction %2, soft limits %3…%4.</source>
-        <translation type="unfinished"></translation>
+        <translation>电机 %1 已校准：方向 %2，软限位 %3…%4。</translation>
     </message>
     <message>
         <source>No feasible design stroke to apply.</source>
-        <translation type="unfinished"></translation>
+        <translation>没有可应用的可行设计行程。</translation>
     </message>
     <message>
         <source>Apply design refused: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>应用设计被拒绝：%1</translation>
     </message>
     <message>
         <source>Driving to the design&apos;s extension θ_A0 = %1°.</source>
-        <translation type="unfinished"></translation>
+        <translation>正在运动到设计的伸展位置 θ_A0 = %1°。</translation>
     </message>
     <message>
         <source>extension %1, flexion %2</source>
-        <translation type="unfinished"></translation>
+        <translation>伸展 %1，屈曲 %2</translation>
     </message>
     <message>
         <source>ID %1: step %2 ↔ θ_A %3°, direction %4, limits %5…%6</source>
-        <translation type="unfinished"></translation>
+        <translation>ID %1：%2 步 ↔ θ_A %3°，方向 %4，限位 %5…%6</translation>
     </message>
 </context>
 <context>
     <name>dextra::ComparePanel</name>
     <message>
         <source>Pin current as reference</source>
-        <translation type="unfinished"></translation>
+        <translation>将当前设计固定为参考</translation>
     </message>
     <message>
         <source>Clear reference</source>
-        <translation type="unfinished"></translation>
+        <translation>清除参考</translation>
     </message>
     <message>
         <source>Reference</source>
-        <translation type="unfinished"></translation>
+        <translation>参考</translation>
     </message>
     <message>
         <source>Current</source>
-        <translation type="unfinished"></translation>
+        <translation>当前</translation>
     </message>
     <message>
         <source>Current / reference</source>
-        <translation type="unfinished"></translation>
+        <translation>当前 / 参考</translation>
     </message>
     <message>
         <source>R_A</source>
-        <translation type="unfinished"></translation>
+        <translation>R_A</translation>
     </message>
     <message>
         <source>cos φ0</source>
-        <translation type="unfinished"></translation>
+        <translation>cos φ0</translation>
     </message>
     <message>
         <source>Δθ_A</source>
-        <translation type="unfinished"></translation>
+        <translation>Δθ_A</translation>
     </message>
     <message>
         <source>J</source>
-        <translation type="unfinished"></translation>
+        <translation>J</translation>
     </message>
     <message>
         <source>Pin a design, then edit it: canvas ghost, dashed curves and this table compare.</source>
-        <translation type="unfinished"></translation>
+        <translation>先固定一个设计，再进行编辑：画布上的虚影、虚线曲线和此表格会进行对比。</translation>
     </message>
     <message>
         <source>%1 (difference)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1（差值）</translation>
     </message>
     <message>
         <source>Ratios: current over reference, each at its optimal start angle.</source>
-        <translation type="unfinished"></translation>
+        <translation>比值：当前 / 参考，各自取其最优起始角。</translation>
     </message>
 </context>
 <context>
     <name>dextra::ControlTablePanel</name>
     <message>
         <source>Read all</source>
-        <translation type="unfinished"></translation>
+        <translation>全部读取</translation>
     </message>
     <message>
         <source>Change ID</source>
-        <translation type="unfinished"></translation>
+        <translation>修改 ID</translation>
     </message>
     <message>
         <source>Midpoint calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>中点校准</translation>
     </message>
     <message>
         <source>ID </source>
-        <translation type="unfinished"></translation>
+        <translation>ID </translation>
     </message>
     <message>
         <source>new ID </source>
-        <translation type="unfinished"></translation>
+        <translation>新 ID </translation>
     </message>
     <message>
         <source>Unlock, write the ID, lock at the new ID. Refused if the new ID already answers: have only this servo on the bus.</source>
-        <translation type="unfinished"></translation>
+        <translation>解锁、写入 ID，并在新 ID 下重新锁定。如果新 ID 已有应答则拒绝执行：请确保总线上只连接此舵机。</translation>
     </message>
     <message>
         <source>Torque off, wait until still, then the present position becomes 2048 (register 40 = 128).</source>
-        <translation type="unfinished"></translation>
+        <translation>关闭扭矩，等待静止，然后将当前位置设为 2048（寄存器 40 = 128）。</translation>
     </message>
     <message>
         <source>Address</source>
-        <translation type="unfinished"></translation>
+        <translation>地址</translation>
     </message>
     <message>
         <source>Register</source>
-        <translation type="unfinished"></translation>
+        <translation>寄存器</translation>
     </message>
     <message>
         <source>Area</source>
-        <translation type="unfinished"></translation>
+        <translation>区域</translation>
     </message>
     <message>
         <source>Range</source>
-        <translation type="unfinished"></translation>
+        <translation>范围</translation>
     </message>
     <message>
         <source>Unit</source>
-        <translation type="unfinished"></translation>
+        <translation>单位</translation>
     </message>
     <message>
         <source>Value</source>
-        <translation type="unfinished"></translation>
+        <translation>值</translation>
     </message>
     <message>
         <source>EEPROM</source>
-        <translation type="unfinished"></translation>
+        <translation>EEPROM</translation>
     </message>
     <message>
         <source>RAM</source>
-        <translation type="unfinished"></translation>
+        <translation>RAM</translation>
     </message>
     <message>
         <source>, read-only</source>
-        <translation type="unfinished"></translation>
+        <translation>，只读</translation>
     </message>
     <message>
         <source>EEPROM writes are done unlocked and locked again, only when the value differs, and are read back. Switch torque off before changing limits or the offset.</source>
-        <translation type="unfinished"></translation>
+        <translation>EEPROM 仅在数值不同时写入：先解锁、写入后重新锁定并回读校验。修改限位或偏移前请先关闭扭矩。</translation>
     </message>
 </context>
 <context>
     <name>dextra::ControlWorkspace</name>
     <message>
         <source>Stop recording</source>
-        <translation type="unfinished"></translation>
+        <translation>停止记录</translation>
     </message>
     <message>
         <source>Record CSV…</source>
-        <translation type="unfinished"></translation>
+        <translation>记录 CSV…</translation>
     </message>
     <message>
         <source>A serial port (the bus adapter), a dextra-sim pseudo-terminal, or the simulated hand</source>
-        <translation type="unfinished"></translation>
+        <translation>串口（总线适配器）、dextra-sim 伪终端或模拟机械手</translation>
     </message>
     <message>
         <source>Refresh</source>
-        <translation type="unfinished"></translation>
+        <translation>刷新</translation>
     </message>
     <message>
         <source>Connect</source>
-        <translation type="unfinished"></translation>
+        <translation>连接</translation>
     </message>
     <message>
         <source>Scan</source>
-        <translation type="unfinished"></translation>
+        <translation>扫描</translation>
     </message>
     <message>
         <source>EMERGENCY STOP (Esc)</source>
-        <translation type="unfinished"></translation>
+        <translation>急停 (Esc)</translation>
     </message>
     <message>
         <source>Torque off on every servo</source>
-        <translation type="unfinished"></translation>
+        <translation>关闭所有舵机的扭矩</translation>
     </message>
     <message>
         <source>Resume</source>
-        <translation type="unfinished"></translation>
+        <translation>恢复</translation>
     </message>
     <message>
         <source>Allow goals and torque again after an emergency stop</source>
-        <translation type="unfinished"></translation>
+        <translation>急停后重新允许目标位置和扭矩</translation>
     </message>
     <message>
         <source>Emergency stop cleared: switch torque on to move again.</source>
-        <translation type="unfinished"></translation>
+        <translation>急停已解除：打开扭矩即可再次运动。</translation>
     </message>
     <message>
         <source>Port</source>
-        <translation type="unfinished"></translation>
+        <translation>端口</translation>
     </message>
     <message>
         <source>Baud</source>
-        <translation type="unfinished"></translation>
+        <translation>波特率</translation>
     </message>
     <message>
         <source> steps/s</source>
-        <translation type="unfinished"></translation>
+        <translation> 步/s</translation>
     </message>
     <message>
         <source>maximum</source>
-        <translation type="unfinished"></translation>
+        <translation>最大</translation>
     </message>
     <message>
         <source>Register 41: 100 steps/s² per count; 0 = the servo&apos;s maximum</source>
-        <translation type="unfinished"></translation>
+        <translation>寄存器 41：每个计数值 100 步/s²；0 = 舵机的最大值</translation>
     </message>
     <message numerus="yes">
         <source>%n step(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n 步</numerusform>
         </translation>
     </message>
     <message>
         <source>Arrow keys: ←/→ jog the selected motor, ↑/↓ select motor 1/2</source>
-        <translation type="unfinished"></translation>
+        <translation>方向键：←/→ 点动所选电机，↑/↓ 选择电机 1/2</translation>
     </message>
     <message>
         <source>Speed</source>
-        <translation type="unfinished"></translation>
+        <translation>速度</translation>
     </message>
     <message>
         <source>Acceleration</source>
-        <translation type="unfinished"></translation>
+        <translation>加速度</translation>
     </message>
     <message>
         <source>Arrow-key step</source>
-        <translation type="unfinished"></translation>
+        <translation>方向键步长</translation>
     </message>
     <message>
         <source>Rock</source>
-        <translation type="unfinished"></translation>
+        <translation>石头</translation>
     </message>
     <message>
         <source>Paper</source>
-        <translation type="unfinished"></translation>
+        <translation>布</translation>
     </message>
     <message>
         <source>Scissors</source>
-        <translation type="unfinished"></translation>
+        <translation>剪刀</translation>
     </message>
     <message>
         <source>Encoder positions</source>
-        <translation type="unfinished"></translation>
+        <translation>编码器位置</translation>
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>时间（s）</translation>
     </message>
     <message>
         <source>position (steps)</source>
-        <translation type="unfinished"></translation>
+        <translation>位置（步）</translation>
     </message>
     <message>
         <source>Motor 1</source>
-        <translation type="unfinished"></translation>
+        <translation>电机 1</translation>
     </message>
     <message>
         <source>Motor 2</source>
-        <translation type="unfinished"></translation>
+        <translation>电机 2</translation>
     </message>
     <message>
         <source>Commands</source>
-        <translation type="unfinished"></translation>
+        <translation>指令</translation>
     </message>
     <message>
         <source> Hz</source>
-        <translation type="unfinished"></translation>
+        <translation> Hz</translation>
     </message>
     <message>
         <source>Sync-read rate of both servos (applies when polling restarts)</source>
-        <translation type="unfinished"></translation>
+        <translation>两个舵机的同步读取频率（轮询重新开始时生效）</translation>
     </message>
     <message>
         <source>Pause plot</source>
-        <translation type="unfinished"></translation>
+        <translation>暂停曲线</translation>
     </message>
     <message>
         <source>Not connected. The simulated hand is the default port.</source>
-        <translation type="unfinished"></translation>
+        <translation>未连接。默认端口为模拟机械手。</translation>
     </message>
     <message>
         <source>Rate</source>
-        <translation type="unfinished"></translation>
+        <translation>频率</translation>
     </message>
     <message numerus="yes">
         <source>Speed test running on servo %1 (%n trial(s)); Esc stops it.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>舵机 %1 正在进行速度测试（%n 次试验）；按 Esc 停止。</numerusform>
         </translation>
     </message>
     <message>
         <source>Live</source>
-        <translation type="unfinished"></translation>
+        <translation>实时</translation>
     </message>
     <message>
         <source>Speed test</source>
-        <translation type="unfinished"></translation>
+        <translation>速度测试</translation>
     </message>
     <message>
         <source>Control table</source>
-        <translation type="unfinished"></translation>
+        <translation>控制表</translation>
     </message>
     <message>
         <source>Calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>校准</translation>
     </message>
     <message>
         <source>Simulated hand</source>
-        <translation type="unfinished"></translation>
+        <translation>模拟机械手</translation>
     </message>
     <message>
         <source>Connecting to the simulated hand…</source>
-        <translation type="unfinished"></translation>
+        <translation>正在连接模拟机械手…</translation>
     </message>
     <message>
         <source>Connecting to %1…</source>
-        <translation type="unfinished"></translation>
+        <translation>正在连接 %1…</translation>
     </message>
     <message>
         <source>Emergency stop: switching torque off…</source>
-        <translation type="unfinished"></translation>
+        <translation>急停：正在关闭扭矩…</translation>
     </message>
     <message>
         <source>Disconnect</source>
-        <translation type="unfinished"></translation>
+        <translation>断开</translation>
     </message>
     <message>
         <source>Connected: %1. Scanning…</source>
-        <translation type="unfinished"></translation>
+        <translation>已连接：%1。正在扫描…</translation>
     </message>
     <message>
         <source>ID %1 (model %2, firmware %3.%4)</source>
-        <translation type="unfinished"></translation>
+        <translation>ID %1（型号 %2，固件 %3.%4）</translation>
     </message>
     <message>
         <source>No servo answered on IDs 0–20. Check power, wiring and baud rate.</source>
-        <translation type="unfinished"></translation>
+        <translation>ID 0–20 上没有舵机应答。请检查电源、接线和波特率。</translation>
     </message>
     <message>
         <source>Found %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>找到：%1。</translation>
     </message>
     <message>
         <source> Calibrated ID(s) %1 did not answer.</source>
-        <translation type="unfinished"></translation>
+        <translation>已校准的 ID %1 未应答。</translation>
     </message>
     <message>
         <source>Recording stopped.</source>
-        <translation type="unfinished"></translation>
+        <translation>记录已停止。</translation>
     </message>
     <message>
         <source>Record to CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>记录到 CSV</translation>
     </message>
     <message>
         <source>CSV files (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV 文件 (*.csv)</translation>
     </message>
     <message>
         <source>Recording to %1 (flushed every 50 ms).</source>
-        <translation type="unfinished"></translation>
+        <translation>正在记录到 %1（每 50 ms 写入一次）。</translation>
     </message>
     <message>
         <source>timeouts %1 · checksum errors %2 · refused %3</source>
-        <translation type="unfinished"></translation>
+        <translation>超时 %1 · 校验和错误 %2 · 被拒绝 %3</translation>
     </message>
 </context>
 <context>
     <name>dextra::DesignCanvas</name>
     <message>
         <source>O_A motor</source>
-        <translation type="unfinished"></translation>
+        <translation>O_A 电机</translation>
     </message>
     <message>
         <source>O_B</source>
-        <translation type="unfinished"></translation>
+        <translation>O_B</translation>
     </message>
     <message>
         <source>P_A</source>
-        <translation type="unfinished"></translation>
+        <translation>P_A</translation>
     </message>
     <message>
         <source>P_B</source>
-        <translation type="unfinished"></translation>
+        <translation>P_B</translation>
     </message>
     <message>
         <source>to finger</source>
-        <translation type="unfinished"></translation>
+        <translation>至手指</translation>
     </message>
     <message>
         <source>Pulley centre: drag to move L and H</source>
-        <translation type="unfinished"></translation>
+        <translation>滑轮中心：拖动以改变 L 和 H</translation>
     </message>
     <message>
         <source>Lever tip: drag for R_A and θ_A0 (Shift: R_A only, Ctrl: θ_A0 only)</source>
-        <translation type="unfinished"></translation>
+        <translation>杠杆末端：拖动以调整 R_A 和 θ_A0（Shift：仅 R_A，Ctrl：仅 θ_A0）</translation>
     </message>
     <message>
         <source>Pulley rim: drag to change R_B</source>
-        <translation type="unfinished"></translation>
+        <translation>滑轮边缘：拖动以修改 R_B</translation>
     </message>
     <message>
         <source>φ = %1  (cos φ = %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>φ = %1  （cos φ = %2）</translation>
     </message>
     <message>
         <source>no tangent: tip inside the pulley</source>
-        <translation type="unfinished"></translation>
+        <translation>无切线：末端位于滑轮内部</translation>
     </message>
     <message>
         <source>Move pulley</source>
-        <translation type="unfinished"></translation>
+        <translation>移动滑轮</translation>
     </message>
     <message>
         <source>Change R_A</source>
-        <translation type="unfinished"></translation>
+        <translation>修改 R_A</translation>
     </message>
     <message>
         <source>Change start angle</source>
-        <translation type="unfinished"></translation>
+        <translation>修改起始角</translation>
     </message>
     <message>
         <source>Move lever tip</source>
-        <translation type="unfinished"></translation>
+        <translation>移动杠杆末端</translation>
     </message>
     <message>
         <source>Change R_B</source>
-        <translation type="unfinished"></translation>
+        <translation>修改 R_B</translation>
     </message>
     <message>
         <source>grid: mm</source>
-        <translation type="unfinished"></translation>
+        <translation>网格：mm</translation>
     </message>
     <message>
         <source>L = %1
 H = %2</source>
-        <translation type="unfinished"></translation>
+        <translation>L = %1
+H = %2</translation>
     </message>
     <message>
         <source>R_A = %1
 θ_A0 = %2</source>
-        <translation type="unfinished"></translation>
+        <translation>R_A = %1
+θ_A0 = %2</translation>
     </message>
     <message>
         <source>R_B = %1</source>
-        <translation type="unfinished"></translation>
+        <translation>R_B = %1</translation>
     </message>
     <message>
         <source>Cannot write %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>无法写入 %1。</translation>
     </message>
     <message>
         <source>Dextra design</source>
-        <translation type="unfinished"></translation>
+        <translation>Dextra 设计</translation>
     </message>
 </context>
 <context>
     <name>dextra::DesignModel</name>
     <message>
         <source>The stroke is infeasible.</source>
-        <translation type="unfinished"></translation>
+        <translation>该行程不可行。</translation>
     </message>
 </context>
 <context>
     <name>dextra::Language</name>
     <message>
         <source>System language</source>
-        <translation type="unfinished"></translation>
+        <translation>系统语言</translation>
     </message>
 </context>
 <context>
     <name>dextra::LatencyHistogram</name>
     <message>
         <source>throws</source>
-        <translation type="unfinished"></translation>
+        <translation>出拳次数</translation>
     </message>
     <message>
         <source>Latency: prediction → hand at target (ms)</source>
-        <translation type="unfinished"></translation>
+        <translation>延迟：预测 → 机械手到位（ms）</translation>
     </message>
     <message>
         <source>≥%1</source>
-        <translation type="unfinished"></translation>
+        <translation>≥%1</translation>
     </message>
 </context>
 <context>
     <name>dextra::MainWindow</name>
     <message>
         <source>Dextra designs (*.json);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Dextra 设计 (*.json);;所有文件 (*)</translation>
     </message>
     <message>
         <source>Design</source>
-        <translation type="unfinished"></translation>
+        <translation>设计</translation>
     </message>
     <message>
         <source>x %1  y %2</source>
-        <translation type="unfinished"></translation>
+        <translation>x %1  y %2</translation>
     </message>
     <message>
         <source>Unsaved changes</source>
-        <translation type="unfinished"></translation>
+        <translation>未保存的更改</translation>
     </message>
     <message>
         <source>Parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>参数</translation>
     </message>
     <message>
         <source>Plots</source>
-        <translation type="unfinished"></translation>
+        <translation>曲线图</translation>
     </message>
     <message>
         <source>Stroke</source>
-        <translation type="unfinished"></translation>
+        <translation>行程</translation>
     </message>
     <message>
         <source>Apply selected result</source>
-        <translation type="unfinished"></translation>
+        <translation>应用所选结果</translation>
     </message>
     <message>
         <source>Optimisation results</source>
-        <translation type="unfinished"></translation>
+        <translation>优化结果</translation>
     </message>
     <message>
         <source>Compare</source>
-        <translation type="unfinished"></translation>
+        <translation>对比</translation>
     </message>
     <message>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>文件(&amp;F)</translation>
     </message>
     <message>
         <source>&amp;New</source>
-        <translation type="unfinished"></translation>
+        <translation>新建(&amp;N)</translation>
     </message>
     <message>
         <source>New design (the built hand, Table III)</source>
-        <translation type="unfinished"></translation>
+        <translation>新建设计（已制作的机械手，表 III）</translation>
     </message>
     <message>
         <source>&amp;Open…</source>
-        <translation type="unfinished"></translation>
+        <translation>打开(&amp;O)…</translation>
     </message>
     <message>
         <source>Open &amp;Recent</source>
-        <translation type="unfinished"></translation>
+        <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
         <source>&amp;Save</source>
-        <translation type="unfinished"></translation>
+        <translation>保存(&amp;S)</translation>
     </message>
     <message>
         <source>Save &amp;As…</source>
-        <translation type="unfinished"></translation>
+        <translation>另存为(&amp;A)…</translation>
     </message>
     <message>
         <source>&amp;Export</source>
-        <translation type="unfinished"></translation>
+        <translation>导出(&amp;E)</translation>
     </message>
     <message>
         <source>Trajectory CSV…</source>
-        <translation type="unfinished"></translation>
+        <translation>轨迹 CSV…</translation>
     </message>
     <message>
         <source>Export trajectory</source>
-        <translation type="unfinished"></translation>
+        <translation>导出轨迹</translation>
     </message>
     <message>
         <source>CSV (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV (*.csv)</translation>
     </message>
     <message>
         <source>Sweep CSV…</source>
-        <translation type="unfinished"></translation>
+        <translation>扫描 CSV…</translation>
     </message>
     <message>
         <source>Export sweep</source>
-        <translation type="unfinished"></translation>
+        <translation>导出扫描</translation>
     </message>
     <message>
         <source>Firmware header…</source>
-        <translation type="unfinished"></translation>
+        <translation>固件头文件…</translation>
     </message>
     <message>
         <source>Export firmware header</source>
-        <translation type="unfinished"></translation>
+        <translation>导出固件头文件</translation>
     </message>
     <message>
         <source>C header (*.h)</source>
-        <translation type="unfinished"></translation>
+        <translation>C 头文件 (*.h)</translation>
     </message>
     <message>
         <source>Canvas as PNG…</source>
-        <translation type="unfinished"></translation>
+        <translation>画布导出为 PNG…</translation>
     </message>
     <message>
         <source>Export canvas</source>
-        <translation type="unfinished"></translation>
+        <translation>导出画布</translation>
     </message>
     <message>
         <source>PNG image (*.png)</source>
-        <translation type="unfinished"></translation>
+        <translation>PNG 图像 (*.png)</translation>
     </message>
     <message>
         <source>Canvas as SVG…</source>
-        <translation type="unfinished"></translation>
+        <translation>画布导出为 SVG…</translation>
     </message>
     <message>
         <source>SVG image (*.svg)</source>
-        <translation type="unfinished"></translation>
+        <translation>SVG 图像 (*.svg)</translation>
     </message>
     <message>
         <source>Plots as PNG…</source>
-        <translation type="unfinished"></translation>
+        <translation>曲线图导出为 PNG…</translation>
     </message>
     <message>
         <source>Export plots</source>
-        <translation type="unfinished"></translation>
+        <translation>导出曲线图</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>退出(&amp;Q)</translation>
     </message>
     <message>
         <source>&amp;Edit</source>
-        <translation type="unfinished"></translation>
+        <translation>编辑(&amp;E)</translation>
     </message>
     <message>
         <source>&amp;Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>撤销(&amp;U)</translation>
     </message>
     <message>
         <source>&amp;Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>重做(&amp;R)</translation>
     </message>
     <message>
         <source>&amp;Pin as reference</source>
-        <translation type="unfinished"></translation>
+        <translation>固定为参考(&amp;P)</translation>
     </message>
     <message>
         <source>Pin the current design as the reference to compare against</source>
-        <translation type="unfinished"></translation>
+        <translation>将当前设计固定为用于对比的参考</translation>
     </message>
     <message>
         <source>&amp;Clear reference</source>
-        <translation type="unfinished"></translation>
+        <translation>清除参考(&amp;C)</translation>
     </message>
     <message>
         <source>&amp;Design</source>
-        <translation type="unfinished"></translation>
+        <translation>设计(&amp;D)</translation>
     </message>
     <message>
         <source>&amp;Optimise…</source>
-        <translation type="unfinished"></translation>
+        <translation>优化(&amp;O)…</translation>
     </message>
     <message>
         <source>Optimise R_A, R_B, H, L on a worker thread</source>
-        <translation type="unfinished"></translation>
+        <translation>在工作线程中优化 R_A、R_B、H、L</translation>
     </message>
     <message>
         <source>Use the optimal &amp;start angle</source>
-        <translation type="unfinished"></translation>
+        <translation>使用最优起始角(&amp;S)</translation>
     </message>
     <message>
         <source>Use the optimal start angle</source>
-        <translation type="unfinished"></translation>
+        <translation>使用最优起始角</translation>
     </message>
     <message>
         <source>&amp;Play stroke</source>
-        <translation type="unfinished"></translation>
+        <translation>播放行程(&amp;P)</translation>
     </message>
     <message>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>视图(&amp;V)</translation>
     </message>
     <message>
         <source>&amp;Fit to view</source>
-        <translation type="unfinished"></translation>
+        <translation>适应视图(&amp;F)</translation>
     </message>
     <message>
         <source>Zoom &amp;in</source>
-        <translation type="unfinished"></translation>
+        <translation>放大(&amp;I)</translation>
     </message>
     <message>
         <source>Zoom &amp;out</source>
-        <translation type="unfinished"></translation>
+        <translation>缩小(&amp;O)</translation>
     </message>
     <message>
         <source>&amp;Angles in</source>
-        <translation type="unfinished"></translation>
+        <translation>角度单位(&amp;A)</translation>
     </message>
     <message>
         <source>&amp;Degrees</source>
-        <translation type="unfinished"></translation>
+        <translation>度(&amp;D)</translation>
     </message>
     <message>
         <source>&amp;Radians</source>
-        <translation type="unfinished"></translation>
+        <translation>弧度(&amp;R)</translation>
     </message>
     <message>
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>语言(&amp;L)</translation>
     </message>
     <message>
         <source>The language changes when Dextra Studio starts again.</source>
-        <translation type="unfinished"></translation>
+        <translation>语言将在 Dextra Studio 下次启动时切换。</translation>
     </message>
     <message>
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>帮助(&amp;H)</translation>
     </message>
     <message>
         <source>&amp;About Dextra Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>关于 Dextra Studio(&amp;A)</translation>
     </message>
     <message>
         <source>About Dextra Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>关于 Dextra Studio</translation>
     </message>
     <message>
         <source>&lt;b&gt;Dextra Studio&lt;/b&gt; %1&lt;br&gt;Design, control and play with the Dextra tendon-driven robotic hand.&lt;br&gt;Kinematics after the RO-MAN 2024 paper (Sec. III-B).</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Dextra Studio&lt;/b&gt; %1&lt;br&gt;设计、控制并玩转 Dextra 肌腱驱动机械手。&lt;br&gt;运动学依据 RO-MAN 2024 论文（第 III-B 节）。</translation>
     </message>
     <message>
         <source>Main</source>
-        <translation type="unfinished"></translation>
+        <translation>主工具栏</translation>
     </message>
     <message>
         <source>%1 · J %2 → %3 · R_A %4 · R_B %5 · H %6 · L %7</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 · J %2 → %3 · R_A %4 · R_B %5 · H %6 · L %7</translation>
     </message>
     <message>
         <source> · cancelled</source>
-        <translation type="unfinished"></translation>
+        <translation> · 已取消</translation>
     </message>
     <message>
         <source> · no feasible design</source>
-        <translation type="unfinished"></translation>
+        <translation> · 无可行设计</translation>
     </message>
     <message>
         <source>Optimise design (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>优化设计（%1）</translation>
     </message>
     <message>
         <source>Cannot open design</source>
-        <translation type="unfinished"></translation>
+        <translation>无法打开设计</translation>
     </message>
     <message>
         <source>%1
 
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1
+
+%2</translation>
     </message>
     <message>
         <source>Opened %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已打开 %1</translation>
     </message>
     <message>
         <source>Open design</source>
-        <translation type="unfinished"></translation>
+        <translation>打开设计</translation>
     </message>
     <message>
         <source>Cannot save design</source>
-        <translation type="unfinished"></translation>
+        <translation>无法保存设计</translation>
     </message>
     <message>
         <source>Saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已保存 %1</translation>
     </message>
     <message>
         <source>Save design</source>
-        <translation type="unfinished"></translation>
+        <translation>保存设计</translation>
     </message>
     <message>
         <source>The design has unsaved changes. Save them?</source>
-        <translation type="unfinished"></translation>
+        <translation>设计有未保存的更改。是否保存？</translation>
     </message>
     <message>
         <source>Untitled</source>
-        <translation type="unfinished"></translation>
+        <translation>未命名</translation>
     </message>
     <message>
         <source>%1[*] — Dextra Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>%1[*] — Dextra Studio</translation>
     </message>
     <message>
         <source>cos φ0 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>cos φ0 %1</translation>
     </message>
     <message>
         <source>Δθ_A %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Δθ_A %1</translation>
     </message>
     <message>
         <source>J %1</source>
-        <translation type="unfinished"></translation>
+        <translation>J %1</translation>
     </message>
     <message>
         <source>Export failed</source>
-        <translation type="unfinished"></translation>
+        <translation>导出失败</translation>
     </message>
     <message>
         <source>Exported %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已导出 %1</translation>
     </message>
     <message>
         <source>No feasible stroke to export: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>没有可导出的可行行程：%1</translation>
     </message>
     <message>
         <source>Cannot write %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>无法写入 %1。</translation>
     </message>
 </context>
 <context>
     <name>dextra::OptimizeDialog</name>
     <message>
         <source> mm</source>
-        <translation type="unfinished"></translation>
+        <translation> mm</translation>
     </message>
     <message>
         <source>Run</source>
-        <translation type="unfinished"></translation>
+        <translation>运行</translation>
     </message>
     <message>
         <source>Cancel run</source>
-        <translation type="unfinished"></translation>
+        <translation>取消运行</translation>
     </message>
     <message>
         <source>Optimise design</source>
-        <translation type="unfinished"></translation>
+        <translation>优化设计</translation>
     </message>
     <message>
         <source>Parameters that vary</source>
-        <translation type="unfinished"></translation>
+        <translation>可变参数</translation>
     </message>
     <message>
         <source>lower bound</source>
-        <translation type="unfinished"></translation>
+        <translation>下界</translation>
     </message>
     <message>
         <source>upper bound</source>
-        <translation type="unfinished"></translation>
+        <translation>上界</translation>
     </message>
     <message>
         <source>Bounds around the current design</source>
-        <translation type="unfinished"></translation>
+        <translation>以当前设计为中心设定边界</translation>
     </message>
     <message>
         <source>Constraints along the optimal stroke</source>
-        <translation type="unfinished"></translation>
+        <translation>沿最优行程的约束</translation>
     </message>
     <message>
         <source> °</source>
-        <translation type="unfinished"></translation>
+        <translation> °</translation>
     </message>
     <message>
         <source>cos φ at least</source>
-        <translation type="unfinished"></translation>
+        <translation>cos φ 至少为</translation>
     </message>
     <message>
         <source>Δθ_A at most</source>
-        <translation type="unfinished"></translation>
+        <translation>Δθ_A 至多为</translation>
     </message>
     <message>
         <source>Tip–pulley clearance at least</source>
-        <translation type="unfinished"></translation>
+        <translation>末端–滑轮间隙至少为</translation>
     </message>
     <message>
         <source>Method</source>
-        <translation type="unfinished"></translation>
+        <translation>方法</translation>
     </message>
     <message>
         <source>NLopt algorithm</source>
-        <translation type="unfinished"></translation>
+        <translation>NLopt 算法</translation>
     </message>
     <message>
         <source>Max evaluations</source>
-        <translation type="unfinished"></translation>
+        <translation>最大评估次数</translation>
     </message>
     <message>
         <source>Start-angle grid per evaluation</source>
-        <translation type="unfinished"></translation>
+        <translation>每次评估的起始角网格</translation>
     </message>
     <message>
         <source>Evaluation %1 of %2, best J %3</source>
-        <translation type="unfinished"></translation>
+        <translation>评估 %1 / %2，最佳 J %3</translation>
     </message>
     <message>
         <source>Evaluation %1 of %2, no feasible design yet</source>
-        <translation type="unfinished"></translation>
+        <translation>评估 %1 / %2，尚无可行设计</translation>
     </message>
     <message>
         <source>Starting…</source>
-        <translation type="unfinished"></translation>
+        <translation>正在启动…</translation>
     </message>
     <message>
         <source>Cancelling…</source>
-        <translation type="unfinished"></translation>
+        <translation>正在取消…</translation>
     </message>
     <message>
         <source>Not run: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>未运行：%1</translation>
     </message>
     <message>
         <source>Cancelled after %1 evaluations. %2</source>
-        <translation type="unfinished"></translation>
+        <translation>在 %1 次评估后取消。%2</translation>
     </message>
     <message>
         <source>No design met every constraint (%1 evaluations). %2</source>
-        <translation type="unfinished"></translation>
+        <translation>没有设计满足全部约束（%1 次评估）。%2</translation>
     </message>
     <message>
         <source>Done: J %1 → %2 in %3 evaluations. %4</source>
-        <translation type="unfinished"></translation>
+        <translation>完成：J %1 → %2，共 %3 次评估。%4</translation>
     </message>
 </context>
 <context>
     <name>dextra::ParameterPanel</name>
     <message>
         <source>R_A</source>
-        <translation type="unfinished"></translation>
+        <translation>R_A</translation>
     </message>
     <message>
         <source>R_B</source>
-        <translation type="unfinished"></translation>
+        <translation>R_B</translation>
     </message>
     <message>
         <source>H</source>
-        <translation type="unfinished"></translation>
+        <translation>H</translation>
     </message>
     <message>
         <source>L</source>
-        <translation type="unfinished"></translation>
+        <translation>L</translation>
     </message>
     <message>
         <source>θ_A0</source>
-        <translation type="unfinished"></translation>
+        <translation>θ_A0</translation>
     </message>
     <message>
         <source>target pull ΔL</source>
-        <translation type="unfinished"></translation>
+        <translation>目标拉动长度 ΔL</translation>
     </message>
     <message>
         <source>γ</source>
-        <translation type="unfinished"></translation>
+        <translation>γ</translation>
     </message>
     <message>
         <source>θ_min</source>
-        <translation type="unfinished"></translation>
+        <translation>θ_min</translation>
     </message>
     <message>
         <source>θ_max</source>
-        <translation type="unfinished"></translation>
+        <translation>θ_max</translation>
     </message>
     <message>
         <source>max stroke</source>
-        <translation type="unfinished"></translation>
+        <translation>最大行程</translation>
     </message>
     <message>
         <source>min clearance</source>
-        <translation type="unfinished"></translation>
+        <translation>最小间隙</translation>
     </message>
     <message>
         <source>step δθ_A</source>
-        <translation type="unfinished"></translation>
+        <translation>步长 δθ_A</translation>
     </message>
     <message>
         <source>optimum</source>
-        <translation type="unfinished"></translation>
+        <translation>最优</translation>
     </message>
     <message>
         <source> mm</source>
-        <translation type="unfinished"></translation>
+        <translation> mm</translation>
     </message>
     <message>
         <source>exact (closed form)</source>
-        <translation type="unfinished"></translation>
+        <translation>精确（闭式解）</translation>
     </message>
     <message>
         <source>paper (stepwise, Eq. 9)</source>
-        <translation type="unfinished"></translation>
+        <translation>论文（逐步，式 9）</translation>
     </message>
     <message>
         <source>Follow the sweep&apos;s optimal start angle; untick (or drag the lever) to choose it</source>
-        <translation type="unfinished"></translation>
+        <translation>跟随扫描得到的最优起始角；取消勾选（或拖动杠杆）即可自行选择</translation>
     </message>
     <message>
         <source>Mechanism</source>
-        <translation type="unfinished"></translation>
+        <translation>机构</translation>
     </message>
     <message>
         <source>Lever R_A</source>
-        <translation type="unfinished"></translation>
+        <translation>杠杆 R_A</translation>
     </message>
     <message>
         <source>Pulley R_B</source>
-        <translation type="unfinished"></translation>
+        <translation>滑轮 R_B</translation>
     </message>
     <message>
         <source>Pulley height H</source>
-        <translation type="unfinished"></translation>
+        <translation>滑轮高度 H</translation>
     </message>
     <message>
         <source>Pulley offset L</source>
-        <translation type="unfinished"></translation>
+        <translation>滑轮偏移 L</translation>
     </message>
     <message>
         <source>Start angle θ_A0</source>
-        <translation type="unfinished"></translation>
+        <translation>起始角 θ_A0</translation>
     </message>
     <message>
         <source>Optimisation</source>
-        <translation type="unfinished"></translation>
+        <translation>优化</translation>
     </message>
     <message>
         <source>Target pull ΔL</source>
-        <translation type="unfinished"></translation>
+        <translation>目标拉动长度 ΔL</translation>
     </message>
     <message>
         <source>Weight γ</source>
-        <translation type="unfinished"></translation>
+        <translation>权重 γ</translation>
     </message>
     <message>
         <source>Candidates k</source>
-        <translation type="unfinished"></translation>
+        <translation>候选数 k</translation>
     </message>
     <message>
         <source>Range θ_min</source>
-        <translation type="unfinished"></translation>
+        <translation>范围 θ_min</translation>
     </message>
     <message>
         <source>Range θ_max</source>
-        <translation type="unfinished"></translation>
+        <translation>范围 θ_max</translation>
     </message>
     <message>
         <source>Max stroke</source>
-        <translation type="unfinished"></translation>
+        <translation>最大行程</translation>
     </message>
     <message>
         <source>Min clearance</source>
-        <translation type="unfinished"></translation>
+        <translation>最小间隙</translation>
     </message>
     <message>
         <source>Solver</source>
-        <translation type="unfinished"></translation>
+        <translation>求解器</translation>
     </message>
     <message>
         <source>Paper step δθ_A</source>
-        <translation type="unfinished"></translation>
+        <translation>论文步长 δθ_A</translation>
     </message>
     <message>
         <source>Stroke (from the core)</source>
-        <translation type="unfinished"></translation>
+        <translation>行程（来自核心计算）</translation>
     </message>
     <message>
         <source>Change candidates</source>
-        <translation type="unfinished"></translation>
+        <translation>修改候选数</translation>
     </message>
     <message>
         <source>Change solver</source>
-        <translation type="unfinished"></translation>
+        <translation>修改求解器</translation>
     </message>
     <message>
         <source>Use the optimal start angle</source>
-        <translation type="unfinished"></translation>
+        <translation>使用最优起始角</translation>
     </message>
     <message>
         <source>Choose the start angle</source>
-        <translation type="unfinished"></translation>
+        <translation>自行选择起始角</translation>
     </message>
     <message>
         <source>θ_A0 %1 · Δθ_A %2&lt;br&gt;cos φ0 %3 · cos φ end %4 · min %5&lt;br&gt;J %6 · pulled %7&lt;br&gt;min clearance %8 · stroke time %9</source>
-        <translation type="unfinished"></translation>
+        <translation>θ_A0 %1 · Δθ_A %2&lt;br&gt;cos φ0 %3 · 终点 cos φ %4 · 最小 %5&lt;br&gt;J %6 · 已拉动 %7&lt;br&gt;最小间隙 %8 · 行程时间 %9</translation>
     </message>
     <message>
         <source>paper method − exact: Δθ_A %1</source>
-        <translation type="unfinished"></translation>
+        <translation>论文方法 − 精确：Δθ_A %1</translation>
     </message>
     <message>
         <source>full sweep running… (showing a quick exact preview)</source>
-        <translation type="unfinished"></translation>
+        <translation>完整扫描运行中…（显示快速的精确预览）</translation>
     </message>
     <message>
         <source>Change %1</source>
-        <translation type="unfinished"></translation>
+        <translation>修改%1</translation>
     </message>
 </context>
 <context>
@@ -1856,750 +1860,751 @@ H = %2</source>
     <message>
         <source>R</source>
         <comment>rock, one letter</comment>
-        <translation type="unfinished"></translation>
+        <translation>石</translation>
     </message>
     <message>
         <source>P</source>
         <comment>paper, one letter</comment>
-        <translation type="unfinished"></translation>
+        <translation>布</translation>
     </message>
     <message>
         <source>S</source>
         <comment>scissors, one letter</comment>
-        <translation type="unfinished"></translation>
+        <translation>剪</translation>
     </message>
     <message>
         <source>rock</source>
-        <translation type="unfinished"></translation>
+        <translation>石头</translation>
     </message>
     <message>
         <source>paper</source>
-        <translation type="unfinished"></translation>
+        <translation>布</translation>
     </message>
     <message>
         <source>scissors</source>
-        <translation type="unfinished"></translation>
+        <translation>剪刀</translation>
     </message>
     <message>
         <source>hand wins</source>
-        <translation type="unfinished"></translation>
+        <translation>机械手获胜</translation>
     </message>
     <message>
         <source>tie</source>
-        <translation type="unfinished"></translation>
+        <translation>平局</translation>
     </message>
     <message>
         <source>you win</source>
-        <translation type="unfinished"></translation>
+        <translation>你赢了</translation>
     </message>
     <message>
         <source>%1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ms</translation>
     </message>
     <message>
         <source>You (detected)</source>
-        <translation type="unfinished"></translation>
+        <translation>你（识别结果）</translation>
     </message>
     <message>
         <source>Vote</source>
-        <translation type="unfinished"></translation>
+        <translation>投票</translation>
     </message>
     <message>
         <source>Hand</source>
-        <translation type="unfinished"></translation>
+        <translation>机械手</translation>
     </message>
     <message>
         <source>History</source>
-        <translation type="unfinished"></translation>
+        <translation>历史</translation>
     </message>
     <message>
         <source>Game</source>
-        <translation type="unfinished"></translation>
+        <translation>游戏</translation>
     </message>
     <message>
         <source>Tie or beat (paper)</source>
-        <translation type="unfinished"></translation>
+        <translation>平局或获胜（论文设置）</translation>
     </message>
     <message>
         <source>Always beat</source>
-        <translation type="unfinished"></translation>
+        <translation>总是获胜</translation>
     </message>
     <message>
         <source>Always tie</source>
-        <translation type="unfinished"></translation>
+        <translation>总是平局</translation>
     </message>
     <message>
         <source>Random (fair)</source>
-        <translation type="unfinished"></translation>
+        <translation>随机（公平）</translation>
     </message>
     <message>
         <source>Policy</source>
-        <translation type="unfinished"></translation>
+        <translation>策略</translation>
     </message>
     <message>
         <source>Tie or beat: probability that the hand beats rather than ties</source>
-        <translation type="unfinished"></translation>
+        <translation>平局或获胜：机械手获胜（而非平局）的概率</translation>
     </message>
     <message>
         <source>P(beat)</source>
-        <translation type="unfinished"></translation>
+        <translation>P(获胜)</translation>
     </message>
     <message>
         <source>Vote window</source>
-        <translation type="unfinished"></translation>
+        <translation>投票窗口</translation>
     </message>
     <message>
         <source>Plurality (ties: newest)</source>
-        <translation type="unfinished"></translation>
+        <translation>相对多数（平票取最新）</translation>
     </message>
     <message>
         <source>Absolute (more than half)</source>
-        <translation type="unfinished"></translation>
+        <translation>绝对多数（超过一半）</translation>
     </message>
     <message>
         <source>Majority</source>
-        <translation type="unfinished"></translation>
+        <translation>多数规则</translation>
     </message>
     <message>
         <source> ms</source>
-        <translation type="unfinished"></translation>
+        <translation> ms</translation>
     </message>
     <message>
         <source>Hold-off</source>
-        <translation type="unfinished"></translation>
+        <translation>冷却时间</translation>
     </message>
     <message>
         <source>Min. confidence</source>
-        <translation type="unfinished"></translation>
+        <translation>最低置信度</translation>
     </message>
     <message>
         <source>New game</source>
-        <translation type="unfinished"></translation>
+        <translation>新游戏</translation>
     </message>
     <message>
         <source>Predictions</source>
-        <translation type="unfinished"></translation>
+        <translation>预测</translation>
     </message>
     <message>
         <source>Keys R / P / S play by hand.</source>
-        <translation type="unfinished"></translation>
+        <translation>按 R / P / S 键手动出拳。</translation>
     </message>
     <message>
         <source>Listen</source>
-        <translation type="unfinished"></translation>
+        <translation>监听</translation>
     </message>
     <message>
         <source>UDP port</source>
-        <translation type="unfinished"></translation>
+        <translation>UDP 端口</translation>
     </message>
     <message>
         <source>Replay log…</source>
-        <translation type="unfinished"></translation>
+        <translation>回放日志…</translation>
     </message>
     <message>
         <source>Replay a prediction log</source>
-        <translation type="unfinished"></translation>
+        <translation>回放预测日志</translation>
     </message>
     <message>
         <source>Prediction logs (*.log *.txt);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>预测日志 (*.log *.txt);;所有文件 (*)</translation>
     </message>
     <message>
         <source>Simulated hand</source>
-        <translation type="unfinished"></translation>
+        <translation>模拟机械手</translation>
     </message>
     <message>
         <source>Servo bus</source>
-        <translation type="unfinished"></translation>
+        <translation>舵机总线</translation>
     </message>
     <message>
         <source>Gesture firmware (ESP32)</source>
-        <translation type="unfinished"></translation>
+        <translation>手势固件（ESP32）</translation>
     </message>
     <message>
         <source>Output</source>
-        <translation type="unfinished"></translation>
+        <translation>输出</translation>
     </message>
     <message>
         <source>/dev/ttyACM0</source>
-        <translation type="unfinished"></translation>
+        <translation>/dev/ttyACM0</translation>
     </message>
     <message>
         <source>Port</source>
-        <translation type="unfinished"></translation>
+        <translation>端口</translation>
     </message>
     <message>
         <source>Connect</source>
-        <translation type="unfinished"></translation>
+        <translation>连接</translation>
     </message>
     <message>
         <source>Log latency to CSV…</source>
-        <translation type="unfinished"></translation>
+        <translation>将延迟记录到 CSV…</translation>
     </message>
     <message>
         <source>One line per throw, written as it happens</source>
-        <translation type="unfinished"></translation>
+        <translation>每次出拳一行，实时写入</translation>
     </message>
     <message>
         <source>Latency log</source>
-        <translation type="unfinished"></translation>
+        <translation>延迟日志</translation>
     </message>
     <message>
         <source>CSV files (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV 文件 (*.csv)</translation>
     </message>
     <message>
         <source>no file chosen</source>
-        <translation type="unfinished"></translation>
+        <translation>未选择文件</translation>
     </message>
     <message>
         <source>Exhibition mode</source>
-        <translation type="unfinished"></translation>
+        <translation>展览模式</translation>
     </message>
     <message>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <source>Idle after</source>
-        <translation type="unfinished"></translation>
+        <translation>空闲超时</translation>
     </message>
     <message>
         <source>Enter the serial port of the hand first.</source>
-        <translation type="unfinished"></translation>
+        <translation>请先输入机械手的串口。</translation>
     </message>
     <message>
         <source>Show me your hand!</source>
-        <translation type="unfinished"></translation>
+        <translation>把你的手伸出来吧！</translation>
     </message>
     <message>
         <source>confidence %1</source>
-        <translation type="unfinished"></translation>
+        <translation>置信度 %1</translation>
     </message>
     <message>
         <source>#%1  %2 → %3  (%4)</source>
-        <translation type="unfinished"></translation>
+        <translation>#%1  %2 → %3  （%4）</translation>
     </message>
     <message>
         <source>Prediction → command: mean %1, max %2 (%3 throws)</source>
-        <translation type="unfinished"></translation>
+        <translation>预测 → 指令：均值 %1，最大 %2（%3 次出拳）</translation>
     </message>
     <message>
         <source>Command → at target: mean %1, p95 %2.  Total: mean %3, p95 %4</source>
-        <translation type="unfinished"></translation>
+        <translation>指令 → 到位：均值 %1，p95 %2。  总计：均值 %3，p95 %4</translation>
     </message>
     <message>
         <source>Hand: not connected (keys still vote).</source>
-        <translation type="unfinished"></translation>
+        <translation>机械手：未连接（按键仍可投票）。</translation>
     </message>
     <message>
         <source>Hand: not connected — %1</source>
-        <translation type="unfinished"></translation>
+        <translation>机械手：未连接 — %1</translation>
     </message>
     <message>
         <source>Hand: connected — %1</source>
-        <translation type="unfinished"></translation>
+        <translation>机械手：已连接 — %1</translation>
     </message>
     <message>
         <source>Disconnect</source>
-        <translation type="unfinished"></translation>
+        <translation>断开</translation>
     </message>
     <message>
         <source>Hand: connection lost, reconnecting (torque off until it is back) — %1</source>
-        <translation type="unfinished"></translation>
+        <translation>机械手：连接丢失，正在重连（恢复前扭矩保持关闭）— %1</translation>
     </message>
     <message>
         <source>%1 of %2 votes</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 / %2 票</translation>
     </message>
     <message>
         <source>·</source>
-        <translation type="unfinished"></translation>
+        <translation>·</translation>
     </message>
     <message>
         <source>Hand %1 · Ties %2 · You %3</source>
-        <translation type="unfinished"></translation>
+        <translation>机械手 %1 · 平局 %2 · 你 %3</translation>
     </message>
     <message>
         <source>Messages %1: valid %2, malformed %3, unknown symbol %4, no hand %5; low confidence %6</source>
-        <translation type="unfinished"></translation>
+        <translation>消息 %1：有效 %2，格式错误 %3，未知符号 %4，无手 %5；低置信度 %6</translation>
     </message>
     <message>
         <source>Listening on UDP port %1</source>
-        <translation type="unfinished"></translation>
+        <translation>正在监听 UDP 端口 %1</translation>
     </message>
 </context>
 <context>
     <name>dextra::ServoPanel</name>
     <message>
         <source>Torque</source>
-        <translation type="unfinished"></translation>
+        <translation>扭矩</translation>
     </message>
     <message>
         <source>Extension</source>
-        <translation type="unfinished"></translation>
+        <translation>伸展</translation>
     </message>
     <message>
         <source>Flexion</source>
-        <translation type="unfinished"></translation>
+        <translation>屈曲</translation>
     </message>
     <message>
         <source>Position</source>
-        <translation type="unfinished"></translation>
+        <translation>位置</translation>
     </message>
     <message>
         <source>Lever angle θ_A</source>
-        <translation type="unfinished"></translation>
+        <translation>杠杆角 θ_A</translation>
     </message>
     <message>
         <source>Speed</source>
-        <translation type="unfinished"></translation>
+        <translation>速度</translation>
     </message>
     <message>
         <source>Load</source>
-        <translation type="unfinished"></translation>
+        <translation>负载</translation>
     </message>
     <message>
         <source>Voltage</source>
-        <translation type="unfinished"></translation>
+        <translation>电压</translation>
     </message>
     <message>
         <source>Temperature</source>
-        <translation type="unfinished"></translation>
+        <translation>温度</translation>
     </message>
     <message>
         <source>Soft limits</source>
-        <translation type="unfinished"></translation>
+        <translation>软限位</translation>
     </message>
     <message numerus="yes">
         <source>Jog by %n step(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>点动 %n 步</numerusform>
         </translation>
     </message>
     <message>
         <source>Drag to set the goal; released positions are sent</source>
-        <translation type="unfinished"></translation>
+        <translation>拖动以设定目标；松开时发送该位置</translation>
     </message>
     <message>
         <source>Motor %1 (ID %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>电机 %1（ID %2）</translation>
     </message>
     <message>
         <source>%1 … %2 steps</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 … %2 步</translation>
     </message>
     <message>
         <source>Go to step %1</source>
-        <translation type="unfinished"></translation>
+        <translation>运动到位置 %1 步</translation>
     </message>
     <message>
         <source>%1 steps</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 步</translation>
     </message>
     <message>
         <source>%1°</source>
-        <translation type="unfinished"></translation>
+        <translation>%1°</translation>
     </message>
     <message>
         <source>%1 steps/s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 步/s</translation>
     </message>
     <message>
         <source>%1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %</translation>
     </message>
     <message>
         <source>%1 V</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 V</translation>
     </message>
     <message>
         <source>%1 °C</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 °C</translation>
     </message>
 </context>
 <context>
     <name>dextra::SpeedTestPanel</name>
     <message>
         <source>Run speed test</source>
-        <translation type="unfinished"></translation>
+        <translation>运行速度测试</translation>
     </message>
     <message>
         <source>Export CSV…</source>
-        <translation type="unfinished"></translation>
+        <translation>导出 CSV…</translation>
     </message>
     <message>
         <source>Export PNG…</source>
-        <translation type="unfinished"></translation>
+        <translation>导出 PNG…</translation>
     </message>
     <message>
         <source>Motor 1 (ID 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>电机 1（ID 1）</translation>
     </message>
     <message>
         <source>Motor 2 (ID 2)</source>
-        <translation type="unfinished"></translation>
+        <translation>电机 2（ID 2）</translation>
     </message>
     <message>
         <source> trials</source>
-        <translation type="unfinished"></translation>
+        <translation> 次试验</translation>
     </message>
     <message>
         <source>Flexion then extension, N times, between the motor&apos;s extension and flexion goals. Esc stops it.</source>
-        <translation type="unfinished"></translation>
+        <translation>在电机的伸展目标与屈曲目标之间先屈曲后伸展，重复 N 次。按 Esc 停止。</translation>
     </message>
     <message>
         <source>Normalised flex signal, mean ± std over the trials (Fig. 9)</source>
-        <translation type="unfinished"></translation>
+        <translation>归一化屈曲信号，各次试验的均值 ± 标准差（图 9）</translation>
     </message>
     <message>
         <source>time since the command (ms)</source>
-        <translation type="unfinished"></translation>
+        <translation>自指令发出起的时间（ms）</translation>
     </message>
     <message>
         <source>flexion (0–1)</source>
-        <translation type="unfinished"></translation>
+        <translation>屈曲（0–1）</translation>
     </message>
     <message>
         <source>Flexion</source>
-        <translation type="unfinished"></translation>
+        <translation>屈曲</translation>
     </message>
     <message>
         <source>± std</source>
-        <translation type="unfinished"></translation>
+        <translation>± 标准差</translation>
     </message>
     <message>
         <source>Extension</source>
-        <translation type="unfinished"></translation>
+        <translation>伸展</translation>
     </message>
     <message>
         <source>Quantity</source>
-        <translation type="unfinished"></translation>
+        <translation>量</translation>
     </message>
     <message>
         <source>Mean (ms)</source>
-        <translation type="unfinished"></translation>
+        <translation>均值（ms）</translation>
     </message>
     <message>
         <source>Std (ms)</source>
-        <translation type="unfinished"></translation>
+        <translation>标准差（ms）</translation>
     </message>
     <message>
         <source>Thresholds: flexion from 5 % to 95 % of the flex signal, extension from 95 % to 5 %; latency from the encoder (√d extrapolation of the first motion).</source>
-        <translation type="unfinished"></translation>
+        <translation>阈值：屈曲为屈曲信号的 5 % 至 95 %，伸展为 95 % 至 5 %；延迟取自编码器（对首次运动作 √d 外推）。</translation>
     </message>
     <message>
         <source>Response latency</source>
-        <translation type="unfinished"></translation>
+        <translation>响应延迟</translation>
     </message>
     <message>
         <source>Extension latency</source>
-        <translation type="unfinished"></translation>
+        <translation>伸展延迟</translation>
     </message>
     <message>
         <source>Flexion (limit to limit)</source>
-        <translation type="unfinished"></translation>
+        <translation>屈曲（限位到限位）</translation>
     </message>
     <message>
         <source>Extension (limit to limit)</source>
-        <translation type="unfinished"></translation>
+        <translation>伸展（限位到限位）</translation>
     </message>
     <message>
         <source>Backlash latency</source>
-        <translation type="unfinished"></translation>
+        <translation>回差延迟</translation>
     </message>
     <message>
         <source>Motor travel, flexion</source>
-        <translation type="unfinished"></translation>
+        <translation>电机行程，屈曲</translation>
     </message>
     <message>
         <source>Motor travel, extension</source>
-        <translation type="unfinished"></translation>
+        <translation>电机行程，伸展</translation>
     </message>
     <message>
         <source>Speed test done: latency %1 ms, flexion %2 ms, extension %3 ms.</source>
-        <translation type="unfinished"></translation>
+        <translation>速度测试完成：延迟 %1 ms，屈曲 %2 ms，伸展 %3 ms。</translation>
     </message>
     <message>
         <source>Speed test done (no flex sensor): latency %1 ms.</source>
-        <translation type="unfinished"></translation>
+        <translation>速度测试完成（无屈曲传感器）：延迟 %1 ms。</translation>
     </message>
     <message>
         <source>CSV files (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV 文件 (*.csv)</translation>
     </message>
     <message>
         <source>Export speed test</source>
-        <translation type="unfinished"></translation>
+        <translation>导出速度测试</translation>
     </message>
     <message>
         <source>Saved %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>已保存 %1。</translation>
     </message>
     <message>
         <source>PNG images (*.png)</source>
-        <translation type="unfinished"></translation>
+        <translation>PNG 图像 (*.png)</translation>
     </message>
     <message>
         <source>Export speed-test plot</source>
-        <translation type="unfinished"></translation>
+        <translation>导出速度测试曲线图</translation>
     </message>
     <message>
         <source>Could not write %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>无法写入 %1。</translation>
     </message>
 </context>
 <context>
     <name>dextra::StrokePreview</name>
     <message>
         <source>Lever position along the stroke</source>
-        <translation type="unfinished"></translation>
+        <translation>杠杆沿行程的位置</translation>
     </message>
     <message>
         <source>Play the stroke at the servo&apos;s predicted speed (slowed down)</source>
-        <translation type="unfinished"></translation>
+        <translation>以舵机的预测速度播放行程（慢放）</translation>
     </message>
     <message>
         <source>×</source>
-        <translation type="unfinished"></translation>
+        <translation>×</translation>
     </message>
     <message>
         <source> slower</source>
-        <translation type="unfinished"></translation>
+        <translation> 慢放</translation>
     </message>
     <message>
         <source>No stroke to preview: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>没有可预览的行程：%1</translation>
     </message>
     <message>
         <source>θ_A %1 (+%2) · pulled %3 of %4 · cos φ %5
 Predicted stroke time %6 (motion %7 + latency %8, ST3025 at 12 V)</source>
-        <translation type="unfinished"></translation>
+        <translation>θ_A %1（+%2）· 已拉动 %3 / %4 · cos φ %5
+预测行程时间 %6（运动 %7 + 延迟 %8，ST3025 @ 12 V）</translation>
     </message>
 </context>
 <context>
     <name>dextra::SymbolDisplay</name>
     <message>
         <source>—</source>
-        <translation type="unfinished"></translation>
+        <translation>—</translation>
     </message>
     <message>
         <source>Rock</source>
-        <translation type="unfinished"></translation>
+        <translation>石头</translation>
     </message>
     <message>
         <source>Paper</source>
-        <translation type="unfinished"></translation>
+        <translation>布</translation>
     </message>
     <message>
         <source>Scissors</source>
-        <translation type="unfinished"></translation>
+        <translation>剪刀</translation>
     </message>
 </context>
 <context>
     <name>dextra::play</name>
     <message>
         <source>window: must be in [%1, %2], got %3</source>
-        <translation type="unfinished"></translation>
+        <translation>投票窗口：必须在 [%1, %2] 内，实际为 %3</translation>
     </message>
     <message>
         <source>beat probability: must be in [0, 1], got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>获胜概率：必须在 [0, 1] 内，实际为 %1</translation>
     </message>
     <message>
         <source>hold-off: must be in [0, 10] s, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>冷却时间：必须在 [0, 10] s 内，实际为 %1</translation>
     </message>
     <message>
         <source>minimum confidence: must be in [0, 1], got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>最低置信度：必须在 [0, 1] 内，实际为 %1</translation>
     </message>
     <message>
         <source>idle reset: must be in [0, 3600] s, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>空闲复位：必须在 [0, 3600] s 内，实际为 %1</translation>
     </message>
     <message>
         <source>over-flex: must be in [0, 1] rad, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>过屈曲量：必须在 [0, 1] rad 内，实际为 %1</translation>
     </message>
     <message>
         <source>theta_A0: must be finite</source>
-        <translation type="unfinished"></translation>
+        <translation>theta_A0：必须是有限值</translation>
     </message>
     <message>
         <source>design: no feasible stroke (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>设计：没有可行的行程（%1）</translation>
     </message>
     <message>
         <source>stroke from theta_A0 = %1 rad is infeasible: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>从 theta_A0 = %1 rad 起的行程不可行：%2</translation>
     </message>
     <message>
         <source>extension</source>
-        <translation type="unfinished"></translation>
+        <translation>伸展</translation>
     </message>
     <message>
         <source>flexion</source>
-        <translation type="unfinished"></translation>
+        <translation>屈曲</translation>
     </message>
     <message>
         <source>motor %1 (servo %2): %3 position %4 is outside its soft limits [%5, %6]</source>
-        <translation type="unfinished"></translation>
+        <translation>电机 %1（舵机 %2）：%3位置 %4 超出其软限位 [%5, %6]</translation>
     </message>
     <message>
         <source>motors: both use servo ID %1</source>
-        <translation type="unfinished"></translation>
+        <translation>motors：两者都使用舵机 ID %1</translation>
     </message>
     <message>
         <source>no hand (&quot;%1&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>未检测到手（&quot;%1&quot;）</translation>
     </message>
     <message>
         <source>symbol: unknown &quot;%1&quot; (expected rock, paper or scissors)</source>
-        <translation type="unfinished"></translation>
+        <translation>symbol：未知的 &quot;%1&quot;（应为 rock、paper 或 scissors）</translation>
     </message>
     <message>
         <source>confidence: must be in [0, 1], got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>confidence：必须在 [0, 1] 内，实际为 %1</translation>
     </message>
     <message>
         <source>t: must be a finite number ≥ 0 (ms), got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>t：必须是 ≥ 0 的有限数（ms），实际为 %1</translation>
     </message>
     <message>
         <source>not a JSON object (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>不是 JSON 对象（%1）</translation>
     </message>
     <message>
         <source>symbol: a string is required</source>
-        <translation type="unfinished"></translation>
+        <translation>symbol：需要一个字符串</translation>
     </message>
     <message>
         <source>confidence: must be a number</source>
-        <translation type="unfinished"></translation>
+        <translation>confidence：必须是数字</translation>
     </message>
     <message>
         <source>t: must be a number (ms)</source>
-        <translation type="unfinished"></translation>
+        <translation>t：必须是数字（ms）</translation>
     </message>
     <message>
         <source>empty message</source>
-        <translation type="unfinished"></translation>
+        <translation>空消息</translation>
     </message>
     <message>
         <source>text form: expected &quot;symbol [confidence [t]]&quot;, got %1 fields</source>
-        <translation type="unfinished"></translation>
+        <translation>文本格式：应为 &quot;symbol [confidence [t]]&quot;，实际有 %1 个字段</translation>
     </message>
     <message>
         <source>symbol: &quot;%1&quot; is not a word</source>
-        <translation type="unfinished"></translation>
+        <translation>symbol：&quot;%1&quot; 不是一个单词</translation>
     </message>
     <message>
         <source>confidence: &quot;%1&quot; is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>confidence：&quot;%1&quot; 不是数字</translation>
     </message>
     <message>
         <source>t: &quot;%1&quot; is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>t：&quot;%1&quot; 不是数字</translation>
     </message>
     <message>
         <source>message: %1 bytes, the limit is %2</source>
-        <translation type="unfinished"></translation>
+        <translation>消息：%1 字节，上限为 %2</translation>
     </message>
     <message>
         <source>message contains a NUL byte</source>
-        <translation type="unfinished"></translation>
+        <translation>消息包含 NUL 字节</translation>
     </message>
     <message>
         <source>line %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 行：%2</translation>
     </message>
     <message>
         <source>time: expected milliseconds ≥ 0, got &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>时间：应为 ≥ 0 的毫秒数，实际为 &quot;%1&quot;</translation>
     </message>
     <message>
         <source>time: %1 ms is before the previous line&apos;s %2 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>时间：%1 ms 早于上一行的 %2 ms</translation>
     </message>
     <message>
         <source>%1: cannot open the prediction log (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：无法打开预测日志（%2）</translation>
     </message>
     <message>
         <source>%1: %2 bytes, the limit for a prediction log is %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2 字节，预测日志的上限为 %3</translation>
     </message>
 </context>
 <context>
     <name>dextra::play::BusHandOutput</name>
     <message>
         <source>%1: servo %2 does not answer (%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：舵机 %2 无应答（%3）</translation>
     </message>
     <message>
         <source>%1: not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：未连接</translation>
     </message>
 </context>
 <context>
     <name>dextra::play::GestureOutput</name>
     <message>
         <source>%1: cannot open (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：无法打开（%2）</translation>
     </message>
     <message>
         <source>%1: not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：未连接</translation>
     </message>
     <message>
         <source>%1: write failed (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：写入失败（%2）</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2</translation>
     </message>
 </context>
 <context>
     <name>dextra::play::PlaySession</name>
     <message>
         <source>no output</source>
-        <translation type="unfinished"></translation>
+        <translation>无输出</translation>
     </message>
     <message>
         <source>stopped before arrival</source>
-        <translation type="unfinished"></translation>
+        <translation>到位前已停止</translation>
     </message>
 </context>
 <context>
     <name>main</name>
     <message>
         <source>Design and control the Dextra hand</source>
-        <translation type="unfinished"></translation>
+        <translation>设计并控制 Dextra 机械手</translation>
     </message>
     <message>
         <source>Design file to open</source>
-        <translation type="unfinished"></translation>
+        <translation>要打开的设计文件</translation>
     </message>
 </context>
 <context>
     <name>units</name>
     <message>
         <source>%1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 mm</translation>
     </message>
     <message>
         <source>%1°</source>
-        <translation type="unfinished"></translation>
+        <translation>%1°</translation>
     </message>
     <message>
         <source>%1 rad</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 rad</translation>
     </message>
     <message>
         <source>%1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ms</translation>
     </message>
 </context>
 </TS>
