@@ -168,7 +168,10 @@ PlayWorkspace::PlayWorkspace(QWidget *parent)
     connect(m_session.get(), &PlaySession::throwMade, this, &PlayWorkspace::onThrow);
     connect(m_session.get(), &PlaySession::latencyMeasured, this, &PlayWorkspace::onLatency);
     connect(m_session.get(), &PlaySession::outputStateChanged, this, &PlayWorkspace::onState);
-    connect(m_session.get(), &PlaySession::inputRejected, this, &PlayWorkspace::scheduleRefresh);
+    connect(m_session.get(), &PlaySession::inputRejected, this, [this](const QString &why) {
+        m_lastRejected = why;
+        scheduleRefresh();
+    });
     connect(m_session.get(), &PlaySession::errorOccurred, this, &PlayWorkspace::statusMessage);
 
     applyGameOptions();
@@ -634,6 +637,8 @@ QString PlayWorkspace::countersText() const
     QString text = tr("Messages %1: valid %2, malformed %3, unknown symbol %4, no hand %5; low confidence %6")
                        .arg(sum.received).arg(sum.valid).arg(sum.malformed).arg(sum.unknownSymbol).arg(sum.noSymbol)
                        .arg(g.lowConfidence);
+    if (!m_lastRejected.isEmpty())
+        text += QLatin1Char('\n') + tr("Last rejected: %1").arg(m_lastRejected.left(120));
     if (m_udp)
         text += QLatin1Char('\n') + tr("Listening on UDP port %1").arg(m_udp->boundPort());
     return text;

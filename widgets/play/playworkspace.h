@@ -142,6 +142,7 @@ private:
     QTimer *m_idleTimer;
     QTimer *m_animationTimer;
     int m_animationStep = 0;
+    QString m_lastRejected;
 };
 
 } // namespace dextra

@@ -94,6 +94,7 @@ TEST(PlayWorkspace, UdpMessagesAreCountedInTheDisplay)
     ASSERT_TRUE(f.waitThrows(1));
     QTest::qWait(60);
     EXPECT_TRUE(f.ws.countersText().contains(QLatin1String("malformed 1"))) << f.ws.countersText().toStdString();
+    EXPECT_TRUE(f.ws.countersText().contains(QLatin1String("Last rejected: malformed"))) << f.ws.countersText().toStdString();
     EXPECT_EQ(f.ws.humanDisplay().symbol(), Symbol::Paper);
 }
 
