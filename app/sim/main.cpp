@@ -111,8 +111,9 @@ int main(int argc, char **argv)
     const QCommandLineOption drop(QStringLiteral("drop"), QStringLiteral("Probability a byte is lost (0…1)."), QStringLiteral("RATE"), QStringLiteral("0"));
     const QCommandLineOption delay(QStringLiteral("delay"), QStringLiteral("Extra reply delay, ms."), QStringLiteral("MS"), QStringLiteral("0"));
     const QCommandLineOption echo(QStringLiteral("echo"), QStringLiteral("Echo every byte received, like some adapters."));
+    const QCommandLineOption usbFrame(QStringLiteral("usb-frame"), QStringLiteral("Deliver replies on multiples of this many ms, like a full-speed USB-CDC adapter (1); default 0 = at once."), QStringLiteral("MS"), QStringLiteral("0"));
     const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed (noise, faults)."), QStringLiteral("N"), QStringLiteral("1"));
-    parser.addOptions({link, flex, flexLink, corrupt, drop, delay, echo, seed});
+    parser.addOptions({link, flex, flexLink, corrupt, drop, delay, echo, usbFrame, seed});
     parser.process(app);
     // Handlers before anything is announced, so a SIGTERM right after start is a clean exit.
     std::signal(SIGINT, onSignal);
@@ -126,6 +127,12 @@ int main(int argc, char **argv)
     config.faults.extraDelay = parser.value(delay).toDouble(&ok3) / 1000.0;
     config.seed = parser.value(seed).toUInt(&ok4);
     config.faults.echo = parser.isSet(echo);
+    bool ok5 = false;
+    config.faults.usbFrame = parser.value(usbFrame).toDouble(&ok5) / 1000.0;
+    if (!ok5 || config.faults.usbFrame < 0 || config.faults.usbFrame > 0.1) {
+        std::fprintf(stderr, "dextra-sim: --usb-frame takes 0…100 ms\n");
+        return 2;
+    }
     if (!ok1 || !ok2 || !ok3 || !ok4 || config.faults.corruptRate < 0 || config.faults.corruptRate > 1
         || config.faults.dropRate < 0 || config.faults.dropRate > 1 || config.faults.extraDelay < 0) {
         std::fprintf(stderr, "dextra-sim: --corrupt/--drop take 0…1, --delay ms ≥ 0, --seed an unsigned integer\n");
