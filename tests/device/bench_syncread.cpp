@@ -23,6 +23,7 @@ int main(int argc, char **argv)
     p.addHelpOption();
     p.addOption({QStringLiteral("seconds"), QStringLiteral("Duration of each phase (default 10)."), QStringLiteral("S"), QStringLiteral("10")});
     p.addOption({QStringLiteral("rate"), QStringLiteral("Fixed logger rate (default 1000)."), QStringLiteral("HZ"), QStringLiteral("1000")});
+    p.addOption({QStringLiteral("phase"), QStringLiteral("burst, logger or both (default)."), QStringLiteral("WHICH"), QStringLiteral("both")});
     p.addOption({QStringLiteral("block"), QStringLiteral("position (default), motion or full."), QStringLiteral("WHAT"), QStringLiteral("position")});
     p.process(app);
     const double seconds = p.value(QStringLiteral("seconds")).toDouble();
@@ -54,11 +55,12 @@ int main(int argc, char **argv)
     options.timeout = 0.005;
     BusController bus(port, options);
 
+    const QString phase = p.value(QStringLiteral("phase"));
     // Phase 1: back to back, as fast as the path allows.
     std::vector<double> latency;
     std::uint64_t lost = 0;
     const double start = port.now();
-    while (port.now() - start < seconds) {
+    while (phase != QLatin1String("logger") && port.now() - start < seconds) {
         const double t0 = port.now();
         auto r = bus.syncRead(sts::kFeedbackAddress, length, {1, 2});
         if (!r) {
@@ -71,12 +73,15 @@ int main(int argc, char **argv)
     }
     const double elapsed = port.now() - start;
     std::sort(latency.begin(), latency.end());
+    if (!latency.empty())
     const auto pct = [&](double q) { return latency[std::size_t(q * double(latency.size() - 1))] * 1e3; };
     std::printf("back-to-back: %zu sync reads in %.2f s = %.0f Hz; lost samples %llu; round trip p50 %.3f ms, "
                 "p99 %.3f ms, max %.3f ms\n",
                 latency.size(), elapsed, double(latency.size()) / elapsed, (unsigned long long)lost, pct(0.5),
                 pct(0.99), latency.back() * 1e3);
 
+    if (phase == QLatin1String("burst"))
+        return 0;
     // Phase 2: the logger at a fixed rate (no CSV).
     bus.resetCounters();
     LogOptions o;
