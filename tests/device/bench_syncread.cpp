@@ -73,9 +73,9 @@ int main(int argc, char **argv)
     }
     const double elapsed = port.now() - start;
     std::sort(latency.begin(), latency.end());
-    if (!latency.empty())
     const auto pct = [&](double q) { return latency[std::size_t(q * double(latency.size() - 1))] * 1e3; };
-    std::printf("back-to-back: %zu sync reads in %.2f s = %.0f Hz; lost samples %llu; round trip p50 %.3f ms, "
+    if (!latency.empty())
+        std::printf("back-to-back: %zu sync reads in %.2f s = %.0f Hz; lost samples %llu; round trip p50 %.3f ms, "
                 "p99 %.3f ms, max %.3f ms\n",
                 latency.size(), elapsed, double(latency.size()) / elapsed, (unsigned long long)lost, pct(0.5),
                 pct(0.99), latency.back() * 1e3);
