@@ -154,6 +154,9 @@ DesignModel::DesignModel(QObject *parent)
 
 DesignModel::~DesignModel()
 {
+    // QUndoStack's destructor clears the stack and emits indexChanged/cleanChanged; its
+    // receivers (the main window, which owns this model) are already being destroyed.
+    m_undoStack->blockSignals(true);
     if (m_cancelRun)
         m_cancelRun->store(true);
     m_watcher->waitForFinished();
