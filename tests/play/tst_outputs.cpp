@@ -3,6 +3,7 @@
 // the calibration, soft limits that keep every refused goal off the bus.
 #include "dextra/core/device/stsprotocol.h"
 #include "dextra/core/device/transport.h"
+#include "dextra/core/play/game.h"
 #include "dextra/core/play/handoutput.h"
 
 #include <QBuffer>
@@ -156,6 +157,38 @@ TEST(BusHandOutput, TheSamePoseAgainIsNoMotionNotAnEndlessWait)
     EXPECT_TRUE(again->noMotion);
     EXPECT_FALSE(again->timedOut);
     EXPECT_LT(again->time - out->lastCommandTime(), 0.2);
+}
+
+TEST(BusHandOutput, NonWaitingPollsNeverSleepAndSkipEarlyCalls)
+{
+    // The GUI's configuration: polls paced by the session's timer, not by sleeping. A poll
+    // before the next poll time returns at once without a bus transaction; the clock is the
+    // virtual one here, so "no sleep" shows as "no time passed".
+    auto t = std::make_unique<SimTransport>(sim::HandConfig::builtHand(), SimTransport::Clock::Virtual);
+    SimTransport *sim = t.get();
+    BusOutputOptions o;
+    o.waitForPollTime = false;
+    BusHandOutput out(std::move(t), calibrationsFor(DesignDocument{}), defaultPositions(), o);
+    ASSERT_TRUE(out.open());
+    ASSERT_TRUE(out.show(Symbol::Rock));
+    const std::uint64_t transactions = out.bus()->counters().transactions;
+    const double t0 = sim->now();
+    auto early = out.poll();
+    ASSERT_TRUE(early);
+    EXPECT_FALSE(*early);
+    EXPECT_EQ(out.bus()->counters().transactions, transactions); // nothing sent
+    EXPECT_DOUBLE_EQ(sim->now(), t0);                            // nothing waited
+    std::optional<Arrival> arrival;
+    for (int i = 0; i < 1000 && !arrival; ++i) {
+        sim->waitUntil(sim->now() + o.pollInterval); // the timer's tick
+        auto r = out.poll();
+        ASSERT_TRUE(r) << r.errorString().toStdString();
+        arrival = *r;
+    }
+    ASSERT_TRUE(arrival);
+    EXPECT_FALSE(arrival->timedOut);
+    EXPECT_GT(arrival->time - out.lastCommandTime(), 0.018);
+    EXPECT_GT(out.bus()->counters().transactions, transactions + 5);
 }
 
 TEST(BusHandOutput, AGoalOutsideTheLimitsNeverReachesTheBus)

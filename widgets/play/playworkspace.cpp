@@ -377,7 +377,11 @@ void PlayWorkspace::connectOutput()
         }
         auto transport = kind == QLatin1String("sim") ? makeTransport(QStringLiteral("sim"), 1000000, SimTransport::Clock::RealTime)
                                                       : makeTransport(port);
-        out = std::make_unique<BusHandOutput>(std::move(transport), calibrationsFor(m_design), *positions);
+        BusOutputOptions options;
+        // The session's 2 ms timer paces the polls; no sleeping in the GUI thread.
+        options.waitForPollTime = false;
+        options.pollInterval = 0.001;
+        out = std::make_unique<BusHandOutput>(std::move(transport), calibrationsFor(m_design), *positions, options);
     }
     connectOutput(std::move(out));
 }

@@ -216,7 +216,10 @@ Result<std::optional<Arrival>> BusHandOutput::poll()
         m_inFlight = false;
         return Error{tr("%1: not connected").arg(description())};
     }
-    m_transport->waitUntil(m_lastPoll + m_options.pollInterval);
+    if (m_options.waitForPollTime)
+        m_transport->waitUntil(m_lastPoll + m_options.pollInterval);
+    else if (m_transport->now() < m_lastPoll + m_options.pollInterval)
+        return std::optional<Arrival>{};
     m_lastPoll = m_transport->now();
     std::vector<int> ids;
     for (const GoalCommand &g : m_goals)

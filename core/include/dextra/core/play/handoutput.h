@@ -97,6 +97,11 @@ public:
 struct BusOutputOptions
 {
     double pollInterval = 0.002;   ///< s between encoder polls while a throw is in flight
+    /// true: poll() waits on the transport's clock for the next poll time (needed with the
+    /// simulator's virtual clock, which only advances when the bus waits). false: poll()
+    /// returns at once when it is too early and only the sync read itself blocks (the GUI,
+    /// with a real-time clock and a timer pacing the polls).
+    bool waitForPollTime = true;
     int arrivalTolerance = 3;      ///< steps
     double stallTime = 0.03;       ///< s without movement beyond the tolerance (after it began) = stalled;
                                    ///< the arrival is then the last movement
