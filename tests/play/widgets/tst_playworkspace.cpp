@@ -140,3 +140,29 @@ TEST(PlayWorkspace, ExhibitionModeIdlesAndSurvivesADisconnect)
     EXPECT_FALSE(f.ws.exhibitionMode());
     EXPECT_EQ(mode.count(), 2);
 }
+
+TEST(PlayWorkspace, ThePanelsSimulatedHandPlaysInRealTime)
+{
+    // The configuration a user gets: "Simulated hand" in the panel, real-time clock, polls
+    // paced by the GUI timer without sleeping.
+    PlayWorkspace ws;
+    ws.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&ws));
+    ws.findChild<QSpinBox *>(QStringLiteral("holdOff"))->setValue(0);
+    ws.connectOutput();
+    ASSERT_EQ(ws.session().outputState(), OutputState::Connected) << ws.stateText().toStdString();
+    EXPECT_EQ(ws.session().output()->kind(), QStringLiteral("sim"));
+    QTest::keyClick(&ws, Qt::Key_S);
+    QElapsedTimer t;
+    t.start();
+    while (ws.session().latencies().empty() && t.elapsed() < 3000)
+        QTest::qWait(5);
+    ASSERT_EQ(ws.session().latencies().size(), 1u);
+    const ThrowLatency &l = ws.session().latencies().front();
+    EXPECT_TRUE(l.sent) << l.error.toStdString();
+    ASSERT_TRUE(l.toArrival);
+    EXPECT_GT(*l.toArrival, 0.018);
+    EXPECT_LT(*l.toArrival, 1.0);
+    ws.disconnectOutput();
+    EXPECT_EQ(ws.session().outputState(), OutputState::None);
+}
