@@ -5,6 +5,7 @@ target_sources(dextra_widgets PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/symboldisplay.cpp
     ${CMAKE_CURRENT_LIST_DIR}/latencyhistogram.h
     ${CMAKE_CURRENT_LIST_DIR}/latencyhistogram.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/playsettings.h
     ${CMAKE_CURRENT_LIST_DIR}/playworkspace.h
     ${CMAKE_CURRENT_LIST_DIR}/playworkspace.cpp
 )

@@ -2,6 +2,7 @@
 #include "play/playworkspace.h"
 
 #include "play/latencyhistogram.h"
+#include "play/playsettings.h"
 #include "play/symboldisplay.h"
 
 #include "dextra/core/device/transport.h"
@@ -174,6 +175,7 @@ PlayWorkspace::PlayWorkspace(QWidget *parent)
     });
     connect(m_session.get(), &PlaySession::errorOccurred, this, &PlayWorkspace::statusMessage);
 
+    loadSettings();
     applyGameOptions();
     (void)m_session->start(); // the keyboard; no output until connected
     onState(OutputState::None, {});
@@ -263,6 +265,7 @@ QWidget *PlayWorkspace::buildControls()
             stopUdp();
             return;
         }
+        saveSettings();
         if (Status s = listenUdp(quint16(m_udpPort->value())); !s) {
             Q_EMIT statusMessage(s.errorString());
             const QSignalBlocker block(m_udpListen);
@@ -292,8 +295,11 @@ QWidget *PlayWorkspace::buildControls()
     m_port->setPlaceholderText(tr("/dev/ttyACM0"));
     m_port->setEnabled(false);
     handForm->addRow(tr("Port"), m_port);
-    connect(m_outputKind, &QComboBox::currentIndexChanged, this,
-            [this] { m_port->setEnabled(m_outputKind->currentData().toString() != QLatin1String("sim")); });
+    connect(m_outputKind, &QComboBox::currentIndexChanged, this, [this] {
+        m_port->setEnabled(m_outputKind->currentData().toString() != QLatin1String("sim"));
+        saveSettings();
+    });
+    connect(m_port, &QLineEdit::editingFinished, this, &PlayWorkspace::saveSettings);
     m_connect = new QPushButton(tr("Connect"), hand);
     m_connect->setObjectName(QStringLiteral("connect"));
     connect(m_connect, &QPushButton::clicked, this, [this] {
@@ -329,7 +335,10 @@ QWidget *PlayWorkspace::buildControls()
     m_idleSeconds->setRange(1, 3600);
     m_idleSeconds->setValue(int(m_idleTimeout));
     m_idleSeconds->setSuffix(tr(" s"));
-    connect(m_idleSeconds, &QSpinBox::valueChanged, this, [this](int v) { setIdleTimeout(v); });
+    connect(m_idleSeconds, &QSpinBox::valueChanged, this, [this](int v) {
+        setIdleTimeout(v);
+        saveSettings();
+    });
     handForm->addRow(tr("Idle after"), m_idleSeconds);
     row->addWidget(hand);
     row->addStretch(1);
@@ -349,7 +358,48 @@ void PlayWorkspace::applyGameOptions()
     if (Status s = m_session->setGameOptions(o); !s)
         Q_EMIT statusMessage(s.errorString());
     m_keys->setBurst(o.window);
+    saveSettings();
     scheduleRefresh();
+}
+
+void PlayWorkspace::loadSettings()
+{
+    // Signals blocked: the options are applied once, by the caller.
+    const auto pick = [](QComboBox *c, const QVariant &wanted) {
+        const int i = c->findData(wanted);
+        if (i >= 0)
+            c->setCurrentIndex(i);
+    };
+    const QSignalBlocker b1(m_policy), b2(m_rule), b3(m_window), b4(m_holdOff), b5(m_beatProbability),
+        b6(m_minConfidence), b7(m_udpPort), b8(m_outputKind), b9(m_idleSeconds);
+    if (auto p = policyFromName(settings::value(settings::kPlayPolicy).toString()))
+        pick(m_policy, int(*p));
+    if (auto r = majorityRuleFromName(settings::value(settings::kPlayRule).toString()))
+        pick(m_rule, int(*r));
+    m_window->setValue(settings::value(settings::kPlayWindow).toInt());
+    m_holdOff->setValue(settings::value(settings::kPlayHoldOffMs).toInt());
+    m_beatProbability->setValue(settings::value(settings::kPlayBeatProbability).toDouble());
+    m_minConfidence->setValue(settings::value(settings::kPlayMinConfidence).toDouble());
+    m_udpPort->setValue(settings::value(settings::kPlayUdpPort).toInt());
+    pick(m_outputKind, settings::value(settings::kPlayOutput).toString());
+    m_port->setText(settings::value(settings::kPlayPort).toString());
+    m_port->setEnabled(m_outputKind->currentData().toString() != QLatin1String("sim"));
+    m_idleSeconds->setValue(settings::value(settings::kPlayIdleSeconds).toInt());
+    m_idleTimeout = m_idleSeconds->value();
+}
+
+void PlayWorkspace::saveSettings() const
+{
+    settings::setValue(settings::kPlayPolicy, policyName(Policy(m_policy->currentData().toInt())));
+    settings::setValue(settings::kPlayRule, majorityRuleName(MajorityRule(m_rule->currentData().toInt())));
+    settings::setValue(settings::kPlayWindow, m_window->value());
+    settings::setValue(settings::kPlayHoldOffMs, m_holdOff->value());
+    settings::setValue(settings::kPlayBeatProbability, m_beatProbability->value());
+    settings::setValue(settings::kPlayMinConfidence, m_minConfidence->value());
+    settings::setValue(settings::kPlayUdpPort, m_udpPort->value());
+    settings::setValue(settings::kPlayOutput, m_outputKind->currentData().toString());
+    settings::setValue(settings::kPlayPort, m_port->text());
+    settings::setValue(settings::kPlayIdleSeconds, m_idleSeconds->value());
 }
 
 void PlayWorkspace::setDesign(const DesignDocument &doc)

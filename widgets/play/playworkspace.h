@@ -105,6 +105,8 @@ private:
     void onPrediction(const play::Prediction &p);
     void idleTick();
     void applyExhibitionLook();
+    void loadSettings();
+    void saveSettings() const;
 
     std::unique_ptr<play::PlaySession> m_session;
     play::KeyPredictionInput *m_keys;

@@ -166,3 +166,22 @@ TEST(PlayWorkspace, ThePanelsSimulatedHandPlaysInRealTime)
     ws.disconnectOutput();
     EXPECT_EQ(ws.session().outputState(), OutputState::None);
 }
+
+TEST(PlayWorkspace, GameSettingsPersist)
+{
+    {
+        PlayWorkspace ws;
+        ws.findChild<QSpinBox *>(QStringLiteral("window"))->setValue(7);
+        ws.findChild<QSpinBox *>(QStringLiteral("holdOff"))->setValue(400);
+        EXPECT_EQ(ws.session().gameOptions().window, 7);
+        EXPECT_DOUBLE_EQ(ws.session().gameOptions().holdOff, 0.4);
+    }
+    PlayWorkspace again;
+    EXPECT_EQ(again.findChild<QSpinBox *>(QStringLiteral("window"))->value(), 7);
+    EXPECT_EQ(again.session().gameOptions().window, 7);
+    EXPECT_DOUBLE_EQ(again.session().gameOptions().holdOff, 0.4);
+    EXPECT_EQ(again.keys().burst(), 7);
+    // Leave the defaults for the other tests.
+    again.findChild<QSpinBox *>(QStringLiteral("window"))->setValue(5);
+    again.findChild<QSpinBox *>(QStringLiteral("holdOff"))->setValue(250);
+}
