@@ -126,10 +126,7 @@ PlayWorkspace::PlayWorkspace(QWidget *parent)
 
     auto *displays = new QHBoxLayout;
     displays->addWidget(m_human, 1);
-    auto *voteColumn = new QVBoxLayout;
-    voteColumn->addWidget(m_vote, 1);
-    voteColumn->addWidget(m_windowStrip);
-    displays->addLayout(voteColumn, 1);
+    displays->addWidget(m_vote, 1);
     displays->addWidget(m_hand, 1);
 
     m_details = new QWidget(this);
@@ -149,6 +146,7 @@ PlayWorkspace::PlayWorkspace(QWidget *parent)
     auto *main = new QVBoxLayout(this);
     main->addWidget(m_controls);
     main->addLayout(displays, 3);
+    main->addWidget(m_windowStrip);
     main->addWidget(m_score);
     main->addWidget(m_state);
     main->addWidget(m_details, 2);

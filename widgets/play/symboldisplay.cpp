@@ -114,13 +114,16 @@ void SymbolDisplay::paintEvent(QPaintEvent *)
     nameFont.setBold(true);
     const double captionH = QFontMetricsF(captionFont).height() * 1.3;
     const double nameH = QFontMetricsF(nameFont).height() * 1.2;
-    const double detailH = m_detail.isEmpty() ? 0 : captionH;
+    const double detailH = captionH; // reserved even when empty, so neighbouring displays line up
 
+    const double side = std::max(10.0, std::min(r.width() * 0.9, r.height() - captionH - nameH - detailH));
+    // The content is centred vertically when the widget is taller than it needs.
+    const double top = std::max(0.0, (r.height() - captionH - side - nameH - detailH) / 2);
+    p.translate(0, top);
     p.setFont(captionFont);
     p.setPen(palette().color(QPalette::WindowText));
     p.drawText(QRectF(0, 0, r.width(), captionH), Qt::AlignCenter, m_caption);
 
-    const double side = std::max(10.0, std::min(r.width() * 0.9, r.height() - captionH - nameH - detailH));
     const QRectF box((r.width() - side) / 2, captionH, side, side);
     if (m_symbol) {
         paintHand(p, box, *m_symbol, m_accent);

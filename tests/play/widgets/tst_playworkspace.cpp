@@ -135,6 +135,10 @@ TEST(PlayWorkspace, ExhibitionModeIdlesAndSurvivesADisconnect)
     QTest::keyClick(&f.ws, Qt::Key_S);
     ASSERT_TRUE(f.waitThrows(int(before) + 1));
     EXPECT_TRUE(f.ws.session().latencies().back().sent);
+    if (const QString shot = qEnvironmentVariable("DEXTRA_PLAY_SCREENSHOT_EXHIBITION"); !shot.isEmpty()) {
+        QTest::qWait(100);
+        EXPECT_TRUE(f.ws.grab().save(shot));
+    }
     // Esc leaves exhibition mode.
     QTest::keyClick(&f.ws, Qt::Key_Escape);
     EXPECT_FALSE(f.ws.exhibitionMode());
