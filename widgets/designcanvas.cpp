@@ -8,7 +8,7 @@
 #include <QGraphicsLineItem>
 #include <QGraphicsPathItem>
 #include <QGraphicsScene>
-#include <QGraphicsSimpleTextItem>
+#include <QStaticText>
 #include <QImage>
 #include <QMouseEvent>
 #include <QPainter>
@@ -17,6 +17,7 @@
 #include <QWheelEvent>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <numbers>
 
@@ -73,12 +74,65 @@ QPainterPath tendonPath(const Geometry &g, const Pose &p, double stubMetres)
     return path;
 }
 
-QGraphicsSimpleTextItem *makeLabel(QGraphicsScene *scene, const QString &text, QPointF pixelOffset)
+} // namespace
+
+namespace detail {
+
+/**
+ * A text label of fixed size on screen. Unlike QGraphicsSimpleTextItem, which lays its text out
+ * again on every paint, it keeps a prepared QStaticText: the canvas repaints on every drag move.
+ */
+class LabelItem : public QGraphicsItem
 {
-    auto *item = scene->addSimpleText(text);
+public:
+    explicit LabelItem(const QFont &font)
+        : m_font(font)
+    {
+        m_text.setPerformanceHint(QStaticText::AggressiveCaching);
+        m_text.setTextFormat(Qt::PlainText);
+    }
+
+    void setText(const QString &text)
+    {
+        if (text == m_text.text())
+            return;
+        prepareGeometryChange();
+        m_text.setText(text);
+        m_text.prepare(QTransform(), m_font);
+    }
+    QString text() const { return m_text.text(); }
+    void setBrush(const QColor &colour)
+    {
+        if (colour != m_colour) {
+            m_colour = colour;
+            update();
+        }
+    }
+    QRectF boundingRect() const override { return QRectF(QPointF(0, 0), m_text.size()); }
+    void paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWidget *) override
+    {
+        painter->setFont(m_font);
+        painter->setPen(m_colour);
+        painter->drawStaticText(QPointF(0, 0), m_text);
+    }
+
+private:
+    QFont m_font;
+    QStaticText m_text;
+    QColor m_colour{0x34, 0x3a, 0x40};
+};
+
+} // namespace detail
+
+namespace {
+
+detail::LabelItem *makeLabel(QGraphicsScene *scene, const QString &text, QPointF pixelOffset)
+{
+    auto *item = new detail::LabelItem(scene->font());
+    scene->addItem(item);
+    item->setText(text);
     item->setFlag(QGraphicsItem::ItemIgnoresTransformations);
     item->setTransform(QTransform::fromTranslate(pixelOffset.x(), pixelOffset.y()));
-    item->setBrush(QColor(0x34, 0x3a, 0x40));
     item->setZValue(20);
     return item;
 }
@@ -618,15 +672,18 @@ void DesignCanvas::drawForeground(QPainter *painter, const QRectF &rect)
         const QPointF topLeft = mapToScene(area.topLeft());
         const QPointF bottomRight = mapToScene(area.bottomRight());
         painter->setPen(QColor(0x86, 0x8e, 0x96));
+        const int decimals = step < 1 ? 1 : 0;
+        const int ascent = painter->fontMetrics().ascent();
         for (double x = std::ceil(topLeft.x() / step) * step; x <= bottomRight.x(); x += step) {
             const int vx = mapFromScene(QPointF(x, 0)).x();
-            painter->drawText(vx + 3, area.bottom() - 4, units::number(x, step < 1 ? 1 : 0));
+            painter->drawStaticText(QPointF(vx + 3, area.bottom() - 4 - ascent), gridLabel(x, decimals));
         }
         for (double y = std::ceil(topLeft.y() / step) * step; y <= bottomRight.y(); y += step) {
             const int vy = mapFromScene(QPointF(0, y)).y();
-            painter->drawText(4, vy - 3, units::number(-y, step < 1 ? 1 : 0));
+            painter->drawStaticText(QPointF(4, vy - 3 - ascent), gridLabel(-y, decimals));
         }
-        painter->drawText(area.adjusted(0, 4, -6, 0), Qt::AlignRight | Qt::AlignTop, tr("grid: mm"));
+        const QStaticText &unit = gridLabel(std::numeric_limits<double>::quiet_NaN(), 0);
+        painter->drawStaticText(QPointF(area.right() - 6 - unit.size().width(), area.top() + 4), unit);
     }
 
     painter->setFont(font());
@@ -656,6 +713,22 @@ void DesignCanvas::drawForeground(QPainter *painter, const QRectF &rect)
         painter->drawText(box, Qt::AlignLeft, text);
     }
     painter->restore();
+}
+
+const QStaticText &DesignCanvas::gridLabel(double value, int decimals)
+{
+    // Grid labels repeat from frame to frame: laid out once, kept (bounded, cleared when full).
+    const QString text = std::isnan(value) ? tr("grid: mm") : units::number(value == 0 ? 0.0 : value, decimals);
+    auto it = m_gridLabels.find(text);
+    if (it == m_gridLabels.end()) {
+        if (m_gridLabels.size() > 512)
+            m_gridLabels.clear();
+        QStaticText label(text);
+        label.setTextFormat(Qt::PlainText);
+        label.setPerformanceHint(QStaticText::AggressiveCaching);
+        it = m_gridLabels.insert(text, label);
+    }
+    return it.value();
 }
 
 QString DesignCanvas::handleReadout(Handle h) const

@@ -4,15 +4,20 @@
 #include "dextra/core/geometry.h"
 
 #include <QGraphicsView>
+#include <QHash>
+#include <QStaticText>
 
 #include <optional>
 
 class QGraphicsEllipseItem;
 class QGraphicsLineItem;
 class QGraphicsPathItem;
-class QGraphicsSimpleTextItem;
 
 namespace dextra {
+
+namespace detail {
+class LabelItem;
+}
 
 class DesignModel;
 struct DesignAnalysis;
@@ -87,6 +92,7 @@ private:
     void dragTo(const QPointF &scenePos, Qt::KeyboardModifiers modifiers);
     QRectF mechanismBounds() const;
     QString handleReadout(Handle h) const;
+    const QStaticText &gridLabel(double value, int decimals);
     void setHover(Handle h);
 
     DesignModel *m_model;
@@ -104,12 +110,12 @@ private:
     QGraphicsPathItem *m_phiMarks;
     QGraphicsPathItem *m_motor;
     QGraphicsEllipseItem *m_exit;
-    QGraphicsSimpleTextItem *m_phiLabel;
-    QGraphicsSimpleTextItem *m_labelOA;
-    QGraphicsSimpleTextItem *m_labelOB;
-    QGraphicsSimpleTextItem *m_labelPA;
-    QGraphicsSimpleTextItem *m_labelPB;
-    QGraphicsSimpleTextItem *m_labelFinger;
+    detail::LabelItem *m_phiLabel;
+    detail::LabelItem *m_labelOA;
+    detail::LabelItem *m_labelOB;
+    detail::LabelItem *m_labelPA;
+    detail::LabelItem *m_labelPB;
+    detail::LabelItem *m_labelFinger;
     QGraphicsEllipseItem *m_handlePulley;
     QGraphicsEllipseItem *m_handleTip;
     QGraphicsEllipseItem *m_handleRim;
@@ -124,6 +130,7 @@ private:
     QPoint m_lastPanPos;
     bool m_autoFit = true;  ///< until the user zooms or pans, keep the mechanism framed
     QPoint m_pointer{-1, -1};
+    QHash<QString, QStaticText> m_gridLabels;
 };
 
 } // namespace dextra

@@ -11,6 +11,7 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
+#include <QPalette>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QVBoxLayout>
@@ -142,6 +143,16 @@ ParameterPanel::ParameterPanel(DesignModel *model, QWidget *parent)
     m_result->setWordWrap(true);
     m_result->setAlignment(Qt::AlignLeft | Qt::AlignTop);
     res->setMinimumWidth(340);
+    m_problem = new QLabel(res);
+    m_problem->setObjectName(QStringLiteral("problemLabel"));
+    m_problem->setWordWrap(true);
+    m_problem->setTextFormat(Qt::PlainText);
+    QPalette warn = m_problem->palette();
+    warn.setColor(QPalette::WindowText, QColor(0xc0, 0x39, 0x2b));
+    m_problem->setPalette(warn);
+    m_problem->hide();
+    m_result->setTextFormat(Qt::PlainText); // rich text would build a QTextDocument per change
+    resLayout->addWidget(m_problem);
     resLayout->addWidget(m_result);
     m_resultBox = res;
 
@@ -231,12 +242,14 @@ void ParameterPanel::syncFromModel()
     spinBox(Step)->setEnabled(d.solver == Solver::Paper);
 
     const Stroke &s = a.stroke;
+    const QString problem = a.problem();
+    if (m_problem->text() != problem)
+        m_problem->setText(problem);
+    m_problem->setVisible(!problem.isEmpty());
     QString text;
-    if (!a.problem().isEmpty())
-        text = QStringLiteral("<b style='color:#c0392b'>%1</b><br>").arg(a.problem().toHtmlEscaped());
     if (a.valid) {
         const ServoModel servo;
-        text += tr("θ_A0 %1 · Δθ_A %2<br>cos φ0 %3 · cos φ end %4 · min %5<br>J %6 · pulled %7<br>"
+        text += tr("θ_A0 %1 · Δθ_A %2\ncos φ0 %3 · cos φ end %4 · min %5\nJ %6 · pulled %7\n"
                    "min clearance %8 · stroke time %9")
                     .arg(units::angle(a.thetaA0, m_unit), units::angle(s.deltaThetaA, m_unit),
                          units::number(s.cosPhi0, 4), units::number(s.cosPhiEnd, 4), units::number(s.cosPhiMin, 4),
@@ -245,10 +258,10 @@ void ParameterPanel::syncFromModel()
         if (d.solver == Solver::Paper && !m_model->analysisPending() && a.sweep.feasible()
             && a.sweep.bestIndex < int(a.sweep.candidates.size())) {
             const double err = a.sweep.candidates[size_t(a.sweep.bestIndex)].paperDeltaThetaAError;
-            text += QStringLiteral("<br>") + tr("paper method − exact: Δθ_A %1").arg(units::angle(err, m_unit, 4));
+            text += QLatin1Char('\n') + tr("paper method − exact: Δθ_A %1").arg(units::angle(err, m_unit, 4));
         }
         if (m_model->analysisPending())
-            text += QStringLiteral("<br><i>%1</i>").arg(tr("full sweep running… (showing a quick exact preview)"));
+            text += QLatin1Char('\n') + tr("full sweep running… (showing a quick exact preview)");
     }
     if (m_result->text() != text)
         m_result->setText(text);

@@ -60,6 +60,7 @@ private:
     QComboBox *m_solver;
     QCheckBox *m_optimalStart;
     QLabel *m_result;
+    QLabel *m_problem = nullptr;
     QWidget *m_resultBox = nullptr;
     QElapsedTimer m_lastEdit;
     int m_lastField = -1;

@@ -2,7 +2,7 @@
 // Benchmarks of the Design workspace (not a ctest; issue #3 targets):
 //  1. parameter change → canvas and plots repainted: median ≤ 16 ms with 100 candidates;
 //  2. the longest event-loop stall while the design optimiser runs: ≤ 50 ms.
-// Run offscreen: QT_QPA_PLATFORM=offscreen build-gui/tests/widgets/bench_workspace [iterations]
+// Run offscreen: QT_QPA_PLATFORM=offscreen build-gui/tests/widgets/bench_workspace [iterations [--no-optimizer]]
 #include "designmodel.h"
 #include "mainwindow.h"
 #include "optimizationrunner.h"
@@ -130,6 +130,9 @@ int main(int argc, char **argv)
         std::printf("drag of the pulley centre, per mouse move -> repainted: median %.2f ms, p95 %.2f ms, max %.2f ms\n",
                     percentile(moves, 0.5), percentile(moves, 0.95), percentile(moves, 1.0));
     }
+
+    if (argc > 2 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--no-optimizer"))
+        return 0;
 
     // 2. Event-loop stalls while the optimiser runs: a 1 ms timer notes the longest gap between
     //    its ticks, while the GUI keeps repainting the window (as a user watching it would).
