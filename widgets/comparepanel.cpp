@@ -85,7 +85,28 @@ void ComparePanel::refresh()
         return;
     }
     const Design &ref = m_model->reference().document.design;
-    const Result<DesignComparison> c = compareDesigns(ref, cur);
+    // compareDesigns() sweeps both designs again: instant for the exact solver on a normal grid.
+    // For the paper solver or a very fine grid, use the sweeps the model already ran off-thread.
+    const auto heavy = [](const Design &d) { return d.solver == Solver::Paper || d.candidates > 2000; };
+    Result<DesignComparison> c = Error{};
+    if (heavy(ref) || heavy(cur)) {
+        const DesignAnalysis &ra = m_model->referenceAnalysis();
+        const DesignAnalysis &ca = m_model->analysis();
+        if (!(ra.valid && ra.sweep.feasible()) || !(ca.valid && ca.sweep.feasible())) {
+            c = Error{!ca.problem().isEmpty() ? ca.problem() : ra.problem()};
+        } else {
+            DesignComparison k;
+            k.reference = ra.sweep.best;
+            k.candidate = ca.sweep.best;
+            k.rARatio = cur.geometry.rA / ref.geometry.rA;
+            k.deltaThetaARatio = k.candidate.deltaThetaA / k.reference.deltaThetaA;
+            k.cosPhi0Difference = k.candidate.cosPhi0 - k.reference.cosPhi0;
+            k.costJRatio = k.candidate.costJ / k.reference.costJ;
+            c = k;
+        }
+    } else {
+        c = compareDesigns(ref, cur);
+    }
     set(0, 0, units::mm(ref.geometry.rA, 2));
     set(0, 1, units::mm(cur.geometry.rA, 2));
     if (!c.ok()) {

@@ -726,3 +726,27 @@ TEST_F(DesignWorkspaceTest, TypingAStartAngleTurnsTheLeverOnTheCanvas)
     EXPECT_FALSE(model->state().startAngle.has_value());
     EXPECT_NEAR(model->analysis().thetaA0, model->analysis().sweep.best.thetaA0, 1e-15);
 }
+
+TEST_F(DesignWorkspaceTest, DraggingWithThePaperSolverAndAReferenceDoesNotFreeze)
+{
+    QComboBox *solver = window->parameterPanel()->solverBox();
+    solver->setCurrentIndex(solver->findData(int(Solver::Paper)));
+    QTest::mouseClick(window->comparePanel()->pinButton(), Qt::LeftButton);
+    const QPoint from = canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre);
+    QElapsedTimer clock;
+    QTest::mousePress(canvas->viewport(), Qt::LeftButton, {}, from);
+    qint64 longest = 0;
+    for (int i = 1; i <= 10; ++i) {
+        clock.start();
+        moveWith(canvas->viewport(), from + QPoint(2 * i, 0), {});
+        QApplication::processEvents();
+        longest = std::max(longest, clock.elapsed());
+    }
+    QTest::mouseRelease(canvas->viewport(), Qt::LeftButton, {}, from + QPoint(20, 0));
+    EXPECT_LT(longest, 150) << "each move answers with the quick exact preview; the paper sweep runs off-thread";
+    QSignalSpy analysed(model, &DesignModel::analysisChanged);
+    for (int i = 0; i < 200 && model->analysisPending(); ++i)
+        analysed.wait(100);
+    EXPECT_FALSE(model->analysisPending());
+    EXPECT_FALSE(containsNan(window->comparePanel()->table()->item(2, 2)->text()));
+}
