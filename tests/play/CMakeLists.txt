@@ -12,8 +12,9 @@ add_executable(play_tests
     tst_playcli.cpp
 )
 target_link_libraries(play_tests PRIVATE dextra_core dextra_test_main_core Qt6::Test Qt6::Network)
-target_compile_definitions(play_tests PRIVATE DEXTRA_CLI_PATH="$<TARGET_FILE:dextra-cli>")
-add_dependencies(play_tests dextra-cli)
+target_compile_definitions(play_tests PRIVATE DEXTRA_CLI_PATH="$<TARGET_FILE:dextra-cli>"
+                                              DEXTRA_SIM_PATH="$<TARGET_FILE:dextra-sim>")
+add_dependencies(play_tests dextra-cli dextra-sim)
 gtest_discover_tests(play_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)
 
 if(DEXTRA_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/widgets/CMakeLists.txt)

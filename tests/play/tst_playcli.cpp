@@ -199,6 +199,33 @@ TEST(PlayCli, GestureFirmwareGetsExactlyItsBytesOnAPty)
     EXPECT_EQ(o.value(QStringLiteral("latency")).toObject().value(QStringLiteral("to_arrival")).toObject().value(QStringLiteral("count")).toInt(), 0);
 }
 
+TEST(PlayCli, ServoBusOnARealSerialPortAgainstDextraSim)
+{
+    // The --output PORT path end to end: QSerialPort on a pty served by dextra-sim in real
+    // time (the pattern of tests/device/simprocess.h).
+    QProcess sim;
+    sim.start(QStringLiteral(DEXTRA_SIM_PATH), QStringList{});
+    ASSERT_TRUE(sim.waitForStarted(5000));
+    while (!sim.canReadLine() && sim.waitForReadyRead(5000)) {
+    }
+    const QString pty = QString::fromLocal8Bit(sim.readLine()).trimmed();
+    ASSERT_TRUE(pty.startsWith(QLatin1String("/dev/"))) << pty.toStdString();
+    QTemporaryDir dir;
+    const QString log = writeFile(dir, QStringLiteral("run.log"), threeThrowLog());
+    const CliRun r = runCli({QStringLiteral("--input"), QStringLiteral("replay:") + log, QStringLiteral("--output"), pty,
+                             QStringLiteral("--policy"), QStringLiteral("beat")});
+    sim.terminate();
+    sim.waitForFinished(5000);
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonObject o = r.json();
+    EXPECT_EQ(o.value(QStringLiteral("output_kind")).toString(), QStringLiteral("bus"));
+    EXPECT_EQ(o.value(QStringLiteral("throws")).toInt(), 3);
+    EXPECT_EQ(o.value(QStringLiteral("output_errors")).toInt(), 0);
+    const QJsonObject arrival = o.value(QStringLiteral("latency")).toObject().value(QStringLiteral("to_arrival")).toObject();
+    EXPECT_EQ(arrival.value(QStringLiteral("count")).toInt(), 3) << r.out.toStdString();
+    EXPECT_GT(arrival.value(QStringLiteral("min_ms")).toDouble(), 18.0);
+}
+
 TEST(PlayCli, UdpOnLoopbackCountsGoodAndBadDatagrams)
 {
     quint16 port = 0;
