@@ -5,6 +5,8 @@
 
 #include "dextra/core/compare.h"
 
+#include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -21,7 +23,17 @@ ComparePanel::ComparePanel(DesignModel *model, QWidget *parent)
     , m_pin(new QPushButton(tr("Pin current as reference"), this))
     , m_clear(new QPushButton(tr("Clear reference"), this))
     , m_message(new QLabel(this))
+    , m_match(new QCheckBox(tr("at equal cos φ0 ="), this))
+    , m_matchValue(new QDoubleSpinBox(this))
 {
+    m_match->setObjectName(QStringLiteral("compareMatch"));
+    m_match->setToolTip(tr("Compare both designs at the start angle where cos φ0 has this value (Table IV), "
+                           "instead of each at its optimal start angle"));
+    m_matchValue->setRange(0.5, 1.0);
+    m_matchValue->setDecimals(3);
+    m_matchValue->setSingleStep(0.005);
+    m_matchValue->setValue(0.96);
+    m_matchValue->setKeyboardTracking(false);
     m_table->setObjectName(QStringLiteral("compareTable"));
     m_pin->setObjectName(QStringLiteral("comparePin"));
     m_table->setHorizontalHeaderLabels({tr("Reference"), tr("Current"), tr("Current / reference")});
@@ -39,6 +51,8 @@ ComparePanel::ComparePanel(DesignModel *model, QWidget *parent)
     buttons->addWidget(m_pin);
     buttons->addWidget(m_clear);
     buttons->addStretch();
+    buttons->addWidget(m_match);
+    buttons->addWidget(m_matchValue);
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(buttons);
     layout->addWidget(m_table, 1);
@@ -46,6 +60,8 @@ ComparePanel::ComparePanel(DesignModel *model, QWidget *parent)
 
     connect(m_pin, &QPushButton::clicked, m_model, &DesignModel::pinReference);
     connect(m_clear, &QPushButton::clicked, m_model, &DesignModel::clearReference);
+    connect(m_match, &QCheckBox::toggled, this, &ComparePanel::refresh);
+    connect(m_matchValue, &QDoubleSpinBox::valueChanged, this, &ComparePanel::refresh);
     connect(m_model, &DesignModel::referenceChanged, this, &ComparePanel::refresh);
     connect(m_model, &DesignModel::analysisChanged, this, &ComparePanel::refresh);
     refresh();
@@ -105,7 +121,8 @@ void ComparePanel::refresh()
             c = k;
         }
     } else {
-        c = compareDesigns(ref, cur);
+        c = compareDesigns(ref, cur, m_match->isChecked() ? std::optional<double>(m_matchValue->value())
+                                                          : std::nullopt);
     }
     set(0, 0, units::mm(ref.geometry.rA, 2));
     set(0, 1, units::mm(cur.geometry.rA, 2));
@@ -130,7 +147,12 @@ void ComparePanel::refresh()
     set(1, 2, tr("%1 (difference)").arg(units::number(k.cosPhi0Difference, 4)));
     set(2, 2, units::number(k.deltaThetaARatio, 3));
     set(3, 2, units::number(k.costJRatio, 3));
-    m_message->setText(tr("Ratios: current over reference, each at its optimal start angle."));
+    if (m_match->isChecked() && !(heavy(ref) || heavy(cur)))
+        m_message->setText(tr("Ratios: current over reference, both where cos φ0 = %1 (θ_A0 %2 and %3).")
+                               .arg(units::number(m_matchValue->value(), 3), units::angle(k.reference.thetaA0, m_unit),
+                                    units::angle(k.candidate.thetaA0, m_unit)));
+    else
+        m_message->setText(tr("Ratios: current over reference, each at its optimal start angle."));
 }
 
 } // namespace dextra

@@ -5,6 +5,8 @@
 
 #include <QWidget>
 
+class QCheckBox;
+class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
 class QTableWidget;
@@ -27,6 +29,9 @@ public:
 
     QTableWidget *table() const { return m_table; }
     QPushButton *pinButton() const { return m_pin; }
+    /// Table IV compares the designs at (almost) the same cos φ0 rather than each at its optimum.
+    QCheckBox *matchBox() const { return m_match; }
+    QDoubleSpinBox *matchValueBox() const { return m_matchValue; }
     void setAngleUnit(AngleUnit unit);
 
 public Q_SLOTS:
@@ -39,6 +44,8 @@ private:
     QPushButton *m_pin;
     QPushButton *m_clear;
     QLabel *m_message;
+    QCheckBox *m_match;
+    QDoubleSpinBox *m_matchValue;
 };
 
 } // namespace dextra

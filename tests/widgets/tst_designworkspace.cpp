@@ -750,3 +750,22 @@ TEST_F(DesignWorkspaceTest, DraggingWithThePaperSolverAndAReferenceDoesNotFreeze
     EXPECT_FALSE(model->analysisPending());
     EXPECT_FALSE(containsNan(window->comparePanel()->table()->item(2, 2)->text()));
 }
+
+TEST_F(DesignWorkspaceTest, CompareAtEqualCosPhi0ReproducesTableIV)
+{
+    // Table IV / kinematics.md: the built hand against R_A = 58.6 mm, both where cos φ0 = 0.96;
+    // the smaller lever then needs Δθ_A = 0.5409 rad.
+    QTest::mouseClick(window->comparePanel()->pinButton(), Qt::LeftButton);
+    QDoubleSpinBox *ra = spin(ParameterPanel::RA);
+    ra->selectAll();
+    QTest::keyClicks(ra, QStringLiteral("58.6"));
+    QTest::keyClick(ra, Qt::Key_Return);
+    window->setAngleUnit(AngleUnit::Radians);
+    QTest::mouseClick(window->comparePanel()->matchBox(), Qt::LeftButton);
+    ASSERT_TRUE(window->comparePanel()->matchBox()->isChecked());
+
+    QTableWidget *table = window->comparePanel()->table();
+    EXPECT_EQ(table->item(1, 1)->text(), units::number(0.96, 4));
+    EXPECT_EQ(table->item(2, 1)->text(), units::angle(0.5409, AngleUnit::Radians));
+    window->setAngleUnit(AngleUnit::Degrees);
+}
