@@ -16,6 +16,7 @@ add_library(dextra_widgets STATIC
     optimizedialog.h optimizedialog.cpp
     comparepanel.h comparepanel.cpp
     mainwindow.h mainwindow.cpp
+    handworkspaces.h handworkspaces.cpp
 )
 # The Control workspace (issue #4) adds its sources from widgets/control/ when present.
 include(control/control.cmake OPTIONAL)

@@ -69,6 +69,8 @@ AnalysisPlots::AnalysisPlots(DesignModel *model, QWidget *parent)
     m_familyCurrent = m_family->addSeries(tr("current"), kCurrent, PlotWidget::Style::Dashed);
     m_familyOptimum = m_family->addSeries(tr("optimum"), kOptimum, PlotWidget::Style::Bold);
     m_familyThreshold = m_family->addSeries(tr("threshold"), kThreshold, PlotWidget::Style::Threshold);
+    m_familyMeasured = m_family->addSeries(tr("measured"), QColor(0x8e, 0x44, 0xad), PlotWidget::Style::Marker);
+    m_family->setSeriesVisible(m_familyMeasured, false);
 
     m_cost->setObjectName(QStringLiteral("costPlot"));
     m_cost->setTitle(tr("Cost J over the start angle"));
@@ -221,6 +223,22 @@ void AnalysisPlots::refresh()
     m_range->setSeriesVisible(m_rangeReference, ref);
     m_cost->fitRanges();
     m_range->fitRanges();
+    setMeasuredAngle(m_measuredAngle);
+}
+
+void AnalysisPlots::setMeasuredAngle(std::optional<double> thetaA)
+{
+    m_measuredAngle = thetaA;
+    const DesignAnalysis &a = m_model->analysis();
+    // cos φ of the measured pose comes from the core, like every other number drawn here.
+    const Pose p = thetaA && std::isfinite(*thetaA) && a.valid ? evaluatePose(m_model->design().geometry, *thetaA) : Pose{};
+    if (!p.valid) {
+        m_family->setSeriesData(m_familyMeasured, {});
+        m_family->setSeriesVisible(m_familyMeasured, false);
+        return;
+    }
+    m_family->setSeriesData(m_familyMeasured, {QPointF(units::toAngle(*thetaA - a.thetaA0, m_unit), p.cosPhi)});
+    m_family->setSeriesVisible(m_familyMeasured, true);
 }
 
 } // namespace dextra

@@ -5,6 +5,8 @@
 
 #include <QWidget>
 
+#include <optional>
+
 class QDoubleSpinBox;
 
 namespace dextra {
@@ -32,6 +34,9 @@ public:
     double threshold() const;
     void setThreshold(double cosPhi);
     void setAngleUnit(AngleUnit unit);
+    /// The live twin: marks the measured lever angle (rad) on the shown stroke's cos φ curve;
+    /// nullopt hides the marker.
+    void setMeasuredAngle(std::optional<double> thetaA);
 
     /// Number of candidate curves drawn in the family plot.
     static constexpr int kSpread = 10;
@@ -51,6 +56,8 @@ private:
     int m_familyCurrent = 0;
     int m_familyReference = 0;
     int m_familyThreshold = 0;
+    int m_familyMeasured = 0;
+    std::optional<double> m_measuredAngle;
     int m_costCurve = 0, m_costReference = 0, m_costOptimum = 0, m_costCurrent = 0;
     int m_rangeCurve = 0, m_rangeReference = 0, m_rangeOptimum = 0, m_rangeCurrent = 0;
 };

@@ -40,6 +40,7 @@ const QColor kPulleyLine(0x49, 0x50, 0x57);
 const QColor kHandleColour(0x19, 0x71, 0xc2);
 const QColor kGhostColour(0x86, 0x8e, 0x96);
 const QColor kPreviewColour(0x2f, 0x9e, 0x44);
+const QColor kMeasuredColour(0x8e, 0x44, 0xad); // the live twin: what the hand really does
 
 QPen cosmeticPen(const QColor &c, double width, Qt::PenStyle style = Qt::SolidLine)
 {
@@ -200,6 +201,13 @@ DesignCanvas::DesignCanvas(DesignModel *model, QWidget *parent)
     m_leverPreview->setZValue(7);
     m_tendonPreview = m_scene->addPath({}, cosmeticPen(kPreviewColour, 2.2));
     m_tendonPreview->setZValue(7);
+    m_leverMeasured = m_scene->addLine({}, cosmeticPen(kMeasuredColour, 4));
+    m_leverMeasured->setZValue(8);
+    m_leverMeasured->setToolTip(tr("Measured on the hand"));
+    m_tendonMeasured = m_scene->addPath({}, cosmeticPen(kMeasuredColour, 2.2));
+    m_tendonMeasured->setZValue(8);
+    m_leverMeasured->hide();
+    m_tendonMeasured->hide();
     m_phiMarks = m_scene->addPath({}, cosmeticPen(QColor(0x34, 0x3a, 0x40), 1.2));
     m_phiMarks->setZValue(8);
     m_motor = m_scene->addPath({}, cosmeticPen(kLeverColour, 1.5), QColor(0xf1, 0xf3, 0xf5));
@@ -308,6 +316,7 @@ void DesignCanvas::rebuild()
         toScene(g.pulleyCentre() + g.rB * Eigen::Vector2d(std::cos(kRimHandleAngle), std::sin(kRimHandleAngle))));
 
     setPreviewAngle(m_previewAngle);
+    setMeasuredAngle(m_measuredAngle);
     updateZoomDependent();
     viewport()->update();
 }
@@ -326,6 +335,23 @@ void DesignCanvas::setPreviewAngle(std::optional<double> thetaA)
     m_tendonPreview->setPath(tendonPath(g, p, std::max(2 * g.rB, 0.012)));
     m_leverPreview->show();
     m_tendonPreview->show();
+}
+
+void DesignCanvas::setMeasuredAngle(std::optional<double> thetaA)
+{
+    m_measuredAngle = thetaA;
+    const Geometry &g = m_model->design().geometry;
+    const Pose p = thetaA && std::isfinite(*thetaA) ? evaluatePose(g, *thetaA) : Pose{};
+    if (!p.valid) { // no angle, or the measured tip sits inside this design's pulley
+        m_leverMeasured->setVisible(thetaA && std::isfinite(*thetaA));
+        m_leverMeasured->setLine(QLineF(toScene({0, 0}), toScene(p.tip)));
+        m_tendonMeasured->hide();
+        return;
+    }
+    m_leverMeasured->setLine(QLineF(toScene({0, 0}), toScene(p.tip)));
+    m_tendonMeasured->setPath(tendonPath(g, p, std::max(2 * g.rB, 0.012)));
+    m_leverMeasured->show();
+    m_tendonMeasured->show();
 }
 
 /// The motor symbol and the φ marks have a fixed size on screen: rebuilt when zooming.

@@ -57,6 +57,11 @@ public:
     void setPreviewAngle(std::optional<double> thetaA);
     std::optional<double> previewAngle() const { return m_previewAngle; }
 
+    /// The live twin: the lever angle measured on the connected hand (rad), drawn with its
+    /// tendon in its own colour; nullopt hides it.
+    void setMeasuredAngle(std::optional<double> thetaA);
+    std::optional<double> measuredAngle() const { return m_measuredAngle; }
+
     double pixelsPerMm() const;
     /// The warning shown for an infeasible pose (empty when feasible).
     QString warningText() const { return m_warning; }
@@ -107,6 +112,8 @@ private:
     QGraphicsPathItem *m_tendonEnd;
     QGraphicsPathItem *m_tendon;
     QGraphicsPathItem *m_tendonPreview;
+    QGraphicsLineItem *m_leverMeasured;
+    QGraphicsPathItem *m_tendonMeasured;
     QGraphicsPathItem *m_phiMarks;
     QGraphicsPathItem *m_motor;
     QGraphicsEllipseItem *m_exit;
@@ -121,6 +128,7 @@ private:
     QGraphicsEllipseItem *m_handleRim;
 
     std::optional<double> m_previewAngle;
+    std::optional<double> m_measuredAngle;
     QString m_warning;
     Handle m_hover = Handle::None;
     Handle m_drag = Handle::None;

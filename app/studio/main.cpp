@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // dextra-studio: opens on the built hand's design (Table III), or on the file given.
+#include "handworkspaces.h"
 #include "language.h"
 #include "mainwindow.h"
 #include "settings.h"
@@ -26,7 +27,7 @@ int main(int argc, char **argv)
 
     dextra::MainWindow window;
     window.newDocument(); // the built hand (Table III, resource :/designs/table3.json)
-    // The Control workspace (issue #4) is added here: window.addWorkspace(new dextra::ControlWorkspace(...), tr(...)).
+    dextra::installHandWorkspaces(window); // Control (issue #4) and Play (issue #6) tabs
     window.show();
     if (!parser.positionalArguments().isEmpty())
         window.openFile(parser.positionalArguments().constFirst()); // on error: a message, Table III stays

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The live window in German and Chinese: every menu, action, dock and tab translated.
-add_executable(tst_language tst_language.cpp ${PROJECT_SOURCE_DIR}/tests/support/main_gui.cpp)
+add_executable(tst_language tst_language.cpp ${PROJECT_SOURCE_DIR}/tests/support/main_gui.cpp
+    $<TARGET_OBJECTS:dextra_resources>)
 target_link_libraries(tst_language PRIVATE dextra_widgets GTest::gtest Qt6::Test)
 add_dependencies(tst_language dextra-studio) # lrelease runs for the application target
 target_compile_definitions(tst_language PRIVATE DEXTRA_QM_DIR="${CMAKE_BINARY_DIR}")

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Control and Play workspaces inside the main window: tabs, calibrations into the design
+// file (undoable), the live twin on the canvas and the cos φ plot, exhibition mode.
+#include "analysisplots.h"
+#include "control/controlworkspace.h"
+#include "designcanvas.h"
+#include "designmodel.h"
+#include "handworkspaces.h"
+#include "mainwindow.h"
+#include "play/playworkspace.h"
+#include "plotwidget.h"
+
+#include <QMenuBar>
+#include <QSignalSpy>
+#include <QTabWidget>
+#include <QUndoStack>
+
+#include <gtest/gtest.h>
+
+using namespace dextra;
+
+class HandWorkspacesTest : public ::testing::Test
+{
+protected:
+    void SetUp() override
+    {
+        window.newDocument();
+        hand = installHandWorkspaces(window);
+        window.show();
+    }
+    MainWindow window;
+    HandWorkspaces hand;
+};
+
+TEST_F(HandWorkspacesTest, AddsControlAndPlayTabs)
+{
+    ASSERT_EQ(window.workspaces()->count(), 3);
+    EXPECT_EQ(window.workspaces()->widget(1), hand.control);
+    EXPECT_EQ(window.workspaces()->widget(2), hand.play);
+}
+
+TEST_F(HandWorkspacesTest, CalibrationsBecomeOneUndoableEditOfTheFile)
+{
+    const std::vector<MotorCalibration> before = window.model()->state().document.motors;
+    QList<MotorCalibration> calibrated{MotorCalibration::defaultFor(0), MotorCalibration::defaultFor(1)};
+    calibrated[0].stepRef = 2100;
+    calibrated[0].minStep = 1900;
+    calibrated[1].thetaRef = 1.7;
+    const int steps = window.model()->undoStack()->count();
+    Q_EMIT hand.control->calibrationsChanged(calibrated);
+    const auto &motors = window.model()->state().document.motors;
+    ASSERT_EQ(motors.size(), 2u);
+    EXPECT_EQ(motors[0].stepRef, 2100);
+    EXPECT_EQ(motors[0].minStep, 1900);
+    EXPECT_DOUBLE_EQ(motors[1].thetaRef, 1.7);
+    EXPECT_EQ(window.model()->undoStack()->count(), steps + 1);
+    window.model()->undoStack()->undo();
+    EXPECT_EQ(window.model()->state().document.motors, before);
+}
+
+TEST_F(HandWorkspacesTest, MeasuredMotorOneAngleIsTheLiveTwin)
+{
+    Q_EMIT hand.control->leverAngleMeasured(0, 1.7);
+    ASSERT_TRUE(window.canvas()->measuredAngle().has_value());
+    EXPECT_DOUBLE_EQ(*window.canvas()->measuredAngle(), 1.7);
+    // The marker sits on the cos φ of that pose, at its offset from the shown start angle.
+    PlotWidget *family = window.plots()->familyPlot();
+    QList<QPointF> marker;
+    for (int i = 0; i < family->seriesCount(); ++i) {
+        const QList<QPointF> data = family->seriesData(i);
+        if (data.size() == 1)
+            marker = data;
+    }
+    ASSERT_EQ(marker.size(), 1);
+    EXPECT_NEAR(marker[0].y(), evaluatePose(window.model()->design().geometry, 1.7).cosPhi, 1e-12);
+
+    Q_EMIT hand.control->leverAngleMeasured(1, 2.0); // motor 2 is mirrored, not the design's lever
+    EXPECT_DOUBLE_EQ(*window.canvas()->measuredAngle(), 1.7);
+    Q_EMIT hand.control->connectionChanged(false);
+    EXPECT_FALSE(window.canvas()->measuredAngle().has_value());
+}
+
+TEST_F(HandWorkspacesTest, SimulatedHandDrivesTheTwin)
+{
+    QSignalSpy measured(hand.control, &ControlWorkspace::leverAngleMeasured);
+    hand.control->connectToHand(QStringLiteral("sim"));
+    ASSERT_TRUE(measured.wait(5000));
+    for (int i = 0; i < 50 && !window.canvas()->measuredAngle(); ++i)
+        measured.wait(100);
+    ASSERT_TRUE(window.canvas()->measuredAngle().has_value());
+    EXPECT_TRUE(std::isfinite(*window.canvas()->measuredAngle()));
+    hand.control->disconnectFromHand();
+}
+
+TEST_F(HandWorkspacesTest, ExhibitionModeHidesTheChrome)
+{
+    window.workspaces()->setCurrentWidget(hand.play);
+    hand.play->setExhibitionMode(true);
+    EXPECT_FALSE(window.menuBar()->isVisible());
+    hand.play->setExhibitionMode(false);
+    EXPECT_TRUE(window.menuBar()->isVisible());
+}

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+namespace dextra {
+
+class ControlWorkspace;
+class MainWindow;
+class PlayWorkspace;
+
+struct HandWorkspaces
+{
+    ControlWorkspace *control = nullptr;
+    PlayWorkspace *play = nullptr;
+};
+
+/**
+ * Adds the Control and Play workspaces to the window as tabs and keeps them in step with the
+ * open design:
+ * - the design file's motor calibrations and the shown stroke go to both (extension = θ_A0,
+ *   flexion = θ_A0 + Δθ_A plus the firmware's over-flex, in each motor's steps);
+ * - calibrations made in the Control workspace become one undoable edit of the file's `motors`;
+ * - the lever angle measured on motor 1 is the live twin on the canvas and the cos φ plot;
+ * - exhibition mode hides the window's own chrome; status messages go to the status bar.
+ * The window owns the workspaces. GUI thread only.
+ */
+HandWorkspaces installHandWorkspaces(MainWindow &window);
+
+} // namespace dextra
