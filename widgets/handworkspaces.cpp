@@ -11,6 +11,7 @@
 #include "dextra/core/exports.h"
 
 #include <QMenuBar>
+#include <QScrollArea>
 #include <QStatusBar>
 #include <QTabBar>
 #include <QTabWidget>
@@ -54,8 +55,16 @@ HandWorkspaces installHandWorkspaces(MainWindow &window)
     HandWorkspaces w;
     w.control = new ControlWorkspace;
     w.play = new PlayWorkspace;
-    window.addWorkspace(w.control, MainWindow::tr("Control"));
-    window.addWorkspace(w.play, MainWindow::tr("Play"));
+    // In scroll areas: their many controls must not force the window wider than a laptop screen.
+    const auto scrolled = [](QWidget *workspace) {
+        auto *area = new QScrollArea;
+        area->setWidgetResizable(true);
+        area->setFrameShape(QFrame::NoFrame);
+        area->setWidget(workspace);
+        return area;
+    };
+    window.addWorkspace(scrolled(w.control), MainWindow::tr("Control"));
+    window.addWorkspace(scrolled(w.play), MainWindow::tr("Play"));
     DesignModel *model = window.model();
 
     const auto sync = [model, w] { syncDesign(*model, *w.control, *w.play); };

@@ -11,6 +11,7 @@
 #include "plotwidget.h"
 
 #include <QMenuBar>
+#include <QScrollArea>
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QUndoStack>
@@ -35,8 +36,13 @@ protected:
 TEST_F(HandWorkspacesTest, AddsControlAndPlayTabs)
 {
     ASSERT_EQ(window.workspaces()->count(), 3);
-    EXPECT_EQ(window.workspaces()->widget(1), hand.control);
-    EXPECT_EQ(window.workspaces()->widget(2), hand.play);
+    auto *control = qobject_cast<QScrollArea *>(window.workspaces()->widget(1));
+    auto *play = qobject_cast<QScrollArea *>(window.workspaces()->widget(2));
+    ASSERT_TRUE(control && play);
+    EXPECT_EQ(control->widget(), hand.control);
+    EXPECT_EQ(play->widget(), hand.play);
+    // Whatever the workspaces hold, the window still fits a 1366×768 laptop screen.
+    EXPECT_LE(window.minimumSizeHint().width(), 1366);
 }
 
 TEST_F(HandWorkspacesTest, CalibrationsBecomeOneUndoableEditOfTheFile)
