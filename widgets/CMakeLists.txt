@@ -17,6 +17,7 @@ add_library(dextra_widgets STATIC
     comparepanel.h comparepanel.cpp
     mainwindow.h mainwindow.cpp
     handworkspaces.h handworkspaces.cpp
+    aboutdialog.h aboutdialog.cpp
 )
 # The Control workspace (issue #4) adds its sources from widgets/control/ when present.
 include(control/control.cmake OPTIONAL)
@@ -25,4 +26,4 @@ include(play/play.cmake OPTIONAL)
 target_include_directories(dextra_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dextra_widgets
     PUBLIC dextra_core Qt6::Widgets Qt6::Concurrent dextra_options
-    PRIVATE Qt6::Charts Qt6::Svg)
+    PRIVATE Qt6::Charts Qt6::Svg NLopt::nlopt_cxx)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mainwindow.h"
 
+#include "aboutdialog.h"
+
 #include "analysisplots.h"
 #include "comparepanel.h"
 #include "designcanvas.h"
@@ -290,12 +292,7 @@ void MainWindow::createActions()
         m_viewMenu->addAction(dock->toggleViewAction());
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&About Dextra Studio"), this, [this] {
-        QMessageBox::about(this, tr("About Dextra Studio"),
-                           tr("<b>Dextra Studio</b> %1<br>Design, control and play with the Dextra tendon-driven "
-                              "robotic hand.<br>Kinematics after the RO-MAN 2024 paper (Sec. III-B).")
-                               .arg(QApplication::applicationVersion()));
-    });
+    help->addAction(tr("&About Dextra Studio"), this, [this] { AboutDialog(this).exec(); });
 
     QToolBar *bar = addToolBar(tr("Main"));
     bar->setObjectName(QStringLiteral("mainToolBar"));
