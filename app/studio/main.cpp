@@ -1,12 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // dextra-studio: opens on the built hand's design (Table III), or on the file given.
+#include "control/controlworkspace.h"
 #include "handworkspaces.h"
+#include "play/playworkspace.h"
 #include "language.h"
 #include "mainwindow.h"
 #include "settings.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QTabWidget>
+
+#include <cstdio>
 
 int main(int argc, char **argv)
 {
@@ -23,13 +28,35 @@ int main(int argc, char **argv)
     parser.addVersionOption();
     parser.addPositionalArgument(QStringLiteral("file"), QApplication::translate("main", "Design file to open"),
                                  QStringLiteral("[file]"));
+    const QCommandLineOption workspaceOption(
+        QStringLiteral("workspace"), QApplication::translate("main", "Start on this workspace: design, control or play."),
+        QStringLiteral("name"), QStringLiteral("design"));
+    const QCommandLineOption connectOption(
+        QStringLiteral("connect"),
+        QApplication::translate("main", "Connect the Control workspace to this serial port at start (\"sim\": the simulated hand)."),
+        QStringLiteral("port"));
+    const QCommandLineOption exhibitionOption(
+        QStringLiteral("exhibition"), QApplication::translate("main", "Start the Play workspace in exhibition mode (a kiosk)."));
+    parser.addOptions({workspaceOption, connectOption, exhibitionOption});
     parser.process(app);
+    const QStringList workspaceNames{QStringLiteral("design"), QStringLiteral("control"), QStringLiteral("play")};
+    const int workspace = workspaceNames.indexOf(parser.value(workspaceOption));
+    if (workspace < 0) {
+        std::fprintf(stderr, "dextra-studio: --workspace: expected design, control or play, got '%s'\n",
+                     qPrintable(parser.value(workspaceOption)));
+        return 2;
+    }
 
     dextra::MainWindow window;
     window.newDocument(); // the built hand (Table III, resource :/designs/table3.json)
-    dextra::installHandWorkspaces(window); // Control (issue #4) and Play (issue #6) tabs
+    const dextra::HandWorkspaces hand = dextra::installHandWorkspaces(window); // Control (#4) and Play (#6) tabs
     window.show();
     if (!parser.positionalArguments().isEmpty())
         window.openFile(parser.positionalArguments().constFirst()); // on error: a message, Table III stays
+    window.workspaces()->setCurrentIndex(parser.isSet(exhibitionOption) ? 2 : workspace);
+    if (parser.isSet(connectOption))
+        hand.control->connectToHand(parser.value(connectOption));
+    if (parser.isSet(exhibitionOption))
+        hand.play->setExhibitionMode(true);
     return app.exec();
 }
