@@ -18,14 +18,14 @@ namespace dextra {
 
 LatencyHistogram::LatencyHistogram(QWidget *parent)
     : QWidget(parent)
-    , m_view(new QChartView(this))
+    , m_view(new QChartView(new QChart, this)) // the view owns this chart (no default one to release)
     , m_set(new QBarSet(tr("throws")))
     , m_series(new QBarSeries)
     , m_axisX(new QBarCategoryAxis)
     , m_axisY(new QValueAxis)
     , m_throttle(new QTimer(this))
 {
-    auto *chart = new QChart;
+    QChart *chart = m_view->chart();
     chart->legend()->hide();
     chart->setTitle(tr("Latency: prediction → hand at target (ms)"));
     chart->setMargins(QMargins(2, 2, 2, 2));
@@ -37,7 +37,6 @@ LatencyHistogram::LatencyHistogram(QWidget *parent)
     m_series->attachAxis(m_axisX);
     m_series->attachAxis(m_axisY);
     m_axisY->setLabelFormat(QStringLiteral("%d"));
-    m_view->setChart(chart);
     m_view->setRenderHint(QPainter::Antialiasing, false);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
