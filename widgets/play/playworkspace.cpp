@@ -405,6 +405,18 @@ void PlayWorkspace::setDesign(const DesignDocument &doc)
     m_design = doc;
 }
 
+bool PlayWorkspace::setOutputSelection(const QString &kind, const QString &port)
+{
+    const int i = m_outputKind->findData(kind);
+    if (i < 0)
+        return false;
+    m_outputKind->setCurrentIndex(i);
+    if (!port.isEmpty() || kind == QLatin1String("sim"))
+        m_port->setText(port);
+    saveSettings();
+    return true;
+}
+
 void PlayWorkspace::connectOutput()
 {
     const QString kind = m_outputKind->currentData().toString();

@@ -59,6 +59,11 @@ public:
     /// applied at the next connect. Default: the built hand (Table III, default calibrations).
     void setDesign(const DesignDocument &doc);
 
+    /// Chooses the panel's output: `kind` "sim", "bus" or "gesture", `port` for the last two
+    /// (e.g. a kiosk started with a port). Returns false for an unknown kind. Does not connect.
+    /// The servo bus is a serial port only one owner can open: the Control workspace must
+    /// not hold it while Play uses it.
+    bool setOutputSelection(const QString &kind, const QString &port = {});
     /// Connects the output chosen in the panel (simulated hand, bus port, gesture port).
     void connectOutput();
     /// Uses `output` instead (tests; a caller with its own transport).

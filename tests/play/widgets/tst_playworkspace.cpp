@@ -189,3 +189,16 @@ TEST(PlayWorkspace, GameSettingsPersist)
     again.findChild<QSpinBox *>(QStringLiteral("window"))->setValue(5);
     again.findChild<QSpinBox *>(QStringLiteral("holdOff"))->setValue(250);
 }
+
+TEST(PlayWorkspace, OutputSelectionForAKiosk)
+{
+    PlayWorkspace ws;
+    EXPECT_FALSE(ws.setOutputSelection(QStringLiteral("camera")));
+    ASSERT_TRUE(ws.setOutputSelection(QStringLiteral("gesture"), QStringLiteral("/dev/nonexistent-esp32")));
+    ws.connectOutput();
+    // The port does not exist: the session keeps retrying, the state says why.
+    EXPECT_EQ(ws.session().outputState(), OutputState::Reconnecting);
+    EXPECT_TRUE(ws.stateText().contains(QLatin1String("nonexistent-esp32"))) << ws.stateText().toStdString();
+    ws.disconnectOutput();
+    ASSERT_TRUE(ws.setOutputSelection(QStringLiteral("sim")));
+}
