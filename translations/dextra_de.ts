@@ -573,6 +573,37 @@
     </message>
 </context>
 <context>
+    <name>dextra::AboutDialog</name>
+    <message>
+        <source>About Dextra Studio</source>
+        <translation>Über Dextra Studio</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Dextra Studio %1&lt;/h2&gt;&lt;p&gt;Design, control and play with the Dextra tendon-driven robotic hand. The kinematics and the simulation-optimisation framework follow the Dextra paper (IEEE RO-MAN 2024, Sec. III-B).&lt;/p&gt;&lt;p&gt;Dextra Studio is free software under the GNU General Public License, version 3 or later.&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;Dextra Studio %1&lt;/h2&gt;&lt;p&gt;Die sehnengetriebene Roboterhand Dextra entwerfen, steuern und mit ihr spielen. Kinematik und Simulations-Optimierungs-Verfahren folgen dem Dextra-Paper (IEEE RO-MAN 2024, Abschn. III-B).&lt;/p&gt;&lt;p&gt;Dextra Studio ist freie Software unter der GNU General Public License, Version 3 oder später.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Libraries</source>
+        <translation>Bibliotheken</translation>
+    </message>
+    <message>
+        <source>built with</source>
+        <translation>gebaut mit</translation>
+    </message>
+    <message>
+        <source>GNU LGPL 3.0</source>
+        <translation>GNU LGPL 3.0</translation>
+    </message>
+    <message>
+        <source>Mozilla Public License 2.0</source>
+        <translation>Mozilla Public License 2.0</translation>
+    </message>
+    <message>
+        <source>GNU LGPL 2.1 or later (parts MIT)</source>
+        <translation>GNU LGPL 2.1 oder später (Teile MIT)</translation>
+    </message>
+</context>
+<context>
     <name>dextra::AnalysisPlots</name>
     <message>
         <source>cos φ threshold line of the Fig. 5 plot</source>
@@ -645,6 +676,10 @@
     <message>
         <source>Δθ_A (%1)</source>
         <translation>Δθ_A (%1)</translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation>gemessen</translation>
     </message>
 </context>
 <context>
@@ -830,6 +865,18 @@
     <message>
         <source>Ratios: current over reference, each at its optimal start angle.</source>
         <translation>Verhältnisse: aktuell zu Referenz, jeweils bei ihrem optimalen Startwinkel.</translation>
+    </message>
+    <message>
+        <source>at equal cos φ0 =</source>
+        <translation>bei gleichem cos φ0 =</translation>
+    </message>
+    <message>
+        <source>Compare both designs at the start angle where cos φ0 has this value (Table IV), instead of each at its optimal start angle</source>
+        <translation>Beide Entwürfe bei dem Startwinkel vergleichen, an dem cos φ0 diesen Wert hat (Tabelle IV), statt jeden bei seinem optimalen Startwinkel</translation>
+    </message>
+    <message>
+        <source>Ratios: current over reference, both where cos φ0 = %1 (θ_A0 %2 and %3).</source>
+        <translation>Verhältnisse: aktuell durch Referenz, beide bei cos φ0 = %1 (θ_A0 %2 und %3).</translation>
     </message>
 </context>
 <context>
@@ -1222,6 +1269,10 @@ H = %2</translation>
         <source>Dextra design</source>
         <translation>Dextra-Entwurf</translation>
     </message>
+    <message>
+        <source>Measured on the hand</source>
+        <translation>An der Hand gemessen</translation>
+    </message>
 </context>
 <context>
     <name>dextra::DesignModel</name>
@@ -1483,14 +1534,6 @@ H = %2</translation>
         <translation>Ü&amp;ber Dextra Studio</translation>
     </message>
     <message>
-        <source>About Dextra Studio</source>
-        <translation>Über Dextra Studio</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;Dextra Studio&lt;/b&gt; %1&lt;br&gt;Design, control and play with the Dextra tendon-driven robotic hand.&lt;br&gt;Kinematics after the RO-MAN 2024 paper (Sec. III-B).</source>
-        <translation>&lt;b&gt;Dextra Studio&lt;/b&gt; %1&lt;br&gt;Entwerfen, Steuern und Spielen mit der sehnengetriebenen Roboterhand Dextra.&lt;br&gt;Kinematik nach dem RO-MAN-2024-Paper (Abschn. III-B).</translation>
-    </message>
-    <message>
         <source>Main</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
@@ -1581,6 +1624,18 @@ H = %2</translation>
     <message>
         <source>Cannot write %1.</source>
         <translation>%1 kann nicht geschrieben werden.</translation>
+    </message>
+    <message>
+        <source>Control</source>
+        <translation>Steuerung</translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation>Spiel</translation>
+    </message>
+    <message>
+        <source>Calibrate motors</source>
+        <translation>Motoren kalibrieren</translation>
     </message>
 </context>
 <context>
@@ -1841,10 +1896,6 @@ H = %2</translation>
         <translation>Startwinkel selbst wählen</translation>
     </message>
     <message>
-        <source>θ_A0 %1 · Δθ_A %2&lt;br&gt;cos φ0 %3 · cos φ end %4 · min %5&lt;br&gt;J %6 · pulled %7&lt;br&gt;min clearance %8 · stroke time %9</source>
-        <translation>θ_A0 %1 · Δθ_A %2&lt;br&gt;cos φ0 %3 · cos φ Ende %4 · min. %5&lt;br&gt;J %6 · gezogen %7&lt;br&gt;min. Abstand %8 · Hubzeit %9</translation>
-    </message>
-    <message>
         <source>paper method − exact: Δθ_A %1</source>
         <translation>Paper-Verfahren − exakt: Δθ_A %1</translation>
     </message>
@@ -1855,6 +1906,16 @@ H = %2</translation>
     <message>
         <source>Change %1</source>
         <translation>%1 ändern</translation>
+    </message>
+    <message>
+        <source>θ_A0 %1 · Δθ_A %2
+cos φ0 %3 · cos φ end %4 · min %5
+J %6 · pulled %7
+min clearance %8 · stroke time %9</source>
+        <translation>θ_A0 %1 · Δθ_A %2
+cos φ0 %3 · cos φ Ende %4 · min %5
+J %6 · gezogen %7
+min. Abstand %8 · Hubzeit %9</translation>
     </message>
 </context>
 <context>
@@ -2133,6 +2194,10 @@ H = %2</translation>
     <message>
         <source>Listening on UDP port %1</source>
         <translation>Empfange auf UDP-Port %1</translation>
+    </message>
+    <message>
+        <source>Last rejected: %1</source>
+        <translation>Zuletzt abgewiesen: %1</translation>
     </message>
 </context>
 <context>
@@ -2589,6 +2654,18 @@ Vorhergesagte Hubzeit %6 (Bewegung %7 + Latenz %8, ST3025 bei 12 V)</translation
     <message>
         <source>Design file to open</source>
         <translation>Zu öffnende Entwurfsdatei</translation>
+    </message>
+    <message>
+        <source>Start on this workspace: design, control or play.</source>
+        <translation>Mit diesem Arbeitsbereich starten: design, control oder play.</translation>
+    </message>
+    <message>
+        <source>Connect the Control workspace to this serial port at start (&quot;sim&quot;: the simulated hand).</source>
+        <translation>Den Arbeitsbereich Steuerung beim Start mit diesem seriellen Port verbinden („sim“: die simulierte Hand).</translation>
+    </message>
+    <message>
+        <source>Start the Play workspace in exhibition mode (a kiosk).</source>
+        <translation>Den Arbeitsbereich Spiel im Ausstellungsmodus starten (ein Kiosk).</translation>
     </message>
 </context>
 <context>

@@ -573,6 +573,37 @@
     </message>
 </context>
 <context>
+    <name>dextra::AboutDialog</name>
+    <message>
+        <source>About Dextra Studio</source>
+        <translation>关于 Dextra Studio</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Dextra Studio %1&lt;/h2&gt;&lt;p&gt;Design, control and play with the Dextra tendon-driven robotic hand. The kinematics and the simulation-optimisation framework follow the Dextra paper (IEEE RO-MAN 2024, Sec. III-B).&lt;/p&gt;&lt;p&gt;Dextra Studio is free software under the GNU General Public License, version 3 or later.&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;Dextra Studio %1&lt;/h2&gt;&lt;p&gt;设计、控制肌腱驱动的 Dextra 机械手并与之游戏。运动学和仿真优化框架依据 Dextra 论文（IEEE RO-MAN 2024，第 III-B 节）。&lt;/p&gt;&lt;p&gt;Dextra Studio 是自由软件，依据 GNU 通用公共许可证第 3 版或更高版本发布。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Libraries</source>
+        <translation>程序库</translation>
+    </message>
+    <message>
+        <source>built with</source>
+        <translation>编译时版本</translation>
+    </message>
+    <message>
+        <source>GNU LGPL 3.0</source>
+        <translation>GNU LGPL 3.0</translation>
+    </message>
+    <message>
+        <source>Mozilla Public License 2.0</source>
+        <translation>Mozilla Public License 2.0</translation>
+    </message>
+    <message>
+        <source>GNU LGPL 2.1 or later (parts MIT)</source>
+        <translation>GNU LGPL 2.1 或更高版本（部分为 MIT）</translation>
+    </message>
+</context>
+<context>
     <name>dextra::AnalysisPlots</name>
     <message>
         <source>cos φ threshold line of the Fig. 5 plot</source>
@@ -645,6 +676,10 @@
     <message>
         <source>Δθ_A (%1)</source>
         <translation>Δθ_A（%1）</translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation>实测</translation>
     </message>
 </context>
 <context>
@@ -830,6 +865,18 @@
     <message>
         <source>Ratios: current over reference, each at its optimal start angle.</source>
         <translation>比值：当前 / 参考，各自取其最优起始角。</translation>
+    </message>
+    <message>
+        <source>at equal cos φ0 =</source>
+        <translation>在相同 cos φ0 =</translation>
+    </message>
+    <message>
+        <source>Compare both designs at the start angle where cos φ0 has this value (Table IV), instead of each at its optimal start angle</source>
+        <translation>在 cos φ0 取此值的起始角处比较两个设计（表 IV），而不是各自在其最优起始角处比较</translation>
+    </message>
+    <message>
+        <source>Ratios: current over reference, both where cos φ0 = %1 (θ_A0 %2 and %3).</source>
+        <translation>比值：当前除以参考，两者均在 cos φ0 = %1 处（θ_A0 为 %2 和 %3）。</translation>
     </message>
 </context>
 <context>
@@ -1220,6 +1267,10 @@ H = %2</translation>
         <source>Dextra design</source>
         <translation>Dextra 设计</translation>
     </message>
+    <message>
+        <source>Measured on the hand</source>
+        <translation>在机械手上实测</translation>
+    </message>
 </context>
 <context>
     <name>dextra::DesignModel</name>
@@ -1481,14 +1532,6 @@ H = %2</translation>
         <translation>关于 Dextra Studio(&amp;A)</translation>
     </message>
     <message>
-        <source>About Dextra Studio</source>
-        <translation>关于 Dextra Studio</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;Dextra Studio&lt;/b&gt; %1&lt;br&gt;Design, control and play with the Dextra tendon-driven robotic hand.&lt;br&gt;Kinematics after the RO-MAN 2024 paper (Sec. III-B).</source>
-        <translation>&lt;b&gt;Dextra Studio&lt;/b&gt; %1&lt;br&gt;设计、控制并玩转 Dextra 肌腱驱动机械手。&lt;br&gt;运动学依据 RO-MAN 2024 论文（第 III-B 节）。</translation>
-    </message>
-    <message>
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
@@ -1579,6 +1622,18 @@ H = %2</translation>
     <message>
         <source>Cannot write %1.</source>
         <translation>无法写入 %1。</translation>
+    </message>
+    <message>
+        <source>Control</source>
+        <translation>控制</translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation>游戏</translation>
+    </message>
+    <message>
+        <source>Calibrate motors</source>
+        <translation>校准电机</translation>
     </message>
 </context>
 <context>
@@ -1839,10 +1894,6 @@ H = %2</translation>
         <translation>自行选择起始角</translation>
     </message>
     <message>
-        <source>θ_A0 %1 · Δθ_A %2&lt;br&gt;cos φ0 %3 · cos φ end %4 · min %5&lt;br&gt;J %6 · pulled %7&lt;br&gt;min clearance %8 · stroke time %9</source>
-        <translation>θ_A0 %1 · Δθ_A %2&lt;br&gt;cos φ0 %3 · 终点 cos φ %4 · 最小 %5&lt;br&gt;J %6 · 已拉动 %7&lt;br&gt;最小间隙 %8 · 行程时间 %9</translation>
-    </message>
-    <message>
         <source>paper method − exact: Δθ_A %1</source>
         <translation>论文方法 − 精确：Δθ_A %1</translation>
     </message>
@@ -1853,6 +1904,16 @@ H = %2</translation>
     <message>
         <source>Change %1</source>
         <translation>修改%1</translation>
+    </message>
+    <message>
+        <source>θ_A0 %1 · Δθ_A %2
+cos φ0 %3 · cos φ end %4 · min %5
+J %6 · pulled %7
+min clearance %8 · stroke time %9</source>
+        <translation>θ_A0 %1 · Δθ_A %2
+cos φ0 %3 · 终点 cos φ %4 · 最小 %5
+J %6 · 拉动 %7
+最小间隙 %8 · 行程时间 %9</translation>
     </message>
 </context>
 <context>
@@ -2131,6 +2192,10 @@ H = %2</translation>
     <message>
         <source>Listening on UDP port %1</source>
         <translation>正在监听 UDP 端口 %1</translation>
+    </message>
+    <message>
+        <source>Last rejected: %1</source>
+        <translation>最近拒绝：%1</translation>
     </message>
 </context>
 <context>
@@ -2586,6 +2651,18 @@ Predicted stroke time %6 (motion %7 + latency %8, ST3025 at 12 V)</source>
     <message>
         <source>Design file to open</source>
         <translation>要打开的设计文件</translation>
+    </message>
+    <message>
+        <source>Start on this workspace: design, control or play.</source>
+        <translation>启动时打开此工作区：design、control 或 play。</translation>
+    </message>
+    <message>
+        <source>Connect the Control workspace to this serial port at start (&quot;sim&quot;: the simulated hand).</source>
+        <translation>启动时将控制工作区连接到此串口（“sim”：模拟机械手）。</translation>
+    </message>
+    <message>
+        <source>Start the Play workspace in exhibition mode (a kiosk).</source>
+        <translation>以展览模式启动游戏工作区（自助终端）。</translation>
     </message>
 </context>
 <context>
