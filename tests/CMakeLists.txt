@@ -31,3 +31,12 @@ add_test(NAME desktop_files_valid
          COMMAND sh -c "desktop-file-validate \"$0\" && appstreamcli validate --no-net --pedantic \"$1\""
                  ${PROJECT_SOURCE_DIR}/packaging/linux/org.dextra.Studio.desktop
                  ${PROJECT_SOURCE_DIR}/packaging/linux/org.dextra.Studio.metainfo.xml)
+
+# Every user-visible string translated, none unfinished (issue #5).
+if(DEXTRA_BUILD_GUI)
+    add_test(NAME translations_complete
+             COMMAND bash ${PROJECT_SOURCE_DIR}/translations/check-translations.sh
+                     $<TARGET_FILE:Qt6::lupdate> ${CMAKE_BINARY_DIR}/translated-sources.lst
+                     "${PROJECT_SOURCE_DIR}/core/include:${PROJECT_SOURCE_DIR}/widgets" ${DEXTRA_TS_FILES})
+    add_subdirectory(i18n)
+endif()

@@ -3,17 +3,21 @@
 # Fails when a user-visible string of the sources is missing from a translation, or a
 # translation is left unfinished: lupdate runs on a copy of each .ts file (the committed ones
 # stay untouched), then no message may be "unfinished".
-# usage: check-translations.sh LUPDATE SOURCES.lst TS...
+# usage: check-translations.sh LUPDATE SOURCES.lst INCLUDE_DIR[:INCLUDE_DIR…] TS...
+# (the include directories must be the build's: lupdate resolves class contexts through them)
 set -euo pipefail
 lupdate=$1 sources=$2
-shift 2
+includes=()
+IFS=: read -r -a dirs <<<"$3"
+for d in "${dirs[@]}"; do includes+=(-I "$d"); done
+shift 3
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 status=0
 for ts in "$@"; do
     copy="$tmp/$(basename "$ts")"
     cp "$ts" "$copy"
-    "$lupdate" -silent -no-obsolete -locations none "@$sources" -ts "$copy" >/dev/null 2>&1
+    "$lupdate" -silent -no-obsolete -locations none "${includes[@]}" "@$sources" -ts "$copy" >/dev/null 2>&1
     total=$(grep -c '<message' "$copy" || true)
     unfinished=$(grep -c 'type="unfinished"' "$copy" || true)
     echo "$(basename "$ts"): $total messages, $unfinished unfinished"

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The translations as a user meets them: a main window built under each language, compared
 // with the English one text by text.
+#include "handworkspaces.h"
 #include "language.h"
 #include "mainwindow.h"
 
+#include <QAbstractButton>
 #include <QAction>
+#include <QGroupBox>
+#include <QLabel>
 #include <QApplication>
 #include <QDockWidget>
 #include <QFileInfo>
@@ -39,8 +43,16 @@ QStringList visibleTexts(MainWindow &w)
             walk(a->menu());
     for (QDockWidget *dock : w.findChildren<QDockWidget *>())
         texts << dock->windowTitle();
-    for (int i = 0; i < w.workspaces()->count(); ++i)
-        texts << w.workspaces()->tabText(i);
+    // Every tab, button, group and fixed label of every workspace (Design, Control, Play).
+    for (QTabWidget *tabs : w.findChildren<QTabWidget *>())
+        for (int i = 0; i < tabs->count(); ++i)
+            texts << tabs->tabText(i);
+    for (QAbstractButton *b : w.findChildren<QAbstractButton *>())
+        texts << b->text() << b->toolTip();
+    for (QGroupBox *g : w.findChildren<QGroupBox *>())
+        texts << g->title();
+    for (QLabel *l : w.findChildren<QLabel *>())
+        texts << l->text();
     return texts;
 }
 
@@ -48,16 +60,30 @@ QStringList visibleTexts(MainWindow &w)
 bool needsTranslation(const QString &text)
 {
     static const QRegularExpression words(QStringLiteral("[A-Za-z]{3,}"));
+    static const QRegularExpression symbols(QStringLiteral("\\bcos φ\\w*|\\bmin\\b|\\bmax\\b"));
     static const QStringList proper{QStringLiteral("Dextra Studio"), QStringLiteral("English"),
                                     QStringLiteral("Deutsch"), QStringLiteral("CSV"), QStringLiteral("JSON"),
                                     QStringLiteral("PNG"), QStringLiteral("SVG")};
     QString stripped = text;
     stripped.remove(QLatin1Char('&'));
+    stripped.remove(symbols);
     for (const QString &p : proper)
         stripped.remove(p);
     if (QFileInfo(stripped).suffix() == QLatin1String("json"))
         return false; // a recent file's name
     return stripped.contains(words);
+}
+
+/// Labels that are spelt the same in the target language: correct, not forgotten.
+bool sameInLanguage(const QString &english, const char *language)
+{
+    static const QStringList german{QStringLiteral("Live"), QStringLiteral("Hand"), QStringLiteral("Baud"),
+                                    QStringLiteral("Position"), QStringLiteral("Rate"), QStringLiteral("Motor 1"),
+                                    QStringLiteral("Motor 2"), QStringLiteral("Motor 1 (ID 1)"),
+                                    QStringLiteral("Motor 2 (ID 2)")};
+    QString plain = english;
+    plain.remove(QLatin1Char('&'));
+    return QLatin1String(language) == QLatin1String("de") && german.contains(plain);
 }
 
 class LanguageTest : public ::testing::TestWithParam<const char *>
@@ -70,6 +96,7 @@ TEST_P(LanguageTest, EveryMenuActionDockAndTabIsTranslated)
     QStringList english;
     {
         MainWindow w;
+        installHandWorkspaces(w);
         english = visibleTexts(w);
     }
     const QLocale locale{QLatin1String(GetParam())};
@@ -78,6 +105,7 @@ TEST_P(LanguageTest, EveryMenuActionDockAndTabIsTranslated)
     QStringList translated;
     {
         MainWindow w;
+        installHandWorkspaces(w);
         translated = visibleTexts(w);
     }
     // Take the translators out again so the next case starts from English.
@@ -89,7 +117,7 @@ TEST_P(LanguageTest, EveryMenuActionDockAndTabIsTranslated)
     ASSERT_EQ(english.size(), translated.size());
     int checked = 0;
     for (qsizetype i = 0; i < english.size(); ++i) {
-        if (!needsTranslation(english[i]))
+        if (!needsTranslation(english[i]) || sameInLanguage(english[i], GetParam()))
             continue;
         ++checked;
         EXPECT_NE(english[i], translated[i]) << GetParam() << ": untranslated \"" << english[i].toStdString() << '"';
