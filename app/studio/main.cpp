@@ -54,9 +54,17 @@ int main(int argc, char **argv)
     if (!parser.positionalArguments().isEmpty())
         window.openFile(parser.positionalArguments().constFirst()); // on error: a message, Table III stays
     window.workspaces()->setCurrentIndex(parser.isSet(exhibitionOption) ? 2 : workspace);
-    if (parser.isSet(connectOption))
-        hand.control->connectToHand(parser.value(connectOption));
-    if (parser.isSet(exhibitionOption))
+    if (parser.isSet(exhibitionOption)) {
+        // A kiosk: the game owns the hand. The bus is a port only one owner can open, so with
+        // --connect the Play workspace drives it and the Control workspace stays disconnected.
+        if (parser.isSet(connectOption)) {
+            const QString port = parser.value(connectOption);
+            hand.play->setOutputSelection(port == QLatin1String("sim") ? QStringLiteral("sim") : QStringLiteral("bus"), port);
+            hand.play->connectOutput();
+        }
         hand.play->setExhibitionMode(true);
+    } else if (parser.isSet(connectOption)) {
+        hand.control->connectToHand(parser.value(connectOption));
+    }
     return app.exec();
 }
