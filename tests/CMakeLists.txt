@@ -4,6 +4,8 @@ include(GoogleTest)
 # Core tests run under a QCoreApplication: they prove the core needs no display.
 add_library(dextra_test_main_core STATIC support/main_core.cpp)
 target_link_libraries(dextra_test_main_core PUBLIC GTest::gtest Qt6::Core)
+# Shared test helpers (clirun.h: dextra-cli as a process).
+target_include_directories(dextra_test_main_core PUBLIC support)
 
 add_subdirectory(core)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/device/CMakeLists.txt)

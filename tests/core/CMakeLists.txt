@@ -19,7 +19,7 @@ add_executable(tst_cli tst_cli.cpp)
 target_link_libraries(tst_cli PRIVATE dextra_core dextra_test_main_core)
 add_dependencies(tst_cli dextra-cli)
 target_compile_definitions(tst_cli PRIVATE
-    DEXTRA_CLI="$<TARGET_FILE:dextra-cli>"
+    DEXTRA_CLI_PATH="$<TARGET_FILE:dextra-cli>"
     DEXTRA_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
     DEXTRA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 gtest_discover_tests(tst_cli DISCOVERY_TIMEOUT 60)

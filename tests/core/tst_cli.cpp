@@ -9,28 +9,17 @@
 
 #include <gtest/gtest.h>
 
+#include "clirun.h"
+
 namespace {
 
 const QString kDesign = QStringLiteral(DEXTRA_RESOURCES "/designs/table3.json");
 
-struct CliRun
-{
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
-};
+using dextra::test::CliRun;
 
 CliRun cli(const QStringList &args)
 {
-    QProcess p;
-    p.start(QStringLiteral(DEXTRA_CLI), args);
-    EXPECT_TRUE(p.waitForFinished(60000));
-    CliRun r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return dextra::test::runCli(args);
 }
 
 void expectOneErrorLine(const CliRun &r, const char *mustContain)
@@ -41,13 +30,9 @@ void expectOneErrorLine(const CliRun &r, const char *mustContain)
     EXPECT_TRUE(r.err.contains(mustContain)) << r.err.toStdString();
 }
 
-QString writeFile(QTemporaryDir &dir, const char *name, const QByteArray &bytes)
+QString writeFile(const QTemporaryDir &dir, const char *name, const QByteArray &bytes)
 {
-    const QString path = dir.filePath(QLatin1String(name));
-    QFile f(path);
-    EXPECT_TRUE(f.open(QIODevice::WriteOnly));
-    f.write(bytes);
-    return path;
+    return dextra::test::writeFile(dir, QLatin1String(name), bytes);
 }
 
 } // namespace

@@ -14,35 +14,21 @@
 
 #include <gtest/gtest.h>
 
+#include "clirun.h"
+
 #include <fcntl.h>
 #include <pty.h>
 #include <unistd.h>
 
 namespace {
 
-struct CliRun
-{
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
-};
+using dextra::test::CliRun;
+using dextra::test::writeFile;
 
+/// dextra-cli play with `args`.
 CliRun runCli(const QStringList &args, const QByteArray &stdinData = {}, int timeoutMs = 20000)
 {
-    QProcess p;
-    p.start(QStringLiteral(DEXTRA_CLI_PATH), QStringList{QStringLiteral("play")} + args);
-    EXPECT_TRUE(p.waitForStarted(5000));
-    if (!stdinData.isNull()) {
-        p.write(stdinData);
-        p.closeWriteChannel();
-    }
-    EXPECT_TRUE(p.waitForFinished(timeoutMs)) << "dextra-cli play did not finish";
-    CliRun r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return dextra::test::runCli(QStringList{QStringLiteral("play")} + args, stdinData, timeoutMs);
 }
 
 QByteArray threeThrowLog()
@@ -54,14 +40,6 @@ QByteArray threeThrowLog()
            "620 s\n630 s\n640 s\n650 s\n";
 }
 
-QString writeFile(const QTemporaryDir &dir, const QString &name, const QByteArray &bytes)
-{
-    const QString path = dir.filePath(name);
-    QFile f(path);
-    EXPECT_TRUE(f.open(QIODevice::WriteOnly));
-    f.write(bytes);
-    return path;
-}
 
 } // namespace
 
