@@ -14,7 +14,9 @@ for f in ./usr/bin/dextra-studio ./usr/bin/dextra-cli \
          ./usr/share/applications/org.dextra.Studio.desktop \
          ./usr/share/metainfo/org.dextra.Studio.metainfo.xml \
          ./usr/share/mime/packages/org.dextra.Studio.xml \
-         ./usr/share/icons/hicolor/scalable/apps/org.dextra.Studio.svg; do
+         ./usr/share/icons/hicolor/scalable/apps/org.dextra.Studio.svg \
+         ./usr/share/icons/hicolor/48x48/apps/org.dextra.Studio.png \
+         ./usr/share/icons/hicolor/256x256/apps/org.dextra.Studio.png; do
     if ! grep -q " $f\$" <<<"$contents"; then
         echo "check-package: missing $f"
         status=1

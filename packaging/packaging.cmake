@@ -9,6 +9,10 @@ install(FILES ${_dextra_linux}/org.dextra.Studio.metainfo.xml DESTINATION ${CMAK
 install(FILES ${_dextra_linux}/org.dextra.Studio.mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages
         RENAME org.dextra.Studio.xml)
 install(FILES ${_dextra_linux}/org.dextra.Studio.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+foreach(size 16 24 32 48 64 128 256) # rendered from the SVG by packaging/render-icons.sh
+    install(FILES ${_dextra_linux}/icons/${size}x${size}/org.dextra.Studio.png
+            DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/${size}x${size}/apps)
+endforeach()
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME dextra-studio)
@@ -20,8 +24,8 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Loaded at run time, so dpkg-shlibdeps cannot see them: the xcb/offscreen platform plugins
-# and the SVG image plugin.
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins, qt6-image-formats-plugins | libqt6svg6")
+# and the SVG icon engine (the window icon).
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins, libqt6svg6")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-translations-l10n")
 set(CPACK_STRIP_FILES ON)
 include(CPack)

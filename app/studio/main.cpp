@@ -9,6 +9,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 #include <QTabWidget>
 
 #include <cstdio>
@@ -19,6 +20,9 @@ int main(int argc, char **argv)
     QApplication::setApplicationName(QStringLiteral("Dextra Studio"));
     QApplication::setOrganizationName(QStringLiteral("Dextra"));
     QApplication::setApplicationVersion(QStringLiteral(DEXTRA_VERSION));
+    QApplication::setDesktopFileName(QStringLiteral("org.dextra.Studio"));
+    QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("org.dextra.Studio"),
+                                                 QIcon(QStringLiteral(":/icons/org.dextra.Studio.svg"))));
     // Before any window exists: View ▸ Language takes effect at the next start.
     dextra::installTranslators(app, dextra::uiLocale(dextra::settings::value(dextra::settings::kLanguage).toString()));
 

@@ -2,6 +2,9 @@
 #include "aboutdialog.h"
 
 #include <QApplication>
+#include <QIcon>
+#include <QImage>
+#include <QPixmap>
 
 #include <gtest/gtest.h>
 
@@ -20,4 +23,17 @@ TEST(AboutDialog, NamesTheVersionAndEveryRuntimeLicence)
         EXPECT_TRUE(html.contains(QLatin1String(licence))) << licence;
     EXPECT_TRUE(html.contains(QString::fromLatin1(qVersion())));
     EXPECT_TRUE(html.contains(QStringLiteral("3.4."))); // Eigen 3.4 from Debian 12
+}
+
+TEST(AppIcon, TheCompiledInSvgIconRenders)
+{
+    // The window icon when the desktop theme has none (e.g. run from the build tree).
+    const QIcon icon(QStringLiteral(":/icons/org.dextra.Studio.svg"));
+    ASSERT_FALSE(icon.isNull());
+    const QImage image = icon.pixmap(64, 64).toImage();
+    ASSERT_EQ(image.width(), 64);
+    // Not blank: the dark rounded square fills the middle.
+    EXPECT_GT(qAlpha(image.pixel(32, 40)), 200);
+    EXPECT_LT(qGray(image.pixel(32, 40)), 128);
+    EXPECT_EQ(qAlpha(image.pixel(0, 0)), 0); // the rounded corner stays transparent
 }
