@@ -34,4 +34,7 @@ if(DEXTRA_BUILD_GUI)
     target_link_libraries(control_tests PRIVATE dextra_widgets GTest::gtest Qt6::Test Qt6::Widgets)
     gtest_discover_tests(control_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60
         ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_MODE PRE_TEST)
+    # GUI frame times while logging at 500 Hz with live plots: a benchmark, not run by ctest.
+    add_executable(bench_controlframes bench_controlframes.cpp)
+    target_link_libraries(bench_controlframes PRIVATE dextra_widgets Qt6::Widgets)
 endif()
