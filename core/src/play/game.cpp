@@ -16,7 +16,8 @@ double monotonicSeconds()
 
 Status validateGameOptions(const GameOptions &o)
 {
-    const auto tr = [](const char *text) { return QCoreApplication::translate("dextra", text); };
+    // lupdate files these tr() calls under the namespace context "dextra::play": look them up there.
+    const auto tr = [](const char *text) { return QCoreApplication::translate("dextra::play", text); };
     if (o.window < VoteWindow::kMinLength || o.window > VoteWindow::kMaxLength)
         return Error{tr("window: must be in [%1, %2], got %3").arg(VoteWindow::kMinLength).arg(VoteWindow::kMaxLength).arg(o.window)};
     if (!std::isfinite(o.beatProbability) || o.beatProbability < 0 || o.beatProbability > 1)

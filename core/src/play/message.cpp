@@ -18,7 +18,8 @@ namespace {
 
 QString tr(const char *text)
 {
-    return QCoreApplication::translate("dextra", text);
+    // lupdate files this file's tr() calls under the namespace context "dextra::play".
+    return QCoreApplication::translate("dextra::play", text);
 }
 
 ParsedMessage bad(const QString &reason)
