@@ -7,6 +7,12 @@ target_link_libraries(dextra_test_main_core PUBLIC GTest::gtest Qt6::Core)
 # Shared test helpers (clirun.h: dextra-cli as a process).
 target_include_directories(dextra_test_main_core PUBLIC support)
 
+# Widget tests run under a QApplication on the offscreen platform, with throw-away QSettings.
+if(DEXTRA_BUILD_GUI)
+    add_library(dextra_test_main_gui STATIC support/main_gui.cpp)
+    target_link_libraries(dextra_test_main_gui PUBLIC GTest::gtest Qt6::Widgets)
+endif()
+
 add_subdirectory(core)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/device/CMakeLists.txt)
     add_subdirectory(device)

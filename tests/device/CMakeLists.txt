@@ -30,8 +30,8 @@ add_dependencies(bench_syncread dextra-sim)
 
 # The Control workspace (widgets/control/) under a QApplication on the offscreen platform.
 if(DEXTRA_BUILD_GUI)
-    add_executable(control_tests main_gui.cpp tst_controlworkspace.cpp)
-    target_link_libraries(control_tests PRIVATE dextra_widgets GTest::gtest Qt6::Test Qt6::Widgets)
+    add_executable(control_tests tst_controlworkspace.cpp)
+    target_link_libraries(control_tests PRIVATE dextra_widgets dextra_test_main_gui Qt6::Test Qt6::Widgets)
     gtest_discover_tests(control_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60
         ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_MODE PRE_TEST)
     # GUI frame times while logging at 500 Hz with live plots: a benchmark, not run by ctest.

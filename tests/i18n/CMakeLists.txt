@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The live window in German and Chinese: every menu, action, dock and tab translated.
-add_executable(tst_language tst_language.cpp ${PROJECT_SOURCE_DIR}/tests/support/main_gui.cpp
+add_executable(tst_language tst_language.cpp
     $<TARGET_OBJECTS:dextra_resources>)
-target_link_libraries(tst_language PRIVATE dextra_widgets GTest::gtest Qt6::Test)
+target_link_libraries(tst_language PRIVATE dextra_widgets dextra_test_main_gui Qt6::Test)
 add_dependencies(tst_language dextra-studio) # lrelease runs for the application target
 target_compile_definitions(tst_language PRIVATE DEXTRA_QM_DIR="${CMAKE_BINARY_DIR}")
 gtest_discover_tests(tst_language PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_MODE PRE_TEST)

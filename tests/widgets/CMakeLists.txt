@@ -1,7 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Widget tests: real synthetic mouse/key events on the Design workspace, offscreen.
-add_library(dextra_test_main_gui STATIC ../support/main_gui.cpp)
-target_link_libraries(dextra_test_main_gui PUBLIC GTest::gtest Qt6::Widgets)
 
 add_executable(widgets_tests
     tst_designworkspace.cpp

@@ -1,9 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Play workspace widget tests (issue #6): offscreen, synthetic key events, the simulator.
-add_library(play_test_main_gui STATIC ${PROJECT_SOURCE_DIR}/tests/support/main_gui.cpp)
-target_link_libraries(play_test_main_gui PUBLIC GTest::gtest Qt6::Widgets)
 add_executable(play_widgets_tests tst_playworkspace.cpp)
-target_link_libraries(play_widgets_tests PRIVATE dextra_widgets play_test_main_gui Qt6::Test GTest::gtest)
+target_link_libraries(play_widgets_tests PRIVATE dextra_widgets dextra_test_main_gui Qt6::Test GTest::gtest)
 gtest_discover_tests(play_widgets_tests
     DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 60)
