@@ -25,5 +25,7 @@ target_sources(dextra_core PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/src/device/calibration.cpp
     ${CMAKE_CURRENT_LIST_DIR}/include/dextra/core/device/flexinput.h
     ${CMAKE_CURRENT_LIST_DIR}/src/device/flexinput.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/include/dextra/core/device/realtime.h
+    ${CMAKE_CURRENT_LIST_DIR}/src/device/realtime.cpp
 )
 target_link_libraries(dextra_core PUBLIC Qt6::SerialPort)

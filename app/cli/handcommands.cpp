@@ -7,6 +7,7 @@
 #include "dextra/core/device/controltable.h"
 #include "dextra/core/device/datalogger.h"
 #include "dextra/core/device/flexinput.h"
+#include "dextra/core/device/realtime.h"
 #include "dextra/core/device/speedtest.h"
 #include "dextra/core/device/stsprotocol.h"
 #include "dextra/core/device/transport.h"
@@ -89,6 +90,7 @@ QJsonObject countersJson(const BusCounters &c)
     return {{QStringLiteral("transactions"), number(double(c.transactions))},
             {QStringLiteral("timeouts"), number(double(c.timeouts))},
             {QStringLiteral("retries"), number(double(c.retries))},
+            {QStringLiteral("stalls"), number(double(c.stalls))},
             {QStringLiteral("wrong_id"), number(double(c.wrongId))},
             {QStringLiteral("implausible"), number(double(c.implausible))},
             {QStringLiteral("refused"), number(double(c.refused))},
@@ -408,6 +410,8 @@ int runLog(const QStringList &args)
         FlexSerialInput *input = flex.get();
         logger.setFlexSource([input, clock] { return input->poll(clock); });
     }
+    // Punctual ticks where permitted (see realtime.h); the log says which it got.
+    const Status realtime = RealtimeScheduling::request();
     if (Status st = logger.openCsv(p.value(QStringLiteral("out"))); !st)
         return fail(ExitInvalid, st.errorString());
     const LogSummary sum = logger.run();
@@ -418,9 +422,11 @@ int runLog(const QStringList &args)
                           {QStringLiteral("samples"), number(double(sum.samples))},
                           {QStringLiteral("lost"), number(double(sum.lost))},
                           {QStringLiteral("late_ticks"), number(double(sum.lateTicks))},
+                          {QStringLiteral("caught_up_ticks"), number(double(sum.caughtUpTicks))},
                           {QStringLiteral("duration_s"), number(sum.duration)},
                           {QStringLiteral("achieved_rate_hz"), number(sum.achievedRate)},
                           {QStringLiteral("max_interval_s"), number(sum.maxInterval)},
+                          {QStringLiteral("scheduling"), realtime ? RealtimeScheduling::describe() : realtime.errorString()},
                           {QStringLiteral("bus"), countersJson(s.bus->counters())},
                           {QStringLiteral("flex_lines"), number(flex ? double(flex->lines()) : 0.0)},
                           {QStringLiteral("flex_bad_lines"), number(flex ? double(flex->badLines()) : 0.0)}};

@@ -2,6 +2,7 @@
 // dextra-sim: serves the simulated hand (two ST3025 servos, the fingers and their flex
 // sensors) on a pseudo-terminal in real time. The first line on stdout is the pty's path;
 // point dextra-cli, Dextra Studio or any Feetech tool at it. Runs until SIGINT/SIGTERM.
+#include "dextra/core/device/realtime.h"
 #include "dextra/core/device/simhand.h"
 
 #include <QCommandLineParser>
@@ -113,7 +114,8 @@ int main(int argc, char **argv)
     const QCommandLineOption echo(QStringLiteral("echo"), QStringLiteral("Echo every byte received, like some adapters."));
     const QCommandLineOption usbFrame(QStringLiteral("usb-frame"), QStringLiteral("Deliver replies on multiples of this many ms, like a full-speed USB-CDC adapter (1); default 0 = at once."), QStringLiteral("MS"), QStringLiteral("0"));
     const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed (noise, faults)."), QStringLiteral("N"), QStringLiteral("1"));
-    parser.addOptions({link, flex, flexLink, corrupt, drop, delay, echo, usbFrame, seed});
+    const QCommandLineOption normalScheduling(QStringLiteral("no-realtime"), QStringLiteral("Do not ask for real-time scheduling (SCHED_FIFO), which keeps replies on time on a busy machine."));
+    parser.addOptions({link, flex, flexLink, corrupt, drop, delay, echo, usbFrame, seed, normalScheduling});
     parser.process(app);
     // Handlers before anything is announced, so a SIGTERM right after start is a clean exit.
     std::signal(SIGINT, onSignal);
@@ -160,6 +162,13 @@ int main(int argc, char **argv)
         std::printf("%s\n", flexPty.path.constData());
     std::fflush(stdout);
 
+    // A servo answers within ~100 µs whatever the PC is doing; a simulator descheduled by a
+    // compiler for a few ms would look like a lost reply. Without the permission it still
+    // runs, only less punctually.
+    if (!parser.isSet(normalScheduling)) {
+        if (Status rt = RealtimeScheduling::request(); !rt)
+            std::fprintf(stderr, "dextra-sim: %s; replies may be late on a busy machine\n", qPrintable(rt.errorString()));
+    }
     sim::SimulatedHand hand(config);
     const auto start = std::chrono::steady_clock::now();
     const auto now = [start] {

@@ -5,6 +5,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Test) # QSignalSpy; QtTest needs no GUI
 add_executable(device_tests
     testutil.h
     simprocess.h
+    wrappedtransport.h
     tst_stsprotocol.cpp
     tst_stsparser.cpp
     tst_simhand.cpp

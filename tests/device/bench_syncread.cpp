@@ -4,6 +4,7 @@
 //   bench_syncread [--seconds S] [--rate HZ] [--block position|motion|full]
 #include "dextra/core/device/buscontroller.h"
 #include "dextra/core/device/datalogger.h"
+#include "dextra/core/device/realtime.h"
 #include "dextra/core/device/stsprotocol.h"
 #include "simprocess.h"
 
@@ -41,6 +42,8 @@ int main(int argc, char **argv)
                 "with 2 x 70 us turnaround %.0f us -> %.0f Hz\n",
                 length, bytes, wire, 1e6 / wire, wire + 140, 1e6 / (wire + 140));
 
+    const Status realtime = RealtimeScheduling::request();
+    std::printf("scheduling: %s\n", realtime ? qPrintable(RealtimeScheduling::describe()) : qPrintable(realtime.errorString()));
     SimProcess sim;
     if (sim.path().isEmpty()) {
         std::fprintf(stderr, "bench_syncread: dextra-sim did not start\n");
@@ -90,10 +93,12 @@ int main(int argc, char **argv)
     o.block = block;
     DataLogger logger(bus, o);
     const LogSummary s = logger.run();
-    std::printf("logger at %.0f Hz for %.1f s: %llu rows, %llu lost samples, %llu late ticks, achieved %.1f Hz, "
-                "max interval %.3f ms%s%s\n",
+    std::printf("logger at %.0f Hz for %.1f s: %llu rows, %llu lost samples, %llu skipped ticks, %llu caught up, "
+                "achieved %.1f Hz, max interval %.3f ms; bus stalls %llu, timeouts %llu%s%s\n",
                 rate, s.duration, (unsigned long long)s.rows, (unsigned long long)s.lost,
-                (unsigned long long)s.lateTicks, s.achievedRate, s.maxInterval * 1e3,
+                (unsigned long long)s.lateTicks, (unsigned long long)s.caughtUpTicks, s.achievedRate,
+                s.maxInterval * 1e3, (unsigned long long)bus.counters().stalls,
+                (unsigned long long)bus.counters().timeouts,
                 s.stopReason.isEmpty() ? "" : ", stopped: ", qPrintable(s.stopReason));
     return 0;
 }

@@ -3,6 +3,7 @@
 #include "dextra/core/device/buscontroller.h"
 #include "dextra/core/device/stsprotocol.h"
 #include "testutil.h"
+#include "wrappedtransport.h"
 
 #include <gtest/gtest.h>
 
@@ -10,33 +11,6 @@ using namespace dextra;
 using namespace dextra::sts;
 
 namespace {
-
-/// Wraps a transport and keeps every byte the controller wrote: "never reaches the bus".
-class RecordingTransport : public Transport
-{
-public:
-    explicit RecordingTransport(Transport &inner) : m_inner(inner) {}
-    Status open() override { return m_inner.open(); }
-    void close() override { m_inner.close(); }
-    bool isOpen() const override { return m_inner.isOpen(); }
-    Status write(const QByteArray &b) override
-    {
-        written.append(b);
-        packets.push_back(b);
-        return m_inner.write(b);
-    }
-    Result<QByteArray> read(double t) override { return m_inner.read(t); }
-    double now() const override { return m_inner.now(); }
-    void waitUntil(double t) override { m_inner.waitUntil(t); }
-    QString description() const override { return m_inner.description(); }
-    sim::SimulatedHand *simulator() override { return m_inner.simulator(); }
-
-    QByteArray written;
-    std::vector<QByteArray> packets;
-
-private:
-    Transport &m_inner;
-};
 
 /// Every goal position carried by any WRITE/REG_WRITE/SYNC_WRITE in the recorded bytes.
 std::vector<int> goalsOnTheWire(const QByteArray &wire)
@@ -282,4 +256,61 @@ TEST(BusController, OnePercentCorruptionIsCountedAndNoWrongPositionIsGood)
     std::printf("1%% corruption: %d good, %d lost of %d; checksum %llu, header %llu, length %llu, wrong id %llu\n",
                 good, bad, 2 * reads, (unsigned long long)c.parser.badChecksum, (unsigned long long)c.parser.badHeader,
                 (unsigned long long)c.parser.badLength, (unsigned long long)c.wrongId);
+}
+
+namespace {
+
+struct StallBench
+{
+    SimTransport sim;
+    StallingTransport wire{sim};
+    BusController bus;
+    explicit StallBench(BusOptions options = {}) : bus(wire, options) { EXPECT_TRUE(wire.open()); }
+};
+
+} // namespace
+
+TEST(BusController, AStallOfThisProcessDoesNotLoseTheReply)
+{
+    StallBench b;
+    b.wire.stallAtRead = 2; // read 1 drains stale bytes before the request; 2 waits for the replies
+    b.wire.stall = 0.05;    // ten times the timeout
+    auto r = b.bus.syncRead(kFeedbackAddress, 2, {1, 2});
+    ASSERT_TRUE(r);
+    ASSERT_EQ(r->size(), 2u);
+    EXPECT_TRUE(r->at(0).ok);
+    EXPECT_TRUE(r->at(1).ok);
+    EXPECT_EQ(b.bus.counters().timeouts, 0u);
+    EXPECT_EQ(b.bus.counters().stalls, 1u);
+}
+
+TEST(BusController, WithoutStallToleranceTheSameStallLosesTheReply)
+{
+    // The control experiment for the test above: the stall really is long enough to lose it.
+    BusOptions o;
+    o.stallTolerance = 1.0;
+    StallBench b(o);
+    b.wire.stallAtRead = 2;
+    b.wire.stall = 0.05;
+    auto r = b.bus.syncRead(kFeedbackAddress, 2, {1, 2});
+    ASSERT_TRUE(r);
+    EXPECT_FALSE(r->at(0).ok);
+    EXPECT_EQ(b.bus.counters().stalls, 0u);
+    EXPECT_GE(b.bus.counters().timeouts, 1u);
+}
+
+TEST(BusController, ASilentServoStillTimesOutOnTime)
+{
+    // Stall tolerance must not stretch an honest timeout: no stall, no extension.
+    StallBench b;
+    const double t0 = b.wire.now();
+    auto r = b.bus.syncRead(kFeedbackAddress, 2, {1, 9});
+    ASSERT_TRUE(r);
+    EXPECT_TRUE(r->at(0).ok);
+    EXPECT_FALSE(r->at(1).ok);
+    const double spent = b.wire.now() - t0;
+    const BusOptions defaults;
+    EXPECT_LT(spent, defaults.timeout + defaults.drainTime + 0.001);
+    EXPECT_GT(spent, defaults.timeout);
+    EXPECT_EQ(b.bus.counters().stalls, 0u);
 }

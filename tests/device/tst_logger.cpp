@@ -2,6 +2,7 @@
 // Data logger and speed test on the simulated hand (virtual clock).
 #include "dextra/core/device/datalogger.h"
 #include "dextra/core/device/speedtest.h"
+#include "wrappedtransport.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -83,6 +84,51 @@ TEST(DataLogger, LogsBothServosAtTheRateWithMonotonicTime)
     }
     EXPECT_TRUE(hasUnits);
     EXPECT_TRUE(hasCalibration);
+}
+
+TEST(DataLogger, CatchesUpAfterAStallSoTheRateHolds)
+{
+    SimTransport sim;
+    StallingTransport wire(sim);
+    ASSERT_TRUE(wire.open());
+    BusController bus(wire);
+    LogOptions o;
+    o.rate = 1000;
+    o.duration = 1.0;
+    wire.stallAtWait = 300; // the process sleeps through 50 ticks
+    wire.stall = 0.05;
+    DataLogger logger(bus, o);
+    const LogSummary s = logger.run();
+    EXPECT_EQ(s.rows, 1000u);
+    EXPECT_EQ(s.lost, 0u);
+    EXPECT_EQ(s.lateTicks, 0u);
+    // The 50 missed ticks are taken back to back (≈ 0.4 ms each over the virtual wire) until
+    // the schedule is reached again.
+    EXPECT_GE(s.caughtUpTicks, 50u);
+    EXPECT_LE(s.caughtUpTicks, 100u);
+    EXPECT_NEAR(s.maxInterval, 0.051, 0.002);
+    EXPECT_NEAR(s.duration, 0.999, 0.002); // back on schedule: the last row is on time
+}
+
+TEST(DataLogger, SkipsABacklogOlderThanTheCatchUpWindow)
+{
+    SimTransport sim;
+    StallingTransport wire(sim);
+    ASSERT_TRUE(wire.open());
+    BusController bus(wire);
+    LogOptions o;
+    o.rate = 500;
+    o.duration = 2.0;
+    o.maxCatchUp = 0.1;
+    wire.stallAtWait = 100;
+    wire.stall = 0.4; // 200 ticks behind: 150 skipped, the last 50 caught up
+    DataLogger logger(bus, o);
+    const LogSummary s = logger.run();
+    EXPECT_EQ(s.rows, 1000u);
+    EXPECT_EQ(s.lost, 0u);
+    EXPECT_NEAR(double(s.lateTicks), 150, 2);
+    EXPECT_GE(s.caughtUpTicks, 45u);
+    EXPECT_NEAR(s.maxInterval, 0.402, 0.003);
 }
 
 TEST(DataLogger, UnplugMidLogLeavesAValidCsv)

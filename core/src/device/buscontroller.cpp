@@ -14,6 +14,9 @@ using namespace dextra::sts;
 
 namespace {
 
+/// Stalled waits given back per transaction (see exchange()).
+constexpr int kMaxStallsPerTransaction = 3;
+
 QString ms(double seconds)
 {
     return QString::number(seconds * 1000, 'f', 1);
@@ -173,7 +176,10 @@ Result<std::vector<std::optional<Packet>>> BusController::exchange(const QByteAr
         return s.error();
     ++m_counters.transactions;
     std::vector<std::optional<Packet>> results(ids.size());
-    const double deadline = m_transport.now() + (timeout > 0 ? timeout : m_options.timeout);
+    double waitStart = m_transport.now();
+    double asked = 0;
+    int stalls = 0;
+    double deadline = waitStart + (timeout > 0 ? timeout : m_options.timeout);
     std::size_t cursor = 0;
     for (;;) {
         while (auto p = m_parser.next()) {
@@ -192,13 +198,30 @@ Result<std::vector<std::optional<Packet>>> BusController::exchange(const QByteAr
         const bool echoDone = !m_options.echo || !m_parser.echoPending();
         if (cursor >= ids.size() && echoDone)
             break;
-        const double left = deadline - m_transport.now();
+        // A wait that came back much later than asked means this process was not running
+        // (descheduled, a VM pause), and the other end — a simulator on a pty, a USB adapter
+        // on the same machine — most likely stood still as well. The timeout counts waiting
+        // time: the whole stalled wait is given back (a few times at most per transaction,
+        // so a clock that is always late cannot keep a transaction open).
+        const double t = m_transport.now();
+        if (t - waitStart - asked > m_options.stallTolerance && stalls < kMaxStallsPerTransaction) {
+            deadline += t - waitStart;
+            ++stalls;
+            ++m_counters.stalls;
+        }
+        const double left = deadline - t;
         if (left <= 0)
             break;
+        waitStart = t;
+        asked = left;
         auto bytes = m_transport.read(left);
         if (!bytes)
             return linkError(bytes.error()).error();
         m_parser.feed(*bytes);
+        if (!bytes->isEmpty()) { // bytes came: from here on the process is expected to run
+            waitStart = m_transport.now();
+            asked = 0;
+        }
     }
     const auto missing = std::count(results.begin(), results.end(), std::nullopt);
     if (missing > 0) {

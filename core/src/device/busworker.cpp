@@ -2,6 +2,7 @@
 #include "dextra/core/device/busworker.h"
 
 #include "dextra/core/device/controltable.h"
+#include "dextra/core/device/realtime.h"
 #include "dextra/core/device/stsprotocol.h"
 
 #include <QMetaObject>
@@ -172,6 +173,9 @@ void BusWorker::startPolling(double rate, const QList<int> &ids, const QString &
     if (!ready())
         return;
     stopPolling();
+    // Punctual polling while logging (SCHED_FIFO where permitted; see realtime.h). The CSV
+    // header records which scheduling the log ran under.
+    (void)RealtimeScheduling::request();
     LogOptions o;
     o.rate = rate;
     o.ids = std::vector<int>(ids.begin(), ids.end());
@@ -203,6 +207,7 @@ void BusWorker::stopPolling()
         flushBatch();
         m_logger->finish(QStringLiteral("stopped"));
         m_logger.reset();
+        RealtimeScheduling::release();
         Q_EMIT pollingChanged(false);
     }
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dextra/core/device/datalogger.h"
 
+#include "dextra/core/device/realtime.h"
 #include "dextra/core/device/stsprotocol.h"
 
 #include <QCoreApplication>
@@ -63,6 +64,8 @@ Status DataLogger::openCsv(const QString &path)
 {
     if (m_options.rate <= 0 || !std::isfinite(m_options.rate) || m_options.rate > 10000)
         return Error{QCoreApplication::translate("dextra", "rate: must be in (0, 10000] Hz, got %1").arg(m_options.rate)};
+    if (!(m_options.maxCatchUp >= 0) || m_options.maxCatchUp > 10)
+        return Error{QCoreApplication::translate("dextra", "catch-up: must be in [0, 10] s, got %1").arg(m_options.maxCatchUp)};
     m_file.setFileName(path);
     if (!m_file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text))
         return Error{QCoreApplication::translate("dextra", "%1: cannot write: %2").arg(path, m_file.errorString())};
@@ -71,6 +74,7 @@ Status DataLogger::openCsv(const QString &path)
     h += "# started_utc: " + QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toUtf8() + '\n';
     h += "# transport: " + m_bus.transport().description().toUtf8() + '\n';
     h += "# rate_hz: " + QByteArray::number(m_options.rate) + '\n';
+    h += "# scheduling: " + RealtimeScheduling::describe().toUtf8() + '\n';
     h += "# units: time_s s since start (monotonic, time the servos sampled); position steps (0-4095); "
          "theta_rad lever angle from the calibration; speed steps/s; load 0.1 % duty (signed); voltage V; "
          "temperature degC; flex mV; ok 1 = frame intact, 0 = lost (fields empty)\n";
@@ -147,12 +151,18 @@ Result<LogRow> DataLogger::step()
     } else {
         ++m_tick;
         double due = m_start + double(m_tick) * period;
-        if (t.now() > due + period) { // fell behind: skip ticks rather than burst
-            const auto behind = std::uint64_t((t.now() - due) / period);
-            m_summary.lateTicks += behind;
-            m_tick += behind;
+        // Fell behind (the process was descheduled): take the missed ticks back to back so
+        // the log keeps its rate, each row with its true time; a backlog older than
+        // maxCatchUp is skipped instead, so a long stall cannot turn into a long burst.
+        const double behind = t.now() - due;
+        if (behind > m_options.maxCatchUp) {
+            const auto skipped = std::uint64_t((behind - m_options.maxCatchUp) / period) + 1;
+            m_summary.lateTicks += skipped;
+            m_tick += skipped;
             due = m_start + double(m_tick) * period;
         }
+        if (t.now() > due + period)
+            ++m_summary.caughtUpTicks;
         t.waitUntil(due);
     }
     const int length = blockLength(m_options.block);
@@ -241,7 +251,9 @@ void DataLogger::finish(const QString &reason)
         tail += "# stopped: " + reason.toUtf8().replace('\n', ' ') + '\n';
     const BusCounters &c = m_bus.counters();
     tail += "# summary: rows=" + QByteArray::number(m_summary.rows) + " lost=" + QByteArray::number(m_summary.lost)
-            + " late_ticks=" + QByteArray::number(m_summary.lateTicks) + " timeouts=" + QByteArray::number(c.timeouts)
+            + " late_ticks=" + QByteArray::number(m_summary.lateTicks) + " caught_up_ticks="
+            + QByteArray::number(m_summary.caughtUpTicks) + " timeouts=" + QByteArray::number(c.timeouts)
+            + " stalls=" + QByteArray::number(c.stalls)
             + " bad_checksum=" + QByteArray::number(c.parser.badChecksum) + '\n';
     writeLines(tail, true);
     m_file.close();

@@ -24,6 +24,9 @@ struct BusOptions
     double slowTimeout = 0.1;     ///< EEPROM writes, ID changes, RECOVERY: acks take 3–25 ms
     int retries = 2;              ///< extra attempts for unicast transactions
     double drainTime = 0.002;     ///< after a timeout: late frames are read and dropped
+    /// A wait that returns this much later than asked was a stall of this process, not a
+    /// silent servo; it does not count towards the timeout (waitForReadyRead rounds up to 1 ms).
+    double stallTolerance = 0.002;
     bool echo = false;            ///< the adapter echoes what it sends (echo cancel)
     bool torqueOffOnError = true; ///< a failed command or a lost link switches torque off
 };
@@ -34,6 +37,7 @@ struct BusCounters
     std::uint64_t transactions = 0;
     std::uint64_t timeouts = 0;      ///< a reply (or part of a sync read) did not arrive
     std::uint64_t retries = 0;
+    std::uint64_t stalls = 0;        ///< waits that came back late: this process was not running
     std::uint64_t wrongId = 0;       ///< a valid frame from an ID we did not ask, or out of order
     std::uint64_t implausible = 0;   ///< a valid frame with impossible content (e.g. position > 4095)
     std::uint64_t refused = 0;       ///< commands refused before the bus (soft limits, e-stop)

@@ -29,6 +29,8 @@ struct LogOptions
     std::vector<int> ids{1, 2};
     LogBlock block = LogBlock::Motion;
     double flushInterval = 0.05;  ///< s of log time between flushes (the most an unplug can lose)
+    /// s of missed ticks taken back to back after a stall; an older backlog is skipped
+    double maxCatchUp = 0.1;
 };
 
 /// One servo in one row. `ok` false: the frame did not arrive intact (the fields are unset).
@@ -60,7 +62,8 @@ struct LogSummary
     std::uint64_t rows = 0;
     std::uint64_t samples = 0;      ///< servo samples attempted (rows × ids)
     std::uint64_t lost = 0;         ///< servo samples that did not arrive intact
-    std::uint64_t lateTicks = 0;    ///< ticks skipped because the loop fell behind
+    std::uint64_t lateTicks = 0;    ///< ticks skipped: the loop fell behind by more than maxCatchUp
+    std::uint64_t caughtUpTicks = 0; ///< ticks taken late, back to back, after a stall
     double duration = 0;            ///< s
     double achievedRate = 0;        ///< rows / duration, Hz
     double maxInterval = 0;         ///< largest gap between two rows, s
