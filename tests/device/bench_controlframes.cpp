@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// bench_controlframes: how long the GUI thread's event-loop turns (each includes any repaint)
-// take while the Control workspace logs the simulated hand at its default 500 Hz and plots it
-// live, with the hand moving (Rock / Paper every 300 ms). Not a test; run by hand:
+// bench_controlframes: how long the GUI thread's event loop is kept busy (turns, repaints;
+// at most 16 ms for smooth frames) while the Control workspace logs the simulated hand at its
+// default 500 Hz and plots it live, the hand moving (Rock / Paper every 300 ms). Not a test:
 //   build/dev/tests/device/bench_controlframes [seconds]   (NO_MOTION=1: the hand stays still)
 #include "control/controlworkspace.h"
 
@@ -12,6 +12,8 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <numeric>
+#include <ctime>
 #include <cstdio>
 #include <vector>
 
@@ -28,6 +30,15 @@ public:
         return false;
     }
 };
+
+/// CPU time of the calling thread, ns: a long turn with little CPU time was spent waiting
+/// for a core (other processes), not in our code.
+qint64 threadCpuNs()
+{
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return qint64(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
 
 double percentile(std::vector<double> v, double p)
 {
@@ -64,17 +75,33 @@ int main(int argc, char **argv)
         rock ? workspace.rock() : workspace.paper();
     });
 
-    std::vector<double> turns; // ms between consecutive event-loop turns
+    // ms between consecutive event-loop turns, and the GUI thread's CPU time in each. Both
+    // allocated and touched before measuring: growing a vector of millions of turns while
+    // measuring stalled the loop itself (24, 48, 96 ms at each doubling, page faults on this VM).
+    const std::size_t capacity = std::size_t(seconds * 2000);
+    std::vector<double> turns(capacity);
+    std::vector<double> turnCpu(capacity);
+    std::size_t count = 0;
     QElapsedTimer clock;
     qint64 last = 0;
+    qint64 lastCpu = 0;
     bool measuring = false;
-    QTimer probe; // a zero-interval timer fires once per event-loop turn
-    probe.setInterval(0);
+    // A 1 ms timer: the gap between two firings is how long the event loop could not run it
+    // (a turn's work, a repaint, or waiting for a core). Not a zero-interval timer: that would
+    // keep the GUI thread 100 % busy and compete with the bus thread it measures.
+    QTimer probe;
+    probe.setTimerType(Qt::PreciseTimer);
+    probe.setInterval(1);
     QObject::connect(&probe, &QTimer::timeout, [&] {
         const qint64 now = clock.nsecsElapsed();
-        if (measuring)
-            turns.push_back(double(now - last) / 1e6);
+        const qint64 cpu = threadCpuNs();
+        if (measuring && count < capacity) {
+            turns[count] = double(now - last) / 1e6;
+            turnCpu[count] = double(cpu - lastCpu) / 1e6;
+            ++count;
+        }
         last = now;
+        lastCpu = cpu;
     });
     int paintsAtStart = 0;
     qsizetype pointsAtStart = 0;
@@ -83,6 +110,7 @@ int main(int argc, char **argv)
             motion.start(300);
         clock.start();
         last = 0;
+        lastCpu = threadCpuNs();
         measuring = true;
         paintsAtStart = counter.paints;
         pointsAtStart = workspace.plotData(0).size();
@@ -90,16 +118,25 @@ int main(int argc, char **argv)
     });
     QTimer::singleShot(int(1000 + seconds * 1000), &app, &QApplication::quit);
     app.exec();
+    turns.resize(count);
+    turnCpu.resize(count);
 
     std::printf("Control workspace, simulated hand, logger at its default rate with live plots, %.0f s:\n", seconds);
     std::printf("  connected: %s, plot points of motor 1: %lld (at start of measurement %lld)\n",
                 workspace.isConnected() ? "yes" : "no", static_cast<long long>(workspace.plotData(0).size()),
                 static_cast<long long>(pointsAtStart));
-    std::printf("  event-loop turns: %zu, median %.3f ms, p95 %.3f ms, p99 %.3f ms, max %.3f ms\n", turns.size(),
+    std::printf("  gaps between 1 ms probe firings: %zu, median %.3f ms, p95 %.3f ms, p99 %.3f ms, max %.3f ms\n", turns.size(),
                 percentile(turns, 0.5), percentile(turns, 0.95), percentile(turns, 0.99),
                 turns.empty() ? 0.0 : *std::max_element(turns.begin(), turns.end()));
-    std::printf("  turns longer than 16 ms: %lld; paint events: %d (%.1f /s)\n",
+    std::printf("  gaps longer than 16 ms: %lld; paint events: %d (%.1f /s)\n",
                 static_cast<long long>(std::count_if(turns.begin(), turns.end(), [](double t) { return t > 16; })),
                 counter.paints - paintsAtStart, (counter.paints - paintsAtStart) / seconds);
+    std::printf("  GUI-thread CPU per gap: median %.3f ms, max %.3f ms; gaps with > 16 ms of CPU: %lld\n",
+                percentile(turnCpu, 0.5), turnCpu.empty() ? 0.0 : *std::max_element(turnCpu.begin(), turnCpu.end()),
+                static_cast<long long>(std::count_if(turnCpu.begin(), turnCpu.end(), [](double t) { return t > 16; })));
+    for (std::size_t i = 0; i < turns.size(); ++i)
+        if (turns[i] > 16)
+            std::printf("    long gap at %.2f s: %.1f ms wall, %.1f ms CPU\n",
+                        std::accumulate(turns.begin(), turns.begin() + std::ptrdiff_t(i), 0.0) / 1e3, turns[i], turnCpu[i]);
     return 0;
 }
