@@ -173,7 +173,7 @@ int runScan(const QStringList &args)
     if (auto exit = openSession(p, s))
         return *exit;
     std::vector<int> bauds{s.baud};
-    if (p.isSet(QStringLiteral("all-bauds")) && s.port != QLatin1String("sim")) {
+    if (p.isSet(QStringLiteral("all-bauds"))) {
         bauds.clear();
         for (int i = 0; i < 8; ++i)
             bauds.push_back(sts::baudForIndex(i));
@@ -181,12 +181,8 @@ int runScan(const QStringList &args)
     QJsonArray servos;
     for (int baud : bauds) {
         if (baud != s.baud) {
-            s.bus.reset();
-            s.transport->close();
-            s.transport = makeTransport(s.port, baud);
-            if (Status st = s.transport->open(); !st)
+            if (Status st = s.transport->setBaud(baud); !st)
                 return fail(ExitInvalid, st.errorString());
-            s.bus = std::make_unique<BusController>(*s.transport);
             s.baud = baud;
         }
         for (const ServoInfo &info : s.bus->scan(first, last, 0.003)) {

@@ -10,6 +10,7 @@
 #include "dextra/core/device/simhand.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QFile>
 #include <QLabel>
 #include <QPushButton>
@@ -248,4 +249,50 @@ TEST(ControlWorkspace, CalibrationTabBuildsCalibrationsAndAppliesTheDesign)
     cal->findChild<QPushButton *>(QStringLiteral("applyDesign"))->click();
     ASSERT_TRUE(waitFor([&] { return std::abs(shownPosition(w, 0) - (ext + 10)) <= 1; })) << shownPosition(w, 0);
     EXPECT_EQ(p->flexionStep(), c[0].thetaToStep(s.thetaA0 + s.deltaThetaA + 0.15));
+}
+
+TEST(ControlWorkspace, ScanAcrossBaudRatesFindsAServoSetToAnotherRate)
+{
+    ControlWorkspace w;
+    w.resize(1000, 700);
+    w.show();
+    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
+    w.connectToHand(QStringLiteral("sim"));
+    ASSERT_TRUE(connection.wait(3000));
+    BusWorker *worker = w.busWorker();
+    QSignalSpy found(worker, &BusWorker::servosFound);
+    ASSERT_TRUE(found.wait(3000)); // the scan after connecting
+    // Both servos go to 115200 baud (register 6 = 4), as a servo fresh from another tool may be.
+    QMetaObject::invokeMethod(
+        worker,
+        [worker] {
+            for (int motor = 0; motor < 2; ++motor)
+                worker->simulatedHand()->servo(motor).write(6, QByteArray(1, 4), worker->simulatedHand()->now());
+        },
+        Qt::BlockingQueuedConnection);
+
+    auto *scan = w.findChild<QPushButton *>(QStringLiteral("scan"));
+    auto *allBauds = w.findChild<QCheckBox *>(QStringLiteral("scanAllBauds"));
+    auto *baud = w.findChild<QComboBox *>(QStringLiteral("baud"));
+    ASSERT_TRUE(scan && allBauds && baud);
+    EXPECT_EQ(baud->currentData().toInt(), 1000000);
+    found.clear();
+    QTest::mouseClick(scan, Qt::LeftButton);
+    ASSERT_TRUE(found.wait(5000));
+    EXPECT_TRUE(found.last().at(0).value<QList<ServoInfo>>().isEmpty()); // deaf at 1 Mbaud
+
+    QTest::mouseClick(allBauds, Qt::LeftButton);
+    ASSERT_TRUE(allBauds->isChecked());
+    found.clear();
+    QTest::mouseClick(scan, Qt::LeftButton);
+    ASSERT_TRUE(found.wait(20000)); // eight rates × 254 IDs
+    const auto servos = found.last().at(0).value<QList<ServoInfo>>();
+    ASSERT_EQ(servos.size(), 2);
+    for (const ServoInfo &s : servos)
+        EXPECT_EQ(s.baud, 115200) << s.id;
+    EXPECT_EQ(baud->currentData().toInt(), 115200); // the line stays at the rate they answer at
+    // And the hand works at it: polling resumes and the panels show live positions.
+    const qsizetype before = w.plotData(0).size();
+    ASSERT_TRUE(waitFor([&] { return w.plotData(0).size() > before + 50; }));
+    EXPECT_TRUE(w.servoPanel(1)->isEnabled());
 }

@@ -76,6 +76,24 @@ TEST(SimHand, SyncReadRepliesBackToBackInRequestOrder)
     EXPECT_EQ(transact(hand, syncReadPacket(56, 2, {1, 7, 2})).size(), 16);
 }
 
+TEST(SimHand, AServoAtAnotherBaudRateIsDeafUntilTheLineMatches)
+{
+    SimulatedHand hand;
+    // Servo 2 to 115200 baud (register 6 = 4): the ack still leaves at the old rate.
+    EXPECT_FALSE(transact(hand, writePacket(2, RegBaudRate, QByteArray(1, 4))).isEmpty());
+    EXPECT_TRUE(transact(hand, pingPacket(2)).isEmpty());
+    EXPECT_EQ(transact(hand, syncReadPacket(56, 2, {1, 2})).size(), 8); // only servo 1
+    hand.setLineBaud(115200);
+    EXPECT_EQ(spaced(transact(hand, pingPacket(2), 0.005)), "FF FF 02 02 00 FB");
+    EXPECT_TRUE(transact(hand, pingPacket(1), 0.005).isEmpty());
+    // Bytes take 10 bits at the new rate: a 6-byte ping plus a 6-byte reply ≈ 1.04 ms.
+    const double t = hand.now();
+    hand.receive(pingPacket(2), t);
+    ASSERT_TRUE(hand.nextOutputTime().has_value());
+    EXPECT_GT(*hand.nextOutputTime() - t, 12 * 10 / 115200.0);
+    EXPECT_LT(*hand.nextOutputTime() - t, 12 * 10 / 115200.0 + 0.0005);
+}
+
 TEST(SimHand, ReplyTimingFollowsTheWire)
 {
     SimulatedHand hand;

@@ -19,6 +19,7 @@ public:
     dextra::Result<QByteArray> read(double t) override { return m_inner.read(t); }
     double now() const override { return m_inner.now(); }
     void waitUntil(double t) override { m_inner.waitUntil(t); }
+    dextra::Status setBaud(int baud) override { return m_inner.setBaud(baud); }
     QString description() const override { return m_inner.description(); }
     std::vector<dextra::sim::FlexSample> takeFlexSamples() override { return m_inner.takeFlexSamples(); }
     dextra::sim::SimulatedHand *simulator() override { return m_inner.simulator(); }

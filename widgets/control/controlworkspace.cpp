@@ -36,6 +36,7 @@ namespace dextra {
 namespace {
 
 const QString kPortKey = QStringLiteral("control/port");
+const QString kBaudKey = QStringLiteral("control/baud");
 const QString kSim = QStringLiteral("sim");
 constexpr double kPlotWindow = 5.0;  ///< s of history shown
 constexpr int kPlotPoints = 600;     ///< at most this many points per series (decimated)
@@ -74,6 +75,10 @@ ControlWorkspace::ControlWorkspace(QWidget *parent)
             m_status->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold;"));
     });
     connect(w, &BusWorker::registerRead, m_table, &ControlTablePanel::showValue);
+    connect(w, &BusWorker::baudChanged, this, [this](int baud) {
+        m_baud->setCurrentIndex(std::max(0, m_baud->findData(baud)));
+        QSettings().setValue(kBaudKey, baud);
+    });
     connect(w, &BusWorker::speedTestProgress, this, [this](int done, int total) { m_speedTest->setProgress(done, total); });
     connect(w, &BusWorker::speedTestDone, this, [this](const SpeedTestResult &r) {
         m_speedTest->showResult(r);
@@ -103,8 +108,10 @@ void ControlWorkspace::buildUi()
     auto *refresh = new QPushButton(tr("Refresh"));
     connect(refresh, &QPushButton::clicked, this, &ControlWorkspace::refreshPorts);
     m_baud = new QComboBox;
+    m_baud->setObjectName(QStringLiteral("baud"));
     for (int i = 0; i < 8; ++i)
         m_baud->addItem(QString::number(sts::baudForIndex(i)), sts::baudForIndex(i));
+    m_baud->setCurrentIndex(std::max(0, m_baud->findData(QSettings().value(kBaudKey, sts::kDefaultBaud).toInt())));
     m_connect = new QPushButton(tr("Connect"));
     m_connect->setObjectName(QStringLiteral("connect"));
     connect(m_connect, &QPushButton::clicked, this, [this] {
@@ -116,9 +123,20 @@ void ControlWorkspace::buildUi()
         connectToHand(port.isEmpty() ? text : port);
     });
     m_scan = new QPushButton(tr("Scan"));
+    m_scan->setObjectName(QStringLiteral("scan"));
+    m_scanAllBauds = new QCheckBox(tr("every baud rate"));
+    m_scanAllBauds->setObjectName(QStringLiteral("scanAllBauds"));
+    m_scanAllBauds->setToolTip(tr("Try all eight Feetech rates (1 M … 38400 baud), about 6 s, and stay at the one "
+                                  "where the servos answer"));
     connect(m_scan, &QPushButton::clicked, this, [this] {
         BusWorker *w = m_bus->worker();
-        QMetaObject::invokeMethod(w, [w] { w->stopPolling(); w->scan(0, 253); }, Qt::QueuedConnection);
+        m_scanRange = tr("IDs 0–253");
+        if (m_scanAllBauds->isChecked()) {
+            m_scanRange = tr("IDs 0–253 at any baud rate");
+            QMetaObject::invokeMethod(w, [w] { w->stopPolling(); w->scanAllBauds(0, sts::kMaxId); }, Qt::QueuedConnection);
+        } else {
+            QMetaObject::invokeMethod(w, [w] { w->stopPolling(); w->scan(0, sts::kMaxId); }, Qt::QueuedConnection);
+        }
     });
     m_stop = new QPushButton(tr("EMERGENCY STOP (Esc)"));
     m_stop->setObjectName(QStringLiteral("emergencyStop"));
@@ -149,6 +167,7 @@ void ControlWorkspace::buildUi()
     top->addWidget(m_baud);
     top->addWidget(m_connect);
     top->addWidget(m_scan);
+    top->addWidget(m_scanAllBauds);
     top->addStretch();
     top->addWidget(m_resume);
     top->addWidget(m_stop);
@@ -307,6 +326,11 @@ QList<QPointF> ControlWorkspace::plotData(int motor) const
     return m_trace[std::clamp(motor, 0, 1)];
 }
 
+BusWorker *ControlWorkspace::busWorker() const
+{
+    return m_bus->worker();
+}
+
 void ControlWorkspace::setCalibrations(const QList<MotorCalibration> &calibrations)
 {
     if (calibrations.size() >= 2)
@@ -333,6 +357,7 @@ void ControlWorkspace::connectToHand(const QString &port)
 {
     QSettings().setValue(kPortKey, port);
     const int baud = m_baud->currentData().toInt();
+    QSettings().setValue(kBaudKey, baud);
     say(port == kSim ? tr("Connecting to the simulated hand…") : tr("Connecting to %1…").arg(port));
     m_connect->setEnabled(false);
     BusWorker *w = m_bus->worker();
@@ -359,9 +384,11 @@ void ControlWorkspace::onConnected(const QString &description)
     m_connect->setEnabled(true);
     m_connect->setText(tr("Disconnect"));
     m_scan->setEnabled(true);
+    m_scanAllBauds->setEnabled(true);
     say(tr("Connected: %1. Scanning…").arg(description));
     Q_EMIT connectionChanged(true);
     BusWorker *w = m_bus->worker();
+    m_scanRange = tr("IDs 0–20");
     QMetaObject::invokeMethod(w, [w] { w->scan(0, 20); }, Qt::QueuedConnection);
 }
 
@@ -373,6 +400,7 @@ void ControlWorkspace::onDisconnected(const QString &reason)
     m_connect->setEnabled(true);
     m_connect->setText(tr("Connect"));
     m_scan->setEnabled(false);
+    m_scanAllBauds->setEnabled(false);
     m_resume->setEnabled(false);
     m_record->setEnabled(false);
     m_record->setText(tr("Record CSV…"));
@@ -395,7 +423,8 @@ void ControlWorkspace::onServosFound(const QList<ServoInfo> &servos)
     QStringList names;
     for (const ServoInfo &s : servos) {
         m_ids << s.id;
-        names << tr("ID %1 (model %2, firmware %3.%4)").arg(s.id).arg(s.model).arg(s.firmwareMajor).arg(s.firmwareMinor);
+        names << (s.baud > 0 ? tr("ID %1 (model %2, firmware %3.%4, %5 baud)").arg(s.id).arg(s.model).arg(s.firmwareMajor).arg(s.firmwareMinor).arg(s.baud)
+                             : tr("ID %1 (model %2, firmware %3.%4)").arg(s.id).arg(s.model).arg(s.firmwareMajor).arg(s.firmwareMinor));
     }
     bool any = false;
     for (ServoPanel *p : m_panels) {
@@ -410,7 +439,7 @@ void ControlWorkspace::onServosFound(const QList<ServoInfo> &servos)
     m_calibration->setLinkUp(any);
     m_record->setEnabled(!m_ids.isEmpty());
     if (servos.isEmpty()) {
-        say(tr("No servo answered on IDs 0–20. Check power, wiring and baud rate."));
+        say(tr("No servo answered on %1. Check power and wiring, or scan with every baud rate.").arg(m_scanRange));
         return;
     }
     QStringList missing;

@@ -22,6 +22,7 @@ class QTimer;
 namespace dextra {
 
 class BusThread;
+class BusWorker;
 class PlotWidget;
 class ServoPanel;
 class SpeedTestPanel;
@@ -64,6 +65,8 @@ public:
     void setDesignStroke(const Stroke &stroke);
     /// Plot points (time s, position steps) of a motor, for tests.
     QList<QPointF> plotData(int motor) const;
+    /// The worker in the bus thread: queued or blocking-queued calls only. For tests.
+    BusWorker *busWorker() const;
 
 public Q_SLOTS:
     /// "sim" (the simulated hand) or a serial port path.
@@ -108,6 +111,8 @@ private:
     QComboBox *m_baud;
     QPushButton *m_connect;
     QPushButton *m_scan;
+    QCheckBox *m_scanAllBauds;
+    QString m_scanRange; ///< what the last scan covered, for its message
     QPushButton *m_stop;
     QPushButton *m_resume;
     QSpinBox *m_speed;

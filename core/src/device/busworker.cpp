@@ -6,9 +6,11 @@
 #include "dextra/core/device/stsprotocol.h"
 
 #include <QMetaObject>
+#include <QStringList>
 #include <QTimer>
 
 #include <algorithm>
+#include <map>
 
 namespace dextra {
 
@@ -65,6 +67,7 @@ void BusWorker::connectBus(const QString &port, int baud)
         Q_EMIT disconnected(s.errorString());
         return;
     }
+    m_baud = baud;
     m_bus = std::make_unique<BusController>(*m_transport);
     m_bus->setCalibrations(std::vector<MotorCalibration>(m_calibrations.begin(), m_calibrations.end()));
     Q_EMIT connected(m_transport->description());
@@ -96,6 +99,54 @@ void BusWorker::scan(int first, int last)
     if (m_bus->linkLost())
         return linkFailed(tr("The link failed during the scan."));
     Q_EMIT servosFound(QList<ServoInfo>(found.begin(), found.end()));
+    Q_EMIT countersChanged(m_bus->counters());
+}
+
+void BusWorker::scanAllBauds(int first, int last)
+{
+    if (!ready())
+        return;
+    m_abort = false;
+    QList<ServoInfo> all;
+    std::map<int, int> perBaud; // baud → servos found
+    for (int i = 0; i < 8 && !m_abort; ++i) {
+        const int baud = sts::baudForIndex(i);
+        if (Status s = m_transport->setBaud(baud); !s)
+            return Q_EMIT commandFailed(s.errorString());
+        Q_EMIT info(tr("Scanning IDs %1–%2 at %3 baud…").arg(first).arg(last).arg(baud));
+        for (ServoInfo found : m_bus->scan(first, last, 0.003)) {
+            found.baud = baud;
+            all << found;
+            ++perBaud[baud];
+        }
+        if (m_bus->linkLost())
+            return linkFailed(tr("The link failed during the scan."));
+    }
+    int best = m_baud;
+    int most = 0;
+    for (int i = 0; i < 8; ++i) { // fastest first: a tie goes to the faster rate
+        const auto it = perBaud.find(sts::baudForIndex(i));
+        if (it != perBaud.end() && it->second > most) {
+            most = it->second;
+            best = it->first;
+        }
+    }
+    if (Status s = m_transport->setBaud(best); !s)
+        return Q_EMIT commandFailed(s.errorString());
+    m_baud = best;
+    Q_EMIT baudChanged(best);
+    if (m_abort)
+        Q_EMIT info(tr("Scan across baud rates cancelled."));
+    if (perBaud.size() > 1) {
+        QStringList where;
+        for (const ServoInfo &f : all)
+            where << tr("ID %1 at %2").arg(f.id).arg(f.baud);
+        Q_EMIT info(tr("Servos answer at different baud rates (%1); staying at %2 baud. Set them to one rate in the "
+                       "control table (register 6) to use them together.")
+                        .arg(where.join(QStringLiteral(", ")))
+                        .arg(best));
+    }
+    Q_EMIT servosFound(all);
     Q_EMIT countersChanged(m_bus->counters());
 }
 

@@ -473,9 +473,11 @@ void SimulatedHand::handlePacket(const Packet &p, double t)
 {
     const bool broadcast = p.id == kBroadcastId;
     const auto instr = Instruction(p.code);
+    // A servo set to another baud rate (register 6) sees only framing errors on this line.
+    const auto hears = [this](const SimServo &s) { return baudForIndex(s.reg(RegBaudRate)) == m_config.baud; };
     std::vector<SimServo *> targets;
     for (SimServo &s : m_servos)
-        if (broadcast || s.id() == p.id)
+        if ((broadcast || s.id() == p.id) && hears(s))
             targets.push_back(&s);
     const auto replyStart = [this](const SimServo &s, double from) {
         return from + m_config.servo.turnaround + s.reg(RegReturnDelay) * 2e-6;
@@ -564,7 +566,7 @@ void SimulatedHand::handlePacket(const Packet &p, double t)
         double from = t;
         for (qsizetype k = 2; k < p.params.size(); ++k) {
             SimServo *s = servoById(std::uint8_t(p.params[k]));
-            if (!s)
+            if (!s || !hears(*s))
                 continue; // a silent servo: the next one answers after the previous frame
             const QByteArray bytes = statusPacket(std::uint8_t(s->id()), s->reg(RegStatus), s->read(address, length));
             const double start = replyStart(*s, from);
@@ -581,7 +583,7 @@ void SimulatedHand::handlePacket(const Packet &p, double t)
         if (length == 0 || (p.params.size() - 2) % (length + 1) != 0)
             return;
         for (qsizetype k = 2; k + length < p.params.size() + 1; k += length + 1) {
-            if (SimServo *s = servoById(std::uint8_t(p.params[k])))
+            if (SimServo *s = servoById(std::uint8_t(p.params[k])); s && hears(*s))
                 s->write(address, p.params.mid(k + 1, length), t);
         }
         return;

@@ -23,6 +23,11 @@ void sleepSeconds(double s)
 
 } // namespace
 
+Status Transport::setBaud(int baud)
+{
+    return Error{QCoreApplication::translate("dextra", "%1: the baud rate cannot be changed (asked for %2)").arg(description()).arg(baud)};
+}
+
 // ---- QIODeviceTransport -------------------------------------------------------------------
 
 QIODeviceTransport::QIODeviceTransport(QIODevice *device, QString description)
@@ -164,6 +169,20 @@ Status SerialTransport::open()
     return Ok{};
 }
 
+Status SerialTransport::setBaud(int baud)
+{
+    if (baud <= 0)
+        return Error{QCoreApplication::translate("dextra", "baud: must be > 0, got %1").arg(baud)};
+    if (!m_port->isOpen())
+        return Error{QCoreApplication::translate("dextra", "%1: not open").arg(m_settings.port)};
+    if (!m_port->setBaudRate(baud))
+        return Error{QCoreApplication::translate("dextra", "%1: cannot set %2 baud: %3").arg(m_settings.port).arg(baud).arg(m_port->errorString())};
+    m_port->clear(); // bytes received at the old rate are noise at the new one
+    m_settings.baud = baud;
+    m_description = QStringLiteral("%1 at %2 baud").arg(m_settings.port).arg(baud);
+    return Ok{};
+}
+
 // ---- SimTransport -------------------------------------------------------------------------
 
 SimTransport::SimTransport(const sim::HandConfig &config, Clock clock)
@@ -245,6 +264,14 @@ void SimTransport::waitUntil(double t)
     advance(t);
 }
 
+Status SimTransport::setBaud(int baud)
+{
+    if (baud <= 0)
+        return Error{QCoreApplication::translate("dextra", "baud: must be > 0, got %1").arg(baud)};
+    m_hand.setLineBaud(baud);
+    return Ok{};
+}
+
 std::vector<sim::FlexSample> SimTransport::takeFlexSamples()
 {
     m_hand.advanceTo(now());
@@ -253,8 +280,11 @@ std::vector<sim::FlexSample> SimTransport::takeFlexSamples()
 
 std::unique_ptr<Transport> makeTransport(const QString &port, int baud, SimTransport::Clock simClock)
 {
-    if (port == QLatin1String("sim"))
-        return std::make_unique<SimTransport>(sim::HandConfig::builtHand(), simClock);
+    if (port == QLatin1String("sim")) {
+        auto sim = std::make_unique<SimTransport>(sim::HandConfig::builtHand(), simClock);
+        (void)sim->setBaud(baud);
+        return sim;
+    }
     return std::make_unique<SerialTransport>(PortSettings{port, baud});
 }
 

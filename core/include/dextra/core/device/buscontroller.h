@@ -51,6 +51,7 @@ struct ServoInfo
     int model = 0;        ///< 6410 for the ST3025
     int firmwareMajor = 0;
     int firmwareMinor = 0;
+    int baud = 0;         ///< the rate it answered at, when a scan across rates found it
 };
 
 /// One servo's part of a sync read: `data` is empty when its frame did not arrive intact.

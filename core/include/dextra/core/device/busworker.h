@@ -36,6 +36,10 @@ public:
     explicit BusWorker(QObject *parent = nullptr);
     ~BusWorker() override;
 
+    /// The in-process simulated hand behind the link, if that is what is connected; bus
+    /// thread only (tests reach it with a blocking queued call).
+    sim::SimulatedHand *simulatedHand() { return m_transport ? m_transport->simulator() : nullptr; }
+
     /// Thread-safe: aborts long operations and queues emergencyStop().
     void requestEmergencyStop();
 
@@ -45,6 +49,9 @@ public Q_SLOTS:
     void disconnectBus();
     void setCalibrations(const QList<dextra::MotorCalibration> &calibrations);
     void scan(int first = 0, int last = 20);
+    /// Scans at every Feetech baud rate (1 M … 38400), then stays at the rate where most
+    /// servos answered (the fastest of a tie; the old rate if none). An e-stop cancels it.
+    void scanAllBauds(int first = 0, int last = sts::kMaxId);
     void setTorque(int id, bool on);
     void setGoal(int id, int step, int speed = 0, int acceleration = 0);
     void setGoals(const QList<int> &ids, const QList<int> &steps, int speed = 0, int acceleration = 0);
@@ -75,6 +82,8 @@ Q_SIGNALS:
     void emergencyStopDone(bool confirmed, const QString &message);
     void countersChanged(const dextra::BusCounters &counters);
     void pollingChanged(bool running);
+    /// The line's baud rate changed (after scanAllBauds()).
+    void baudChanged(int baud);
 
 private:
     void pollOnce();
@@ -83,6 +92,7 @@ private:
     void linkFailed(const QString &why);
 
     std::unique_ptr<Transport> m_transport;
+    int m_baud = 0;
     std::unique_ptr<BusController> m_bus;
     std::unique_ptr<DataLogger> m_logger;
     QList<MotorCalibration> m_calibrations;

@@ -214,6 +214,9 @@ public:
     SimServo *servoById(int id);
 
     HandConfig &config() { return m_config; }
+    /// The host's UART rate: bytes take 10 bits at it, and only servos whose register 6 selects
+    /// it take part (like a real bus, where the others see framing errors).
+    void setLineBaud(int baud) { m_config.baud = baud; }
     FaultParams &faults() { return m_config.faults; }
     /// Disconnect the link (unplug): no byte goes in or out until reconnected.
     void setConnected(bool on) { m_connected = on; }

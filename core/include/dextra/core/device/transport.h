@@ -40,6 +40,8 @@ public:
     virtual double now() const = 0;
     /// Waits until now() ≥ t.
     virtual void waitUntil(double t) = 0;
+    /// Changes the line's baud rate while open (scanning across rates). Not every link can.
+    virtual Status setBaud(int baud);
     /// "/dev/ttyACM0 at 1000000 baud", "simulated hand".
     virtual QString description() const = 0;
     /// Flex-sensor samples carried by this link (the simulator), drained; empty otherwise.
@@ -103,6 +105,7 @@ public:
     ~SerialTransport() override;
 
     Status open() override;
+    Status setBaud(int baud) override;
     const PortSettings &settings() const { return m_settings; }
 
 private:
@@ -130,6 +133,8 @@ public:
     Result<QByteArray> read(double timeout) override;
     double now() const override;
     void waitUntil(double t) override;
+    /// The simulated servos answer only at the rate their register 6 selects (1 Mbaud).
+    Status setBaud(int baud) override;
     QString description() const override;
     std::vector<sim::FlexSample> takeFlexSamples() override;
     sim::SimulatedHand *simulator() override { return &m_hand; }
