@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "plotwidget.h"
 
+#include <QAreaSeries>
 #include <QChart>
 #include <QChartView>
 #include <QGraphicsLayout>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QPainter>
+#include <QSaveFile>
 #include <QScatterSeries>
 #include <QValueAxis>
 #include <QVBoxLayout>
@@ -20,6 +22,15 @@ namespace dextra {
 
 namespace detail {
 
+/// A shaded band: a QAreaSeries between two line series that it owns (as QObject children).
+struct Band
+{
+    QAreaSeries *area = nullptr;
+    QLineSeries *lower = nullptr;
+    QLineSeries *upper = nullptr;
+    bool inLegend = true;
+};
+
 struct PlotWidgetPrivate
 {
     QChart *chart = nullptr;
@@ -28,6 +39,7 @@ struct PlotWidgetPrivate
     QValueAxis *y = nullptr;
     std::vector<QXYSeries *> series;
     std::vector<bool> inLegend;
+    std::vector<Band> bands;
     double xLo = 0, xHi = 1, yLo = 0, yHi = 1;
     double yCeiling = std::numeric_limits<double>::infinity();
 };
@@ -155,6 +167,95 @@ QList<QPointF> PlotWidget::seriesData(int series) const
 
 namespace {
 
+/// Translucency of a band's fill and of its edges (0–255).
+constexpr int kBandFillAlpha = 70;
+constexpr int kBandEdgeAlpha = 120;
+
+} // namespace
+
+int PlotWidget::addBand(const QString &name, const QColor &colour, bool inLegend)
+{
+    detail::Band b;
+    b.area = new QAreaSeries;
+    b.lower = new QLineSeries(b.area);
+    b.upper = new QLineSeries(b.area);
+    b.area->setLowerSeries(b.lower);
+    b.area->setUpperSeries(b.upper);
+    QColor fill = colour;
+    fill.setAlpha(kBandFillAlpha);
+    QColor edge = colour;
+    edge.setAlpha(kBandEdgeAlpha);
+    b.area->setBrush(fill);
+    QPen pen(edge);
+    pen.setWidthF(0.8);
+    b.area->setPen(pen);
+    b.area->setName(name);
+    b.inLegend = inLegend;
+    d->chart->addSeries(b.area);
+    b.area->attachAxis(d->x);
+    b.area->attachAxis(d->y);
+    const auto markers = d->chart->legend()->markers(b.area);
+    for (QLegendMarker *m : markers)
+        m->setVisible(inLegend);
+    d->bands.push_back(b);
+    return int(d->bands.size()) - 1;
+}
+
+void PlotWidget::setBandData(int band, const QList<QPointF> &lower, const QList<QPointF> &upper)
+{
+    const detail::Band &b = d->bands.at(size_t(band));
+    const qsizetype n = std::min(lower.size(), upper.size());
+    QList<QPointF> lo, hi;
+    lo.reserve(n);
+    hi.reserve(n);
+    const auto finite = [](const QPointF &p) { return std::isfinite(p.x()) && std::isfinite(p.y()); };
+    for (qsizetype i = 0; i < n; ++i) {
+        QPointF l = lower[i];
+        QPointF u = upper[i];
+        if (!finite(l) || !finite(u))
+            continue;
+        if (l.y() > u.y())
+            std::swap(l, u);
+        lo.append(l);
+        hi.append(u);
+    }
+    b.lower->replace(lo);
+    b.upper->replace(hi);
+}
+
+void PlotWidget::setBandVisible(int band, bool visible)
+{
+    const detail::Band &b = d->bands.at(size_t(band));
+    if (b.area->isVisible() == visible)
+        return;
+    b.area->setVisible(visible);
+    const auto markers = d->chart->legend()->markers(b.area);
+    for (QLegendMarker *m : markers)
+        m->setVisible(visible && b.inLegend);
+}
+
+int PlotWidget::bandCount() const
+{
+    return int(d->bands.size());
+}
+
+QList<QPointF> PlotWidget::bandLower(int band) const
+{
+    return d->bands.at(size_t(band)).lower->points();
+}
+
+QList<QPointF> PlotWidget::bandUpper(int band) const
+{
+    return d->bands.at(size_t(band)).upper->points();
+}
+
+QColor PlotWidget::bandFill(int band) const
+{
+    return d->bands.at(size_t(band)).area->brush().color();
+}
+
+namespace {
+
 /// A "nice" step (1, 2 or 5 × 10^k) for about `ticks` intervals over `span`.
 double niceStep(double span, int ticks)
 {
@@ -226,15 +327,23 @@ void PlotWidget::setYRange(double lo, double hi)
 void PlotWidget::fitRanges(double yMargin)
 {
     double xLo = std::numeric_limits<double>::infinity(), xHi = -xLo, yLo = xLo, yHi = -xLo;
-    for (QXYSeries *s : d->series) {
-        if (!s->isVisible())
-            continue;
+    const auto include = [&](const QXYSeries *s) {
         const auto pts = s->points();
         for (const QPointF &p : pts) {
             xLo = std::min(xLo, p.x());
             xHi = std::max(xHi, p.x());
             yLo = std::min(yLo, p.y());
             yHi = std::max(yHi, p.y());
+        }
+    };
+    for (QXYSeries *s : d->series) {
+        if (s->isVisible())
+            include(s);
+    }
+    for (const detail::Band &b : d->bands) {
+        if (b.area->isVisible()) {
+            include(b.lower);
+            include(b.upper);
         }
     }
     if (!(xHi >= xLo) || !(yHi >= yLo)) {
@@ -266,7 +375,15 @@ QImage PlotWidget::toImage(double scale) const
 
 bool PlotWidget::savePng(const QString &path) const
 {
-    return toImage().save(path, "PNG");
+    // Atomic like every other export: an error never leaves half an image behind.
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
+        return false;
+    if (!toImage().save(&file, "PNG")) {
+        file.cancelWriting();
+        return false;
+    }
+    return file.commit();
 }
 
 } // namespace dextra

@@ -47,6 +47,28 @@ public:
     int seriesCount() const;
     QList<QPointF> seriesData(int series) const;
 
+    /**
+     * Adds a shaded band (e.g. mean ± std): the area between a lower and an upper curve,
+     * filled with `colour` made translucent, with a legend entry unless `inLegend` is false.
+     * Bands share the axes with the series and take part in fitRanges() and the PNG export.
+     * Add bands before the lines that go on top of them (later items are drawn above).
+     * Returns the band's index (bands are numbered apart from series).
+     */
+    int addBand(const QString &name, const QColor &colour, bool inLegend = true);
+    /**
+     * Replaces a band's curves. `lower[i]` and `upper[i]` are taken as pairs; extra points of
+     * the longer list are ignored, and a pair with a non-finite coordinate is dropped, so the
+     * two curves always have the same number of points. Where lower lies above upper the two
+     * are swapped.
+     */
+    void setBandData(int band, const QList<QPointF> &lower, const QList<QPointF> &upper);
+    void setBandVisible(int band, bool visible);
+    int bandCount() const;
+    QList<QPointF> bandLower(int band) const;
+    QList<QPointF> bandUpper(int band) const;
+    /// The band's fill colour (the colour given to addBand() with its translucency).
+    QColor bandFill(int band) const;
+
     void setXRange(double lo, double hi);
     void setYRange(double lo, double hi);
     /// Ranges that fit every visible series (with a margin), falling back to [0, 1].
