@@ -5,6 +5,7 @@ add_executable(widgets_tests
     tst_designworkspace.cpp
     tst_handworkspaces.cpp
     tst_about.cpp
+    tst_plotwidget.cpp
     $<TARGET_OBJECTS:dextra_resources>
 )
 target_link_libraries(widgets_tests PRIVATE dextra_widgets dextra_test_main_gui Qt6::Test GTest::gtest)

@@ -16,6 +16,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 namespace dextra {
 
 SpeedTestPanel::SpeedTestPanel(QWidget *parent)
@@ -43,6 +45,8 @@ SpeedTestPanel::SpeedTestPanel(QWidget *parent)
         m_progress->setMaximum(m_trials->value());
         Q_EMIT runRequested(m_motor->currentData().toInt(), m_trials->value());
     });
+    m_csv->setObjectName(QStringLiteral("exportSpeedTestCsv"));
+    m_png->setObjectName(QStringLiteral("exportSpeedTestPng"));
     connect(m_csv, &QPushButton::clicked, this, &SpeedTestPanel::exportCsv);
     connect(m_png, &QPushButton::clicked, this, &SpeedTestPanel::exportPng);
     m_csv->setEnabled(false);
@@ -50,12 +54,12 @@ SpeedTestPanel::SpeedTestPanel(QWidget *parent)
 
     m_plot->setTitle(tr("Normalised flex signal, mean ± std over the trials (Fig. 9)"));
     m_plot->setAxisTitles(tr("time since the command (ms)"), tr("flexion (0–1)"));
-    m_series[0] = m_plot->addSeries(tr("Flexion"), QColor(0x1565c0), PlotWidget::Style::Bold);
-    m_series[1] = m_plot->addSeries(tr("± std"), QColor(0x90caf9), PlotWidget::Style::Thin);
-    m_series[2] = m_plot->addSeries(QString(), QColor(0x90caf9), PlotWidget::Style::Thin, false);
-    m_series[3] = m_plot->addSeries(tr("Extension"), QColor(0xef6c00), PlotWidget::Style::Bold);
-    m_series[4] = m_plot->addSeries(tr("± std"), QColor(0xffcc80), PlotWidget::Style::Thin);
-    m_series[5] = m_plot->addSeries(QString(), QColor(0xffcc80), PlotWidget::Style::Thin, false);
+    // The bands first, so the mean lines are drawn on top of them.
+    const QColor flexColour(0x1565c0), extColour(0xef6c00);
+    m_bands[0] = m_plot->addBand(tr("Flexion ± std"), flexColour);
+    m_bands[1] = m_plot->addBand(tr("Extension ± std"), extColour);
+    m_series[0] = m_plot->addSeries(tr("Flexion"), flexColour, PlotWidget::Style::Bold);
+    m_series[1] = m_plot->addSeries(tr("Extension"), extColour, PlotWidget::Style::Bold);
 
     m_table->setHorizontalHeaderLabels({tr("Quantity"), tr("Mean (ms)"), tr("Std (ms)")});
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -100,20 +104,22 @@ void SpeedTestPanel::showResult(const SpeedTestResult &r)
     m_haveResult = true;
     m_csv->setEnabled(true);
     m_png->setEnabled(true);
-    const auto band = [this, &r](const std::vector<MeanStd> &b, int first) {
+    const auto band = [this, &r](const std::vector<MeanStd> &b, int which) {
         QList<QPointF> mean, lo, hi;
         for (std::size_t i = 0; i < b.size() && i < r.bandTime.size(); ++i) {
             const double t = r.bandTime[i] * 1000;
+            // A non-finite point never reaches the plot (PlotWidget drops it too).
+            if (!std::isfinite(t) || !std::isfinite(b[i].mean) || !std::isfinite(b[i].std))
+                continue;
             mean.append({t, b[i].mean});
             lo.append({t, b[i].mean - b[i].std});
             hi.append({t, b[i].mean + b[i].std});
         }
-        m_plot->setSeriesData(m_series[first], mean);
-        m_plot->setSeriesData(m_series[first + 1], lo);
-        m_plot->setSeriesData(m_series[first + 2], hi);
+        m_plot->setSeriesData(m_series[which], mean);
+        m_plot->setBandData(m_bands[which], lo, hi);
     };
     band(r.flexionBand, 0);
-    band(r.extensionBand, 3);
+    band(r.extensionBand, 1);
     m_plot->fitRanges();
     const struct { QString name; MeanStd value; bool flex; } rows[] = {
         {tr("Response latency"), r.latency, false},

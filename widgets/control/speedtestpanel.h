@@ -37,6 +37,7 @@ public:
     const SpeedTestResult &result() const { return m_result; }
     /// Asks for an export path (default: a file dialog); for tests.
     void setPathProvider(std::function<QString(const QString &filter)> provider) { m_path = std::move(provider); }
+    PlotWidget *plot() const { return m_plot; }
     /// The result as CSV: one row per trial, then the mean and std rows, then the band.
     static QByteArray resultCsv(const SpeedTestResult &result);
 
@@ -56,7 +57,8 @@ private:
     QProgressBar *m_progress;
     PlotWidget *m_plot;
     QTableWidget *m_table;
-    int m_series[6] = {};
+    int m_series[2] = {}; ///< the mean lines: flexion, extension
+    int m_bands[2] = {};  ///< mean ± std: flexion, extension
     SpeedTestResult m_result;
     bool m_haveResult = false;
     std::function<QString(const QString &)> m_path;
