@@ -4,6 +4,8 @@
 #include "dextra/core/device/speedtest.h"
 
 #include <QFile>
+
+#include <algorithm>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -227,6 +229,73 @@ TEST(SpeedTest, RefusesPositionsOutsideTheSoftLimits)
     ASSERT_FALSE(r);
     EXPECT_TRUE(r.errorString().contains(QStringLiteral("soft limits")));
     EXPECT_FALSE(sim.simulator()->servo(0).torqueOn());
+}
+
+TEST(SpeedTest, AFlexSensorThatIsRequiredButSilentIsAnError)
+{
+    // dextra-cli speedtest --flex PORT (issue #4 item 10): the flexion and extension times must
+    // come from that sensor; a stream that stops is an error, not a run without flex timings.
+    SimTransport sim;
+    ASSERT_TRUE(sim.open());
+    BusController bus(sim);
+    SpeedTestOptions o;
+    o.trials = 2;
+    o.flexSource = [] { return std::vector<sim::FlexSample>{}; };
+    o.requireFlex = true;
+    auto r = runSpeedTest(bus, o);
+    ASSERT_FALSE(r);
+    EXPECT_TRUE(r.errorString().contains(QStringLiteral("no flex samples during trial 1"))) << r.errorString().toStdString();
+}
+
+TEST(SpeedTest, ASensorOnTheOtherFingerGivesNoTimingsNotNoiseCrossings)
+{
+    // Motor 1 moves, channel 1 is motor 2's finger, which stays extended: only noise and drift.
+    // Normalised by its tiny step, that noise would cross 5 % and 95 % at random.
+    SimTransport sim;
+    ASSERT_TRUE(sim.open());
+    BusController bus(sim);
+    SpeedTestOptions o;
+    o.trials = 3;
+    o.flexChannel = 1;
+    auto r = runSpeedTest(bus, o);
+    ASSERT_TRUE(r) << r.errorString().toStdString();
+    EXPECT_FALSE(r->hasFlex);
+    for (const TrialTimings &t : r->trials)
+        EXPECT_FALSE(t.hasFlex);
+    o.requireFlex = true;
+    r = runSpeedTest(bus, o);
+    ASSERT_FALSE(r);
+    EXPECT_TRUE(r.errorString().contains(QStringLiteral("did not go"))) << r.errorString().toStdString();
+    o.flexChannel = 2;
+    EXPECT_FALSE(runSpeedTest(bus, o));
+}
+
+TEST(SpeedTest, FlexSamplesOutOfOrderAreSortedBeforeTheAnalysis)
+{
+    // A serial sensor's clock mapping can move samples slightly back in time; reversing each
+    // batch is far worse than that and must still give the same timings.
+    SimTransport sim;
+    ASSERT_TRUE(sim.open());
+    BusController bus(sim);
+    SpeedTestOptions o;
+    o.trials = 3;
+    o.requireFlex = true;
+    std::vector<sim::FlexSample> held;
+    int calls = 0;
+    o.flexSource = [&] {
+        const auto v = sim.takeFlexSamples();
+        held.insert(held.end(), v.begin(), v.end());
+        if (++calls % 8 != 0)
+            return std::vector<sim::FlexSample>{};
+        std::vector<sim::FlexSample> out(held.rbegin(), held.rend());
+        held.clear();
+        return out;
+    };
+    auto r = runSpeedTest(bus, o);
+    ASSERT_TRUE(r) << r.errorString().toStdString();
+    EXPECT_TRUE(r->hasFlex);
+    EXPECT_NEAR(r->flexion.mean, 0.054, 0.004);
+    EXPECT_NEAR(r->extension.mean, 0.097, 0.004);
 }
 
 TEST(SpeedTest, MotionStartFitRecoversAQuadraticStart)

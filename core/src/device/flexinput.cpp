@@ -83,6 +83,7 @@ std::vector<sim::FlexSample> FlexSerialInput::poll(const Transport *clock)
         const auto parsed = parseFlexLine(line, m_format);
         if (!parsed) {
             ++m_badLines;
+            m_lastBadLine = line.trimmed().left(80);
             continue;
         }
         sim::FlexSample s;
@@ -111,6 +112,7 @@ std::vector<sim::FlexSample> FlexSerialInput::poll(const Transport *clock)
     m_partial.remove(0, start);
     if (m_partial.size() > 4096) { // no newline in 4 KB: not a line stream
         ++m_badLines;
+        m_lastBadLine = m_partial.left(80);
         m_partial.clear();
     }
     return out;

@@ -104,6 +104,38 @@ double meanOver(const Series &s, double from, double to, double fallback)
     return n > 0 ? sum / n : fallback;
 }
 
+/// The flex signal's extended → flexed step must be this many times the noise at rest.
+constexpr double kMinFlexStepOverNoise = 10;
+
+/// Sample standard deviation of s over [from, to] (0 with fewer than two samples).
+double stdOver(const Series &s, double from, double to)
+{
+    std::vector<double> v;
+    for (std::size_t i = 0; i < s.t.size(); ++i)
+        if (s.t[i] >= from && s.t[i] <= to)
+            v.push_back(s.v[i]);
+    return meanStd(v).std;
+}
+
+/// Sorts a series by time (stable). A serial flex sensor's samples can arrive slightly out of
+/// order when its clock mapping improves; the analysis needs them in order.
+void sortByTime(Series &s)
+{
+    if (std::is_sorted(s.t.begin(), s.t.end()))
+        return;
+    std::vector<std::size_t> order(s.t.size());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::stable_sort(order.begin(), order.end(), [&s](std::size_t a, std::size_t b) { return s.t[a] < s.t[b]; });
+    Series sorted;
+    sorted.t.reserve(order.size());
+    sorted.v.reserve(order.size());
+    for (std::size_t i : order) {
+        sorted.t.push_back(s.t[i]);
+        sorted.v.push_back(s.v[i]);
+    }
+    s = std::move(sorted);
+}
+
 /// Linear interpolation of s at t (clamped at the ends).
 double valueAt(const Series &s, double t)
 {
@@ -131,6 +163,9 @@ Result<SpeedTestResult> runSpeedTest(BusController &bus, const SpeedTestOptions 
     if (!(o.window > 0.05 && o.window <= 5) || !(o.settle >= 0.05 && o.settle <= 10))
         return Error{QCoreApplication::translate("dextra", "window must be in (0.05, 5] s and settle in [0.05, 10] s")};
     const int motorIndex = o.id == 2 ? 1 : 0;
+    if (o.flexChannel < -1 || o.flexChannel > 1)
+        return Error{QCoreApplication::translate("dextra", "flex channel: must be 0, 1 or −1, got %1").arg(o.flexChannel)};
+    const int flexChannel = o.flexChannel >= 0 ? o.flexChannel : motorIndex;
     const sim::FirmwarePositions fw = sim::firmwarePositions(motorIndex);
     const int ext = o.extensionStep >= 0 ? o.extensionStep : fw.extension;
     const int flex = o.flexionStep >= 0 ? o.flexionStep : fw.flexion;
@@ -171,7 +206,7 @@ Result<SpeedTestResult> runSpeedTest(BusController &bus, const SpeedTestOptions 
             }
             for (const sim::FlexSample &f : o.flexSource ? o.flexSource() : t.takeFlexSamples()) {
                 rec.flex.t.push_back(f.time);
-                rec.flex.v.push_back(f.mv[motorIndex]);
+                rec.flex.v.push_back(f.mv[flexChannel]);
             }
         }
         return Ok{};
@@ -233,7 +268,12 @@ Result<SpeedTestResult> runSpeedTest(BusController &bus, const SpeedTestOptions 
         tt.motorExtension = arriveDown ? *arriveDown - *startDown : 0;
 
         // Normalised flex signal (or normalised position without a sensor) for the band.
+        sortByTime(down.flex);
         const bool hasFlex = !down.flex.t.empty();
+        if (o.requireFlex
+            && std::none_of(down.flex.t.begin(), down.flex.t.end(), [&](double ft) { return ft >= up.commandTime; }))
+            return Error{QCoreApplication::translate("dextra", "no flex samples during trial %1 (did the flex sensor stop streaming?)")
+                             .arg(trial + 1)};
         const Series &raw = hasFlex ? down.flex : down.position;
         const double lo = meanOver(raw, up.commandTime - 0.05, up.commandTime, raw.v.empty() ? 0 : raw.v.front());
         const double hi = meanOver(raw, down.commandTime - 0.05, down.commandTime, lo + 1);
@@ -241,7 +281,10 @@ Result<SpeedTestResult> runSpeedTest(BusController &bus, const SpeedTestOptions 
         norm.t = raw.t;
         for (double v : raw.v)
             norm.v.push_back(hi != lo ? (v - lo) / (hi - lo) : 0.0);
-        if (hasFlex) {
+        // A sensor that does not follow this finger (wrong column or motor) only shows noise;
+        // normalised, noise crosses any threshold. Timings need a step well above the noise.
+        const bool flexFollows = hasFlex && std::abs(hi - lo) > kMinFlexStepOverNoise * stdOver(raw, up.commandTime - 0.05, up.commandTime);
+        if (flexFollows) {
             const auto l1 = crossing(norm, o.low, true, up.commandTime);
             const auto h1 = l1 ? crossing(norm, o.high, true, *l1) : std::nullopt;
             const auto h2 = crossing(norm, o.high, false, down.commandTime);
@@ -253,6 +296,13 @@ Result<SpeedTestResult> runSpeedTest(BusController &bus, const SpeedTestOptions 
                 tt.backlash = *h2 - *startDown;
             }
         }
+        if (o.requireFlex && !tt.hasFlex)
+            return Error{QCoreApplication::translate("dextra", "trial %1: the flex signal did not go %2 % → %3 % → %2 % "
+                                                               "(is the sensor on motor %4's finger, and the right column?)")
+                             .arg(trial + 1)
+                             .arg(o.low * 100)
+                             .arg(o.high * 100)
+                             .arg(o.id)};
         std::vector<double> fb, eb;
         for (double g : result.bandTime) {
             fb.push_back(valueAt(norm, up.commandTime + g));

@@ -54,6 +54,8 @@ public:
 
     std::uint64_t lines() const { return m_lines; }
     std::uint64_t badLines() const { return m_badLines; }
+    /// The last line that did not fit the format (trimmed, at most 80 bytes), for messages.
+    QByteArray lastBadLine() const { return m_lastBadLine; }
     Transport &transport() { return *m_transport; }
 
 private:
@@ -62,6 +64,7 @@ private:
     QByteArray m_partial;
     std::uint64_t m_lines = 0;
     std::uint64_t m_badLines = 0;
+    QByteArray m_lastBadLine;
     bool m_haveOffset = false;
     double m_offset = 0;
     double m_lastDevice = -1;

@@ -30,7 +30,10 @@ namespace dextra {
  * - flexion (limit-to-limit) = time from the signal crossing `low` upward to crossing `high`
  *   upward; extension = from crossing `high` downward to crossing `low` downward (crossings
  *   interpolated linearly between samples);
- * - backlash latency = extension's `high` crossing − extension motion start.
+ * - backlash latency = extension's `high` crossing − extension motion start;
+ * - a trial has flex timings only if the signal's step (extended → flexed level) is more than
+ *   10× its standard deviation at rest, so a sensor that does not follow this finger (wrong
+ *   column or motor) gives none instead of noise crossings.
  */
 struct SpeedTestOptions
 {
@@ -48,6 +51,12 @@ struct SpeedTestOptions
     int acceleration = 0;    ///< register 41 (0 = the servo's maximum)
     /// Flex samples on the bus clock (e.g. a FlexSerialInput); default: the bus transport's.
     std::function<std::vector<sim::FlexSample>()> flexSource;
+    /// Which of a sample's two values is this finger's sensor; −1: the motor's own (motor 1 →
+    /// 0, motor 2 → 1). A sensor port with one value column is channel 0 for either motor.
+    int flexChannel = -1;
+    /// A flex sensor was given for this test: a trial without flex samples, or whose signal
+    /// does not go low → high → low, is an error instead of a trial without flex timings.
+    bool requireFlex = false;
 };
 
 struct TrialTimings
