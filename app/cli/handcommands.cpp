@@ -24,6 +24,10 @@ const QString kBaud = QStringLiteral("baud");
 const QString kDesign = QStringLiteral("design");
 const QString kEcho = QStringLiteral("echo");
 const QString kTimeout = QStringLiteral("timeout");
+const QString kFlex = QStringLiteral("flex");
+const QString kFlexBaud = QStringLiteral("flex-baud");
+const QString kFlexColumns = QStringLiteral("flex-columns");
+const QString kFlexScale = QStringLiteral("flex-scale");
 
 void addPortOptions(QCommandLineParser &p)
 {
@@ -32,6 +36,104 @@ void addPortOptions(QCommandLineParser &p)
     p.addOption({kEcho, QStringLiteral("The adapter echoes what it sends (echo cancel).")});
     p.addOption({kTimeout, QStringLiteral("Per-transaction timeout, ms (default 5)."), QStringLiteral("MS")});
     p.addOption({kDesign, QStringLiteral("Design file whose 'motors' calibrations give the soft limits."), QStringLiteral("FILE")});
+}
+
+/// The flex-sensor options of `log` and `speedtest`: a second serial port streaming text lines.
+void addFlexOptions(QCommandLineParser &p)
+{
+    p.addOption({kFlex, QStringLiteral("Serial port streaming flex-sensor lines (e.g. an Arduino's micros(),analogRead())."), QStringLiteral("PORT")});
+    p.addOption({kFlexBaud, QStringLiteral("Baud rate of the flex port (default 115200)."), QStringLiteral("BAUD")});
+    p.addOption({kFlexColumns, QStringLiteral("Time column and value column(s), 0-based; time -1 = arrival time (default 0,1)."), QStringLiteral("T,V[,V2]")});
+    p.addOption({kFlexScale, QStringLiteral("Multiplier from the printed value to mV (default 1; 10-bit ADC at 5 V: 4.8876)."), QStringLiteral("K")});
+}
+
+/// The flex sensor of --flex, opened (input is null without --flex).
+struct FlexPort
+{
+    std::unique_ptr<FlexSerialInput> input;
+    QString port;
+    QString columns = QStringLiteral("0,1");
+    bool twoValues = false; ///< --flex-columns names a second value (motor 2's sensor)
+};
+
+/// Parses the flex options and opens --flex. Exit code on a usage error (2) or a port that
+/// cannot be opened (1). The built-in `--port sim` runs on a virtual clock that a real-time
+/// port cannot be mapped onto (and carries its own flex sensors), so --flex is refused there.
+std::optional<int> openFlexPort(const QCommandLineParser &p, FlexPort &f)
+{
+    if (!p.isSet(kFlex)) {
+        for (const QString &name : {kFlexBaud, kFlexColumns, kFlexScale})
+            if (p.isSet(name))
+                return fail(ExitUsage, QStringLiteral("--%1 needs --flex PORT").arg(name));
+        return std::nullopt;
+    }
+    f.port = p.value(kFlex);
+    if (p.value(kPort) == QLatin1String("sim"))
+        return fail(ExitUsage, QStringLiteral("--flex %1: not with --port sim, whose virtual clock a real-time port cannot follow "
+                                              "(it has its own flex sensors; for a real-time simulated hand use dextra-sim --flex)")
+                                   .arg(f.port));
+    FlexLineFormat format;
+    if (p.isSet(kFlexColumns)) {
+        f.columns = p.value(kFlexColumns);
+        const QStringList cols = f.columns.split(QLatin1Char(','));
+        bool ok = cols.size() >= 2 && cols.size() <= 3;
+        std::vector<int> v;
+        for (const QString &c : cols) {
+            bool good = false;
+            v.push_back(c.trimmed().toInt(&good));
+            ok = ok && good && v.back() >= -1 && v.back() < 64;
+        }
+        if (!ok || v[1] < 0 || (v.size() == 3 && v[2] < 0))
+            return fail(ExitUsage, QStringLiteral("--flex-columns: expected T,V[,V2] (0-based, T may be -1), got '%1'").arg(f.columns));
+        format.timeColumn = v[0];
+        format.valueColumns[0] = v[1];
+        format.valueColumns[1] = v.size() == 3 ? v[2] : -1;
+        f.twoValues = v.size() == 3;
+    }
+    if (p.isSet(kFlexScale)) {
+        auto k = doubleOption(p, kFlexScale);
+        if (!k)
+            return ExitUsage;
+        if (*k == 0)
+            return fail(ExitUsage, QStringLiteral("--flex-scale: must not be 0"));
+        format.valueScale = *k;
+    }
+    int flexBaud = 115200;
+    if (p.isSet(kFlexBaud)) {
+        auto b = intOption(p, kFlexBaud, 1200, 4000000);
+        if (!b)
+            return ExitUsage;
+        flexBaud = *b;
+    }
+    f.input = std::make_unique<FlexSerialInput>(std::make_unique<SerialTransport>(PortSettings{f.port, flexBaud}), format);
+    if (Status st = f.input->open(); !st)
+        return fail(ExitInvalid, QStringLiteral("--flex: %1").arg(st.errorString()));
+    return std::nullopt;
+}
+
+/// Waits up to `timeout` s for the flex port to deliver samples that fit the format (they are
+/// dropped; the port's clock mapping keeps what it learnt). Exit code 1 with the reason if not.
+std::optional<int> waitForFlexSamples(FlexPort &f, const Transport &clock, double timeout)
+{
+    Transport &port = f.input->transport();
+    const double end = port.now() + timeout;
+    std::size_t good = 0;
+    while (good < 3 && port.now() < end) {
+        good += f.input->poll(&clock).size();
+        port.waitUntil(port.now() + 0.01);
+    }
+    if (good >= 3)
+        return std::nullopt;
+    if (f.input->lines() == 0)
+        return fail(ExitInvalid, QStringLiteral("--flex %1: no flex-sensor lines within %2 s (is it streaming? right port and --flex-baud?)")
+                                     .arg(f.port)
+                                     .arg(timeout));
+    return fail(ExitInvalid, QStringLiteral("--flex %1: %2 lines within %3 s, %4 not matching --flex-columns %5 (last: '%6')")
+                                 .arg(f.port)
+                                 .arg(f.input->lines())
+                                 .arg(timeout)
+                                 .arg(f.input->badLines())
+                                 .arg(f.columns, QString::fromLatin1(f.input->lastBadLine())));
 }
 
 /// An open bus on --port, with the design's calibrations. Exit code on failure.
@@ -322,10 +424,7 @@ int runLog(const QStringList &args)
     p.addOption({QStringLiteral("out"), QStringLiteral("CSV file to write."), QStringLiteral("FILE.csv")});
     p.addOption({QStringLiteral("ids"), QStringLiteral("Servo IDs (default 1,2)."), QStringLiteral("LIST")});
     p.addOption({QStringLiteral("block"), QStringLiteral("position, motion (default: + speed, load) or full."), QStringLiteral("WHAT")});
-    p.addOption({QStringLiteral("flex"), QStringLiteral("Serial port streaming flex-sensor lines (e.g. an Arduino's micros(),analogRead())."), QStringLiteral("PORT")});
-    p.addOption({QStringLiteral("flex-baud"), QStringLiteral("Baud rate of the flex port (default 115200)."), QStringLiteral("BAUD")});
-    p.addOption({QStringLiteral("flex-columns"), QStringLiteral("Time column and value column(s), 0-based; time -1 = arrival time (default 0,1)."), QStringLiteral("T,V[,V2]")});
-    p.addOption({QStringLiteral("flex-scale"), QStringLiteral("Multiplier from the printed value to mV (default 1; 10-bit ADC at 5 V: 4.8876)."), QStringLiteral("K")});
+    addFlexOptions(p);
     if (auto exit = parseOrExit(p, args, {}))
         return *exit;
     if (!p.isSet(QStringLiteral("duration")) || !p.isSet(QStringLiteral("out")))
@@ -362,50 +461,18 @@ int runLog(const QStringList &args)
         else
             return fail(ExitUsage, QStringLiteral("--block: expected position, motion or full, got '%1'").arg(b));
     }
+    FlexPort flex;
+    if (auto exit = openFlexPort(p, flex))
+        return *exit;
     Session s;
     if (auto exit = openSession(p, s))
         return *exit;
     DataLogger logger(*s.bus, o);
     if (s.doc)
         logger.setDesign(*s.doc);
-    std::unique_ptr<FlexSerialInput> flex;
-    if (p.isSet(QStringLiteral("flex"))) {
-        FlexLineFormat format;
-        if (p.isSet(QStringLiteral("flex-columns"))) {
-            const QStringList cols = p.value(QStringLiteral("flex-columns")).split(QLatin1Char(','));
-            bool ok = cols.size() >= 2 && cols.size() <= 3;
-            std::vector<int> v;
-            for (const QString &c : cols) {
-                bool good = false;
-                v.push_back(c.trimmed().toInt(&good));
-                ok = ok && good && v.back() >= -1 && v.back() < 64;
-            }
-            if (!ok || v[1] < 0 || (v.size() == 3 && v[2] < 0))
-                return fail(ExitUsage, QStringLiteral("--flex-columns: expected T,V[,V2] (0-based, T may be -1), got '%1'")
-                                           .arg(p.value(QStringLiteral("flex-columns"))));
-            format.timeColumn = v[0];
-            format.valueColumns[0] = v[1];
-            format.valueColumns[1] = v.size() == 3 ? v[2] : -1;
-        }
-        if (p.isSet(QStringLiteral("flex-scale"))) {
-            auto k = doubleOption(p, QStringLiteral("flex-scale"));
-            if (!k)
-                return ExitUsage;
-            format.valueScale = *k;
-        }
-        int flexBaud = 115200;
-        if (p.isSet(QStringLiteral("flex-baud"))) {
-            auto b = intOption(p, QStringLiteral("flex-baud"), 1200, 4000000);
-            if (!b)
-                return ExitUsage;
-            flexBaud = *b;
-        }
-        flex = std::make_unique<FlexSerialInput>(
-            std::make_unique<SerialTransport>(PortSettings{p.value(QStringLiteral("flex")), flexBaud}), format);
-        if (Status st = flex->open(); !st)
-            return fail(ExitInvalid, st.errorString());
+    if (flex.input) {
         Transport *clock = s.transport.get();
-        FlexSerialInput *input = flex.get();
+        FlexSerialInput *input = flex.input.get();
         logger.setFlexSource([input, clock] { return input->poll(clock); });
     }
     if (Status st = logger.openCsv(p.value(QStringLiteral("out"))); !st)
@@ -422,8 +489,8 @@ int runLog(const QStringList &args)
                           {QStringLiteral("achieved_rate_hz"), number(sum.achievedRate)},
                           {QStringLiteral("max_interval_s"), number(sum.maxInterval)},
                           {QStringLiteral("bus"), countersJson(s.bus->counters())},
-                          {QStringLiteral("flex_lines"), number(flex ? double(flex->lines()) : 0.0)},
-                          {QStringLiteral("flex_bad_lines"), number(flex ? double(flex->badLines()) : 0.0)}};
+                          {QStringLiteral("flex_lines"), number(flex.input ? double(flex.input->lines()) : 0.0)},
+                          {QStringLiteral("flex_bad_lines"), number(flex.input ? double(flex.input->badLines()) : 0.0)}};
     if (!sum.stopReason.isEmpty()) {
         printJson(out);
         return fail(ExitInvalid, QStringLiteral("log stopped early: %1 (the CSV is complete up to there)").arg(sum.stopReason));
@@ -440,6 +507,41 @@ QJsonObject meanStdJson(const MeanStd &m)
     return {{QStringLiteral("mean_ms"), number(m.mean * 1e3)}, {QStringLiteral("std_ms"), number(m.std * 1e3)}};
 }
 
+/// The simulator's ground truth for the strokes the test commanded (matched by command time),
+/// as means in ms: what the measured timings should recover.
+QJsonObject simulatorTruthJson(const sim::SimulatedHand &hand, const std::vector<TrialTimings> &trials)
+{
+    const auto strokeAt = [&hand](double command) -> const sim::StrokeTruth * {
+        for (const sim::StrokeTruth &st : hand.strokes())
+            if (std::abs(st.commandTime - command) < 0.0005)
+                return &st;
+        return nullptr;
+    };
+    std::vector<double> latency, flexion, extension, backlash;
+    for (const TrialTimings &t : trials) {
+        const sim::StrokeTruth *f = strokeAt(t.flexionCommand);
+        const sim::StrokeTruth *e = strokeAt(t.extensionCommand);
+        if (f && f->motionStart >= 0)
+            latency.push_back(f->motionStart - f->commandTime);
+        if (f && f->fingerLeave >= 0 && f->fingerArrive >= 0)
+            flexion.push_back(f->fingerArrive - f->fingerLeave);
+        if (e && e->fingerLeave >= 0 && e->fingerArrive >= 0)
+            extension.push_back(e->fingerArrive - e->fingerLeave);
+        if (e && e->fingerLeave >= 0 && e->motionStart >= 0)
+            backlash.push_back(e->fingerLeave - e->motionStart);
+    }
+    QJsonObject o;
+    const auto put = [&o](const char *name, const std::vector<double> &v) {
+        if (!v.empty())
+            o.insert(QLatin1String(name), number(meanStd(v).mean * 1e3));
+    };
+    put("latency_ms", latency);
+    put("flexion_ms", flexion);
+    put("extension_ms", extension);
+    put("backlash_ms", backlash);
+    return o;
+}
+
 int runSpeedTestCommand(const QStringList &args)
 {
     QCommandLineParser p;
@@ -452,9 +554,20 @@ int runSpeedTestCommand(const QStringList &args)
     p.addOption({QStringLiteral("extension"), QStringLiteral("Extension step (default: the firmware's)."), QStringLiteral("STEP")});
     p.addOption({QStringLiteral("flexion"), QStringLiteral("Flexion step (default: the firmware's)."), QStringLiteral("STEP")});
     p.addOption({QStringLiteral("poll-rate"), QStringLiteral("Encoder polls per second (default 1000)."), QStringLiteral("HZ")});
+    addFlexOptions(p);
+    p.addOption({QStringLiteral("flex-timeout"), QStringLiteral("Seconds to wait for the first flex samples (default 2)."), QStringLiteral("S")});
     if (auto exit = parseOrExit(p, args, {}))
         return *exit;
     SpeedTestOptions o;
+    double flexTimeout = 2;
+    if (p.isSet(QStringLiteral("flex-timeout"))) {
+        auto v = doubleOption(p, QStringLiteral("flex-timeout"));
+        if (!v)
+            return ExitUsage;
+        if (*v <= 0 || *v > 60)
+            return fail(ExitUsage, QStringLiteral("--flex-timeout: must be in (0, 60] s, got %1").arg(*v));
+        flexTimeout = *v;
+    }
     if (p.isSet(QStringLiteral("trials"))) {
         auto v = intOption(p, QStringLiteral("trials"), 1, 1000);
         if (!v)
@@ -484,13 +597,27 @@ int runSpeedTestCommand(const QStringList &args)
             return fail(ExitUsage, QStringLiteral("--poll-rate: must be in (0, 5000] Hz, got %1").arg(*v));
         o.pollRate = *v;
     }
+    FlexPort flex;
+    if (auto exit = openFlexPort(p, flex))
+        return *exit;
     Session s;
     if (auto exit = openSession(p, s))
         return *exit;
+    if (flex.input) {
+        // The flexion/extension times come from this sensor: it must be streaming before the
+        // hand moves, and every trial must see it (requireFlex).
+        if (auto exit = waitForFlexSamples(flex, *s.transport, flexTimeout))
+            return *exit;
+        Transport *clock = s.transport.get();
+        FlexSerialInput *input = flex.input.get();
+        o.flexSource = [input, clock] { return input->poll(clock); };
+        o.requireFlex = true;
+        o.flexChannel = flex.twoValues ? -1 : 0;
+    }
     auto r = runSpeedTest(*s.bus, o);
     if (!r) {
         s.bus->emergencyStop();
-        return fail(ExitInvalid, r.errorString());
+        return fail(ExitInvalid, flex.input ? QStringLiteral("--flex %1: %2").arg(flex.port, r.errorString()) : r.errorString());
     }
     QJsonArray trials;
     for (const TrialTimings &t : r->trials) {
@@ -527,8 +654,15 @@ int runSpeedTestCommand(const QStringList &args)
                     {QStringLiteral("thresholds"), QJsonObject{{QStringLiteral("low"), number(o.low)}, {QStringLiteral("high"), number(o.high)}}},
                     {QStringLiteral("lost_samples"), number(double(r->lostSamples))},
                     {QStringLiteral("bus"), countersJson(s.bus->counters())}};
-    if (auto *hand = s.transport->simulator())
+    if (flex.input) {
+        out.insert(QStringLiteral("flex_port"), flex.port);
+        out.insert(QStringLiteral("flex_lines"), number(double(flex.input->lines())));
+        out.insert(QStringLiteral("flex_bad_lines"), number(double(flex.input->badLines())));
+    }
+    if (auto *hand = s.transport->simulator()) {
         out.insert(QStringLiteral("simulator_latency_ms"), number(hand->trueLatency() * 1e3));
+        out.insert(QStringLiteral("simulator"), simulatorTruthJson(*hand, r->trials));
+    }
     printJson(out);
     return ExitOk;
 }

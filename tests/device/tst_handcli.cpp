@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "clirun.h"
+#include "simprocess.h"
 
 namespace {
 
@@ -18,6 +19,28 @@ using dextra::test::CliRun;
 CliRun cli(const QStringList &args)
 {
     return dextra::test::runCli(args);
+}
+
+double msOf(const QJsonObject &summary, const char *name)
+{
+    return summary.value(QLatin1String(name)).toObject().value(QStringLiteral("mean_ms")).toDouble(-1);
+}
+
+/// The second stdout line of `dextra-sim --flex`: the flex-sensor pty.
+QString flexPtyOf(SimProcess &sim)
+{
+    while (!sim.process().canReadLine() && sim.process().waitForReadyRead(5000)) {
+    }
+    return QString::fromLocal8Bit(sim.process().readLine()).trimmed();
+}
+
+/// A failed command as the README promises: no JSON, one stderr line naming the problem.
+void expectOneLineError(const CliRun &r, int exitCode, const char *names)
+{
+    EXPECT_EQ(r.exitCode, exitCode) << r.err.toStdString();
+    EXPECT_TRUE(r.out.isEmpty()) << r.out.toStdString();
+    EXPECT_EQ(r.err.count('\n'), 1) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(names)) << r.err.toStdString();
 }
 
 } // namespace
@@ -87,4 +110,89 @@ TEST(HandCli, SpeedTestPrintsPerTrialAndMeanStd)
     EXPECT_NEAR(s.value(QStringLiteral("flexion")).toObject().value(QStringLiteral("mean_ms")).toDouble(), 54, 4);
     EXPECT_NEAR(s.value(QStringLiteral("extension")).toObject().value(QStringLiteral("mean_ms")).toDouble(), 97, 4);
     EXPECT_FALSE(r.out.contains("nan"));
+}
+
+TEST(HandCli, SpeedTestRecoversTheSimulatorsTruthWithin2ms)
+{
+    // Measured against the simulator's own ground truth for the same strokes (not the paper's
+    // numbers), so a 2 ms error in the analysis fails here.
+    const CliRun r = cli({QStringLiteral("speedtest"), QStringLiteral("--port"), QStringLiteral("sim"), QStringLiteral("--trials"),
+                          QStringLiteral("5")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonObject o = r.json();
+    const QJsonObject s = o.value(QStringLiteral("summary")).toObject();
+    const QJsonObject truth = o.value(QStringLiteral("simulator")).toObject();
+    for (const char *name : {"latency", "flexion", "extension", "backlash"}) {
+        const double t = truth.value(QLatin1String(name) + QLatin1String("_ms")).toDouble(-1);
+        ASSERT_GT(t, 0) << name;
+        EXPECT_NEAR(msOf(s, name), t, 2.0) << name;
+        EXPECT_TRUE(s.value(QLatin1String(name)).toObject().contains(QStringLiteral("std_ms"))) << name;
+    }
+    for (const QJsonValue &trial : o.value(QStringLiteral("trials")).toArray())
+        for (const char *field : {"latency_ms", "flexion_ms", "extension_ms", "backlash_ms"})
+            EXPECT_TRUE(trial.toObject().value(QLatin1String(field)).isDouble()) << field;
+    EXPECT_FALSE(r.out.contains("null"));
+}
+
+TEST(HandCli, SpeedTestTimesFlexionFromAFlexSensorPort)
+{
+    // The real-hand set-up: servos on one serial port, the flex sensor streaming text lines on
+    // another (here both are dextra-sim's ptys, in real time).
+    SimProcess sim({QStringLiteral("--flex")});
+    ASSERT_FALSE(sim.path().isEmpty());
+    const QString flexPty = flexPtyOf(sim);
+    ASSERT_TRUE(flexPty.startsWith(QStringLiteral("/dev/pts/"))) << flexPty.toStdString();
+    const CliRun r = cli({QStringLiteral("speedtest"), QStringLiteral("--port"), sim.path(), QStringLiteral("--timeout"),
+                          QStringLiteral("50"), QStringLiteral("--trials"), QStringLiteral("3"), QStringLiteral("--flex"), flexPty,
+                          QStringLiteral("--flex-columns"), QStringLiteral("0,1,2")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonObject o = r.json();
+    EXPECT_TRUE(o.value(QStringLiteral("flex_sensor")).toBool());
+    EXPECT_EQ(o.value(QStringLiteral("flex_port")).toString(), flexPty);
+    EXPECT_GT(o.value(QStringLiteral("flex_lines")).toInt(), 1000); // ~1 kHz for ~3.5 s
+    EXPECT_EQ(o.value(QStringLiteral("trials")).toArray().size(), 3);
+    const QJsonObject s = o.value(QStringLiteral("summary")).toObject();
+    // Real time over two ptys: a loaded machine adds jitter (the virtual-clock test holds 2 ms).
+    EXPECT_NEAR(msOf(s, "latency"), 18, 4);
+    EXPECT_NEAR(msOf(s, "flexion"), 54, 8);
+    EXPECT_NEAR(msOf(s, "extension"), 97, 8);
+    EXPECT_FALSE(r.out.contains("nan"));
+    EXPECT_FALSE(r.out.contains("null"));
+}
+
+TEST(HandCli, SpeedTestFlexErrorsAreOneLineWithTheCliExitCodes)
+{
+    SimProcess sim({QStringLiteral("--flex")});
+    ASSERT_FALSE(sim.path().isEmpty());
+    const QString flexPty = flexPtyOf(sim);
+    SimProcess silent; // a pty that never sends a flex line
+    ASSERT_FALSE(silent.path().isEmpty());
+    const auto speedtest = [&](QStringList extra, const QString &port) {
+        QStringList args{QStringLiteral("speedtest"), QStringLiteral("--port"), port, QStringLiteral("--timeout"), QStringLiteral("50"),
+                         QStringLiteral("--trials"), QStringLiteral("2")};
+        return cli(args + extra);
+    };
+    // Usage errors (2).
+    expectOneLineError(speedtest({QStringLiteral("--flex"), flexPty}, QStringLiteral("sim")), 2, "--port sim");
+    expectOneLineError(speedtest({QStringLiteral("--flex"), flexPty, QStringLiteral("--flex-columns"), QStringLiteral("0,x")}, sim.path()),
+                       2, "--flex-columns");
+    expectOneLineError(speedtest({QStringLiteral("--flex"), flexPty, QStringLiteral("--flex-columns"), QStringLiteral("1")}, sim.path()),
+                       2, "--flex-columns");
+    expectOneLineError(speedtest({QStringLiteral("--flex-baud"), QStringLiteral("9600")}, sim.path()), 2, "--flex-baud needs --flex");
+    expectOneLineError(speedtest({QStringLiteral("--flex"), flexPty, QStringLiteral("--flex-scale"), QStringLiteral("nan")}, sim.path()),
+                       2, "--flex-scale");
+    expectOneLineError(speedtest({QStringLiteral("--flex"), flexPty, QStringLiteral("--flex-timeout"), QStringLiteral("0")}, sim.path()),
+                       2, "--flex-timeout");
+    // Runtime errors (1): a port that does not exist, one that is silent, lines that do not fit.
+    expectOneLineError(speedtest({QStringLiteral("--flex"), QStringLiteral("/dev/no-such-flex")}, sim.path()), 1, "/dev/no-such-flex");
+    expectOneLineError(speedtest({QStringLiteral("--flex"), silent.path(), QStringLiteral("--flex-timeout"), QStringLiteral("0.5")}, sim.path()),
+                       1, "no flex-sensor lines within 0.5 s");
+    const CliRun wrong = speedtest({QStringLiteral("--flex"), flexPty, QStringLiteral("--flex-columns"), QStringLiteral("0,7"),
+                                    QStringLiteral("--flex-timeout"), QStringLiteral("0.5")},
+                                   sim.path());
+    expectOneLineError(wrong, 1, "not matching --flex-columns 0,7");
+    EXPECT_TRUE(wrong.err.contains(flexPty.toUtf8()));
+    // A column that parses but is motor 2's sensor while motor 1 moves: no flex timings is an error.
+    expectOneLineError(speedtest({QStringLiteral("--flex"), flexPty, QStringLiteral("--flex-columns"), QStringLiteral("0,2")}, sim.path()),
+                       1, "did not go");
 }
