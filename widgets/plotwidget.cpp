@@ -107,7 +107,7 @@ int PlotWidget::addSeries(const QString &name, const QColor &colour, Style style
     } else {
         auto *line = new QLineSeries;
         QPen pen(colour);
-        pen.setWidthF(style == Style::Bold ? 3.2 : style == Style::Thin ? 1.2 : 1.8);
+        pen.setWidthF(style == Style::Bold ? 3.2 : style == Style::Thin ? 1.2 : style == Style::Solid ? 2.0 : 1.8);
         if (style == Style::Dashed)
             pen.setStyle(Qt::DashLine);
         if (style == Style::Threshold)
@@ -361,6 +361,18 @@ void PlotWidget::fitRanges(double yMargin)
 void PlotWidget::setYCeiling(double ceiling)
 {
     d->yCeiling = ceiling;
+}
+
+void PlotWidget::setYTicks(double anchor, double interval)
+{
+    if (!(std::isfinite(anchor) && std::isfinite(interval)) || interval <= 0) {
+        d->y->setTickType(QValueAxis::TicksFixed);
+        d->y->setTickCount(tickCountFor(d->yLo, d->yHi));
+        return;
+    }
+    d->y->setTickAnchor(anchor);
+    d->y->setTickInterval(interval);
+    d->y->setTickType(QValueAxis::TicksDynamic);
 }
 
 QImage PlotWidget::toImage(double scale) const

@@ -31,6 +31,7 @@ public:
         Dashed,    ///< the reference design / the current (manual) stroke
         Threshold, ///< a horizontal limit line
         Marker,    ///< points only (the optimum marked on a curve)
+        Solid,     ///< a medium solid line, e.g. a mean drawn over its band (Bold would hide a narrow band)
     };
 
     explicit PlotWidget(QWidget *parent = nullptr);
@@ -75,6 +76,9 @@ public:
     void fitRanges(double yMargin = 0.05);
     /// fitRanges() never shows y above this (cos φ plots: 1).
     void setYCeiling(double ceiling);
+    /// y ticks at anchor + k·interval whatever the range (e.g. 0, 0.25, … on a 0–1 scale);
+    /// interval ≤ 0 goes back to ticks on nice steps of the range.
+    void setYTicks(double anchor, double interval);
 
     QImage toImage(double scale = 2.0) const;
     bool savePng(const QString &path) const;

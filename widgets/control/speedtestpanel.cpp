@@ -16,6 +16,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace dextra {
@@ -58,8 +59,10 @@ SpeedTestPanel::SpeedTestPanel(QWidget *parent)
     const QColor flexColour(0x1565c0), extColour(0xef6c00);
     m_bands[0] = m_plot->addBand(tr("Flexion ± std"), flexColour);
     m_bands[1] = m_plot->addBand(tr("Extension ± std"), extColour);
-    m_series[0] = m_plot->addSeries(tr("Flexion"), flexColour, PlotWidget::Style::Bold);
-    m_series[1] = m_plot->addSeries(tr("Extension"), extColour, PlotWidget::Style::Bold);
+    // Medium lines: the trials hardly vary (as in the paper), and a bold line would hide the band.
+    m_series[0] = m_plot->addSeries(tr("Flexion"), flexColour, PlotWidget::Style::Solid);
+    m_series[1] = m_plot->addSeries(tr("Extension"), extColour, PlotWidget::Style::Solid);
+    m_plot->setYTicks(0, 0.25);
 
     m_table->setHorizontalHeaderLabels({tr("Quantity"), tr("Mean (ms)"), tr("Std (ms)")});
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -121,6 +124,17 @@ void SpeedTestPanel::showResult(const SpeedTestResult &r)
     band(r.flexionBand, 0);
     band(r.extensionBand, 1);
     m_plot->fitRanges();
+    // 0…1 with a little room for the overshoot on the palm and the band; fitRanges' nice steps
+    // would give −0.5…1.5 for a signal just past 0 and 1. A signal far outside stays fitted.
+    double lo = 0, hi = 1;
+    for (int b = 0; b < 2; ++b) {
+        for (const QPointF &p : m_plot->bandLower(m_bands[b]))
+            lo = std::min(lo, p.y());
+        for (const QPointF &p : m_plot->bandUpper(m_bands[b]))
+            hi = std::max(hi, p.y());
+    }
+    if (lo >= -0.1 && hi <= 1.1)
+        m_plot->setYRange(-0.1, 1.1);
     const struct { QString name; MeanStd value; bool flex; } rows[] = {
         {tr("Response latency"), r.latency, false},
         {tr("Extension latency"), r.extensionLatency, false},
