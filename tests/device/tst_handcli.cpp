@@ -9,6 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "clirun.h"
 #include "simprocess.h"
 
@@ -151,11 +154,21 @@ TEST(HandCli, SpeedTestTimesFlexionFromAFlexSensorPort)
     EXPECT_EQ(o.value(QStringLiteral("flex_port")).toString(), flexPty);
     EXPECT_GT(o.value(QStringLiteral("flex_lines")).toInt(), 1000); // ~1 kHz for ~3.5 s
     EXPECT_EQ(o.value(QStringLiteral("trials")).toArray().size(), 3);
-    const QJsonObject s = o.value(QStringLiteral("summary")).toObject();
-    // Real time over two ptys: a loaded machine adds jitter (the virtual-clock test holds 2 ms).
-    EXPECT_NEAR(msOf(s, "latency"), 18, 4);
-    EXPECT_NEAR(msOf(s, "flexion"), 54, 8);
-    EXPECT_NEAR(msOf(s, "extension"), 97, 8);
+    // Real time over two ptys: a loaded machine adds jitter, and one stalled transaction can
+    // delay one trial's first encoder sample, so the medians of the trials are checked (the
+    // virtual-clock test holds every trial to 2 ms).
+    const QJsonArray trials = o.value(QStringLiteral("trials")).toArray();
+    const auto median = [&trials](const char *field) {
+        std::vector<double> v;
+        for (const QJsonValue &t : trials)
+            v.push_back(t.toObject().value(QLatin1String(field)).toDouble(-1));
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    };
+    EXPECT_NEAR(median("latency_ms"), 18, 4);
+    EXPECT_NEAR(median("flexion_ms"), 54, 8);
+    EXPECT_NEAR(median("extension_ms"), 97, 8);
+    EXPECT_NEAR(median("backlash_ms"), 9, 5);
     EXPECT_FALSE(r.out.contains("nan"));
     EXPECT_FALSE(r.out.contains("null"));
 }
