@@ -31,6 +31,7 @@ public:
         Dashed,    ///< the reference design / the current (manual) stroke
         Threshold, ///< a horizontal limit line
         Marker,    ///< points only (the optimum marked on a curve)
+        Solid,     ///< a medium solid line, e.g. a mean drawn over its band (Bold would hide a narrow band)
     };
 
     explicit PlotWidget(QWidget *parent = nullptr);
@@ -47,12 +48,37 @@ public:
     int seriesCount() const;
     QList<QPointF> seriesData(int series) const;
 
+    /**
+     * Adds a shaded band (e.g. mean ± std): the area between a lower and an upper curve,
+     * filled with `colour` made translucent, with a legend entry unless `inLegend` is false.
+     * Bands share the axes with the series and take part in fitRanges() and the PNG export.
+     * Add bands before the lines that go on top of them (later items are drawn above).
+     * Returns the band's index (bands are numbered apart from series).
+     */
+    int addBand(const QString &name, const QColor &colour, bool inLegend = true);
+    /**
+     * Replaces a band's curves. `lower[i]` and `upper[i]` are taken as pairs; extra points of
+     * the longer list are ignored, and a pair with a non-finite coordinate is dropped, so the
+     * two curves always have the same number of points. Where lower lies above upper the two
+     * are swapped.
+     */
+    void setBandData(int band, const QList<QPointF> &lower, const QList<QPointF> &upper);
+    void setBandVisible(int band, bool visible);
+    int bandCount() const;
+    QList<QPointF> bandLower(int band) const;
+    QList<QPointF> bandUpper(int band) const;
+    /// The band's fill colour (the colour given to addBand() with its translucency).
+    QColor bandFill(int band) const;
+
     void setXRange(double lo, double hi);
     void setYRange(double lo, double hi);
     /// Ranges that fit every visible series (with a margin), falling back to [0, 1].
     void fitRanges(double yMargin = 0.05);
     /// fitRanges() never shows y above this (cos φ plots: 1).
     void setYCeiling(double ceiling);
+    /// y ticks at anchor + k·interval whatever the range (e.g. 0, 0.25, … on a 0–1 scale);
+    /// interval ≤ 0 goes back to ticks on nice steps of the range.
+    void setYTicks(double anchor, double interval);
 
     QImage toImage(double scale = 2.0) const;
     bool savePng(const QString &path) const;
