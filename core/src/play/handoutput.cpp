@@ -14,15 +14,6 @@
 
 namespace dextra::play {
 
-namespace {
-
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("dextra", text);
-}
-
-} // namespace
-
 std::vector<GoalCommand> HandPositions::goalsFor(Symbol s) const
 {
     const MotorPose pose = poseOf(s);
@@ -46,24 +37,24 @@ std::vector<MotorCalibration> calibrationsFor(const DesignDocument &doc)
 Result<HandPositions> handPositionsFor(const DesignDocument &doc, std::optional<double> thetaA0, double overFlex)
 {
     if (!std::isfinite(overFlex) || overFlex < 0 || overFlex > 1)
-        return Error{tr("over-flex: must be in [0, 1] rad, got %1").arg(overFlex)};
+        return Error{QCoreApplication::translate("dextra", "over-flex: must be in [0, 1] rad, got %1").arg(overFlex)};
     if (Status s = validateDesign(doc.design); !s)
         return s.error();
     Stroke stroke;
     if (thetaA0) {
         if (!std::isfinite(*thetaA0))
-            return Error{tr("theta_A0: must be finite")};
+            return Error{QCoreApplication::translate("dextra", "theta_A0: must be finite")};
         stroke = evaluateStroke(doc.design, *thetaA0);
     } else {
         auto sw = sweep(doc.design);
         if (!sw)
             return sw.error();
         if (!sw->feasible())
-            return Error{tr("design: no feasible stroke (%1)").arg(sw->reason)};
+            return Error{QCoreApplication::translate("dextra", "design: no feasible stroke (%1)").arg(sw->reason)};
         stroke = sw->best;
     }
     if (!stroke.feasible)
-        return Error{tr("stroke from theta_A0 = %1 rad is infeasible: %2").arg(stroke.thetaA0).arg(stroke.reason)};
+        return Error{QCoreApplication::translate("dextra", "stroke from theta_A0 = %1 rad is infeasible: %2").arg(stroke.thetaA0).arg(stroke.reason)};
     HandPositions p;
     p.thetaA0 = stroke.thetaA0;
     p.deltaThetaA = stroke.deltaThetaA;
@@ -77,13 +68,13 @@ Result<HandPositions> handPositionsFor(const DesignDocument &doc, std::optional<
         m.id = c.id;
         m.extension = c.thetaToStep(stroke.thetaA0);
         m.flexion = c.thetaToStep(stroke.thetaA0 + stroke.deltaThetaA + overFlex);
-        for (const auto &[name, step] : {std::pair{tr("extension"), m.extension}, std::pair{tr("flexion"), m.flexion}})
+        for (const auto &[name, step] : {std::pair{QCoreApplication::translate("dextra", "extension"), m.extension}, std::pair{QCoreApplication::translate("dextra", "flexion"), m.flexion}})
             if (!c.withinLimits(step))
-                return Error{tr("motor %1 (servo %2): %3 position %4 is outside its soft limits [%5, %6]")
+                return Error{QCoreApplication::translate("dextra", "motor %1 (servo %2): %3 position %4 is outside its soft limits [%5, %6]")
                                  .arg(i + 1).arg(c.id).arg(name).arg(step).arg(c.minStep).arg(c.maxStep)};
     }
     if (p.motors[0].id == p.motors[1].id)
-        return Error{tr("motors: both use servo ID %1").arg(p.motors[0].id)};
+        return Error{QCoreApplication::translate("dextra", "motors: both use servo ID %1").arg(p.motors[0].id)};
     return p;
 }
 
@@ -136,7 +127,7 @@ Status BusHandOutput::open()
             const QString why = s.errorString();
             m_bus.reset();
             m_transport->close();
-            return Error{tr("%1: servo %2 does not answer (%3)").arg(m_transport->description()).arg(m.id).arg(why)};
+            return Error{QCoreApplication::translate("dextra", "%1: servo %2 does not answer (%3)").arg(m_transport->description()).arg(m.id).arg(why)};
         }
     }
     m_open = true;
@@ -172,7 +163,7 @@ Status BusHandOutput::linkFailed(const Status &s)
 Status BusHandOutput::safeState()
 {
     if (!isOpen())
-        return Error{tr("%1: not connected").arg(description())};
+        return Error{QCoreApplication::translate("dextra", "%1: not connected").arg(description())};
     m_inFlight = false;
     for (const MotorTargets &m : m_positions.motors)
         if (Status s = m_bus->setTorque(m.id, false); !s)
@@ -184,7 +175,7 @@ Status BusHandOutput::safeState()
 Status BusHandOutput::show(Symbol s)
 {
     if (!isOpen())
-        return Error{tr("%1: not connected").arg(description())};
+        return Error{QCoreApplication::translate("dextra", "%1: not connected").arg(description())};
     const std::vector<GoalCommand> goals = m_positions.goalsFor(s);
     // Checked before anything is sent (torque on included): a refused pose moves nothing.
     for (const GoalCommand &g : goals)
@@ -214,7 +205,7 @@ Result<std::optional<Arrival>> BusHandOutput::poll()
         return std::optional<Arrival>{};
     if (!isOpen()) {
         m_inFlight = false;
-        return Error{tr("%1: not connected").arg(description())};
+        return Error{QCoreApplication::translate("dextra", "%1: not connected").arg(description())};
     }
     if (m_options.waitForPollTime)
         m_transport->waitUntil(m_lastPoll + m_options.pollInterval);
@@ -319,13 +310,13 @@ Status GestureOutput::open()
         port->setStopBits(QSerialPort::OneStop);
         port->setFlowControl(QSerialPort::NoFlowControl);
         if (!port->open(QIODevice::ReadWrite))
-            return Error{tr("%1: cannot open (%2)").arg(port->portName(), port->errorString())};
+            return Error{QCoreApplication::translate("dextra", "%1: cannot open (%2)").arg(port->portName(), port->errorString())};
         // Whatever the firmware prints (boot messages, debug) is read and dropped, so the
         // port's read buffer cannot grow without bound during a long exhibition.
         QObject::disconnect(port, &QSerialPort::readyRead, nullptr, nullptr);
         QObject::connect(port, &QSerialPort::readyRead, port, [port] { port->readAll(); });
     } else if (!m_device->isOpen() && !m_device->open(QIODevice::WriteOnly)) {
-        return Error{tr("%1: cannot open (%2)").arg(m_description, m_device->errorString())};
+        return Error{QCoreApplication::translate("dextra", "%1: cannot open (%2)").arg(m_description, m_device->errorString())};
     }
     return safeState();
 }
@@ -351,17 +342,17 @@ double GestureOutput::now() const
 Status GestureOutput::writeByte(char c)
 {
     if (!isOpen())
-        return Error{tr("%1: not connected").arg(m_description)};
+        return Error{QCoreApplication::translate("dextra", "%1: not connected").arg(m_description)};
     if (m_device->write(&c, 1) != 1) {
         m_failed = true;
-        return Error{tr("%1: write failed (%2)").arg(m_description, m_device->errorString())};
+        return Error{QCoreApplication::translate("dextra", "%1: write failed (%2)").arg(m_description, m_device->errorString())};
     }
     if (auto *port = qobject_cast<QSerialPort *>(m_device)) {
         // Hand the byte to the driver now instead of at the next event-loop turn.
         port->flush();
         if (port->error() != QSerialPort::NoError && port->error() != QSerialPort::TimeoutError) {
             m_failed = true;
-            return Error{tr("%1: %2").arg(m_description, port->errorString())};
+            return Error{QCoreApplication::translate("dextra", "%1: %2").arg(m_description, port->errorString())};
         }
     }
     m_commandTime = monotonicSeconds();
