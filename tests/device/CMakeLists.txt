@@ -30,7 +30,7 @@ add_dependencies(bench_syncread dextra-sim)
 
 # The Control workspace (widgets/control/) under a QApplication on the offscreen platform.
 if(DEXTRA_BUILD_GUI)
-    add_executable(control_tests tst_controlworkspace.cpp)
+    add_executable(control_tests tst_controlworkspace.cpp tst_calibrationwizard.cpp $<TARGET_OBJECTS:dextra_resources>)
     target_link_libraries(control_tests PRIVATE dextra_widgets dextra_test_main_gui Qt6::Test Qt6::Widgets)
     gtest_discover_tests(control_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60
         ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_MODE PRE_TEST)

@@ -2,6 +2,7 @@
 #include "control/controlworkspace.h"
 
 #include "control/calibrationpanel.h"
+#include "control/calibrationwizard.h"
 #include "control/controltablepanel.h"
 #include "control/servopanel.h"
 #include "control/speedtestpanel.h"
@@ -149,6 +150,11 @@ void ControlWorkspace::buildUi()
     top->addWidget(m_baud);
     top->addWidget(m_connect);
     top->addWidget(m_scan);
+    auto *wizard = new QPushButton(tr("Calibration wizard…"));
+    wizard->setObjectName(QStringLiteral("openCalibrationWizard"));
+    wizard->setToolTip(tr("IDs, mid-point, extension and flexion, direction and limits, step by step"));
+    connect(wizard, &QPushButton::clicked, this, &ControlWorkspace::openCalibrationWizard);
+    top->addWidget(wizard);
     top->addStretch();
     top->addWidget(m_resume);
     top->addWidget(m_stop);
@@ -321,7 +327,29 @@ void ControlWorkspace::setCalibrations(const QList<MotorCalibration> &calibratio
 
 void ControlWorkspace::setDesignStroke(const Stroke &stroke)
 {
+    m_designStroke = stroke;
     m_calibration->setDesignStroke(stroke);
+}
+
+CalibrationWizard *ControlWorkspace::calibrationWizard() const
+{
+    return m_wizard;
+}
+
+void ControlWorkspace::openCalibrationWizard()
+{
+    if (!m_wizard) {
+        m_wizard = new CalibrationWizard(m_bus->worker(), m_calibrations, m_designStroke, m_connected, m_ids, this);
+        m_wizard->setAttribute(Qt::WA_DeleteOnClose);
+        connect(m_wizard, &CalibrationWizard::message, this, &ControlWorkspace::say);
+        connect(m_wizard, &CalibrationWizard::emergencyStopRequested, this, &ControlWorkspace::emergencyStop);
+        connect(m_wizard, &CalibrationWizard::designStepsChanged, this, &ControlWorkspace::setStrokeSteps);
+        // The Calibration tab's path: the bus's limits now, the design file's `motors` as one edit.
+        connect(m_wizard, &CalibrationWizard::calibrationsReady, m_calibration, &CalibrationPanel::calibrationsReady);
+    }
+    m_wizard->show();
+    m_wizard->raise();
+    m_wizard->activateWindow();
 }
 
 void ControlWorkspace::setStrokeSteps(int motor, int extension, int flexion)

@@ -7,6 +7,7 @@
 
 #include <QList>
 #include <QPointF>
+#include <QPointer>
 #include <QWidget>
 
 #include <functional>
@@ -27,6 +28,7 @@ class ServoPanel;
 class SpeedTestPanel;
 class ControlTablePanel;
 class CalibrationPanel;
+class CalibrationWizard;
 struct BusCounters;
 struct ServoInfo;
 
@@ -60,6 +62,8 @@ public:
     SpeedTestPanel *speedTestPanel() const { return m_speedTest; }
     ControlTablePanel *controlTablePanel() const { return m_table; }
     CalibrationPanel *calibrationPanel() const { return m_calibration; }
+    /// The open calibration wizard, or null.
+    CalibrationWizard *calibrationWizard() const;
     /// The design's stroke, for the calibration's reference angle and "apply design".
     void setDesignStroke(const Stroke &stroke);
     /// Plot points (time s, position steps) of a motor, for tests.
@@ -73,6 +77,8 @@ public Q_SLOTS:
     void rock();
     void paper();
     void scissors();
+    /// Opens (or raises) the calibration wizard; modeless, on the same bus.
+    void openCalibrationWizard();
 
 Q_SIGNALS:
     void statusMessage(const QString &text);
@@ -123,6 +129,8 @@ private:
     SpeedTestPanel *m_speedTest;
     ControlTablePanel *m_table;
     CalibrationPanel *m_calibration;
+    QPointer<CalibrationWizard> m_wizard;
+    Stroke m_designStroke;
     int m_series[2] = {0, 0};
     int m_markerSeries = 0;
     QTimer *m_plotTimer;

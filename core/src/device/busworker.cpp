@@ -262,19 +262,27 @@ void BusWorker::writeRegister(int id, int address, int value)
 void BusWorker::changeId(int oldId, int newId)
 {
     if (!ready())
-        return;
-    if (Status s = m_bus->changeId(oldId, newId); !s)
-        return Q_EMIT commandFailed(s.errorString());
-    Q_EMIT info(tr("Servo %1 is now ID %2.").arg(oldId).arg(newId));
+        return Q_EMIT idChangeDone(oldId, newId, false, tr("Not connected to the hand."));
+    if (Status s = m_bus->changeId(oldId, newId); !s) {
+        Q_EMIT commandFailed(s.errorString());
+        return Q_EMIT idChangeDone(oldId, newId, false, s.errorString());
+    }
+    const QString text = tr("Servo %1 is now ID %2.").arg(oldId).arg(newId);
+    Q_EMIT info(text);
+    Q_EMIT idChangeDone(oldId, newId, true, text);
 }
 
 void BusWorker::calibrateMidpoint(int id)
 {
     if (!ready())
-        return;
-    if (Status s = m_bus->calibrateMidpoint(id); !s)
-        return Q_EMIT commandFailed(s.errorString());
-    Q_EMIT info(tr("Servo %1: the present position is now 2048.").arg(id));
+        return Q_EMIT midpointDone(id, false, tr("Not connected to the hand."));
+    if (Status s = m_bus->calibrateMidpoint(id); !s) {
+        Q_EMIT commandFailed(s.errorString());
+        return Q_EMIT midpointDone(id, false, s.errorString());
+    }
+    const QString text = tr("Servo %1: the present position is now 2048.").arg(id);
+    Q_EMIT info(text);
+    Q_EMIT midpointDone(id, true, text);
 }
 
 void BusWorker::runSpeedTest(int id, int trials)

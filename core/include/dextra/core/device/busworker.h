@@ -75,6 +75,10 @@ Q_SIGNALS:
     void emergencyStopDone(bool confirmed, const QString &message);
     void countersChanged(const dextra::BusCounters &counters);
     void pollingChanged(bool running);
+    /// The outcome of changeId() (also reported as info / commandFailed), for the wizard.
+    void idChangeDone(int oldId, int newId, bool ok, const QString &message);
+    /// The outcome of calibrateMidpoint() (also reported as info / commandFailed).
+    void midpointDone(int id, bool ok, const QString &message);
 
 private:
     void pollOnce();

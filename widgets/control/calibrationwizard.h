@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "dextra/core/design.h"
+#include "dextra/core/device/buscontroller.h"
+#include "dextra/core/device/datalogger.h"
+#include "dextra/core/servo.h"
+
+#include <QList>
+#include <QPointer>
+#include <QWizard>
+
+#include <optional>
+
+class QLabel;
+class QPushButton;
+
+namespace dextra {
+
+class BusWorker;
+class IdsWizardPage;
+class MidpointWizardPage;
+class RecordWizardPage;
+class ResultWizardPage;
+class FinishWizardPage;
+
+/**
+ * The calibration wizard of the Control workspace (issue #4 item 6), one step per page:
+ *  1. IDs: one servo on the bus at a time, scan, give the servo found motor 1's or motor 2's
+ *     ID (the bus refuses an ID that already answers); skippable when both IDs answer;
+ *  2. midpoint: torque off, the lever moved by hand to the middle of its travel, then the
+ *     bus's midpoint calibration (that position becomes step 2048);
+ *  3. per motor: jog (or move by hand, torque off) to extension and record, to flexion and
+ *     record, the present position shown live;
+ *  4. the result: direction from the recorded pair, the reference lever angle θ_A (default: the
+ *     design's θ_A0), soft limits and the step ↔ θ_A mapping, all from the core's
+ *     calibrationFromRecord() (travel across the encoder's 0/4095 wrap is refused there);
+ *  5. finish: calibrationsReady() (the workspace turns it into one undoable edit of the design
+ *     file's `motors`) and, optionally, "apply design" with the core's designGoals().
+ *
+ * Every bus request is queued to the workspace's BusWorker (its own thread); results come
+ * back as its signals. A disconnect disables the bus steps and says why; Esc and the red
+ * button ask for the emergency stop. Next is enabled only when the page's step is done.
+ * The wizard is modeless, so Connect and Resume stay usable in the workspace. GUI thread only.
+ */
+class CalibrationWizard : public QWizard
+{
+    Q_OBJECT
+
+public:
+    enum PageId { IdsPage, MidpointPage, RecordMotor1Page, RecordMotor2Page, ResultPage, FinishPage };
+
+    /// `calibrations`: the motors' present calibrations (their IDs are the targets);
+    /// `linkUp` / `servoIds`: whether the workspace is connected and which IDs it found.
+    CalibrationWizard(BusWorker *bus, const QList<MotorCalibration> &calibrations, const Stroke &designStroke,
+                      bool linkUp, const QList<int> &servoIds, QWidget *parent = nullptr);
+
+    BusWorker *busWorker() const;
+    bool linkUp() const { return m_linkUp; }
+    /// The motor's bus ID (0 or 1), from the calibrations given.
+    int motorId(int motor) const { return m_motorIds[motor]; }
+    int presentPosition(int motor) const { return m_present[motor]; }
+    int recordedExtension(int motor) const { return m_extension[motor]; }
+    int recordedFlexion(int motor) const { return m_flexion[motor]; }
+    /// The reference lever angle θ_A at the recorded extension, rad.
+    double referenceTheta(int motor) const;
+    /// The calibration built from the motor's record, or nullopt (the reason in resultError()).
+    std::optional<MotorCalibration> result(int motor) const;
+    QString resultError(int motor) const;
+    /// The calibrations saved so far (empty until "Save").
+    const QList<MotorCalibration> &saved() const { return m_saved; }
+
+    /// The servos found on the bus (id, model), for page 1.
+    const QList<ServoInfo> &found() const { return m_found; }
+
+Q_SIGNALS:
+    /// Both motors' new calibrations: for the workspace and the design file's `motors`.
+    void calibrationsReady(const QList<dextra::MotorCalibration> &calibrations);
+    /// "Apply design": per motor the design's extension and flexion goals in steps.
+    void designStepsChanged(int motor, int extension, int flexion);
+    void emergencyStopRequested();
+    void message(const QString &text);
+
+private:
+    friend class IdsWizardPage;
+    friend class MidpointWizardPage;
+    friend class RecordWizardPage;
+    friend class ResultWizardPage;
+    friend class FinishWizardPage;
+
+    /// Queues `call(worker)` on the bus thread.
+    template<typename F>
+    void onBus(F call);
+    void scan();
+    void changeId(int oldId, int newId);
+    void torqueOff(int motor);
+    void setTorque(int motor, bool on);
+    void calibrateMidpoint(int motor);
+    void jog(int motor, int delta);
+    void record(int motor, bool flexion);
+    void save();
+    void driveDesign(bool flexion, double overFlex);
+
+    void setLinkUp(bool up, const QString &why = {});
+    void onServosFound(const QList<ServoInfo> &servos);
+    void onSamples(const QList<LogRow> &rows);
+    void say(const QString &text, bool error = false);
+    void refreshPages();
+
+    QPointer<BusWorker> m_bus;
+    QList<MotorCalibration> m_calibrations;
+    Stroke m_stroke;
+    bool m_haveStroke = false;
+    bool m_linkUp = false;
+    int m_motorIds[2] = {1, 2};
+    bool m_idConfirmed[2] = {false, false};
+    bool m_torqueOffSent[2] = {false, false};
+    bool m_midpointDone[2] = {false, false};
+    bool m_scanning = false;
+    bool m_scanned = false;
+    int m_present[2] = {-1, -1};
+    int m_goal[2] = {-1, -1};
+    int m_extension[2] = {-1, -1};
+    int m_flexion[2] = {-1, -1};
+    QList<MotorCalibration> m_saved;
+    QList<ServoInfo> m_found;
+    QLabel *m_link;
+    QLabel *m_message;
+    QPushButton *m_stop;
+    IdsWizardPage *m_idsPage;
+    MidpointWizardPage *m_midpointPage;
+    RecordWizardPage *m_recordPages[2];
+    ResultWizardPage *m_resultPage;
+    FinishWizardPage *m_finishPage;
+};
+
+} // namespace dextra
