@@ -363,8 +363,11 @@ TEST(CalibrationWizard, EscapeStopsAndADisconnectDisablesTheSteps)
     EXPECT_TRUE(wiz->isVisible());
     EXPECT_FALSE(child<QCheckBox>(page, "torque")->isChecked());
     const int before = wiz->presentPosition(0);
-    click(child(page, "jog+100"));
+    EXPECT_FALSE(child<QWidget>(page, "jog+100")->isEnabled()); // torque is off
+    click(child(page, "torque"));
     ASSERT_TRUE(waitFor([&] { return said(messages, QStringLiteral("emergency stop is active")); }));
+    click(child(page, "jog+100"));
+    ASSERT_TRUE(waitFor([&] { return said(messages, QStringLiteral("goal %1 for servo 1 refused").arg(before + 100)); }));
     QTest::qWait(200);
     EXPECT_NEAR(wiz->presentPosition(0), before, 1); // nothing moved
 

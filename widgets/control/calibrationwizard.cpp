@@ -241,9 +241,8 @@ public:
         auto *jog = new QHBoxLayout;
         jog->addWidget(new QLabel(CalibrationWizard::tr("Jog")));
         for (int delta : kJogSteps) {
-            auto *b = new QPushButton(delta > 0 ? QStringLiteral("+%1").arg(delta) : QString::number(delta));
+            auto *b = new QPushButton(delta > 0 ? QStringLiteral("+%1").arg(delta) : QStringLiteral("−%1").arg(-delta));
             b->setObjectName(QStringLiteral("jog%1%2").arg(delta > 0 ? QStringLiteral("+") : QString()).arg(delta));
-            b->setToolTip(CalibrationWizard::tr("Move the goal by %n step(s)", nullptr, delta));
             QObject::connect(b, &QPushButton::clicked, this, [this, delta] { m_w->jog(m_motor, delta); });
             jog->addWidget(b);
             m_jog << b;
@@ -278,7 +277,11 @@ public:
         return m_w->linkUp() && m_w->m_extension[m_motor] >= 0 && m_w->m_flexion[m_motor] >= 0;
     }
 
-    void setTorqueShown(bool on) { m_torque->setChecked(on); }
+    void setTorqueShown(bool on)
+    {
+        m_torque->setChecked(on);
+        refresh();
+    }
 
     void refresh()
     {
@@ -286,8 +289,11 @@ public:
         const int present = m_w->m_present[m_motor];
         m_present->setText(CalibrationWizard::tr("Position %1").arg(orDash(present)));
         m_torque->setEnabled(up);
-        for (QPushButton *b : m_jog)
-            b->setEnabled(up && present >= 0);
+        // Jogs move nothing with torque off: enabled only once torque on was asked for.
+        for (QPushButton *b : m_jog) {
+            b->setEnabled(up && present >= 0 && m_torque->isChecked());
+            b->setToolTip(m_torque->isChecked() ? QString() : CalibrationWizard::tr("Switch torque on to jog"));
+        }
         m_recordExtension->setEnabled(up && present >= 0);
         m_recordFlexion->setEnabled(up && present >= 0);
         m_recorded->setText(CalibrationWizard::tr("extension %1 · flexion %2")
