@@ -242,7 +242,10 @@ TEST(CalibrationWizard, WalksEveryStepAgainstTheSimulatedHand)
     EXPECT_NEAR(wiz->recordedExtension(0), kCentreStep, 3);
     EXPECT_GT(wiz->recordedFlexion(0) - wiz->recordedExtension(0), 150);
     ASSERT_TRUE(nextButton(wiz)->isEnabled());
+    EXPECT_EQ(readRegisters(wiz, {1}, sts::RegTorqueEnable)[1], 1);
     click(nextButton(wiz));
+    // Leaving the page switched motor 1's torque off (it was pressing on the palm).
+    ASSERT_TRUE(waitFor([&] { return readRegisters(wiz, {1}, sts::RegTorqueEnable)[1] == 0; }));
     recordMotor(wiz, 1, "jog-100", 3);
     EXPECT_LT(wiz->recordedFlexion(1) - wiz->recordedExtension(1), -150);
     click(nextButton(wiz));

@@ -228,7 +228,8 @@ public:
         setTitle(CalibrationWizard::tr("3. Motor %1 (ID %2): extension and flexion").arg(motor + 1).arg(w->motorId(motor)));
         setSubTitle(CalibrationWizard::tr("Switch torque on and jog until the finger is fully extended, Record extension; "
                                           "jog until it lies on the palm, Record flexion. With torque off you can move "
-                                          "the lever by hand instead. Goals outside the present soft limits are refused."));
+                                          "the lever by hand instead. Goals outside the present soft limits are refused; "
+                                          "Next switches this motor's torque off."));
         m_present = new QLabel;
         m_present->setObjectName(QStringLiteral("present"));
         QFont big = m_present->font();
@@ -275,6 +276,15 @@ public:
     bool isComplete() const override
     {
         return m_w->linkUp() && m_w->m_extension[m_motor] >= 0 && m_w->m_flexion[m_motor] >= 0;
+    }
+
+    /// Leaving the page switches the motor's torque off: a motor left pressing the finger
+    /// onto the palm stalls at full load and heats up while the later pages are read.
+    bool validatePage() override
+    {
+        if (m_torque->isChecked())
+            m_w->setTorque(m_motor, false);
+        return true;
     }
 
     void setTorqueShown(bool on)
