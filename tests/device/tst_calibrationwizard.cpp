@@ -243,6 +243,7 @@ TEST(CalibrationWizard, WalksEveryStepAgainstTheSimulatedHand)
     EXPECT_GT(wiz->recordedFlexion(0) - wiz->recordedExtension(0), 150);
     ASSERT_TRUE(nextButton(wiz)->isEnabled());
     EXPECT_EQ(readRegisters(wiz, {1}, sts::RegTorqueEnable)[1], 1);
+    EXPECT_TRUE(w.servoPanel(0)->findChild<QCheckBox *>(QStringLiteral("torque"))->isChecked()); // the panel agrees
     click(nextButton(wiz));
     // Leaving the page switched motor 1's torque off (it was pressing on the palm).
     ASSERT_TRUE(waitFor([&] { return readRegisters(wiz, {1}, sts::RegTorqueEnable)[1] == 0; }));
@@ -426,4 +427,33 @@ TEST(CalibrationWizard, FinishWritesTheMotorsSectionAsOneUndoableEdit)
     EXPECT_EQ(model->undoStack()->count(), steps + 1);
     model->undoStack()->undo();
     EXPECT_EQ(model->state().document.motors, before);
+}
+
+TEST(CalibrationWizard, OldLimitsThatExcludeThePositionAreShownAndJogsRefused)
+{
+    ControlWorkspace w;
+    QList<MotorCalibration> calibrations{MotorCalibration::defaultFor(0), MotorCalibration::defaultFor(1)};
+    calibrations[0].minStep = 2300; // an old calibration: the sim's 2185 lies outside
+    calibrations[0].maxStep = 2600;
+    w.setCalibrations(calibrations);
+    QSignalSpy messages(&w, &ControlWorkspace::statusMessage);
+    CalibrationWizard *wiz = connectAndOpen(w);
+    ASSERT_TRUE(wiz);
+    skipIdsAndMidpoint(wiz);
+    QWidget *page = wiz->currentPage();
+    ASSERT_TRUE(waitFor([&] { return wiz->presentPosition(0) >= 0; }));
+    bool shown = false;
+    for (QLabel *l : page->findChildren<QLabel *>())
+        shown = shown || l->text().contains(QStringLiteral("outside the present soft limits 2300…2600"));
+    EXPECT_TRUE(shown);
+    click(child(page, "torque"));
+    const int present = wiz->presentPosition(0);
+    click(child(page, "jog+10"));
+    ASSERT_TRUE(waitFor([&] {
+        return said(messages, QStringLiteral("goal %1 for servo 1 outside its soft limits 2300…2600").arg(present + 10));
+    }));
+    // By hand (torque off) recording still works.
+    click(child(page, "torque"));
+    click(child(page, "recordExtension"));
+    EXPECT_EQ(wiz->recordedExtension(0), wiz->presentPosition(0));
 }

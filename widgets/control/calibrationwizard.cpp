@@ -309,8 +309,14 @@ public:
         m_recorded->setText(CalibrationWizard::tr("extension %1 · flexion %2")
                                 .arg(orDash(m_w->m_extension[m_motor]), orDash(m_w->m_flexion[m_motor])));
         const MotorCalibration &c = m_w->m_calibrations[m_motor];
-        m_limits->setText(CalibrationWizard::tr("Present soft limits (until the new calibration is saved): %1…%2")
-                              .arg(c.minStep).arg(c.maxStep));
+        const bool outside = present >= 0 && !c.withinLimits(present);
+        m_limits->setStyleSheet(outside ? kErrorStyle : QString());
+        m_limits->setText(outside ? CalibrationWizard::tr("Position %1 is outside the present soft limits %2…%3 (the old "
+                                                          "calibration): jogs there are refused. Move the lever by hand "
+                                                          "with torque off and record.")
+                                        .arg(present).arg(c.minStep).arg(c.maxStep)
+                                  : CalibrationWizard::tr("Present soft limits (until the new calibration is saved): %1…%2")
+                                        .arg(c.minStep).arg(c.maxStep));
         Q_EMIT completeChanged();
     }
 
@@ -681,6 +687,7 @@ void CalibrationWizard::setTorque(int motor, bool on)
     m_goal[motor] = -1; // torque on sets goal = present position
     onBus([id, on](BusWorker *w) { w->setTorque(id, on); });
     m_recordPages[motor]->setTorqueShown(on);
+    Q_EMIT torqueRequested(motor, on);
 }
 
 void CalibrationWizard::calibrateMidpoint(int motor)
@@ -752,8 +759,10 @@ void CalibrationWizard::driveDesign(bool flexion, double overFlex)
             w->setTorque(id, true);
         w->setGoals(ids, goals);
     });
-    for (RecordWizardPage *p : m_recordPages)
-        p->setTorqueShown(true);
+    for (int m = 0; m < 2; ++m) {
+        m_recordPages[m]->setTorqueShown(true);
+        Q_EMIT torqueRequested(m, true);
+    }
     m_goal[0] = goals[0];
     m_goal[1] = goals[1];
     if (!flexion)

@@ -78,6 +78,8 @@ Q_SIGNALS:
     void calibrationsReady(const QList<dextra::MotorCalibration> &calibrations);
     /// "Apply design": per motor the design's extension and flexion goals in steps.
     void designStepsChanged(int motor, int extension, int flexion);
+    /// The wizard asked the bus for torque on / off of a motor (for the workspace's panels).
+    void torqueRequested(int motor, bool on);
     void emergencyStopRequested();
     void message(const QString &text);
 

@@ -344,6 +344,9 @@ void ControlWorkspace::openCalibrationWizard()
         connect(m_wizard, &CalibrationWizard::message, this, &ControlWorkspace::say);
         connect(m_wizard, &CalibrationWizard::emergencyStopRequested, this, &ControlWorkspace::emergencyStop);
         connect(m_wizard, &CalibrationWizard::designStepsChanged, this, &ControlWorkspace::setStrokeSteps);
+        connect(m_wizard, &CalibrationWizard::torqueRequested, this, [this](int motor, bool on) {
+            m_panels[std::clamp(motor, 0, 1)]->findChild<QCheckBox *>(QStringLiteral("torque"))->setChecked(on);
+        });
         // The Calibration tab's path: the bus's limits now, the design file's `motors` as one edit.
         connect(m_wizard, &CalibrationWizard::calibrationsReady, m_calibration, &CalibrationPanel::calibrationsReady);
     }
