@@ -571,7 +571,9 @@ CalibrationWizard::CalibrationWizard(BusWorker *bus, const QList<MotorCalibratio
         connect(m_bus, &BusWorker::samples, this, &CalibrationWizard::onSamples);
         connect(m_bus, &BusWorker::commandFailed, this, [this](const QString &text) {
             m_goal[0] = m_goal[1] = -1; // a refused jog must not be the base of the next one
+            m_scanning = false;         // e.g. "Not connected": no servosFound will follow
             say(text, true);
+            refreshPages();
         });
         connect(m_bus, &BusWorker::emergencyStopDone, this, [this](bool, const QString &text) { say(text, true); });
         connect(m_bus, &BusWorker::idChangeDone, this, [this](int, int newId, bool ok, const QString &text) {
