@@ -83,6 +83,12 @@ TEST(BusWorker, ConnectFailureSaysWhy)
 
 TEST(BusWorker, ReportsTheOutcomeOfIdChangesAndMidpointCalibrations)
 {
+    // The worker emits from its own thread, possibly before wait() starts: count, don't wait.
+    const auto reach = [](QSignalSpy &spy, qsizetype n) {
+        for (int i = 0; i < 300 && spy.size() < n; ++i)
+            spy.wait(10);
+        return spy.size() >= n;
+    };
     BusThread thread;
     BusWorker *w = thread.worker();
     QSignalSpy connected(w, &BusWorker::connected);
@@ -90,27 +96,27 @@ TEST(BusWorker, ReportsTheOutcomeOfIdChangesAndMidpointCalibrations)
     QSignalSpy midpoints(w, &BusWorker::midpointDone);
     // Not connected: a refusal, with the reason.
     QMetaObject::invokeMethod(w, "changeId", Q_ARG(int, 1), Q_ARG(int, 5));
-    ASSERT_TRUE(ids.wait(2000));
+    ASSERT_TRUE(reach(ids, 1));
     EXPECT_FALSE(ids.at(0).at(2).toBool());
     EXPECT_TRUE(ids.at(0).at(3).toString().contains(QStringLiteral("Not connected")));
     ids.clear();
 
     QMetaObject::invokeMethod(w, "connectBus", Q_ARG(QString, QStringLiteral("sim")), Q_ARG(int, 1000000));
-    ASSERT_TRUE(connected.wait(2000));
+    ASSERT_TRUE(reach(connected, 1));
     QMetaObject::invokeMethod(w, "changeId", Q_ARG(int, 1), Q_ARG(int, 2)); // 2 answers: refused
-    ASSERT_TRUE(ids.wait(2000));
+    ASSERT_TRUE(reach(ids, 1));
     EXPECT_EQ(ids.at(0).at(0).toInt(), 1);
     EXPECT_EQ(ids.at(0).at(1).toInt(), 2);
     EXPECT_FALSE(ids.at(0).at(2).toBool());
     EXPECT_TRUE(ids.at(0).at(3).toString().contains(QStringLiteral("already used")));
     QMetaObject::invokeMethod(w, "changeId", Q_ARG(int, 2), Q_ARG(int, 7));
-    ASSERT_TRUE(ids.wait(2000));
+    ASSERT_TRUE(reach(ids, 2));
     EXPECT_TRUE(ids.at(1).at(2).toBool()) << ids.at(1).at(3).toString().toStdString();
     QMetaObject::invokeMethod(w, "calibrateMidpoint", Q_ARG(int, 7));
-    ASSERT_TRUE(midpoints.wait(3000));
+    ASSERT_TRUE(reach(midpoints, 1));
     EXPECT_EQ(midpoints.at(0).at(0).toInt(), 7);
     EXPECT_TRUE(midpoints.at(0).at(1).toBool()) << midpoints.at(0).at(2).toString().toStdString();
     QMetaObject::invokeMethod(w, "calibrateMidpoint", Q_ARG(int, 2)); // no servo 2 any more
-    ASSERT_TRUE(midpoints.wait(3000));
+    ASSERT_TRUE(reach(midpoints, 2));
     EXPECT_FALSE(midpoints.at(1).at(1).toBool());
 }
