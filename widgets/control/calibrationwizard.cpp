@@ -618,31 +618,27 @@ double CalibrationWizard::referenceTheta(int motor) const
     return m_resultPage->referenceTheta(motor);
 }
 
-std::optional<MotorCalibration> CalibrationWizard::result(int motor) const
+Result<MotorCalibration> CalibrationWizard::build(int motor) const
 {
     if (m_extension[motor] < 0 || m_flexion[motor] < 0)
-        return std::nullopt;
+        return Error{tr("record extension and flexion first")};
     CalibrationRecord r;
     r.id = m_motorIds[motor];
     r.extensionStep = m_extension[motor];
     r.flexionStep = m_flexion[motor];
     r.referenceTheta = referenceTheta(motor);
-    auto c = calibrationFromRecord(r);
-    if (!c)
-        return std::nullopt;
-    return *c;
+    return calibrationFromRecord(r);
+}
+
+std::optional<MotorCalibration> CalibrationWizard::result(int motor) const
+{
+    const auto c = build(motor);
+    return c ? std::optional<MotorCalibration>(*c) : std::nullopt;
 }
 
 QString CalibrationWizard::resultError(int motor) const
 {
-    if (m_extension[motor] < 0 || m_flexion[motor] < 0)
-        return tr("record extension and flexion first");
-    CalibrationRecord r;
-    r.id = m_motorIds[motor];
-    r.extensionStep = m_extension[motor];
-    r.flexionStep = m_flexion[motor];
-    r.referenceTheta = referenceTheta(motor);
-    auto c = calibrationFromRecord(r);
+    const auto c = build(motor);
     return c ? QString() : c.errorString();
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dextra/core/design.h"
+#include "dextra/core/result.h"
 #include "dextra/core/device/buscontroller.h"
 #include "dextra/core/device/datalogger.h"
 #include "dextra/core/servo.h"
@@ -93,6 +94,8 @@ private:
     /// Queues `call(worker)` on the bus thread.
     template<typename F>
     void onBus(F call);
+    /// The core's calibrationFromRecord() of the motor's record (the only place it is built).
+    Result<MotorCalibration> build(int motor) const;
     void scan();
     void changeId(int oldId, int newId);
     void torqueOff(int motor);
