@@ -84,6 +84,10 @@ Q_SIGNALS:
     void pollingChanged(bool running);
     /// The line's baud rate changed (after scanAllBauds()).
     void baudChanged(int baud);
+    /// The outcome of changeId() (also reported as info / commandFailed), for the wizard.
+    void idChangeDone(int oldId, int newId, bool ok, const QString &message);
+    /// The outcome of calibrateMidpoint() (also reported as info / commandFailed).
+    void midpointDone(int id, bool ok, const QString &message);
 
 private:
     void pollOnce();
