@@ -571,6 +571,78 @@
         <source>step: %1 rad gives %2 samples, more than the limit %3</source>
         <translation>step: %1 rad ergibt %2 Abtastwerte, mehr als die Grenze %3</translation>
     </message>
+    <message>
+        <source>catch-up: must be in [0, 10] s, got %1</source>
+        <translation>Aufholzeit: muss in [0, 10] s liegen, ist aber %1</translation>
+    </message>
+    <message>
+        <source>real-time priority: must be in 1…99, got %1</source>
+        <translation>Echtzeitpriorität: muss in 1…99 liegen, ist aber %1</translation>
+    </message>
+    <message>
+        <source>real-time scheduling (SCHED_FIFO %1) refused: %2</source>
+        <translation>Echtzeit-Scheduling (SCHED_FIFO %1) abgelehnt: %2</translation>
+    </message>
+    <message>
+        <source>real-time scheduling is only supported on Linux</source>
+        <translation>Echtzeit-Scheduling wird nur unter Linux unterstützt</translation>
+    </message>
+    <message>
+        <source>flex channel: must be 0, 1 or −1, got %1</source>
+        <translation>Beugesensor-Kanal: muss 0, 1 oder −1 sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>no flex samples during trial %1 (did the flex sensor stop streaming?)</source>
+        <translation>keine Beugesensor-Messwerte in Versuch %1 (hat der Beugesensor aufgehört zu senden?)</translation>
+    </message>
+    <message>
+        <source>trial %1: the flex signal did not go %2 % → %3 % → %2 % (is the sensor on motor %4&apos;s finger, and the right column?)</source>
+        <translation>Versuch %1: das Beugesignal verlief nicht %2 % → %3 % → %2 % (sitzt der Sensor am Finger von Motor %4, und ist es die richtige Spalte?)</translation>
+    </message>
+    <message>
+        <source>%1: the baud rate cannot be changed (asked for %2)</source>
+        <translation>%1: die Baudrate kann nicht geändert werden (angefordert: %2)</translation>
+    </message>
+    <message>
+        <source>%1: cannot set %2 baud: %3</source>
+        <translation>%1: %2 Baud kann nicht eingestellt werden: %3</translation>
+    </message>
+    <message>
+        <source>theta_A0: must be finite</source>
+        <translation>theta_A0: muss endlich sein</translation>
+    </message>
+    <message>
+        <source>design: no feasible stroke (%1)</source>
+        <translation>Entwurf: kein realisierbarer Hub (%1)</translation>
+    </message>
+    <message>
+        <source>stroke from theta_A0 = %1 rad is infeasible: %2</source>
+        <translation>Hub ab theta_A0 = %1 rad ist nicht realisierbar: %2</translation>
+    </message>
+    <message>
+        <source>extension</source>
+        <translation>Streckung</translation>
+    </message>
+    <message>
+        <source>flexion</source>
+        <translation>Beugung</translation>
+    </message>
+    <message>
+        <source>motor %1 (servo %2): %3 position %4 is outside its soft limits [%5, %6]</source>
+        <translation>Motor %1 (Servo %2): Position %4 für %3 liegt außerhalb seiner Software-Grenzen [%5, %6]</translation>
+    </message>
+    <message>
+        <source>motors: both use servo ID %1</source>
+        <translation>motors: beide verwenden die Servo-ID %1</translation>
+    </message>
+    <message>
+        <source>%1: servo %2 does not answer (%3)</source>
+        <translation>%1: Servo %2 antwortet nicht (%3)</translation>
+    </message>
+    <message>
+        <source>%1: not connected</source>
+        <translation>%1: nicht verbunden</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -720,6 +792,22 @@
         <source>Speed test: %1</source>
         <translation>Geschwindigkeitstest: %1</translation>
     </message>
+    <message>
+        <source>Scanning IDs %1–%2 at %3 baud…</source>
+        <translation>IDs %1–%2 werden bei %3 Baud gescannt…</translation>
+    </message>
+    <message>
+        <source>Scan across baud rates cancelled.</source>
+        <translation>Scan über alle Baudraten abgebrochen.</translation>
+    </message>
+    <message>
+        <source>ID %1 at %2</source>
+        <translation>ID %1 bei %2</translation>
+    </message>
+    <message>
+        <source>Servos answer at different baud rates (%1); staying at %2 baud. Set them to one rate in the control table (register 6) to use them together.</source>
+        <translation>Die Servos antworten mit unterschiedlichen Baudraten (%1); es bleibt bei %2 Baud. Um sie gemeinsam zu verwenden, in der Steuertabelle (Register 6) alle auf dieselbe Rate einstellen.</translation>
+    </message>
 </context>
 <context>
     <name>dextra::CalibrationPanel</name>
@@ -814,6 +902,305 @@
     <message>
         <source>ID %1: step %2 ↔ θ_A %3°, direction %4, limits %5…%6</source>
         <translation>ID %1: Schritt %2 ↔ θ_A %3°, Richtung %4, Grenzen %5…%6</translation>
+    </message>
+</context>
+<context>
+    <name>dextra::CalibrationWizard</name>
+    <message>
+        <source>1. Servo IDs, one servo at a time</source>
+        <translation>1. Servo-IDs, ein Servo nach dem anderen</translation>
+    </message>
+    <message>
+        <source>Connect only one servo to the bus (unplug the other), then Scan. Give the servo found the ID of the motor it drives. Then connect the other servo alone and repeat. Two servos with the same ID answer on top of each other, so an ID that already answers is refused.</source>
+        <translation>Nur einen Servo an den Bus anschließen (den anderen abstecken), dann „Scannen“. Dem gefundenen Servo die ID des Motors geben, den er antreibt. Danach den anderen Servo allein anschließen und den Vorgang wiederholen. Zwei Servos mit derselben ID antworten gleichzeitig und überlagern sich, daher wird eine ID, die bereits antwortet, abgelehnt.</translation>
+    </message>
+    <message>
+        <source>Scan</source>
+        <translation>Scannen</translation>
+    </message>
+    <message>
+        <source>The IDs are right already: skip this step</source>
+        <translation>Die IDs stimmen bereits: diesen Schritt überspringen</translation>
+    </message>
+    <message>
+        <source>Servo found</source>
+        <translation>Gefundener Servo</translation>
+    </message>
+    <message>
+        <source>Make it motor %1 (ID %2)</source>
+        <translation>Zu Motor %1 machen (ID %2)</translation>
+    </message>
+    <message>
+        <source>ID %1 (model %2, firmware %3.%4)</source>
+        <translation>ID %1 (Modell %2, Firmware %3.%4)</translation>
+    </message>
+    <message>
+        <source>Scanning IDs 0–253…</source>
+        <translation>IDs 0–253 werden gescannt…</translation>
+    </message>
+    <message>
+        <source>Not scanned yet.</source>
+        <translation>Noch nicht gescannt.</translation>
+    </message>
+    <message>
+        <source>No servo answered. Check power, wiring and baud rate.</source>
+        <translation>Kein Servo hat geantwortet. Stromversorgung, Verkabelung und Baudrate prüfen.</translation>
+    </message>
+    <message>
+        <source>Found: %1</source>
+        <translation>Gefunden: %1</translation>
+    </message>
+    <message>
+        <source>More than one servo answers: for an ID change, leave only one on the bus.</source>
+        <translation>Mehr als ein Servo antwortet: für eine ID-Änderung nur einen am Bus lassen.</translation>
+    </message>
+    <message>
+        <source>✓ ID %1 answers</source>
+        <translation>✓ ID %1 antwortet</translation>
+    </message>
+    <message>
+        <source>ID %1 not seen yet</source>
+        <translation>ID %1 noch nicht gefunden</translation>
+    </message>
+    <message>
+        <source>2. Mid-point calibration</source>
+        <translation>2. Mittelpunkt-Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Per servo: switch its torque off, move the lever by hand to the middle of its travel (finger half flexed) and hold it still, then Set mid-point: that position becomes step 2048, so the travel stays clear of the encoder&apos;s 0/4095 wrap.</source>
+        <translation>Für jeden Servo: sein Drehmoment abschalten, den Hebel von Hand in die Mitte seines Verfahrwegs bewegen (Finger halb gebeugt) und stillhalten, dann „Mittelpunkt setzen“: Diese Position wird zu Schritt 2048, sodass der Verfahrweg den 0/4095-Überlauf des Encoders nicht berührt.</translation>
+    </message>
+    <message>
+        <source>Torque off</source>
+        <translation>Drehmoment aus</translation>
+    </message>
+    <message>
+        <source>Lever at mid: set mid-point</source>
+        <translation>Hebel in der Mitte: Mittelpunkt setzen</translation>
+    </message>
+    <message>
+        <source>Motor %1 (ID %2)</source>
+        <translation>Motor %1 (ID %2)</translation>
+    </message>
+    <message>
+        <source>The servos are centred already: skip this step</source>
+        <translation>Die Servos sind bereits zentriert: diesen Schritt überspringen</translation>
+    </message>
+    <message>
+        <source>position %1</source>
+        <translation>Position %1</translation>
+    </message>
+    <message>
+        <source>✓ centred</source>
+        <translation>✓ zentriert</translation>
+    </message>
+    <message>
+        <source>3. Motor %1 (ID %2): extension and flexion</source>
+        <translation>3. Motor %1 (ID %2): Streckung und Beugung</translation>
+    </message>
+    <message>
+        <source>Switch torque on and jog until the finger is fully extended, Record extension; jog until it lies on the palm, Record flexion. With torque off you can move the lever by hand instead. Goals outside the present soft limits are refused; Next switches this motor&apos;s torque off.</source>
+        <translation>Drehmoment einschalten und schrittweise verfahren, bis der Finger ganz gestreckt ist, dann „Streckung aufnehmen“; verfahren, bis er auf der Handfläche liegt, dann „Beugung aufnehmen“. Bei abgeschaltetem Drehmoment lässt sich der Hebel stattdessen von Hand bewegen. Ziele außerhalb der aktuellen Software-Grenzen werden abgelehnt; „Weiter“ schaltet das Drehmoment dieses Motors ab.</translation>
+    </message>
+    <message>
+        <source>Torque on</source>
+        <translation>Drehmoment ein</translation>
+    </message>
+    <message>
+        <source>Jog</source>
+        <translation>Verfahren</translation>
+    </message>
+    <message>
+        <source>Record extension</source>
+        <translation>Streckung aufnehmen</translation>
+    </message>
+    <message>
+        <source>Record flexion</source>
+        <translation>Beugung aufnehmen</translation>
+    </message>
+    <message>
+        <source>Position %1</source>
+        <translation>Position %1</translation>
+    </message>
+    <message>
+        <source>Switch torque on to jog</source>
+        <translation>Zum Verfahren das Drehmoment einschalten</translation>
+    </message>
+    <message>
+        <source>extension %1 · flexion %2</source>
+        <translation>Streckung %1 · Beugung %2</translation>
+    </message>
+    <message>
+        <source>Position %1 is outside the present soft limits %2…%3 (the old calibration): jogs there are refused. Move the lever by hand with torque off and record.</source>
+        <translation>Position %1 liegt außerhalb der aktuellen Software-Grenzen %2…%3 (der alten Kalibrierung): Verfahren dorthin wird abgelehnt. Den Hebel bei abgeschaltetem Drehmoment von Hand bewegen und aufnehmen.</translation>
+    </message>
+    <message>
+        <source>Present soft limits (until the new calibration is saved): %1…%2</source>
+        <translation>Aktuelle Software-Grenzen (bis die neue Kalibrierung gespeichert ist): %1…%2</translation>
+    </message>
+    <message>
+        <source>4. Direction and reference pose</source>
+        <translation>4. Richtung und Referenzpose</translation>
+    </message>
+    <message>
+        <source>θ_A grows during flexion, so the direction is the sign of flexion − extension. Give the lever angle θ_A at the recorded extension (default: the design&apos;s θ_A0). The soft limits are the recorded travel plus a 20-step margin.</source>
+        <translation>θ_A wächst bei der Beugung, daher ist die Richtung das Vorzeichen von Beugung − Streckung. Den Hebelwinkel θ_A bei der aufgenommenen Streckung angeben (Standard: θ_A0 des Entwurfs). Die Software-Grenzen sind der aufgenommene Verfahrweg plus ein Rand von 20 Schritten.</translation>
+    </message>
+    <message>
+        <source>θ_A at extension</source>
+        <translation>θ_A bei Streckung</translation>
+    </message>
+    <message>
+        <source>Refused: %1</source>
+        <translation>Abgelehnt: %1</translation>
+    </message>
+    <message>
+        <source>Recorded: extension %1, flexion %2
+Direction: %3 (steps %4 during flexion)
+Soft limits: %5…%6
+θ_A = %7° %8 (step − %9) · 360°/4096
+θ_A at flexion: %10°, travel %11°</source>
+        <translation>Aufgenommen: Streckung %1, Beugung %2
+Richtung: %3 (Schritte %4 bei der Beugung)
+Software-Grenzen: %5…%6
+θ_A = %7° %8 (Schritt − %9) · 360°/4096
+θ_A bei Beugung: %10°, Verfahrweg %11°</translation>
+    </message>
+    <message>
+        <source>grow</source>
+        <translation>steigen</translation>
+    </message>
+    <message>
+        <source>fall</source>
+        <translation>fallen</translation>
+    </message>
+    <message>
+        <source>5. Save and apply the design</source>
+        <translation>5. Speichern und Entwurf anwenden</translation>
+    </message>
+    <message>
+        <source>Save writes both calibrations into the design file&apos;s motors section (one step Edit ▸ Undo reverts) and makes their soft limits active. Then, optionally, drive to the design&apos;s θ_A0 and flex to θ_A0 + Δθ_A + over-flex. Finish saves too.</source>
+        <translation>„In Entwurf speichern“ schreibt beide Kalibrierungen in den motors-Abschnitt der Entwurfsdatei (ein Schritt Bearbeiten ▸ Rückgängig macht das rückgängig) und aktiviert ihre Software-Grenzen. Danach optional auf θ_A0 des Entwurfs fahren und auf θ_A0 + Δθ_A + Überbeugung beugen. „Abschließen“ speichert ebenfalls.</translation>
+    </message>
+    <message>
+        <source>Save into the design</source>
+        <translation>In Entwurf speichern</translation>
+    </message>
+    <message>
+        <source> rad</source>
+        <translation> rad</translation>
+    </message>
+    <message>
+        <source>Beyond Δθ_A so the finger presses on the palm</source>
+        <translation>Über Δθ_A hinaus, damit der Finger auf die Handfläche drückt</translation>
+    </message>
+    <message>
+        <source>Drive to θ_A0</source>
+        <translation>Auf θ_A0 fahren</translation>
+    </message>
+    <message>
+        <source>Flex to θ_A0 + Δθ_A + over-flex</source>
+        <translation>Auf θ_A0 + Δθ_A + Überbeugung beugen</translation>
+    </message>
+    <message>
+        <source>Over-flex</source>
+        <translation>Überbeugung</translation>
+    </message>
+    <message>
+        <source>Apply design (optional)</source>
+        <translation>Entwurf anwenden (optional)</translation>
+    </message>
+    <message>
+        <source>✓ Saved into the design; the new soft limits are active.</source>
+        <translation>✓ In den Entwurf gespeichert; die neuen Software-Grenzen sind aktiv.</translation>
+    </message>
+    <message>
+        <source>Not saved yet.</source>
+        <translation>Noch nicht gespeichert.</translation>
+    </message>
+    <message>
+        <source>The design: θ_A0 = %1°, Δθ_A = %2°.</source>
+        <translation>Der Entwurf: θ_A0 = %1°, Δθ_A = %2°.</translation>
+    </message>
+    <message>
+        <source>The design has no feasible stroke to apply.</source>
+        <translation>Der Entwurf hat keinen realisierbaren Hub zum Anwenden.</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP (Esc)</source>
+        <translation>NOT-AUS (Esc)</translation>
+    </message>
+    <message>
+        <source>Calibration wizard</source>
+        <translation>Kalibrierungsassistent</translation>
+    </message>
+    <message>
+        <source>Torque off on every servo; Resume in the Control workspace</source>
+        <translation>Drehmoment an allen Servos abschalten; „Fortsetzen“ im Arbeitsbereich Steuerung</translation>
+    </message>
+    <message>
+        <source>Emergency stop: switching torque off. Resume in the Control workspace to move again.</source>
+        <translation>Not-Aus: Drehmoment wird abgeschaltet. Zum erneuten Bewegen im Arbeitsbereich Steuerung „Fortsetzen“ wählen.</translation>
+    </message>
+    <message>
+        <source>record extension and flexion first</source>
+        <translation>zuerst Streckung und Beugung aufnehmen</translation>
+    </message>
+    <message>
+        <source>Servo %1 has that ID already.</source>
+        <translation>Servo %1 hat diese ID bereits.</translation>
+    </message>
+    <message>
+        <source>Changing servo %1 to ID %2…</source>
+        <translation>Servo %1 erhält die ID %2…</translation>
+    </message>
+    <message>
+        <source>Motor %1: torque off. Move the lever to the middle of its travel and hold it still.</source>
+        <translation>Motor %1: Drehmoment aus. Den Hebel in die Mitte seines Verfahrwegs bewegen und stillhalten.</translation>
+    </message>
+    <message>
+        <source>Motor %1: mid-point calibration…</source>
+        <translation>Motor %1: Mittelpunkt-Kalibrierung…</translation>
+    </message>
+    <message>
+        <source>No position from motor %1 yet.</source>
+        <translation>Noch keine Position von Motor %1.</translation>
+    </message>
+    <message>
+        <source>Motor %1: flexion recorded at step %2.</source>
+        <translation>Motor %1: Beugung bei Schritt %2 aufgenommen.</translation>
+    </message>
+    <message>
+        <source>Motor %1: extension recorded at step %2.</source>
+        <translation>Motor %1: Streckung bei Schritt %2 aufgenommen.</translation>
+    </message>
+    <message>
+        <source>Nothing to save: %1</source>
+        <translation>Nichts zu speichern: %1</translation>
+    </message>
+    <message>
+        <source>Calibration saved into the design: motor 1 limits %1…%2, motor 2 limits %3…%4.</source>
+        <translation>Kalibrierung in den Entwurf gespeichert: Grenzen von Motor 1 %1…%2, von Motor 2 %3…%4.</translation>
+    </message>
+    <message>
+        <source>Apply design refused: %1</source>
+        <translation>Anwenden des Entwurfs abgelehnt: %1</translation>
+    </message>
+    <message>
+        <source>Flexing to θ_A0 + Δθ_A + %1 rad: goals %2, %3.</source>
+        <translation>Beuge auf θ_A0 + Δθ_A + %1 rad: Ziele %2, %3.</translation>
+    </message>
+    <message>
+        <source>Driving to θ_A0 = %1°: goals %2, %3.</source>
+        <translation>Fahre auf θ_A0 = %1°: Ziele %2, %3.</translation>
+    </message>
+    <message>
+        <source>Not connected%1. The bus steps are disabled; reconnect in the Control workspace (what was recorded is kept).</source>
+        <translation>Nicht verbunden%1. Die Schritte am Bus sind deaktiviert; im Arbeitsbereich Steuerung neu verbinden (bereits Aufgenommenes bleibt erhalten).</translation>
+    </message>
+    <message>
+        <source>Connected to the hand.</source>
+        <translation>Mit der Hand verbunden.</translation>
     </message>
 </context>
 <context>
@@ -1147,10 +1534,6 @@
         <translation>ID %1 (Modell %2, Firmware %3.%4)</translation>
     </message>
     <message>
-        <source>No servo answered on IDs 0–20. Check power, wiring and baud rate.</source>
-        <translation>Auf den IDs 0–20 hat kein Servo geantwortet. Stromversorgung, Verkabelung und Baudrate prüfen.</translation>
-    </message>
-    <message>
         <source>Found %1.</source>
         <translation>Gefunden: %1.</translation>
     </message>
@@ -1177,6 +1560,42 @@
     <message>
         <source>timeouts %1 · checksum errors %2 · refused %3</source>
         <translation>Zeitüberschreitungen %1 · Prüfsummenfehler %2 · abgelehnt %3</translation>
+    </message>
+    <message>
+        <source>every baud rate</source>
+        <translation>alle Baudraten</translation>
+    </message>
+    <message>
+        <source>Try all eight Feetech rates (1 M … 38400 baud), about 6 s, and stay at the one where the servos answer</source>
+        <translation>Alle acht Feetech-Raten (1 M … 38400 Baud) durchprobieren, etwa 6 s, und bei der Rate bleiben, auf der die Servos antworten</translation>
+    </message>
+    <message>
+        <source>IDs 0–253</source>
+        <translation>IDs 0–253</translation>
+    </message>
+    <message>
+        <source>IDs 0–253 at any baud rate</source>
+        <translation>IDs 0–253 bei allen Baudraten</translation>
+    </message>
+    <message>
+        <source>Calibration wizard…</source>
+        <translation>Kalibrierungsassistent…</translation>
+    </message>
+    <message>
+        <source>IDs, mid-point, extension and flexion, direction and limits, step by step</source>
+        <translation>IDs, Mittelpunkt, Streckung und Beugung, Richtung und Grenzen – Schritt für Schritt</translation>
+    </message>
+    <message>
+        <source>IDs 0–20</source>
+        <translation>IDs 0–20</translation>
+    </message>
+    <message>
+        <source>ID %1 (model %2, firmware %3.%4, %5 baud)</source>
+        <translation>ID %1 (Modell %2, Firmware %3.%4, %5 Baud)</translation>
+    </message>
+    <message>
+        <source>No servo answered on %1. Check power and wiring, or scan with every baud rate.</source>
+        <translation>Kein Servo hat auf %1 geantwortet. Stromversorgung und Verkabelung prüfen oder mit „alle Baudraten“ scannen.</translation>
     </message>
 </context>
 <context>
@@ -2337,10 +2756,6 @@ min. Abstand %8 · Hubzeit %9</translation>
         <translation>Beugung</translation>
     </message>
     <message>
-        <source>± std</source>
-        <translation>± Std.-Abw.</translation>
-    </message>
-    <message>
         <source>Extension</source>
         <translation>Streckung</translation>
     </message>
@@ -2420,6 +2835,14 @@ min. Abstand %8 · Hubzeit %9</translation>
         <source>Could not write %1.</source>
         <translation>%1 konnte nicht geschrieben werden.</translation>
     </message>
+    <message>
+        <source>Flexion ± std</source>
+        <translation>Beugung ± Std.-Abw.</translation>
+    </message>
+    <message>
+        <source>Extension ± std</source>
+        <translation>Streckung ± Std.-Abw.</translation>
+    </message>
 </context>
 <context>
     <name>dextra::StrokePreview</name>
@@ -2490,38 +2913,6 @@ Vorhergesagte Hubzeit %6 (Bewegung %7 + Latenz %8, ST3025 bei 12 V)</translation
     <message>
         <source>idle reset: must be in [0, 3600] s, got %1</source>
         <translation>Leerlauf-Rücksetzung: muss in [0, 3600] s liegen, ist aber %1</translation>
-    </message>
-    <message>
-        <source>over-flex: must be in [0, 1] rad, got %1</source>
-        <translation>Überbeugung: muss in [0, 1] rad liegen, ist aber %1</translation>
-    </message>
-    <message>
-        <source>theta_A0: must be finite</source>
-        <translation>theta_A0: muss endlich sein</translation>
-    </message>
-    <message>
-        <source>design: no feasible stroke (%1)</source>
-        <translation>Entwurf: kein realisierbarer Hub (%1)</translation>
-    </message>
-    <message>
-        <source>stroke from theta_A0 = %1 rad is infeasible: %2</source>
-        <translation>Hub ab theta_A0 = %1 rad ist nicht realisierbar: %2</translation>
-    </message>
-    <message>
-        <source>extension</source>
-        <translation>Streckung</translation>
-    </message>
-    <message>
-        <source>flexion</source>
-        <translation>Beugung</translation>
-    </message>
-    <message>
-        <source>motor %1 (servo %2): %3 position %4 is outside its soft limits [%5, %6]</source>
-        <translation>Motor %1 (Servo %2): Position %4 für %3 liegt außerhalb seiner Software-Grenzen [%5, %6]</translation>
-    </message>
-    <message>
-        <source>motors: both use servo ID %1</source>
-        <translation>motors: beide verwenden die Servo-ID %1</translation>
     </message>
     <message>
         <source>no hand (&quot;%1&quot;)</source>
@@ -2602,36 +2993,6 @@ Vorhergesagte Hubzeit %6 (Bewegung %7 + Latenz %8, ST3025 bei 12 V)</translation
     <message>
         <source>%1: %2 bytes, the limit for a prediction log is %3</source>
         <translation>%1: %2 Bytes, die Grenze für ein Vorhersageprotokoll ist %3</translation>
-    </message>
-</context>
-<context>
-    <name>dextra::play::BusHandOutput</name>
-    <message>
-        <source>%1: servo %2 does not answer (%3)</source>
-        <translation>%1: Servo %2 antwortet nicht (%3)</translation>
-    </message>
-    <message>
-        <source>%1: not connected</source>
-        <translation>%1: nicht verbunden</translation>
-    </message>
-</context>
-<context>
-    <name>dextra::play::GestureOutput</name>
-    <message>
-        <source>%1: cannot open (%2)</source>
-        <translation>%1: kann nicht geöffnet werden (%2)</translation>
-    </message>
-    <message>
-        <source>%1: not connected</source>
-        <translation>%1: nicht verbunden</translation>
-    </message>
-    <message>
-        <source>%1: write failed (%2)</source>
-        <translation>%1: Schreiben fehlgeschlagen (%2)</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
     </message>
 </context>
 <context>

@@ -571,6 +571,78 @@
         <source>step: %1 rad gives %2 samples, more than the limit %3</source>
         <translation>step：%1 rad 产生 %2 个采样点，超过上限 %3</translation>
     </message>
+    <message>
+        <source>catch-up: must be in [0, 10] s, got %1</source>
+        <translation>追赶时间：必须在 [0, 10] s 内，实际为 %1</translation>
+    </message>
+    <message>
+        <source>real-time priority: must be in 1…99, got %1</source>
+        <translation>实时优先级：必须在 1…99 内，实际为 %1</translation>
+    </message>
+    <message>
+        <source>real-time scheduling (SCHED_FIFO %1) refused: %2</source>
+        <translation>实时调度（SCHED_FIFO %1）被拒绝：%2</translation>
+    </message>
+    <message>
+        <source>real-time scheduling is only supported on Linux</source>
+        <translation>仅 Linux 支持实时调度</translation>
+    </message>
+    <message>
+        <source>flex channel: must be 0, 1 or −1, got %1</source>
+        <translation>屈曲传感器通道：必须为 0、1 或 −1，实际为 %1</translation>
+    </message>
+    <message>
+        <source>no flex samples during trial %1 (did the flex sensor stop streaming?)</source>
+        <translation>第 %1 次试验期间没有屈曲传感器采样（屈曲传感器是否停止发送数据？）</translation>
+    </message>
+    <message>
+        <source>trial %1: the flex signal did not go %2 % → %3 % → %2 % (is the sensor on motor %4&apos;s finger, and the right column?)</source>
+        <translation>第 %1 次试验：屈曲信号未按 %2 % → %3 % → %2 % 变化（传感器是否装在电机 %4 的手指上，所用的列是否正确？）</translation>
+    </message>
+    <message>
+        <source>%1: the baud rate cannot be changed (asked for %2)</source>
+        <translation>%1：无法更改波特率（请求值 %2）</translation>
+    </message>
+    <message>
+        <source>%1: cannot set %2 baud: %3</source>
+        <translation>%1：无法设置为 %2 波特：%3</translation>
+    </message>
+    <message>
+        <source>theta_A0: must be finite</source>
+        <translation>theta_A0：必须是有限值</translation>
+    </message>
+    <message>
+        <source>design: no feasible stroke (%1)</source>
+        <translation>设计：没有可行的行程（%1）</translation>
+    </message>
+    <message>
+        <source>stroke from theta_A0 = %1 rad is infeasible: %2</source>
+        <translation>从 theta_A0 = %1 rad 起的行程不可行：%2</translation>
+    </message>
+    <message>
+        <source>extension</source>
+        <translation>伸展</translation>
+    </message>
+    <message>
+        <source>flexion</source>
+        <translation>屈曲</translation>
+    </message>
+    <message>
+        <source>motor %1 (servo %2): %3 position %4 is outside its soft limits [%5, %6]</source>
+        <translation>电机 %1（舵机 %2）：%3位置 %4 超出其软限位 [%5, %6]</translation>
+    </message>
+    <message>
+        <source>motors: both use servo ID %1</source>
+        <translation>motors：两者都使用舵机 ID %1</translation>
+    </message>
+    <message>
+        <source>%1: servo %2 does not answer (%3)</source>
+        <translation>%1：舵机 %2 无应答（%3）</translation>
+    </message>
+    <message>
+        <source>%1: not connected</source>
+        <translation>%1：未连接</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -720,6 +792,22 @@
         <source>Speed test: %1</source>
         <translation>速度测试：%1</translation>
     </message>
+    <message>
+        <source>Scanning IDs %1–%2 at %3 baud…</source>
+        <translation>正在以 %3 波特扫描 ID %1–%2…</translation>
+    </message>
+    <message>
+        <source>Scan across baud rates cancelled.</source>
+        <translation>跨波特率扫描已取消。</translation>
+    </message>
+    <message>
+        <source>ID %1 at %2</source>
+        <translation>ID %1 @ %2</translation>
+    </message>
+    <message>
+        <source>Servos answer at different baud rates (%1); staying at %2 baud. Set them to one rate in the control table (register 6) to use them together.</source>
+        <translation>舵机以不同的波特率应答（%1）；保持 %2 波特。如需同时使用，请在控制表（寄存器 6）中将它们设为同一波特率。</translation>
+    </message>
 </context>
 <context>
     <name>dextra::CalibrationPanel</name>
@@ -814,6 +902,305 @@
     <message>
         <source>ID %1: step %2 ↔ θ_A %3°, direction %4, limits %5…%6</source>
         <translation>ID %1：%2 步 ↔ θ_A %3°，方向 %4，限位 %5…%6</translation>
+    </message>
+</context>
+<context>
+    <name>dextra::CalibrationWizard</name>
+    <message>
+        <source>1. Servo IDs, one servo at a time</source>
+        <translation>1. 舵机 ID，每次一个舵机</translation>
+    </message>
+    <message>
+        <source>Connect only one servo to the bus (unplug the other), then Scan. Give the servo found the ID of the motor it drives. Then connect the other servo alone and repeat. Two servos with the same ID answer on top of each other, so an ID that already answers is refused.</source>
+        <translation>总线上只连接一个舵机（拔下另一个），然后点击“扫描”。为找到的舵机设置其所驱动电机的 ID。然后单独连接另一个舵机并重复此步骤。两个 ID 相同的舵机会同时应答、相互干扰，因此已有应答的 ID 会被拒绝。</translation>
+    </message>
+    <message>
+        <source>Scan</source>
+        <translation>扫描</translation>
+    </message>
+    <message>
+        <source>The IDs are right already: skip this step</source>
+        <translation>ID 已正确：跳过此步骤</translation>
+    </message>
+    <message>
+        <source>Servo found</source>
+        <translation>找到的舵机</translation>
+    </message>
+    <message>
+        <source>Make it motor %1 (ID %2)</source>
+        <translation>设为电机 %1（ID %2）</translation>
+    </message>
+    <message>
+        <source>ID %1 (model %2, firmware %3.%4)</source>
+        <translation>ID %1（型号 %2，固件 %3.%4）</translation>
+    </message>
+    <message>
+        <source>Scanning IDs 0–253…</source>
+        <translation>正在扫描 ID 0–253…</translation>
+    </message>
+    <message>
+        <source>Not scanned yet.</source>
+        <translation>尚未扫描。</translation>
+    </message>
+    <message>
+        <source>No servo answered. Check power, wiring and baud rate.</source>
+        <translation>没有舵机应答。请检查电源、接线和波特率。</translation>
+    </message>
+    <message>
+        <source>Found: %1</source>
+        <translation>找到：%1</translation>
+    </message>
+    <message>
+        <source>More than one servo answers: for an ID change, leave only one on the bus.</source>
+        <translation>有多个舵机应答：修改 ID 时，总线上只能保留一个舵机。</translation>
+    </message>
+    <message>
+        <source>✓ ID %1 answers</source>
+        <translation>✓ ID %1 有应答</translation>
+    </message>
+    <message>
+        <source>ID %1 not seen yet</source>
+        <translation>尚未检测到 ID %1</translation>
+    </message>
+    <message>
+        <source>2. Mid-point calibration</source>
+        <translation>2. 中点校准</translation>
+    </message>
+    <message>
+        <source>Per servo: switch its torque off, move the lever by hand to the middle of its travel (finger half flexed) and hold it still, then Set mid-point: that position becomes step 2048, so the travel stays clear of the encoder&apos;s 0/4095 wrap.</source>
+        <translation>逐个舵机操作：关闭其扭矩，用手将杠杆移动到行程中间（手指半屈曲）并保持静止，然后点击“设置中点”：该位置即成为 2048 步，从而使运动范围避开编码器的 0/4095 回绕点。</translation>
+    </message>
+    <message>
+        <source>Torque off</source>
+        <translation>关闭扭矩</translation>
+    </message>
+    <message>
+        <source>Lever at mid: set mid-point</source>
+        <translation>杠杆居中：设置中点</translation>
+    </message>
+    <message>
+        <source>Motor %1 (ID %2)</source>
+        <translation>电机 %1（ID %2）</translation>
+    </message>
+    <message>
+        <source>The servos are centred already: skip this step</source>
+        <translation>舵机已居中：跳过此步骤</translation>
+    </message>
+    <message>
+        <source>position %1</source>
+        <translation>位置 %1</translation>
+    </message>
+    <message>
+        <source>✓ centred</source>
+        <translation>✓ 已居中</translation>
+    </message>
+    <message>
+        <source>3. Motor %1 (ID %2): extension and flexion</source>
+        <translation>3. 电机 %1（ID %2）：伸展与屈曲</translation>
+    </message>
+    <message>
+        <source>Switch torque on and jog until the finger is fully extended, Record extension; jog until it lies on the palm, Record flexion. With torque off you can move the lever by hand instead. Goals outside the present soft limits are refused; Next switches this motor&apos;s torque off.</source>
+        <translation>打开扭矩并点动，直到手指完全伸展，点击“记录伸展位置”；点动到手指贴住手掌，点击“记录屈曲位置”。也可以关闭扭矩，改为用手移动杠杆。超出当前软限位的目标会被拒绝；点击“下一步”会关闭此电机的扭矩。</translation>
+    </message>
+    <message>
+        <source>Torque on</source>
+        <translation>打开扭矩</translation>
+    </message>
+    <message>
+        <source>Jog</source>
+        <translation>点动</translation>
+    </message>
+    <message>
+        <source>Record extension</source>
+        <translation>记录伸展位置</translation>
+    </message>
+    <message>
+        <source>Record flexion</source>
+        <translation>记录屈曲位置</translation>
+    </message>
+    <message>
+        <source>Position %1</source>
+        <translation>位置 %1</translation>
+    </message>
+    <message>
+        <source>Switch torque on to jog</source>
+        <translation>打开扭矩后才能点动</translation>
+    </message>
+    <message>
+        <source>extension %1 · flexion %2</source>
+        <translation>伸展 %1 · 屈曲 %2</translation>
+    </message>
+    <message>
+        <source>Position %1 is outside the present soft limits %2…%3 (the old calibration): jogs there are refused. Move the lever by hand with torque off and record.</source>
+        <translation>位置 %1 超出当前软限位 %2…%3（旧校准）：向该处的点动会被拒绝。请关闭扭矩，用手移动杠杆后再记录。</translation>
+    </message>
+    <message>
+        <source>Present soft limits (until the new calibration is saved): %1…%2</source>
+        <translation>当前软限位（保存新校准之前有效）：%1…%2</translation>
+    </message>
+    <message>
+        <source>4. Direction and reference pose</source>
+        <translation>4. 方向与参考姿态</translation>
+    </message>
+    <message>
+        <source>θ_A grows during flexion, so the direction is the sign of flexion − extension. Give the lever angle θ_A at the recorded extension (default: the design&apos;s θ_A0). The soft limits are the recorded travel plus a 20-step margin.</source>
+        <translation>θ_A 在屈曲过程中增大，因此方向取“屈曲 − 伸展”的符号。请输入所记录伸展位置处的杠杆角 θ_A（默认：设计的 θ_A0）。软限位为所记录的运动范围加上 20 步余量。</translation>
+    </message>
+    <message>
+        <source>θ_A at extension</source>
+        <translation>伸展时的 θ_A</translation>
+    </message>
+    <message>
+        <source>Refused: %1</source>
+        <translation>已拒绝：%1</translation>
+    </message>
+    <message>
+        <source>Recorded: extension %1, flexion %2
+Direction: %3 (steps %4 during flexion)
+Soft limits: %5…%6
+θ_A = %7° %8 (step − %9) · 360°/4096
+θ_A at flexion: %10°, travel %11°</source>
+        <translation>已记录：伸展 %1，屈曲 %2
+方向：%3（屈曲时步数%4）
+软限位：%5…%6
+θ_A = %7° %8 (步数 − %9) · 360°/4096
+屈曲时的 θ_A：%10°，运动范围 %11°</translation>
+    </message>
+    <message>
+        <source>grow</source>
+        <translation>增大</translation>
+    </message>
+    <message>
+        <source>fall</source>
+        <translation>减小</translation>
+    </message>
+    <message>
+        <source>5. Save and apply the design</source>
+        <translation>5. 保存并应用设计</translation>
+    </message>
+    <message>
+        <source>Save writes both calibrations into the design file&apos;s motors section (one step Edit ▸ Undo reverts) and makes their soft limits active. Then, optionally, drive to the design&apos;s θ_A0 and flex to θ_A0 + Δθ_A + over-flex. Finish saves too.</source>
+        <translation>点击“保存到设计”会将两份校准写入设计文件的 motors 部分（执行一次“编辑 ▸ 撤销”即可还原），并启用其软限位。之后可选择运动到设计的 θ_A0，并屈曲到 θ_A0 + Δθ_A + 过屈曲量。点击“完成”同样会保存。</translation>
+    </message>
+    <message>
+        <source>Save into the design</source>
+        <translation>保存到设计</translation>
+    </message>
+    <message>
+        <source> rad</source>
+        <translation> rad</translation>
+    </message>
+    <message>
+        <source>Beyond Δθ_A so the finger presses on the palm</source>
+        <translation>超出 Δθ_A 的量，使手指压在手掌上</translation>
+    </message>
+    <message>
+        <source>Drive to θ_A0</source>
+        <translation>运动到 θ_A0</translation>
+    </message>
+    <message>
+        <source>Flex to θ_A0 + Δθ_A + over-flex</source>
+        <translation>屈曲到 θ_A0 + Δθ_A + 过屈曲量</translation>
+    </message>
+    <message>
+        <source>Over-flex</source>
+        <translation>过屈曲量</translation>
+    </message>
+    <message>
+        <source>Apply design (optional)</source>
+        <translation>应用设计（可选）</translation>
+    </message>
+    <message>
+        <source>✓ Saved into the design; the new soft limits are active.</source>
+        <translation>✓ 已保存到设计；新的软限位已生效。</translation>
+    </message>
+    <message>
+        <source>Not saved yet.</source>
+        <translation>尚未保存。</translation>
+    </message>
+    <message>
+        <source>The design: θ_A0 = %1°, Δθ_A = %2°.</source>
+        <translation>设计：θ_A0 = %1°，Δθ_A = %2°。</translation>
+    </message>
+    <message>
+        <source>The design has no feasible stroke to apply.</source>
+        <translation>该设计没有可应用的可行行程。</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP (Esc)</source>
+        <translation>急停 (Esc)</translation>
+    </message>
+    <message>
+        <source>Calibration wizard</source>
+        <translation>校准向导</translation>
+    </message>
+    <message>
+        <source>Torque off on every servo; Resume in the Control workspace</source>
+        <translation>关闭所有舵机的扭矩；在控制工作区中点击“恢复”</translation>
+    </message>
+    <message>
+        <source>Emergency stop: switching torque off. Resume in the Control workspace to move again.</source>
+        <translation>急停：正在关闭扭矩。如需再次运动，请在控制工作区中点击“恢复”。</translation>
+    </message>
+    <message>
+        <source>record extension and flexion first</source>
+        <translation>请先记录伸展和屈曲位置</translation>
+    </message>
+    <message>
+        <source>Servo %1 has that ID already.</source>
+        <translation>舵机 %1 已经是该 ID。</translation>
+    </message>
+    <message>
+        <source>Changing servo %1 to ID %2…</source>
+        <translation>正在将舵机 %1 的 ID 改为 %2…</translation>
+    </message>
+    <message>
+        <source>Motor %1: torque off. Move the lever to the middle of its travel and hold it still.</source>
+        <translation>电机 %1：扭矩已关闭。请将杠杆移动到行程中间并保持静止。</translation>
+    </message>
+    <message>
+        <source>Motor %1: mid-point calibration…</source>
+        <translation>电机 %1：正在进行中点校准…</translation>
+    </message>
+    <message>
+        <source>No position from motor %1 yet.</source>
+        <translation>尚未收到电机 %1 的位置。</translation>
+    </message>
+    <message>
+        <source>Motor %1: flexion recorded at step %2.</source>
+        <translation>电机 %1：已在 %2 步处记录屈曲位置。</translation>
+    </message>
+    <message>
+        <source>Motor %1: extension recorded at step %2.</source>
+        <translation>电机 %1：已在 %2 步处记录伸展位置。</translation>
+    </message>
+    <message>
+        <source>Nothing to save: %1</source>
+        <translation>没有可保存的内容：%1</translation>
+    </message>
+    <message>
+        <source>Calibration saved into the design: motor 1 limits %1…%2, motor 2 limits %3…%4.</source>
+        <translation>校准已保存到设计：电机 1 限位 %1…%2，电机 2 限位 %3…%4。</translation>
+    </message>
+    <message>
+        <source>Apply design refused: %1</source>
+        <translation>应用设计被拒绝：%1</translation>
+    </message>
+    <message>
+        <source>Flexing to θ_A0 + Δθ_A + %1 rad: goals %2, %3.</source>
+        <translation>正在屈曲到 θ_A0 + Δθ_A + %1 rad：目标 %2、%3。</translation>
+    </message>
+    <message>
+        <source>Driving to θ_A0 = %1°: goals %2, %3.</source>
+        <translation>正在运动到 θ_A0 = %1°：目标 %2、%3。</translation>
+    </message>
+    <message>
+        <source>Not connected%1. The bus steps are disabled; reconnect in the Control workspace (what was recorded is kept).</source>
+        <translation>未连接%1。需要总线的步骤已禁用；请在控制工作区中重新连接（已记录的内容会保留）。</translation>
+    </message>
+    <message>
+        <source>Connected to the hand.</source>
+        <translation>已连接到机械手。</translation>
     </message>
 </context>
 <context>
@@ -1145,10 +1532,6 @@
         <translation>ID %1（型号 %2，固件 %3.%4）</translation>
     </message>
     <message>
-        <source>No servo answered on IDs 0–20. Check power, wiring and baud rate.</source>
-        <translation>ID 0–20 上没有舵机应答。请检查电源、接线和波特率。</translation>
-    </message>
-    <message>
         <source>Found %1.</source>
         <translation>找到：%1。</translation>
     </message>
@@ -1175,6 +1558,42 @@
     <message>
         <source>timeouts %1 · checksum errors %2 · refused %3</source>
         <translation>超时 %1 · 校验和错误 %2 · 被拒绝 %3</translation>
+    </message>
+    <message>
+        <source>every baud rate</source>
+        <translation>所有波特率</translation>
+    </message>
+    <message>
+        <source>Try all eight Feetech rates (1 M … 38400 baud), about 6 s, and stay at the one where the servos answer</source>
+        <translation>依次尝试全部八种 Feetech 波特率（1 M … 38400 波特），约 6 s，并停留在舵机有应答的波特率上</translation>
+    </message>
+    <message>
+        <source>IDs 0–253</source>
+        <translation>ID 0–253</translation>
+    </message>
+    <message>
+        <source>IDs 0–253 at any baud rate</source>
+        <translation>ID 0–253（所有波特率）</translation>
+    </message>
+    <message>
+        <source>Calibration wizard…</source>
+        <translation>校准向导…</translation>
+    </message>
+    <message>
+        <source>IDs, mid-point, extension and flexion, direction and limits, step by step</source>
+        <translation>逐步设置 ID、中点、伸展与屈曲、方向和限位</translation>
+    </message>
+    <message>
+        <source>IDs 0–20</source>
+        <translation>ID 0–20</translation>
+    </message>
+    <message>
+        <source>ID %1 (model %2, firmware %3.%4, %5 baud)</source>
+        <translation>ID %1（型号 %2，固件 %3.%4，%5 波特）</translation>
+    </message>
+    <message>
+        <source>No servo answered on %1. Check power and wiring, or scan with every baud rate.</source>
+        <translation>扫描 %1：没有舵机应答。请检查电源和接线，或勾选“所有波特率”后再扫描。</translation>
     </message>
 </context>
 <context>
@@ -2334,10 +2753,6 @@ J %6 · 拉动 %7
         <translation>屈曲</translation>
     </message>
     <message>
-        <source>± std</source>
-        <translation>± 标准差</translation>
-    </message>
-    <message>
         <source>Extension</source>
         <translation>伸展</translation>
     </message>
@@ -2417,6 +2832,14 @@ J %6 · 拉动 %7
         <source>Could not write %1.</source>
         <translation>无法写入 %1。</translation>
     </message>
+    <message>
+        <source>Flexion ± std</source>
+        <translation>屈曲 ± 标准差</translation>
+    </message>
+    <message>
+        <source>Extension ± std</source>
+        <translation>伸展 ± 标准差</translation>
+    </message>
 </context>
 <context>
     <name>dextra::StrokePreview</name>
@@ -2487,38 +2910,6 @@ Predicted stroke time %6 (motion %7 + latency %8, ST3025 at 12 V)</source>
     <message>
         <source>idle reset: must be in [0, 3600] s, got %1</source>
         <translation>空闲复位：必须在 [0, 3600] s 内，实际为 %1</translation>
-    </message>
-    <message>
-        <source>over-flex: must be in [0, 1] rad, got %1</source>
-        <translation>过屈曲量：必须在 [0, 1] rad 内，实际为 %1</translation>
-    </message>
-    <message>
-        <source>theta_A0: must be finite</source>
-        <translation>theta_A0：必须是有限值</translation>
-    </message>
-    <message>
-        <source>design: no feasible stroke (%1)</source>
-        <translation>设计：没有可行的行程（%1）</translation>
-    </message>
-    <message>
-        <source>stroke from theta_A0 = %1 rad is infeasible: %2</source>
-        <translation>从 theta_A0 = %1 rad 起的行程不可行：%2</translation>
-    </message>
-    <message>
-        <source>extension</source>
-        <translation>伸展</translation>
-    </message>
-    <message>
-        <source>flexion</source>
-        <translation>屈曲</translation>
-    </message>
-    <message>
-        <source>motor %1 (servo %2): %3 position %4 is outside its soft limits [%5, %6]</source>
-        <translation>电机 %1（舵机 %2）：%3位置 %4 超出其软限位 [%5, %6]</translation>
-    </message>
-    <message>
-        <source>motors: both use servo ID %1</source>
-        <translation>motors：两者都使用舵机 ID %1</translation>
     </message>
     <message>
         <source>no hand (&quot;%1&quot;)</source>
@@ -2599,36 +2990,6 @@ Predicted stroke time %6 (motion %7 + latency %8, ST3025 at 12 V)</source>
     <message>
         <source>%1: %2 bytes, the limit for a prediction log is %3</source>
         <translation>%1：%2 字节，预测日志的上限为 %3</translation>
-    </message>
-</context>
-<context>
-    <name>dextra::play::BusHandOutput</name>
-    <message>
-        <source>%1: servo %2 does not answer (%3)</source>
-        <translation>%1：舵机 %2 无应答（%3）</translation>
-    </message>
-    <message>
-        <source>%1: not connected</source>
-        <translation>%1：未连接</translation>
-    </message>
-</context>
-<context>
-    <name>dextra::play::GestureOutput</name>
-    <message>
-        <source>%1: cannot open (%2)</source>
-        <translation>%1：无法打开（%2）</translation>
-    </message>
-    <message>
-        <source>%1: not connected</source>
-        <translation>%1：未连接</translation>
-    </message>
-    <message>
-        <source>%1: write failed (%2)</source>
-        <translation>%1：写入失败（%2）</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1：%2</translation>
     </message>
 </context>
 <context>
