@@ -296,3 +296,12 @@ TEST(ControlWorkspace, ScanAcrossBaudRatesFindsAServoSetToAnotherRate)
     ASSERT_TRUE(waitFor([&] { return w.plotData(0).size() > before + 50; }));
     EXPECT_TRUE(w.servoPanel(1)->isEnabled());
 }
+
+TEST(ControlWorkspace, FitsAnOrdinaryWindowWithoutScrollingSideways)
+{
+    // Every tab's page counts towards the minimum width: one unwrapped note once made it
+    // 1429 px, wider than the default window.
+    ControlWorkspace w;
+    w.show();
+    EXPECT_LE(w.minimumSizeHint().width(), 1200);
+}

@@ -79,9 +79,11 @@ CalibrationPanel::CalibrationPanel(QWidget *parent)
     row->addWidget(apply);
     row->addStretch();
     auto *layout = new QVBoxLayout(this);
-    layout->addWidget(new QLabel(tr("1. Give each servo its ID and run the midpoint calibration (Control table tab), "
-                                    "one servo on the bus at a time. 2. Jog to extension and record, jog to flexion and "
-                                    "record. 3. Build: the direction and soft limits follow. 4. Apply the design.")));
+    auto *note = new QLabel(tr("1. Give each servo its ID and run the midpoint calibration (Control table tab), "
+                               "one servo on the bus at a time. 2. Jog to extension and record, jog to flexion and "
+                               "record. 3. Build: the direction and soft limits follow. 4. Apply the design."));
+    note->setWordWrap(true); // the tab must not widen the workspace
+    layout->addWidget(note);
     layout->addLayout(grid);
     layout->addLayout(row);
     layout->addStretch();

@@ -79,8 +79,10 @@ ControlTablePanel::ControlTablePanel(QWidget *parent)
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(top);
     layout->addWidget(m_table, 1);
-    layout->addWidget(new QLabel(tr("EEPROM writes are done unlocked and locked again, only when the value differs, "
-                                    "and are read back. Switch torque off before changing limits or the offset.")));
+    auto *note = new QLabel(tr("EEPROM writes are done unlocked and locked again, only when the value differs, "
+                               "and are read back. Switch torque off before changing limits or the offset."));
+    note->setWordWrap(true); // the tab must not widen the workspace
+    layout->addWidget(note);
     setLinkUp(false);
 }
 

@@ -85,8 +85,10 @@ SpeedTestPanel::SpeedTestPanel(QWidget *parent)
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(controls);
     layout->addLayout(body, 1);
-    layout->addWidget(new QLabel(tr("Thresholds: flexion from 5 % to 95 % of the flex signal, extension from 95 % to 5 %; "
-                                    "latency from the encoder (√d extrapolation of the first motion).")));
+    auto *note = new QLabel(tr("Thresholds: flexion from 5 % to 95 % of the flex signal, extension from 95 % to 5 %; "
+                               "latency from the encoder (√d extrapolation of the first motion)."));
+    note->setWordWrap(true); // the tab must not widen the workspace
+    layout->addWidget(note);
     setLinkUp(false);
 }
 
