@@ -193,6 +193,7 @@ QJsonObject countersJson(const BusCounters &c)
             {QStringLiteral("timeouts"), number(double(c.timeouts))},
             {QStringLiteral("retries"), number(double(c.retries))},
             {QStringLiteral("stalls"), number(double(c.stalls))},
+            {QStringLiteral("late_replies"), number(double(c.lateReplies))},
             {QStringLiteral("wrong_id"), number(double(c.wrongId))},
             {QStringLiteral("implausible"), number(double(c.implausible))},
             {QStringLiteral("refused"), number(double(c.refused))},

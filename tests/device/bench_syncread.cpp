@@ -94,10 +94,11 @@ int main(int argc, char **argv)
     DataLogger logger(bus, o);
     const LogSummary s = logger.run();
     std::printf("logger at %.0f Hz for %.1f s: %llu rows, %llu lost samples, %llu skipped ticks, %llu caught up, "
-                "achieved %.1f Hz, max interval %.3f ms; bus stalls %llu, timeouts %llu%s%s\n",
+                "achieved %.1f Hz, max interval %.3f ms; bus stalls %llu, late replies %llu, timeouts %llu%s%s\n",
                 rate, s.duration, (unsigned long long)s.rows, (unsigned long long)s.lost,
                 (unsigned long long)s.lateTicks, (unsigned long long)s.caughtUpTicks, s.achievedRate,
                 s.maxInterval * 1e3, (unsigned long long)bus.counters().stalls,
+                (unsigned long long)bus.counters().lateReplies,
                 (unsigned long long)bus.counters().timeouts,
                 s.stopReason.isEmpty() ? "" : ", stopped: ", qPrintable(s.stopReason));
     return 0;

@@ -314,3 +314,40 @@ TEST(BusController, ASilentServoStillTimesOutOnTime)
     EXPECT_GT(spent, defaults.timeout);
     EXPECT_EQ(b.bus.counters().stalls, 0u);
 }
+
+TEST(BusController, ALateReplyFromAServoThatAnsweredLastTimeIsWaitedFor)
+{
+    StallBench b;
+    ASSERT_TRUE(b.bus.syncRead(kFeedbackAddress, 2, {1, 2}));
+    b.wire.simulator()->faults().extraDelay = 0.03; // six times the timeout
+    auto r = b.bus.syncRead(kFeedbackAddress, 2, {1, 2});
+    ASSERT_TRUE(r);
+    EXPECT_TRUE(r->at(0).ok);
+    EXPECT_TRUE(r->at(1).ok);
+    EXPECT_EQ(b.bus.counters().timeouts, 0u);
+    EXPECT_EQ(b.bus.counters().lateReplies, 1u);
+}
+
+TEST(BusController, ThePatienceIsOnlyForServosThatAnsweredLastTime)
+{
+    StallBench b;
+    b.wire.simulator()->faults().extraDelay = 0.03;
+    // Never heard from: the plain timeout, the reply is lost.
+    auto first = b.bus.syncRead(kFeedbackAddress, 2, {1, 2});
+    ASSERT_TRUE(first);
+    EXPECT_FALSE(first->at(0).ok);
+    EXPECT_EQ(b.bus.counters().lateReplies, 0u);
+    // Both answer now; then servo 2 goes silent: the first miss costs the grace once, the
+    // next one only the timeout.
+    b.wire.simulator()->faults().extraDelay = 0;
+    b.wire.waitUntil(b.wire.now() + 0.1); // the late frames arrive; the next request drops them as stale
+    ASSERT_TRUE(b.bus.syncRead(kFeedbackAddress, 2, {1, 2})->at(1).ok);
+    b.wire.simulator()->servo(1).write(RegBaudRate, QByteArray(1, 4), b.wire.now()); // deaf at 1 Mbaud
+    const BusOptions o;
+    double t0 = b.wire.now();
+    EXPECT_FALSE(b.bus.syncRead(kFeedbackAddress, 2, {1, 2})->at(1).ok);
+    EXPECT_GT(b.wire.now() - t0, o.timeout + o.lateReplyGrace);
+    t0 = b.wire.now();
+    EXPECT_FALSE(b.bus.syncRead(kFeedbackAddress, 2, {1, 2})->at(1).ok);
+    EXPECT_LT(b.wire.now() - t0, o.timeout + o.drainTime + 0.001);
+}

@@ -179,6 +179,9 @@ Result<std::vector<std::optional<Packet>>> BusController::exchange(const QByteAr
     double waitStart = m_transport.now();
     double asked = 0;
     int stalls = 0;
+    bool graced = false;
+    const std::uint64_t rejectedBefore = m_parser.counters().rejected();
+    const std::uint64_t garbageBefore = m_parser.counters().garbageBytes;
     double deadline = waitStart + (timeout > 0 ? timeout : m_options.timeout);
     std::size_t cursor = 0;
     for (;;) {
@@ -209,7 +212,23 @@ Result<std::vector<std::optional<Packet>>> BusController::exchange(const QByteAr
             ++stalls;
             ++m_counters.stalls;
         }
-        const double left = deadline - t;
+        double left = deadline - t;
+        if (left <= 0 && !graced && m_options.lateReplyGrace > 0) {
+            // Wait longer only if every missing servo answered last time (see BusOptions)
+            // and nothing suggests the reply came damaged: no rejected or garbage bytes and
+            // no partial frame (a byte lost on the wire would leave one waiting for ever).
+            const ParserCounters &pc = m_parser.counters();
+            bool allAnsweredLast = pc.rejected() == rejectedBefore && pc.garbageBytes == garbageBefore
+                                   && m_parser.buffered() == 0;
+            for (std::size_t i = 0; i < ids.size(); ++i)
+                if (!results[i] && !m_answeredLast[ids[i]])
+                    allAnsweredLast = false;
+            if (allAnsweredLast && cursor < ids.size()) {
+                graced = true;
+                deadline += m_options.lateReplyGrace;
+                left = deadline - t;
+            }
+        }
         if (left <= 0)
             break;
         waitStart = t;
@@ -223,7 +242,11 @@ Result<std::vector<std::optional<Packet>>> BusController::exchange(const QByteAr
             asked = 0;
         }
     }
+    for (std::size_t i = 0; i < ids.size(); ++i)
+        m_answeredLast[ids[i]] = results[i].has_value();
     const auto missing = std::count(results.begin(), results.end(), std::nullopt);
+    if (graced && missing == 0)
+        ++m_counters.lateReplies;
     if (missing > 0) {
         m_counters.timeouts += std::uint64_t(missing);
         drain();

@@ -253,7 +253,7 @@ void DataLogger::finish(const QString &reason)
     tail += "# summary: rows=" + QByteArray::number(m_summary.rows) + " lost=" + QByteArray::number(m_summary.lost)
             + " late_ticks=" + QByteArray::number(m_summary.lateTicks) + " caught_up_ticks="
             + QByteArray::number(m_summary.caughtUpTicks) + " timeouts=" + QByteArray::number(c.timeouts)
-            + " stalls=" + QByteArray::number(c.stalls)
+            + " stalls=" + QByteArray::number(c.stalls) + " late_replies=" + QByteArray::number(c.lateReplies)
             + " bad_checksum=" + QByteArray::number(c.parser.badChecksum) + '\n';
     writeLines(tail, true);
     m_file.close();

@@ -27,6 +27,11 @@ struct BusOptions
     /// A wait that returns this much later than asked was a stall of this process, not a
     /// silent servo; it does not count towards the timeout (waitForReadyRead rounds up to 1 ms).
     double stallTolerance = 0.002;
+    /// Extra wait, once per transaction, for servos that answered their previous transaction:
+    /// their reply is far more likely late (a host or simulator stall, a USB latency timer)
+    /// than lost. A servo that missed its last reply gets only `timeout`, so a servo that has
+    /// gone costs this once, and a scan of absent IDs never.
+    double lateReplyGrace = 0.1;
     bool echo = false;            ///< the adapter echoes what it sends (echo cancel)
     bool torqueOffOnError = true; ///< a failed command or a lost link switches torque off
 };
@@ -38,6 +43,7 @@ struct BusCounters
     std::uint64_t timeouts = 0;      ///< a reply (or part of a sync read) did not arrive
     std::uint64_t retries = 0;
     std::uint64_t stalls = 0;        ///< waits that came back late: this process was not running
+    std::uint64_t lateReplies = 0;   ///< replies that came only within lateReplyGrace
     std::uint64_t wrongId = 0;       ///< a valid frame from an ID we did not ask, or out of order
     std::uint64_t implausible = 0;   ///< a valid frame with impossible content (e.g. position > 4095)
     std::uint64_t refused = 0;       ///< commands refused before the bus (soft limits, e-stop)
@@ -161,6 +167,7 @@ private:
     sts::PacketParser m_parser;
     std::map<int, MotorCalibration> m_calibrations;
     std::vector<int> m_known;
+    std::map<int, bool> m_answeredLast; ///< per ID: did it answer the last transaction that asked it
     mutable BusCounters m_counters;
     bool m_stopped = false;
     bool m_linkLost = false;
