@@ -4,6 +4,7 @@
 #include <QAreaSeries>
 #include <QChart>
 #include <QChartView>
+#include <QGraphicsScene>
 #include <QGraphicsLayout>
 #include <QLegendMarker>
 #include <QLineSeries>
@@ -69,6 +70,12 @@ PlotWidget::PlotWidget(QWidget *parent)
     d->chart->addAxis(d->y, Qt::AlignLeft);
     d->view = new QChartView(d->chart, this);
     d->view->setRenderHint(QPainter::Antialiasing);
+    // A chart's items change on every update, so the scene's bookkeeping only costs: its BSP
+    // index is rebuilt, and the default minimal-region updates spent 3–30 ms a frame working
+    // out what two overlapping moving curves exposed (the Control workspace's live plot;
+    // bench_controlframes). Repainting the whole chart is cheaper than that.
+    d->view->scene()->setItemIndexMethod(QGraphicsScene::NoIndex);
+    d->view->setViewportUpdateMode(QGraphicsView::FullViewportUpdate);
     d->view->setMinimumSize(260, 180);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);

@@ -9,11 +9,13 @@
 #include <QElapsedTimer>
 #include <QSettings>
 #include <QTemporaryDir>
+#include <QThread>
 #include <QTimer>
 
 #include <algorithm>
 #include <numeric>
 #include <ctime>
+#include <sys/resource.h>
 #include <cstdio>
 #include <vector>
 
@@ -48,6 +50,32 @@ double percentile(std::vector<double> v, double p)
     return v[std::min(v.size() - 1, size_t(p * double(v.size() - 1) + 0.5))];
 }
 
+/// Times every event delivered on the GUI thread and keeps the ones over 8 ms: what the
+/// thread was busy with when a gap was long (e.g. "Timer to QTimer" = a plot refresh).
+class TimingApp : public QApplication
+{
+public:
+    using QApplication::QApplication;
+    bool notify(QObject *receiver, QEvent *e) override
+    {
+        if (QThread::currentThread() != thread()) // the bus thread's events are not frames
+            return QApplication::notify(receiver, e);
+        const bool outermost = depth++ == 0 && measuring; // nested deliveries count in their parent
+        QElapsedTimer t;
+        t.start();
+        const int type = e->type();
+        const bool r = QApplication::notify(receiver, e);
+        --depth;
+        if (const double ms = double(t.nsecsElapsed()) / 1e6; outermost && ms > threshold)
+            slow.push_back(QStringLiteral("%1 ms: event %2 to %3").arg(ms, 0, 'f', 1).arg(type).arg(QLatin1String(receiver->metaObject()->className())));
+        return r;
+    }
+    bool measuring = false;
+    double threshold = qEnvironmentVariableIsSet("SLOW_MS") ? qEnvironmentVariable("SLOW_MS").toDouble() : 8.0;
+    int depth = 0;
+    QStringList slow;
+};
+
 } // namespace
 
 int main(int argc, char **argv)
@@ -57,7 +85,7 @@ int main(int argc, char **argv)
     QTemporaryDir settingsDir; // never the user's settings
     QSettings::setDefaultFormat(QSettings::IniFormat);
     QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
-    QApplication app(argc, argv);
+    TimingApp app(argc, argv);
     const double seconds = argc > 1 ? std::max(1.0, QString::fromLocal8Bit(argv[1]).toDouble()) : 10.0;
 
     dextra::ControlWorkspace workspace;
@@ -81,6 +109,9 @@ int main(int argc, char **argv)
     const std::size_t capacity = std::size_t(seconds * 2000);
     std::vector<double> turns(capacity);
     std::vector<double> turnCpu(capacity);
+    std::vector<double> turnSys(capacity);
+    std::vector<long> turnFaults(capacity);
+    rusage lastUsage{};
     std::size_t count = 0;
     QElapsedTimer clock;
     qint64 last = 0;
@@ -95,13 +126,19 @@ int main(int argc, char **argv)
     QObject::connect(&probe, &QTimer::timeout, [&] {
         const qint64 now = clock.nsecsElapsed();
         const qint64 cpu = threadCpuNs();
+        rusage usage{};
+        getrusage(RUSAGE_THREAD, &usage);
         if (measuring && count < capacity) {
             turns[count] = double(now - last) / 1e6;
             turnCpu[count] = double(cpu - lastCpu) / 1e6;
+            turnSys[count] = (double(usage.ru_stime.tv_sec - lastUsage.ru_stime.tv_sec) * 1e3
+                              + double(usage.ru_stime.tv_usec - lastUsage.ru_stime.tv_usec) / 1e3);
+            turnFaults[count] = (usage.ru_minflt - lastUsage.ru_minflt) + (usage.ru_majflt - lastUsage.ru_majflt);
             ++count;
         }
         last = now;
         lastCpu = cpu;
+        lastUsage = usage;
     });
     int paintsAtStart = 0;
     qsizetype pointsAtStart = 0;
@@ -112,14 +149,18 @@ int main(int argc, char **argv)
         last = 0;
         lastCpu = threadCpuNs();
         measuring = true;
+        app.measuring = true;
         paintsAtStart = counter.paints;
         pointsAtStart = workspace.plotData(0).size();
         probe.start();
     });
     QTimer::singleShot(int(1000 + seconds * 1000), &app, &QApplication::quit);
     app.exec();
+    app.measuring = false;
     turns.resize(count);
     turnCpu.resize(count);
+    turnSys.resize(count);
+    turnFaults.resize(count);
 
     std::printf("Control workspace, simulated hand, logger at its default rate with live plots, %.0f s:\n", seconds);
     std::printf("  connected: %s, plot points of motor 1: %lld (at start of measurement %lld)\n",
@@ -131,12 +172,21 @@ int main(int argc, char **argv)
     std::printf("  gaps longer than 16 ms: %lld; paint events: %d (%.1f /s)\n",
                 static_cast<long long>(std::count_if(turns.begin(), turns.end(), [](double t) { return t > 16; })),
                 counter.paints - paintsAtStart, (counter.paints - paintsAtStart) / seconds);
+    std::vector<double> turnUser(turns.size());
+    for (std::size_t i = 0; i < turns.size(); ++i)
+        turnUser[i] = std::max(0.0, turnCpu[i] - turnSys[i]);
     std::printf("  GUI-thread CPU per gap: median %.3f ms, max %.3f ms; gaps with > 16 ms of CPU: %lld\n",
                 percentile(turnCpu, 0.5), turnCpu.empty() ? 0.0 : *std::max_element(turnCpu.begin(), turnCpu.end()),
                 static_cast<long long>(std::count_if(turnCpu.begin(), turnCpu.end(), [](double t) { return t > 16; })));
+    std::printf("  of it in user space (our code and Qt's): max %.3f ms; gaps with > 16 ms: %lld\n",
+                turnUser.empty() ? 0.0 : *std::max_element(turnUser.begin(), turnUser.end()),
+                static_cast<long long>(std::count_if(turnUser.begin(), turnUser.end(), [](double t) { return t > 16; })));
+    for (const QString &e : app.slow)
+        std::printf("    slow: %s\n", qPrintable(e));
     for (std::size_t i = 0; i < turns.size(); ++i)
         if (turns[i] > 16)
-            std::printf("    long gap at %.2f s: %.1f ms wall, %.1f ms CPU\n",
-                        std::accumulate(turns.begin(), turns.begin() + std::ptrdiff_t(i), 0.0) / 1e3, turns[i], turnCpu[i]);
+            std::printf("    long gap at %.2f s: %.1f ms wall, %.1f ms CPU (%.1f ms in the kernel, %ld page faults)\n",
+                        std::accumulate(turns.begin(), turns.begin() + std::ptrdiff_t(i), 0.0) / 1e3, turns[i], turnCpu[i],
+                        turnSys[i], turnFaults[i]);
     return 0;
 }

@@ -40,7 +40,7 @@ const QString kPortKey = QStringLiteral("control/port");
 const QString kBaudKey = QStringLiteral("control/baud");
 const QString kSim = QStringLiteral("sim");
 constexpr double kPlotWindow = 5.0;  ///< s of history shown
-constexpr int kPlotPoints = 600;     ///< at most this many points per series (decimated)
+constexpr int kPlotPoints = 250;     ///< at most this many points per series (decimated)
 constexpr double kKeep = 12.0;       ///< s of history kept
 
 } // namespace
@@ -223,9 +223,10 @@ void ControlWorkspace::buildUi()
     m_plot = new PlotWidget;
     m_plot->setTitle(tr("Encoder positions"));
     m_plot->setAxisTitles(tr("time (s)"), tr("position (steps)"));
+    m_plot->setXRange(-kPlotWindow, 0); // fixed: now at the right edge (see refreshPlot)
     m_series[0] = m_plot->addSeries(tr("Motor 1"), QColor(0x1565c0), PlotWidget::Style::Bold);
     m_series[1] = m_plot->addSeries(tr("Motor 2"), QColor(0xef6c00), PlotWidget::Style::Bold);
-    m_markerSeries = m_plot->addSeries(tr("Commands"), QColor(0x2e7d32), PlotWidget::Style::Marker);
+    m_markerSeries = m_plot->addSeries(tr("Commands"), QColor(0x2e7d32), PlotWidget::Style::Thin);
     m_plot->setMinimumHeight(220);
 
     m_rate = new QDoubleSpinBox;
@@ -551,7 +552,11 @@ void ControlWorkspace::refreshPlot()
             Q_EMIT leverAngleMeasured(i, m_latestTheta[i]);
     if (m_pausePlot->isChecked() || !isVisible())
         return;
+    // The axes stay put and the data moves (x = time − now, −5 s … 0): a scrolling axis
+    // re-lays out its labels and grid on every refresh, ~5 ms a frame in Qt Charts, and a
+    // new y range the whole chart, so y moves in steps of 100.
     const double from = m_lastTime - kPlotWindow;
+    const auto shifted = [this](const QPointF &p) { return QPointF(p.x() - m_lastTime, p.y()); };
     double lo = 1e9, hi = -1e9;
     for (int i = 0; i < 2; ++i) {
         const QList<QPointF> &trace = m_trace[i];
@@ -561,24 +566,32 @@ void ControlWorkspace::refreshPlot()
         QList<QPointF> shown;
         shown.reserve(n / stride + 1);
         for (auto it = first; it < trace.end(); it += stride) {
-            shown.append(*it);
+            shown.append(shifted(*it));
             lo = std::min(lo, it->y());
             hi = std::max(hi, it->y());
             if (trace.end() - it <= stride)
                 break;
         }
-        if (n > 0 && shown.last() != trace.last())
-            shown.append(trace.last());
+        if (n > 0 && shown.last() != shifted(trace.last()))
+            shown.append(shifted(trace.last()));
         m_plot->setSeriesData(m_series[i], shown);
     }
-    QList<QPointF> marks;
-    for (const QPointF &m : m_markers)
-        if (m.x() >= from)
-            marks.append(m);
-    m_plot->setSeriesData(m_markerSeries, marks);
-    m_plot->setXRange(std::max(0.0, from), std::max(kPlotWindow, m_lastTime));
-    if (lo <= hi)
-        m_plot->setYRange(lo - 20, hi + 20);
+    if (lo <= hi) {
+        m_yLo = std::floor((lo - 20) / 100) * 100;
+        m_yHi = std::ceil((hi + 20) / 100) * 100;
+        m_plot->setYRange(m_yLo, m_yHi);
+    }
+    // Commands as a comb: a full-height line at each, joined along the bottom axis. One line
+    // series costs next to nothing to move; a scatter series is one graphics item per point
+    // and cost ~6 ms a frame.
+    QList<QPointF> comb;
+    for (const QPointF &m : m_markers) {
+        if (m.x() < from)
+            continue;
+        const double x = m.x() - m_lastTime;
+        comb << QPointF(x, m_yLo) << QPointF(x, m_yHi) << QPointF(x, m_yLo);
+    }
+    m_plot->setSeriesData(m_markerSeries, comb);
 }
 
 void ControlWorkspace::onCounters(const BusCounters &c)

@@ -141,6 +141,7 @@ private:
     QTimer *m_plotTimer;
     QList<QPointF> m_trace[2];
     QList<QPointF> m_markers;
+    double m_yLo = 0, m_yHi = 4095; ///< the live plot's y range (steps)
     double m_latestTheta[2] = {0, 0};
     bool m_haveTheta[2] = {false, false};
     double m_timeOffset = 0;
