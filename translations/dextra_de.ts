@@ -1597,6 +1597,10 @@ Software-Grenzen: %5…%6
         <source>No servo answered on %1. Check power and wiring, or scan with every baud rate.</source>
         <translation>Kein Servo hat auf %1 geantwortet. Stromversorgung und Verkabelung prüfen oder mit „alle Baudraten“ scannen.</translation>
     </message>
+    <message>
+        <source>Torque is off on servo %1: the goal is set, but it moves only once torque is on.</source>
+        <translation>Das Drehmoment von Servo %1 ist aus: Das Ziel ist gesetzt, aber er bewegt sich erst, wenn das Drehmoment eingeschaltet ist.</translation>
+    </message>
 </context>
 <context>
     <name>dextra::DesignCanvas</name>

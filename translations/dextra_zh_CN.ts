@@ -1595,6 +1595,10 @@ Soft limits: %5…%6
         <source>No servo answered on %1. Check power and wiring, or scan with every baud rate.</source>
         <translation>扫描 %1：没有舵机应答。请检查电源和接线，或勾选“所有波特率”后再扫描。</translation>
     </message>
+    <message>
+        <source>Torque is off on servo %1: the goal is set, but it moves only once torque is on.</source>
+        <translation>舵机 %1 的扭矩已关闭：目标已设定，但只有打开扭矩后才会运动。</translation>
+    </message>
 </context>
 <context>
     <name>dextra::DesignCanvas</name>

@@ -4,8 +4,10 @@
 // default 500 Hz and plots it live, the hand moving (Rock / Paper every 300 ms). Not a test:
 //   build/dev/tests/device/bench_controlframes [seconds]   (NO_MOTION=1: the hand stays still)
 #include "control/controlworkspace.h"
+#include "control/servopanel.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QElapsedTimer>
 #include <QSettings>
 #include <QTemporaryDir>
@@ -143,8 +145,11 @@ int main(int argc, char **argv)
     int paintsAtStart = 0;
     qsizetype pointsAtStart = 0;
     QTimer::singleShot(1000, [&] { // after the connection and the first scan
-        if (qEnvironmentVariableIsEmpty("NO_MOTION"))
+        if (qEnvironmentVariableIsEmpty("NO_MOTION")) {
+            for (int motor = 0; motor < 2; ++motor) // a gesture moves a servo only with torque on
+                workspace.servoPanel(motor)->findChild<QCheckBox *>(QStringLiteral("torque"))->click();
             motion.start(300);
+        }
         clock.start();
         last = 0;
         lastCpu = threadCpuNs();

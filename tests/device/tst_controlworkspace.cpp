@@ -14,6 +14,7 @@
 #include <QFile>
 #include <QLabel>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTabWidget>
@@ -253,6 +254,8 @@ TEST(ControlWorkspace, CalibrationTabBuildsCalibrationsAndAppliesTheDesign)
 
 TEST(ControlWorkspace, ScanAcrossBaudRatesFindsAServoSetToAnotherRate)
 {
+    // The workspace remembers the baud it ends at; the tests after this one expect 1 Mbaud.
+    struct ForgetBaud { ~ForgetBaud() { QSettings().remove(QStringLiteral("control/baud")); } } forget;
     ControlWorkspace w;
     w.resize(1000, 700);
     w.show();

@@ -618,6 +618,12 @@ void ControlWorkspace::sendGoal(int id, int step)
 
 void ControlWorkspace::sendGoals(const QList<int> &ids, const QList<int> &steps)
 {
+    QStringList off;
+    for (ServoPanel *p : m_panels)
+        if (ids.contains(p->id()) && !p->findChild<QCheckBox *>(QStringLiteral("torque"))->isChecked())
+            off << QString::number(p->id());
+    if (!off.isEmpty())
+        say(tr("Torque is off on servo %1: the goal is set, but it moves only once torque is on.").arg(off.join(QStringLiteral(", "))));
     const int speed = m_speed->value();
     const int acc = m_acceleration->value();
     BusWorker *w = m_bus->worker();
