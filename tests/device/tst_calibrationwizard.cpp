@@ -452,6 +452,12 @@ TEST(CalibrationWizard, OldLimitsThatExcludeThePositionAreShownAndJogsRefused)
     ASSERT_TRUE(waitFor([&] {
         return said(messages, QStringLiteral("goal %1 for servo 1 outside its soft limits 2300…2600").arg(present + 10));
     }));
+    // The refused goal is not the base of the next jog: the lever did not move.
+    messages.clear();
+    click(child(page, "jog+10"));
+    ASSERT_TRUE(waitFor([&] {
+        return said(messages, QStringLiteral("goal %1 for servo 1 outside its soft limits 2300…2600").arg(present + 10));
+    }));
     // By hand (torque off) recording still works.
     click(child(page, "torque"));
     click(child(page, "recordExtension"));
