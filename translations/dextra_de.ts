@@ -1443,8 +1443,8 @@ Software-Grenzen: %5…%6
         <translation>Encoder-Positionen</translation>
     </message>
     <message>
-        <source>time (s)</source>
-        <translation>Zeit (s)</translation>
+        <source>time (s, 0 = now)</source>
+        <translation>Zeit (s, 0 = jetzt)</translation>
     </message>
     <message>
         <source>position (steps)</source>

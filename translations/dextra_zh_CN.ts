@@ -1442,8 +1442,8 @@ Soft limits: %5…%6
         <translation>编码器位置</translation>
     </message>
     <message>
-        <source>time (s)</source>
-        <translation>时间（s）</translation>
+        <source>time (s, 0 = now)</source>
+        <translation>时间（s，0 = 现在）</translation>
     </message>
     <message>
         <source>position (steps)</source>

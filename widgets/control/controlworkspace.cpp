@@ -222,7 +222,7 @@ void ControlWorkspace::buildUi()
 
     m_plot = new PlotWidget;
     m_plot->setTitle(tr("Encoder positions"));
-    m_plot->setAxisTitles(tr("time (s)"), tr("position (steps)"));
+    m_plot->setAxisTitles(tr("time (s, 0 = now)"), tr("position (steps)"));
     m_plot->setXRange(-kPlotWindow, 0); // fixed: now at the right edge (see refreshPlot)
     m_series[0] = m_plot->addSeries(tr("Motor 1"), QColor(0x1565c0), PlotWidget::Style::Bold);
     m_series[1] = m_plot->addSeries(tr("Motor 2"), QColor(0xef6c00), PlotWidget::Style::Bold);
