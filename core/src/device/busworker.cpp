@@ -235,6 +235,7 @@ void BusWorker::startPolling(double rate, const QList<int> &ids, const QString &
     if (!csvPath.isEmpty()) {
         if (Status s = m_logger->openCsv(csvPath); !s) {
             m_logger.reset();
+            RealtimeScheduling::release();
             return Q_EMIT commandFailed(s.errorString());
         }
     }
