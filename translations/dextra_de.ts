@@ -643,6 +643,18 @@
         <source>%1: not connected</source>
         <translation>%1: nicht verbunden</translation>
     </message>
+    <message>
+        <source>baud index: %1 outside 0…7</source>
+        <translation>Baud-Index: %1 außerhalb von 0…7</translation>
+    </message>
+    <message>
+        <source>servo %1 switched to %2 baud, but the link cannot follow: %3</source>
+        <translation>Servo %1 hat auf %2 Baud umgestellt, aber die Verbindung kann nicht folgen: %3</translation>
+    </message>
+    <message>
+        <source>servo %1 answers neither at the old rate nor at %2 baud after the baud change: scan with every baud rate</source>
+        <translation>Servo %1 antwortet nach der Baudratenänderung weder mit der alten Rate noch mit %2 Baud: mit allen Baudraten scannen</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -807,6 +819,10 @@
     <message>
         <source>Servos answer at different baud rates (%1); staying at %2 baud. Set them to one rate in the control table (register 6) to use them together.</source>
         <translation>Die Servos antworten mit unterschiedlichen Baudraten (%1); es bleibt bei %2 Baud. Um sie gemeinsam zu verwenden, in der Steuertabelle (Register 6) alle auf dieselbe Rate einstellen.</translation>
+    </message>
+    <message>
+        <source>Servo %1 now talks at %2 baud and the link followed. Servos still at the old rate no longer answer until they are changed too (or scan with every baud rate).</source>
+        <translation>Servo %1 spricht jetzt mit %2 Baud, und die Verbindung ist gefolgt. Servos mit der alten Rate antworten nicht mehr, bis sie ebenfalls umgestellt sind (oder mit allen Baudraten scannen).</translation>
     </message>
 </context>
 <context>

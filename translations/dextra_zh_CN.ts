@@ -643,6 +643,18 @@
         <source>%1: not connected</source>
         <translation>%1：未连接</translation>
     </message>
+    <message>
+        <source>baud index: %1 outside 0…7</source>
+        <translation>波特率索引：%1 超出 0…7</translation>
+    </message>
+    <message>
+        <source>servo %1 switched to %2 baud, but the link cannot follow: %3</source>
+        <translation>舵机 %1 已切换到 %2 波特，但连接无法跟随：%3</translation>
+    </message>
+    <message>
+        <source>servo %1 answers neither at the old rate nor at %2 baud after the baud change: scan with every baud rate</source>
+        <translation>更改波特率后，舵机 %1 在旧波特率和 %2 波特下都没有应答：请用所有波特率扫描</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -807,6 +819,10 @@
     <message>
         <source>Servos answer at different baud rates (%1); staying at %2 baud. Set them to one rate in the control table (register 6) to use them together.</source>
         <translation>舵机以不同的波特率应答（%1）；保持 %2 波特。如需同时使用，请在控制表（寄存器 6）中将它们设为同一波特率。</translation>
+    </message>
+    <message>
+        <source>Servo %1 now talks at %2 baud and the link followed. Servos still at the old rate no longer answer until they are changed too (or scan with every baud rate).</source>
+        <translation>舵机 %1 现在以 %2 波特通信，连接已随之切换。仍使用旧波特率的舵机将不再应答，直到它们也被更改（或用所有波特率扫描）。</translation>
     </message>
 </context>
 <context>

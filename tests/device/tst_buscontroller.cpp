@@ -351,3 +351,25 @@ TEST(BusController, ThePatienceIsOnlyForServosThatAnsweredLastTime)
     EXPECT_FALSE(b.bus.syncRead(kFeedbackAddress, 2, {1, 2})->at(1).ok);
     EXPECT_LT(b.wire.now() - t0, o.timeout + o.drainTime + 0.001);
 }
+
+TEST(BusController, ABaudChangeLocksAtTheNewRateAndTheLinkFollows)
+{
+    Bench b;
+    const Register *baud = findRegister(RegBaudRate);
+    ASSERT_TRUE(baud);
+    ASSERT_TRUE(b.bus.writeRegister(1, *baud, 4)); // 115200
+    // The simulated servo switched with the write: the lock and the read-back came at 115200.
+    EXPECT_TRUE(b.bus.ping(1));
+    EXPECT_FALSE(b.bus.ping(2)); // still at 1 Mbaud
+    auto back = b.bus.readRegister(1, *baud);
+    ASSERT_TRUE(back);
+    EXPECT_EQ(*back, 4);
+    // Persisted: the lock closed after the write, so a power cycle keeps 115200.
+    b.hand().servo(0).powerCycle();
+    EXPECT_EQ(b.hand().servo(0).reg(RegBaudRate), 4);
+    EXPECT_EQ(b.hand().servo(0).reg(RegLock), 1);
+    // Unchanged value: nothing is written and the link stays.
+    auto again = b.bus.changeBaud(1, 4);
+    ASSERT_TRUE(again);
+    EXPECT_FALSE(*again);
+}

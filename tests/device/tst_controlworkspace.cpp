@@ -308,3 +308,31 @@ TEST(ControlWorkspace, FitsAnOrdinaryWindowWithoutScrollingSideways)
     w.show();
     EXPECT_LE(w.minimumSizeHint().width(), 1200);
 }
+
+TEST(ControlWorkspace, ABaudChangeInTheControlTableTakesTheLinkAlong)
+{
+    struct ForgetBaud { ~ForgetBaud() { QSettings().remove(QStringLiteral("control/baud")); } } forget;
+    ControlWorkspace w;
+    w.show();
+    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
+    QSignalSpy messages(&w, &ControlWorkspace::statusMessage);
+    w.connectToHand(QStringLiteral("sim"));
+    ASSERT_TRUE(connection.wait(3000));
+    ASSERT_TRUE(waitFor([&] { return shownPosition(w, 0) > 0; }));
+    QTableWidget *table = w.controlTablePanel()->table();
+    QTableWidgetItem *baudItem = nullptr;
+    for (int row = 0; row < table->rowCount(); ++row)
+        if (table->item(row, 1)->text() == QLatin1String("baud_rate"))
+            baudItem = table->item(row, 5);
+    ASSERT_TRUE(baudItem);
+    baudItem->setText(QStringLiteral("4")); // servo 1 (the table's servo) to 115200
+    auto *baud = w.findChild<QComboBox *>(QStringLiteral("baud"));
+    ASSERT_TRUE(waitFor([&] { return baud->currentData().toInt() == 115200; }));
+    ASSERT_TRUE(waitFor([&] {
+        for (const auto &m : messages)
+            if (m.at(0).toString().contains(QStringLiteral("Servo 1 now talks at 115200 baud")))
+                return true;
+        return false;
+    }));
+    EXPECT_TRUE(waitFor([&] { return baudItem->text() == QLatin1String("4"); })); // read back at the new rate
+}

@@ -417,6 +417,10 @@ Status BusController::writeRegister(int id, const Register &reg, int value)
         return Error{*why};
     if (reg.address == RegId)
         return changeId(id, value);
+    if (reg.address == RegBaudRate) {
+        auto b = changeBaud(id, value);
+        return b ? Status(Ok{}) : Status(b.error());
+    }
     const auto raw = reg.encode(value);
     if (!raw)
         return Error{QCoreApplication::translate("dextra", "%1: %2 cannot be encoded").arg(QLatin1String(reg.name)).arg(value)};
@@ -445,6 +449,43 @@ Status BusController::writeRegister(int id, const Register &reg, int value)
         return Error{QCoreApplication::translate("dextra", "servo %1: %2 reads back %3 after writing %4")
                          .arg(id).arg(QLatin1String(reg.name)).arg(*back).arg(value)};
     return Ok{};
+}
+
+Result<bool> BusController::changeBaud(int id, int index)
+{
+    const int baud = baudForIndex(index);
+    if (baud <= 0)
+        return Error{QCoreApplication::translate("dextra", "baud index: %1 outside 0…7").arg(index)};
+    const Register *reg = findRegister(RegBaudRate);
+    auto current = readRegister(id, *reg);
+    if (!current)
+        return current.error();
+    if (*current == index)
+        return false;
+    if (Status s = write(id, RegLock, QByteArray(1, 0), true, m_options.slowTimeout); !s)
+        return s.error();
+    // The ack may already come at the new rate, or not at all: the lock below tells.
+    (void)write(id, RegBaudRate, QByteArray(1, char(index)), true, m_options.slowTimeout);
+    Status locked = write(id, RegLock, QByteArray(1, 1), true, m_options.slowTimeout);
+    bool switched = false;
+    if (!locked) {
+        if (Status s = m_transport.setBaud(baud); !s)
+            return Error{QCoreApplication::translate("dextra", "servo %1 switched to %2 baud, but the link cannot follow: %3")
+                             .arg(id).arg(baud).arg(s.errorString())};
+        switched = true;
+        locked = write(id, RegLock, QByteArray(1, 1), true, m_options.slowTimeout);
+        if (!locked)
+            return Error{QCoreApplication::translate("dextra", "servo %1 answers neither at the old rate nor at %2 baud "
+                                                               "after the baud change: scan with every baud rate")
+                             .arg(id).arg(baud)};
+    }
+    auto back = readRegister(id, *reg);
+    if (!back)
+        return back.error();
+    if (*back != index)
+        return Error{QCoreApplication::translate("dextra", "servo %1: %2 reads back %3 after writing %4")
+                         .arg(id).arg(QLatin1String(reg->name)).arg(*back).arg(index)};
+    return switched;
 }
 
 Status BusController::setGoal(int id, int step, int speed, int acceleration)

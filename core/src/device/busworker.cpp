@@ -311,6 +311,20 @@ void BusWorker::writeRegister(int id, int address, int value)
         return Q_EMIT commandFailed(QStringLiteral("no register at address %1").arg(address));
     if (reg->address == sts::RegGoalPosition)
         return setGoal(id, value);
+    if (reg->address == sts::RegBaudRate) {
+        auto switched = m_bus->changeBaud(id, value);
+        if (!switched)
+            return Q_EMIT commandFailed(switched.errorString());
+        if (*switched) {
+            m_baud = sts::baudForIndex(value);
+            Q_EMIT baudChanged(m_baud);
+            Q_EMIT info(tr("Servo %1 now talks at %2 baud and the link followed. Servos still at the old rate no "
+                           "longer answer until they are changed too (or scan with every baud rate).")
+                            .arg(id)
+                            .arg(m_baud));
+        }
+        return readRegister(id, address);
+    }
     if (Status s = m_bus->writeRegister(id, *reg, value); !s)
         return Q_EMIT commandFailed(s.errorString());
     readRegister(id, address);

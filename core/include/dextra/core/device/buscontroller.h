@@ -119,7 +119,8 @@ public:
     std::vector<ServoInfo> scan(int first = 0, int last = sts::kMaxId, double timeout = 0.003);
     Result<int> readRegister(int id, const sts::Register &reg);
     /// Range-checked write of a named register; EEPROM registers use unlock → write → lock
-    /// and are read back (sts-protocol.md §4.1). Writes only when the value differs.
+    /// and are read back (sts-protocol.md §4.1). Writes only when the value differs. The ID
+    /// and the baud rate go through changeId() and changeBaud().
     Status writeRegister(int id, const sts::Register &reg, int value);
     /// Goal position (WritePosEx at 41: acc, goal, time 0, speed), soft limits checked.
     Status setGoal(int id, int step, int speed = 0, int acceleration = 0);
@@ -130,6 +131,12 @@ public:
     Result<sts::Feedback> feedback(int id);
     /// ID change with the unlock → write → lock-at-new-ID sequence; refuses an ID in use.
     Status changeId(int oldId, int newId);
+    /// Baud-rate change (reg 6 = index): unlock → write at the old rate; then the lock is
+    /// tried at the old rate and, if the servo no longer answers there, at the new one, which
+    /// the link then keeps; read back. Returns the link's rate afterwards. Other servos on
+    /// the bus keep their rate (with the link switched they no longer answer). True when the
+    /// link switched to the new rate.
+    Result<bool> changeBaud(int id, int index);
     /// Midpoint calibration (reg 40 = 128) with torque off, unlock/lock, and the check that
     /// the position then reads 2048 ± 3.
     Status calibrateMidpoint(int id);
@@ -167,7 +174,8 @@ private:
     sts::PacketParser m_parser;
     std::map<int, MotorCalibration> m_calibrations;
     std::vector<int> m_known;
-    std::map<int, bool> m_answeredLast; ///< per ID: did it answer the last transaction that asked it
+    std::map<int, bool> m_answeredLast;
+    int m_baud = 0; ///< the link's rate as far as this controller changed it (0 = as opened) ///< per ID: did it answer the last transaction that asked it
     mutable BusCounters m_counters;
     bool m_stopped = false;
     bool m_linkLost = false;
