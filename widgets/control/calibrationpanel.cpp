@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "control/calibrationpanel.h"
 
+#include "control/wrappedlabel.h"
 #include "dextra/core/device/calibration.h"
 
 #include <QDoubleSpinBox>
@@ -79,11 +80,9 @@ CalibrationPanel::CalibrationPanel(QWidget *parent)
     row->addWidget(apply);
     row->addStretch();
     auto *layout = new QVBoxLayout(this);
-    auto *note = new QLabel(tr("1. Give each servo its ID and run the midpoint calibration (Control table tab), "
-                               "one servo on the bus at a time. 2. Jog to extension and record, jog to flexion and "
-                               "record. 3. Build: the direction and soft limits follow. 4. Apply the design."));
-    note->setWordWrap(true); // the tab must not widen the workspace
-    layout->addWidget(note);
+    layout->addWidget(wrappedLabel(tr("1. Give each servo its ID and run the midpoint calibration (Control table tab), "
+                                      "one servo on the bus at a time. 2. Jog to extension and record, jog to flexion and "
+                                      "record. 3. Build: the direction and soft limits follow. 4. Apply the design.")));
     layout->addLayout(grid);
     layout->addLayout(row);
     layout->addStretch();

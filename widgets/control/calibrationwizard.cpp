@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "control/calibrationwizard.h"
+#include "control/wrappedlabel.h"
 
 #include "dextra/core/device/busworker.h"
 #include "dextra/core/device/calibration.h"
@@ -32,13 +33,6 @@ QString orDash(int step)
     return step >= 0 ? QString::number(step) : QStringLiteral("—");
 }
 
-QLabel *wrapped(const QString &text)
-{
-    auto *l = new QLabel(text);
-    l->setWordWrap(true);
-    return l;
-}
-
 } // namespace
 
 // ---- page 1: IDs ---------------------------------------------------------------------------
@@ -56,7 +50,7 @@ public:
                                           "so an ID that already answers is refused."));
         m_scan = new QPushButton(CalibrationWizard::tr("Scan"));
         m_scan->setObjectName(QStringLiteral("scanIds"));
-        m_found = wrapped({});
+        m_found = wrappedLabel({});
         m_found->setObjectName(QStringLiteral("foundServos"));
         m_servo = new QComboBox;
         m_servo->setObjectName(QStringLiteral("foundServo"));
@@ -257,7 +251,7 @@ public:
         QObject::connect(m_recordFlexion, &QPushButton::clicked, this, [this] { m_w->record(m_motor, true); });
         m_recorded = new QLabel;
         m_recorded->setObjectName(QStringLiteral("recorded"));
-        m_limits = wrapped({});
+        m_limits = wrappedLabel({});
         auto *records = new QHBoxLayout;
         records->addWidget(m_recordExtension);
         records->addWidget(m_recordFlexion);
@@ -355,7 +349,7 @@ public:
             m_reference[m]->setSuffix(QStringLiteral("°"));
             m_reference[m]->setValue((w->m_haveStroke ? w->m_stroke.thetaA0 : w->m_calibrations[m].thetaRef) * kDeg);
             QObject::connect(m_reference[m], &QDoubleSpinBox::valueChanged, this, [this] { refresh(); });
-            m_result[m] = wrapped({});
+            m_result[m] = wrappedLabel({});
             m_result[m]->setObjectName(QStringLiteral("result%1").arg(m + 1));
             m_result[m]->setTextInteractionFlags(Qt::TextSelectableByMouse);
             g->addWidget(new QLabel(CalibrationWizard::tr("θ_A at extension")), 0, 0);
@@ -421,7 +415,7 @@ public:
                                           "to the design's θ_A0 and flex to θ_A0 + Δθ_A + over-flex. Finish saves too."));
         m_save = new QPushButton(CalibrationWizard::tr("Save into the design"));
         m_save->setObjectName(QStringLiteral("saveCalibration"));
-        m_saved = wrapped({});
+        m_saved = wrappedLabel({});
         m_saved->setObjectName(QStringLiteral("savedState"));
         m_overFlex = new QDoubleSpinBox;
         m_overFlex->setObjectName(QStringLiteral("overFlex"));
@@ -435,7 +429,7 @@ public:
         m_extension->setObjectName(QStringLiteral("driveExtension"));
         m_flexion = new QPushButton(CalibrationWizard::tr("Flex to θ_A0 + Δθ_A + over-flex"));
         m_flexion->setObjectName(QStringLiteral("driveFlexion"));
-        m_design = wrapped({});
+        m_design = wrappedLabel({});
         QObject::connect(m_save, &QPushButton::clicked, this, [this] { m_w->save(); });
         QObject::connect(m_extension, &QPushButton::clicked, this, [this] { m_w->driveDesign(false, m_overFlex->value()); });
         QObject::connect(m_flexion, &QPushButton::clicked, this, [this] { m_w->driveDesign(true, m_overFlex->value()); });
@@ -511,8 +505,8 @@ CalibrationWizard::CalibrationWizard(BusWorker *bus, const QList<MotorCalibratio
     , m_stroke(designStroke)
     , m_haveStroke(designStroke.feasible)
     , m_linkUp(linkUp)
-    , m_link(wrapped({}))
-    , m_message(wrapped({}))
+    , m_link(wrappedLabel({}))
+    , m_message(wrappedLabel({}))
     , m_stop(new QPushButton(tr("EMERGENCY STOP (Esc)")))
 {
     setObjectName(QStringLiteral("calibrationWizard"));

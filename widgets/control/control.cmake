@@ -11,6 +11,7 @@ target_sources(dextra_widgets PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/controltablepanel.cpp
     ${CMAKE_CURRENT_LIST_DIR}/calibrationpanel.h
     ${CMAKE_CURRENT_LIST_DIR}/calibrationpanel.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/wrappedlabel.h
     ${CMAKE_CURRENT_LIST_DIR}/calibrationwizard.h
     ${CMAKE_CURRENT_LIST_DIR}/calibrationwizard.cpp
 )

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "control/controltablepanel.h"
 
+#include "control/wrappedlabel.h"
 #include "dextra/core/device/controltable.h"
 
 #include <QHBoxLayout>
@@ -79,10 +80,8 @@ ControlTablePanel::ControlTablePanel(QWidget *parent)
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(top);
     layout->addWidget(m_table, 1);
-    auto *note = new QLabel(tr("EEPROM writes are done unlocked and locked again, only when the value differs, "
-                               "and are read back. Switch torque off before changing limits or the offset."));
-    note->setWordWrap(true); // the tab must not widen the workspace
-    layout->addWidget(note);
+    layout->addWidget(wrappedLabel(tr("EEPROM writes are done unlocked and locked again, only when the value differs, "
+                                      "and are read back. Switch torque off before changing limits or the offset.")));
     setLinkUp(false);
 }
 

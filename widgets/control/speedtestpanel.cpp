@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "control/speedtestpanel.h"
 
+#include "control/wrappedlabel.h"
 #include "plotwidget.h"
 
 #include "dextra/core/designfile.h"
@@ -85,10 +86,8 @@ SpeedTestPanel::SpeedTestPanel(QWidget *parent)
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(controls);
     layout->addLayout(body, 1);
-    auto *note = new QLabel(tr("Thresholds: flexion from 5 % to 95 % of the flex signal, extension from 95 % to 5 %; "
-                               "latency from the encoder (√d extrapolation of the first motion)."));
-    note->setWordWrap(true); // the tab must not widen the workspace
-    layout->addWidget(note);
+    layout->addWidget(wrappedLabel(tr("Thresholds: flexion from 5 % to 95 % of the flex signal, extension from 95 % to 5 %; "
+                                      "latency from the encoder (√d extrapolation of the first motion).")));
     setLinkUp(false);
 }
 
