@@ -10,7 +10,9 @@ target_include_directories(dextra_test_main_core PUBLIC support)
 # Widget tests run under a QApplication on the offscreen platform, with throw-away QSettings.
 if(DEXTRA_BUILD_GUI)
     add_library(dextra_test_main_gui STATIC support/main_gui.cpp)
-    target_link_libraries(dextra_test_main_gui PUBLIC GTest::gtest Qt6::Widgets)
+    target_link_libraries(dextra_test_main_gui PUBLIC GTest::gtest Qt6::Widgets Qt6::Test)
+    # waitfor.h: waiting on a workspace that runs against the real-time simulated hand.
+    target_include_directories(dextra_test_main_gui PUBLIC support)
 endif()
 
 add_subdirectory(core)

@@ -12,6 +12,7 @@
 #include "dextra/core/device/calibration.h"
 #include "dextra/core/device/controltable.h"
 #include "dextra/core/device/simhand.h"
+#include "waitfor.h"
 
 #include <QAbstractButton>
 #include <QCheckBox>
@@ -32,16 +33,8 @@ using namespace dextra;
 
 namespace {
 
-template<typename F>
-bool waitFor(F done, int ms = 4000)
-{
-    for (int waited = 0; waited < ms; waited += 10) {
-        if (done())
-            return true;
-        QTest::qWait(10);
-    }
-    return done();
-}
+/// How long a wizard step may take to show its result, ms (waitFor()'s default is 3000).
+constexpr int kStepWait = 4000;
 
 template<typename T = QWidget>
 T *child(QWidget *parent, const char *name)
@@ -74,7 +67,7 @@ CalibrationWizard *connectAndOpen(ControlWorkspace &w)
     QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
     w.connectToHand(QStringLiteral("sim"));
     EXPECT_TRUE(connection.wait(3000));
-    EXPECT_TRUE(waitFor([&] { return w.servoPanel(0)->lastPosition() > 0; })); // polling runs
+    EXPECT_TRUE(waitFor([&] { return w.servoPanel(0)->lastPosition() > 0; }, kStepWait)); // polling runs
     auto *open = w.findChild<QPushButton *>(QStringLiteral("openCalibrationWizard"));
     EXPECT_TRUE(open);
     if (!open)
@@ -120,7 +113,7 @@ void recordMotor(CalibrationWizard *wiz, int motor, const char *button, int jogs
 {
     QWidget *page = wiz->currentPage();
     ASSERT_EQ(page->objectName(), QStringLiteral("recordPage%1").arg(motor + 1));
-    ASSERT_TRUE(waitFor([&] { return wiz->presentPosition(motor) >= 0; }));
+    ASSERT_TRUE(waitFor([&] { return wiz->presentPosition(motor) >= 0; }, kStepWait));
     click(child(page, "torque"));
     settledPosition(wiz, motor);
     click(child(page, "recordExtension"));
@@ -147,7 +140,7 @@ std::map<int, int> readRegisters(CalibrationWizard *wiz, const QList<int> &ids, 
             if (r.at(1).toInt() == address)
                 values[r.at(0).toInt()] = r.at(2).toInt();
         return values.size() == size_t(ids.size());
-    });
+    }, kStepWait);
     return values;
 }
 
@@ -192,7 +185,7 @@ TEST(CalibrationWizard, WalksEveryStepAgainstTheSimulatedHand)
     EXPECT_FALSE(nextButton(wiz)->isEnabled()); // ID 3 has not answered
     EXPECT_TRUE(child<QLabel>(page, "idState1")->text().contains(QStringLiteral("✓")));
     click(child(page, "scanIds"));
-    ASSERT_TRUE(waitFor([&] { return wiz->found().size() == 2; }));
+    ASSERT_TRUE(waitFor([&] { return wiz->found().size() == 2; }, kStepWait));
     const QString found = child<QLabel>(page, "foundServos")->text();
     EXPECT_TRUE(found.contains(QStringLiteral("ID 1 (model 6410"))) << found.toStdString();
     EXPECT_TRUE(found.contains(QStringLiteral("ID 2 (model 6410"))) << found.toStdString();
@@ -204,7 +197,7 @@ TEST(CalibrationWizard, WalksEveryStepAgainstTheSimulatedHand)
     click(child(page, "assignMotor2"));
     ASSERT_TRUE(waitFor([&] {
         return wiz->found().size() == 2 && wiz->found()[0].id == 1 && wiz->found()[1].id == 3;
-    })) << wiz->found().size();
+    }, kStepWait)) << wiz->found().size();
     EXPECT_TRUE(child<QLabel>(page, "idState2")->text().contains(QStringLiteral("✓")));
     EXPECT_TRUE(nextButton(wiz)->isEnabled());
     // Servo 1 → ID 3: ID 3 answers already, so the bus refuses and nothing changes.
@@ -212,11 +205,11 @@ TEST(CalibrationWizard, WalksEveryStepAgainstTheSimulatedHand)
     QTest::keyClick(servo, Qt::Key_Up);
     ASSERT_EQ(servo->currentData().toInt(), 1);
     click(child(page, "assignMotor2"));
-    ASSERT_TRUE(waitFor([&] { return said(messages, QStringLiteral("already used by another servo")); }));
+    ASSERT_TRUE(waitFor([&] { return said(messages, QStringLiteral("already used by another servo")); }, kStepWait));
     EXPECT_TRUE(child<QLabel>(wiz, "wizardMessage")->text().contains(QStringLiteral("refused")));
     click(child(page, "scanIds"));
     QTest::qWait(50);
-    ASSERT_TRUE(waitFor([&] { return child<QWidget>(page, "scanIds")->isEnabled(); }));
+    ASSERT_TRUE(waitFor([&] { return child<QWidget>(page, "scanIds")->isEnabled(); }, kStepWait));
     ASSERT_EQ(wiz->found().size(), 2);
     EXPECT_EQ(wiz->found()[0].id, 1);
     EXPECT_EQ(wiz->found()[1].id, 3);
@@ -227,14 +220,14 @@ TEST(CalibrationWizard, WalksEveryStepAgainstTheSimulatedHand)
     page = wiz->currentPage();
     EXPECT_FALSE(nextButton(wiz)->isEnabled());
     EXPECT_FALSE(child<QWidget>(page, "midpoint1")->isEnabled());
-    ASSERT_TRUE(waitFor([&] { return wiz->presentPosition(1) >= 0; })); // ID 3 is polled now
+    ASSERT_TRUE(waitFor([&] { return wiz->presentPosition(1) >= 0; }, kStepWait)); // ID 3 is polled now
     EXPECT_NEAR(wiz->presentPosition(0), sim::firmwarePositions(0).extension, 2);
     for (int m = 0; m < 2; ++m) {
         click(child(page, m == 0 ? "torqueOff1" : "torqueOff2"));
         click(child(page, m == 0 ? "midpoint1" : "midpoint2"));
-        ASSERT_TRUE(waitFor([&] { return std::abs(wiz->presentPosition(m) - kCentreStep) <= 3; })) << wiz->presentPosition(m);
+        ASSERT_TRUE(waitFor([&] { return std::abs(wiz->presentPosition(m) - kCentreStep) <= 3; }, kStepWait)) << wiz->presentPosition(m);
     }
-    ASSERT_TRUE(waitFor([&] { return nextButton(wiz)->isEnabled(); }));
+    ASSERT_TRUE(waitFor([&] { return nextButton(wiz)->isEnabled(); }, kStepWait));
     click(nextButton(wiz));
 
     // ---- 3. Jog and record: motor 1 flexes towards larger steps, motor 2 towards smaller.
@@ -246,7 +239,7 @@ TEST(CalibrationWizard, WalksEveryStepAgainstTheSimulatedHand)
     EXPECT_TRUE(w.servoPanel(0)->findChild<QCheckBox *>(QStringLiteral("torque"))->isChecked()); // the panel agrees
     click(nextButton(wiz));
     // Leaving the page switched motor 1's torque off (it was pressing on the palm).
-    ASSERT_TRUE(waitFor([&] { return readRegisters(wiz, {1}, sts::RegTorqueEnable)[1] == 0; }));
+    ASSERT_TRUE(waitFor([&] { return readRegisters(wiz, {1}, sts::RegTorqueEnable)[1] == 0; }, kStepWait));
     recordMotor(wiz, 1, "jog-100", 3);
     EXPECT_LT(wiz->recordedFlexion(1) - wiz->recordedExtension(1), -150);
     click(nextButton(wiz));
@@ -306,13 +299,13 @@ TEST(CalibrationWizard, WalksEveryStepAgainstTheSimulatedHand)
     ASSERT_TRUE(waitFor([&] {
         reg = readRegisters(wiz, {1, 3}, sts::RegGoalPosition);
         return reg[1] == goals(0)->first && reg[3] == goals(1)->first;
-    })) << reg[1] << " " << reg[3];
+    }, kStepWait)) << reg[1] << " " << reg[3];
     EXPECT_EQ(goals(0)->first, saved[0].thetaToStep(stroke.thetaA0));
     click(child(page, "driveFlexion"));
     ASSERT_TRUE(waitFor([&] {
         reg = readRegisters(wiz, {1, 3}, sts::RegGoalPosition);
         return reg[1] == goals(0)->second && reg[3] == goals(1)->second;
-    })) << reg[1] << " " << reg[3];
+    }, kStepWait)) << reg[1] << " " << reg[3];
     for (int m = 0; m < 2; ++m) {
         EXPECT_TRUE(saved[m].withinLimits(reg[saved[m].id]));
         EXPECT_EQ(w.servoPanel(m)->flexionStep(), goals(m)->second);
@@ -321,7 +314,7 @@ TEST(CalibrationWizard, WalksEveryStepAgainstTheSimulatedHand)
 
     // Finish closes; it does not save the same calibration twice.
     click(wiz->button(QWizard::FinishButton));
-    ASSERT_TRUE(waitFor([&] { return w.calibrationWizard() == nullptr; }));
+    ASSERT_TRUE(waitFor([&] { return w.calibrationWizard() == nullptr; }, kStepWait));
     EXPECT_EQ(calibrated.size(), 1);
 }
 
@@ -335,7 +328,7 @@ TEST(CalibrationWizard, TravelAcrossTheEncoderWrapIsRefused)
     BusWorker *bus = wiz->busWorker();
     const int offset = sim::firmwarePositions(0).extension - 4070;
     QMetaObject::invokeMethod(bus, [bus, offset] { bus->writeRegister(1, 31, offset); }, Qt::QueuedConnection);
-    ASSERT_TRUE(waitFor([&] { return std::abs(wiz->presentPosition(0) - 4070) <= 1; })) << wiz->presentPosition(0);
+    ASSERT_TRUE(waitFor([&] { return std::abs(wiz->presentPosition(0) - 4070) <= 1; }, kStepWait)) << wiz->presentPosition(0);
     recordMotor(wiz, 0, "jog+10", 2); // 4070 → 4090: the 20-step margin reaches past 4095
     click(nextButton(wiz));
     recordMotor(wiz, 1, "jog-100", 1);
@@ -357,28 +350,28 @@ TEST(CalibrationWizard, EscapeStopsAndADisconnectDisablesTheSteps)
     ASSERT_TRUE(wiz);
     skipIdsAndMidpoint(wiz);
     QWidget *page = wiz->currentPage();
-    ASSERT_TRUE(waitFor([&] { return wiz->presentPosition(0) >= 0; }));
+    ASSERT_TRUE(waitFor([&] { return wiz->presentPosition(0) >= 0; }, kStepWait));
     click(child(page, "torque"));
     ASSERT_TRUE(child<QCheckBox>(page, "torque")->isChecked());
 
     // Esc in the wizard is the emergency stop, and does not close the wizard.
     QTest::keyClick(wiz, Qt::Key_Escape);
-    ASSERT_TRUE(waitFor([&] { return said(messages, QStringLiteral("torque off on every servo")); }));
+    ASSERT_TRUE(waitFor([&] { return said(messages, QStringLiteral("torque off on every servo")); }, kStepWait));
     EXPECT_TRUE(wiz->isVisible());
     EXPECT_FALSE(child<QCheckBox>(page, "torque")->isChecked());
     const int before = wiz->presentPosition(0);
     EXPECT_FALSE(child<QWidget>(page, "jog+100")->isEnabled()); // torque is off
     click(child(page, "torque"));
-    ASSERT_TRUE(waitFor([&] { return said(messages, QStringLiteral("emergency stop is active")); }));
+    ASSERT_TRUE(waitFor([&] { return said(messages, QStringLiteral("emergency stop is active")); }, kStepWait));
     click(child(page, "jog+100"));
-    ASSERT_TRUE(waitFor([&] { return said(messages, QStringLiteral("goal %1 for servo 1 refused").arg(before + 100)); }));
+    ASSERT_TRUE(waitFor([&] { return said(messages, QStringLiteral("goal %1 for servo 1 refused").arg(before + 100)); }, kStepWait));
     QTest::qWait(200);
     EXPECT_NEAR(wiz->presentPosition(0), before, 1); // nothing moved
 
     // Disconnect mid-wizard: the bus steps disable and the wizard says why.
     click(child(page, "recordExtension"));
     w.disconnectFromHand();
-    ASSERT_TRUE(waitFor([&] { return !wiz->linkUp(); }));
+    ASSERT_TRUE(waitFor([&] { return !wiz->linkUp(); }, kStepWait));
     EXPECT_FALSE(child<QWidget>(page, "jog+100")->isEnabled());
     EXPECT_FALSE(child<QWidget>(page, "recordFlexion")->isEnabled());
     EXPECT_FALSE(child<QWidget>(page, "torque")->isEnabled());
@@ -388,7 +381,7 @@ TEST(CalibrationWizard, EscapeStopsAndADisconnectDisablesTheSteps)
 
     // Reconnected, the steps come back.
     w.connectToHand(QStringLiteral("sim"));
-    ASSERT_TRUE(waitFor([&] { return wiz->linkUp() && wiz->presentPosition(0) >= 0; }));
+    ASSERT_TRUE(waitFor([&] { return wiz->linkUp() && wiz->presentPosition(0) >= 0; }, kStepWait));
     EXPECT_TRUE(child<QWidget>(page, "recordFlexion")->isEnabled());
 }
 
@@ -441,7 +434,7 @@ TEST(CalibrationWizard, OldLimitsThatExcludeThePositionAreShownAndJogsRefused)
     ASSERT_TRUE(wiz);
     skipIdsAndMidpoint(wiz);
     QWidget *page = wiz->currentPage();
-    ASSERT_TRUE(waitFor([&] { return wiz->presentPosition(0) >= 0; }));
+    ASSERT_TRUE(waitFor([&] { return wiz->presentPosition(0) >= 0; }, kStepWait));
     bool shown = false;
     for (QLabel *l : page->findChildren<QLabel *>())
         shown = shown || l->text().contains(QStringLiteral("outside the present soft limits 2300…2600"));
@@ -451,13 +444,13 @@ TEST(CalibrationWizard, OldLimitsThatExcludeThePositionAreShownAndJogsRefused)
     click(child(page, "jog+10"));
     ASSERT_TRUE(waitFor([&] {
         return said(messages, QStringLiteral("goal %1 for servo 1 outside its soft limits 2300…2600").arg(present + 10));
-    }));
+    }, kStepWait));
     // The refused goal is not the base of the next jog: the lever did not move.
     messages.clear();
     click(child(page, "jog+10"));
     ASSERT_TRUE(waitFor([&] {
         return said(messages, QStringLiteral("goal %1 for servo 1 outside its soft limits 2300…2600").arg(present + 10));
-    }));
+    }, kStepWait));
     // By hand (torque off) recording still works.
     click(child(page, "torque"));
     click(child(page, "recordExtension"));

@@ -8,6 +8,7 @@
 
 #include "dextra/core/device/busworker.h"
 #include "dextra/core/device/simhand.h"
+#include "waitfor.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -28,16 +29,12 @@ using namespace dextra;
 
 namespace {
 
-/// Waits (processing events) until `done` holds or `ms` pass.
-template<typename F>
-bool waitFor(F done, int ms = 3000)
+/// Connects the workspace to the simulated hand and waits for the connection.
+bool connectToSim(ControlWorkspace &w)
 {
-    for (int waited = 0; waited < ms; waited += 10) {
-        if (done())
-            return true;
-        QTest::qWait(10);
-    }
-    return done();
+    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
+    w.connectToHand(QStringLiteral("sim"));
+    return connection.wait(3000);
 }
 
 int shownPosition(ControlWorkspace &w, int motor)
@@ -52,9 +49,7 @@ TEST(ControlWorkspace, ConnectsToTheSimulatedHandAndDrivesIt)
     ControlWorkspace w;
     w.resize(1000, 700);
     w.show();
-    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
-    w.connectToHand(QStringLiteral("sim"));
-    ASSERT_TRUE(connection.wait(3000));
+    ASSERT_TRUE(connectToSim(w));
     EXPECT_TRUE(w.isConnected());
     const int ext = sim::firmwarePositions(0).extension;
     ASSERT_TRUE(waitFor([&] { return shownPosition(w, 0) == ext; })) << shownPosition(w, 0);
@@ -87,10 +82,8 @@ TEST(ControlWorkspace, RefusedGoalIsShownAndEscapeStops)
     m1.maxStep = 2300; // flexion (2465) is outside
     w.setCalibrations({m1, MotorCalibration::defaultFor(1)});
     w.show();
-    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
     QSignalSpy messages(&w, &ControlWorkspace::statusMessage);
-    w.connectToHand(QStringLiteral("sim"));
-    ASSERT_TRUE(connection.wait(3000));
+    ASSERT_TRUE(connectToSim(w));
     ASSERT_TRUE(waitFor([&] { return shownPosition(w, 0) > 0; }));
     ServoPanel *p = w.servoPanel(0);
     p->findChild<QCheckBox *>(QStringLiteral("torque"))->click();
@@ -121,9 +114,7 @@ TEST(ControlWorkspace, RecordsACsvWithCommandMarkers)
         ControlWorkspace w;
         w.setRecordPathProvider([path] { return path; });
         w.show();
-        QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
-        w.connectToHand(QStringLiteral("sim"));
-        ASSERT_TRUE(connection.wait(3000));
+        ASSERT_TRUE(connectToSim(w));
         ASSERT_TRUE(waitFor([&] { return shownPosition(w, 1) > 0; }));
         w.findChild<QPushButton *>(QStringLiteral("record"))->click();
         QTest::qWait(100);
@@ -145,9 +136,7 @@ TEST(ControlWorkspace, SpeedTestTabRunsAndExports)
 {
     ControlWorkspace w;
     w.show();
-    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
-    w.connectToHand(QStringLiteral("sim"));
-    ASSERT_TRUE(connection.wait(3000));
+    ASSERT_TRUE(connectToSim(w));
     ASSERT_TRUE(waitFor([&] { return shownPosition(w, 0) > 0; }));
     SpeedTestPanel *panel = w.speedTestPanel();
     panel->findChild<QSpinBox *>()->setValue(1);
@@ -174,10 +163,8 @@ TEST(ControlWorkspace, ControlTableReadsAndWritesEepromWithReadBack)
 {
     ControlWorkspace w;
     w.show();
-    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
     QSignalSpy messages(&w, &ControlWorkspace::statusMessage);
-    w.connectToHand(QStringLiteral("sim"));
-    ASSERT_TRUE(connection.wait(3000));
+    ASSERT_TRUE(connectToSim(w));
     ASSERT_TRUE(waitFor([&] { return shownPosition(w, 0) > 0; }));
     ControlTablePanel *panel = w.controlTablePanel();
     QTableWidget *table = panel->table();
@@ -211,11 +198,9 @@ TEST(ControlWorkspace, CalibrationTabBuildsCalibrationsAndAppliesTheDesign)
 {
     ControlWorkspace w;
     w.show();
-    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
     QSignalSpy calibrated(&w, &ControlWorkspace::calibrationsChanged);
     QSignalSpy messages(&w, &ControlWorkspace::statusMessage);
-    w.connectToHand(QStringLiteral("sim"));
-    ASSERT_TRUE(connection.wait(3000));
+    ASSERT_TRUE(connectToSim(w));
     const int ext = sim::firmwarePositions(0).extension;
     ASSERT_TRUE(waitFor([&] { return shownPosition(w, 0) == ext; }));
     CalibrationPanel *cal = w.calibrationPanel();
@@ -259,9 +244,7 @@ TEST(ControlWorkspace, ScanAcrossBaudRatesFindsAServoSetToAnotherRate)
     ControlWorkspace w;
     w.resize(1000, 700);
     w.show();
-    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
-    w.connectToHand(QStringLiteral("sim"));
-    ASSERT_TRUE(connection.wait(3000));
+    ASSERT_TRUE(connectToSim(w));
     BusWorker *worker = w.busWorker();
     QSignalSpy found(worker, &BusWorker::servosFound);
     ASSERT_TRUE(found.wait(3000)); // the scan after connecting
@@ -314,10 +297,8 @@ TEST(ControlWorkspace, ABaudChangeInTheControlTableTakesTheLinkAlong)
     struct ForgetBaud { ~ForgetBaud() { QSettings().remove(QStringLiteral("control/baud")); } } forget;
     ControlWorkspace w;
     w.show();
-    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
     QSignalSpy messages(&w, &ControlWorkspace::statusMessage);
-    w.connectToHand(QStringLiteral("sim"));
-    ASSERT_TRUE(connection.wait(3000));
+    ASSERT_TRUE(connectToSim(w));
     ASSERT_TRUE(waitFor([&] { return shownPosition(w, 0) > 0; }));
     QTableWidget *table = w.controlTablePanel()->table();
     QTableWidgetItem *baudItem = nullptr;
