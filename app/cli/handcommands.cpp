@@ -278,7 +278,7 @@ int runScan(const QStringList &args)
     std::vector<int> bauds{s.baud};
     if (p.isSet(QStringLiteral("all-bauds"))) {
         bauds.clear();
-        for (int i = 0; i < 8; ++i)
+        for (int i = 0; i < sts::kBaudIndexCount; ++i)
             bauds.push_back(sts::baudForIndex(i));
     }
     QJsonArray servos;

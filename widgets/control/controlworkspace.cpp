@@ -110,7 +110,7 @@ void ControlWorkspace::buildUi()
     connect(refresh, &QPushButton::clicked, this, &ControlWorkspace::refreshPorts);
     m_baud = new QComboBox;
     m_baud->setObjectName(QStringLiteral("baud"));
-    for (int i = 0; i < 8; ++i)
+    for (int i = 0; i < sts::kBaudIndexCount; ++i)
         m_baud->addItem(QString::number(sts::baudForIndex(i)), sts::baudForIndex(i));
     m_baud->setCurrentIndex(std::max(0, m_baud->findData(QSettings().value(kBaudKey, sts::kDefaultBaud).toInt())));
     m_connect = new QPushButton(tr("Connect"));

@@ -213,21 +213,11 @@ Result<std::vector<std::optional<Packet>>> BusController::exchange(const QByteAr
             ++m_counters.stalls;
         }
         double left = deadline - t;
-        if (left <= 0 && !graced && m_options.lateReplyGrace > 0) {
-            // Wait longer only if every missing servo answered last time (see BusOptions)
-            // and nothing suggests the reply came damaged: no rejected or garbage bytes and
-            // no partial frame (a byte lost on the wire would leave one waiting for ever).
-            const ParserCounters &pc = m_parser.counters();
-            bool allAnsweredLast = pc.rejected() == rejectedBefore && pc.garbageBytes == garbageBefore
-                                   && m_parser.buffered() == 0;
-            for (std::size_t i = 0; i < ids.size(); ++i)
-                if (!results[i] && !m_answeredLast[ids[i]])
-                    allAnsweredLast = false;
-            if (allAnsweredLast && cursor < ids.size()) {
-                graced = true;
-                deadline += m_options.lateReplyGrace;
-                left = deadline - t;
-            }
+        if (left <= 0 && !graced && m_options.lateReplyGrace > 0 && cursor < ids.size()
+            && lateReplyLikely(ids, results, rejectedBefore, garbageBefore)) {
+            graced = true;
+            deadline += m_options.lateReplyGrace;
+            left = deadline - t;
         }
         if (left <= 0)
             break;
@@ -252,6 +242,23 @@ Result<std::vector<std::optional<Packet>>> BusController::exchange(const QByteAr
         drain();
     }
     return results;
+}
+
+bool BusController::lateReplyLikely(const std::vector<int> &ids, const std::vector<std::optional<Packet>> &results,
+                                    std::uint64_t rejectedBefore, std::uint64_t garbageBefore) const
+{
+    // Nothing may suggest the reply came damaged: no rejected or garbage bytes and no partial
+    // frame (a byte lost on the wire would leave one waiting for ever) ...
+    const ParserCounters &pc = m_parser.counters();
+    if (pc.rejected() != rejectedBefore || pc.garbageBytes != garbageBefore || m_parser.buffered() != 0)
+        return false;
+    // ... and every missing servo answered its previous transaction (see BusOptions).
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        const auto it = m_answeredLast.find(ids[i]);
+        if (!results[i] && (it == m_answeredLast.end() || !it->second))
+            return false;
+    }
+    return true;
 }
 
 Result<Packet> BusController::request(const QByteArray &packet, int id, int dataLength, double timeout)
@@ -442,6 +449,11 @@ Status BusController::writeRegister(int id, const Register &reg, int value)
     if (!locked)
         return Error{QCoreApplication::translate("dextra", "servo %1: %2 written but the EEPROM lock failed: %3")
                          .arg(id).arg(QLatin1String(reg.name)).arg(locked.errorString())};
+    return verifyRegister(id, reg, value);
+}
+
+Status BusController::verifyRegister(int id, const Register &reg, int value)
+{
     auto back = readRegister(id, reg);
     if (!back)
         return back.error();
@@ -479,12 +491,8 @@ Result<bool> BusController::changeBaud(int id, int index)
                                                                "after the baud change: scan with every baud rate")
                              .arg(id).arg(baud)};
     }
-    auto back = readRegister(id, *reg);
-    if (!back)
-        return back.error();
-    if (*back != index)
-        return Error{QCoreApplication::translate("dextra", "servo %1: %2 reads back %3 after writing %4")
-                         .arg(id).arg(QLatin1String(reg->name)).arg(*back).arg(index)};
+    if (Status s = verifyRegister(id, *reg, index); !s)
+        return s.error();
     return switched;
 }
 

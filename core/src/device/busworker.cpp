@@ -10,7 +10,6 @@
 #include <QTimer>
 
 #include <algorithm>
-#include <map>
 
 namespace dextra {
 
@@ -108,27 +107,25 @@ void BusWorker::scanAllBauds(int first, int last)
         return;
     m_abort = false;
     QList<ServoInfo> all;
-    std::map<int, int> perBaud; // baud → servos found
-    for (int i = 0; i < 8 && !m_abort; ++i) {
+    int best = m_baud;      // where most servos answer; fastest first, so a tie goes to the faster
+    int most = 0;
+    int ratesAnswered = 0;  // rates at which any servo answered
+    for (int i = 0; i < sts::kBaudIndexCount && !m_abort; ++i) {
         const int baud = sts::baudForIndex(i);
         if (Status s = m_transport->setBaud(baud); !s)
             return Q_EMIT commandFailed(s.errorString());
         Q_EMIT info(tr("Scanning IDs %1–%2 at %3 baud…").arg(first).arg(last).arg(baud));
-        for (ServoInfo found : m_bus->scan(first, last, 0.003)) {
-            found.baud = baud;
-            all << found;
-            ++perBaud[baud];
-        }
+        const std::vector<ServoInfo> found = m_bus->scan(first, last, 0.003);
         if (m_bus->linkLost())
             return linkFailed(tr("The link failed during the scan."));
-    }
-    int best = m_baud;
-    int most = 0;
-    for (int i = 0; i < 8; ++i) { // fastest first: a tie goes to the faster rate
-        const auto it = perBaud.find(sts::baudForIndex(i));
-        if (it != perBaud.end() && it->second > most) {
-            most = it->second;
-            best = it->first;
+        for (ServoInfo f : found) {
+            f.baud = baud;
+            all << f;
+        }
+        ratesAnswered += found.empty() ? 0 : 1;
+        if (int(found.size()) > most) {
+            most = int(found.size());
+            best = baud;
         }
     }
     if (Status s = m_transport->setBaud(best); !s)
@@ -137,7 +134,7 @@ void BusWorker::scanAllBauds(int first, int last)
     Q_EMIT baudChanged(best);
     if (m_abort)
         Q_EMIT info(tr("Scan across baud rates cancelled."));
-    if (perBaud.size() > 1) {
+    if (ratesAnswered > 1) {
         QStringList where;
         for (const ServoInfo &f : all)
             where << tr("ID %1 at %2").arg(f.id).arg(f.baud);

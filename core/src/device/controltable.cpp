@@ -125,12 +125,12 @@ std::optional<QString> checkWrite(const Register &reg, int value)
 int baudForIndex(int index)
 {
     static constexpr int bauds[] = {1000000, 500000, 250000, 128000, 115200, 76800, 57600, 38400};
-    return index >= 0 && index < 8 ? bauds[index] : 0;
+    return index >= 0 && index < kBaudIndexCount ? bauds[index] : 0;
 }
 
 int indexForBaud(int baud)
 {
-    for (int i = 0; i < 8; ++i)
+    for (int i = 0; i < kBaudIndexCount; ++i)
         if (baudForIndex(i) == baud)
             return i;
     return -1;

@@ -166,6 +166,11 @@ private:
     Result<sts::Packet> request(const QByteArray &packet, int id, int dataLength, double timeout = 0);
     void drain();
     void rememberId(int id);
+    /// After the timeout of exchange(): is a missing reply more likely late than lost?
+    bool lateReplyLikely(const std::vector<int> &ids, const std::vector<std::optional<sts::Packet>> &results,
+                         std::uint64_t rejectedBefore, std::uint64_t garbageBefore) const;
+    /// Reads the register back: an error unless it holds `value`.
+    Status verifyRegister(int id, const sts::Register &reg, int value);
     void failSafe();
     Status linkError(const Error &e);
 

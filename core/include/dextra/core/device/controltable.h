@@ -109,6 +109,8 @@ const Register *findRegister(const QString &name);
  */
 std::optional<QString> checkWrite(const Register &reg, int value);
 
+/// Baud indices of reg 6: 0 (1 Mbaud, the fastest) … 7 (38400).
+constexpr int kBaudIndexCount = 8;
 /// Baud index (reg 6) → baud rate, Feetech column of §3.1; 0 for an unknown index.
 int baudForIndex(int index);
 int indexForBaud(int baud); ///< −1 if none
