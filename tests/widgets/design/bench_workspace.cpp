@@ -1,8 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Benchmarks of the Design workspace (not a ctest):
-//  1. parameter change → canvas and plots repainted: median ≤ 16 ms with 100 candidates;
+//  1. parameter change → canvas and plots repainted: median ≤ 8 ms, p95 ≤ 12 ms with 100 candidates;
+//  1b. the same per mouse move of a pulley drag;
 //  2. the longest event-loop stall while the design optimiser runs: ≤ 50 ms.
-// Run offscreen: QT_QPA_PLATFORM=offscreen build/dev/tests/widgets/bench_workspace [iterations [--no-optimizer]]
+// A figure is the time from the event until the event loop is idle again with every repaint
+// done (the canvas painted, then a pass of the loop that painted nothing), so work deferred to
+// a later turn of the loop is counted as well.
+// Run offscreen: QT_QPA_PLATFORM=offscreen build/dev/tests/widgets/bench_workspace
+//     [iterations] [--no-optimizer] [--grab DIR]
+// --grab DIR writes DIR/idle.png and DIR/drag.png (the window at 1280×800, then in the middle of
+// a pulley drag) and exits: screenshots to compare two builds pixel by pixel.
 #include "design/designmodel.h"
 #include "design/designworkspace.h"
 #include "shell/mainwindow.h"
@@ -13,6 +20,7 @@
 #include "design/parameterpanel.h"
 
 #include <QApplication>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -31,23 +39,48 @@ using namespace dextra;
 
 namespace {
 
-/// Notes which widgets received a paint event.
+/// Notes which widgets received a paint event, and how many paint events there were.
 class PaintCounter : public QObject
 {
 public:
     QSet<QObject *> painted;
+    qint64 total = 0;
     bool eventFilter(QObject *o, QEvent *e) override
     {
-        if (e->type() == QEvent::Paint)
+        if (e->type() == QEvent::Paint) {
             painted.insert(o);
+            ++total;
+        }
         return false;
     }
 };
+
+/// Runs the event loop until `mustPaint` has painted and a further pass painted nothing (or 5 s
+/// passed: then false).
+bool runUntilRepainted(PaintCounter &counter, QObject *mustPaint)
+{
+    QElapsedTimer bound;
+    bound.start();
+    qint64 before = -1;
+    while (before != counter.total || !counter.painted.contains(mustPaint)) {
+        if (bound.elapsed() > 5000)
+            return false;
+        before = counter.total;
+        QApplication::processEvents();
+    }
+    return true;
+}
 
 double percentile(std::vector<double> v, double p)
 {
     std::sort(v.begin(), v.end());
     return v.empty() ? 0.0 : v[size_t(p * double(v.size() - 1) + 0.5)];
+}
+
+void sendMouse(QWidget *w, QEvent::Type type, QPoint p, Qt::MouseButton button, Qt::MouseButtons buttons)
+{
+    QMouseEvent e(type, QPointF(p), QPointF(w->mapToGlobal(p)), button, buttons, Qt::NoModifier);
+    QApplication::sendEvent(w, &e);
 }
 
 } // namespace
@@ -61,38 +94,74 @@ int main(int argc, char **argv)
     QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("DextraBench"));
-    const int iterations = argc > 1 ? std::max(10, QString::fromLocal8Bit(argv[1]).toInt()) : 200;
+    int iterations = 200;
+    bool optimizer = true;
+    QString grabDir;
+    const QStringList args = QApplication::arguments();
+    for (int i = 1; i < args.size(); ++i) {
+        if (args[i] == QLatin1String("--no-optimizer"))
+            optimizer = false;
+        else if (args[i] == QLatin1String("--grab") && i + 1 < args.size())
+            grabDir = args[++i];
+        else
+            iterations = std::max(10, args[i].toInt());
+    }
 
     MainWindow window;
     window.design()->setMessageSink([](const QString &, const QString &text) { std::fprintf(stderr, "%s\n", qPrintable(text)); });
     window.design()->setSaveQuestion([](const QString &) { return QMessageBox::Discard; });
     window.design()->newDocument();
-    window.resize(1400, 900);
+    window.resize(grabDir.isEmpty() ? QSize(1400, 900) : QSize(1280, 800));
     window.show();
     QApplication::processEvents();
     window.repaint();
 
-    // 1. A spin-box edit of L (as typing + Enter does), then the event loop runs until idle: Qt
-    //    repaints every dirty region (canvas, the three charts, the changed spin boxes), as it
-    //    would on screen. A paint counter on the canvas and chart viewports checks that they did
-    //    repaint on every change. Second figure: the worst case, a forced repaint of the whole window.
-    QDoubleSpinBox *spin = window.design()->parameterPanel()->spinBox(ParameterPanel::L);
+    DesignCanvas *canvas = window.design()->canvas();
+    QWidget *vp = canvas->viewport();
     PaintCounter counter;
-    window.design()->canvas()->viewport()->installEventFilter(&counter);
+    vp->installEventFilter(&counter);
     const auto views = window.design()->plots()->findChildren<QGraphicsView *>();
     for (QGraphicsView *v : views)
         v->viewport()->installEventFilter(&counter);
+
+    if (!grabDir.isEmpty()) {
+        // The same window in the same states for any build: idle, then half-way through a drag
+        // with the pointer's read-out shown.
+        QDir().mkpath(grabDir);
+        runUntilRepainted(counter, vp);
+        const bool idle = window.grab().save(QDir(grabDir).filePath(QStringLiteral("idle.png")));
+        const QPoint start = canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre);
+        sendMouse(vp, QEvent::MouseMove, start, Qt::NoButton, Qt::NoButton);
+        sendMouse(vp, QEvent::MouseButtonPress, start, Qt::LeftButton, Qt::LeftButton);
+        for (int i = 1; i <= 12; ++i) {
+            counter.painted.clear();
+            sendMouse(vp, QEvent::MouseMove, start + QPoint(i, i / 2), Qt::NoButton, Qt::LeftButton);
+            runUntilRepainted(counter, vp);
+        }
+        const bool drag = window.grab().save(QDir(grabDir).filePath(QStringLiteral("drag.png")));
+        sendMouse(vp, QEvent::MouseButtonRelease, start + QPoint(12, 6), Qt::LeftButton, Qt::NoButton);
+        std::printf("%s\n", idle && drag ? "wrote idle.png and drag.png" : "cannot write the screenshots");
+        return idle && drag ? 0 : 1;
+    }
+
+    // 1. A spin-box edit of L (as typing + Enter does), then the event loop runs until idle: Qt
+    //    repaints every dirty region (canvas, the three charts, the changed spin boxes), as it
+    //    would on screen. The paint counter also checks that every chart did repaint on every
+    //    change. Second figure: the worst case, a forced repaint of the whole window.
+    QDoubleSpinBox *spin = window.design()->parameterPanel()->spinBox(ParameterPanel::L);
     std::vector<double> ms, full;
     ms.reserve(size_t(iterations));
     full.reserve(size_t(iterations));
     QElapsedTimer clock;
     int missed = 0;
+    int stuck = 0;
     for (int i = 0; i < iterations; ++i) {
         const double value = 6.9 + 4.0 * ((i % 20 + 1) / 20.0); // mm, never the current value
         counter.painted.clear();
         clock.start();
         spin->setValue(value);
-        QApplication::processEvents();
+        if (!runUntilRepainted(counter, vp))
+            ++stuck;
         ms.push_back(double(clock.nsecsElapsed()) / 1e6);
         if (counter.painted.size() < views.size() + 1)
             ++missed;
@@ -101,38 +170,39 @@ int main(int argc, char **argv)
         full.push_back(ms.back() + double(clock.nsecsElapsed()) / 1e6);
     }
     std::printf("parameter change -> canvas + %d charts repainted (%d candidates, %d runs): median %.2f ms, "
-                "p95 %.2f ms, max %.2f ms (target median <= 16 ms); runs where a view did not repaint: %d\n",
+                "p95 %.2f ms, max %.2f ms (target median <= 8 ms, p95 <= 12 ms); runs where a view did not "
+                "repaint: %d, did not settle: %d\n",
                 int(views.size()), window.design()->model()->design().candidates, iterations, percentile(ms, 0.5),
-                percentile(ms, 0.95), percentile(ms, 1.0), missed);
+                percentile(ms, 0.95), percentile(ms, 1.0), missed, stuck);
     std::printf("  worst case, plus a forced repaint of the whole 1400x900 window: median %.2f ms, p95 %.2f ms\n",
                 percentile(full, 0.5), percentile(full, 0.95));
 
     // 1b. A drag of the pulley centre: per mouse move, design change + analysis + repaint.
     {
-        DesignCanvas *canvas = window.design()->canvas();
-        QWidget *vp = canvas->viewport();
         const QPoint start = canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre);
-        QMouseEvent press(QEvent::MouseButtonPress, QPointF(start), QPointF(vp->mapToGlobal(start)), Qt::LeftButton,
-                          Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(vp, &press);
+        sendMouse(vp, QEvent::MouseButtonPress, start, Qt::LeftButton, Qt::LeftButton);
         std::vector<double> moves;
+        int chartsMissed = 0;
+        stuck = 0;
         for (int i = 1; i <= iterations; ++i) {
             const QPoint p = start + QPoint((i % 40) - 20, (i % 30) / 3);
-            QMouseEvent move(QEvent::MouseMove, QPointF(p), QPointF(vp->mapToGlobal(p)), Qt::NoButton, Qt::LeftButton,
-                             Qt::NoModifier);
+            counter.painted.clear();
             clock.start();
-            QApplication::sendEvent(vp, &move);
-            QApplication::processEvents();
+            sendMouse(vp, QEvent::MouseMove, p, Qt::NoButton, Qt::LeftButton);
+            if (!runUntilRepainted(counter, vp))
+                ++stuck;
             moves.push_back(double(clock.nsecsElapsed()) / 1e6);
+            if (counter.painted.size() < views.size() + 1)
+                ++chartsMissed;
         }
-        QMouseEvent release(QEvent::MouseButtonRelease, QPointF(start), QPointF(vp->mapToGlobal(start)),
-                            Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
-        QApplication::sendEvent(vp, &release);
-        std::printf("drag of the pulley centre, per mouse move -> repainted: median %.2f ms, p95 %.2f ms, max %.2f ms\n",
-                    percentile(moves, 0.5), percentile(moves, 0.95), percentile(moves, 1.0));
+        sendMouse(vp, QEvent::MouseButtonRelease, start, Qt::LeftButton, Qt::NoButton);
+        std::printf("drag of the pulley centre, per mouse move -> repainted: median %.2f ms, p95 %.2f ms, max %.2f ms "
+                    "(target median <= 8 ms, p95 <= 12 ms); moves where a chart did not repaint: %d, did not "
+                    "settle: %d\n",
+                    percentile(moves, 0.5), percentile(moves, 0.95), percentile(moves, 1.0), chartsMissed, stuck);
     }
 
-    if (argc > 2 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--no-optimizer"))
+    if (!optimizer)
         return 0;
 
     // 2. Event-loop stalls while the optimiser runs: a 1 ms timer notes the longest gap between
