@@ -6,6 +6,7 @@ add_library(dextra_common_widgets STATIC
     language.h language.cpp
     units.h units.cpp
     plotwidget.h plotwidget.cpp
+    readouthost.h readouthost.cpp
 )
 add_library(dextra::common_widgets ALIAS dextra_common_widgets)
 target_include_directories(dextra_common_widgets PUBLIC ${PROJECT_SOURCE_DIR}/widgets)

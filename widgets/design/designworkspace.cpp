@@ -3,6 +3,7 @@
 
 #include "common/settings.h"
 #include "common/plotwidget.h"
+#include "common/readouthost.h"
 #include "design/analysisplots.h"
 #include "design/comparepanel.h"
 #include "design/designcanvas.h"
@@ -77,11 +78,12 @@ DesignWorkspace::DesignWorkspace(QMainWindow *window)
     m_cosPhiLabel->setObjectName(QStringLiteral("cosPhiLabel"));
     m_strokeLabel->setObjectName(QStringLiteral("strokeLabel"));
     m_costLabel->setObjectName(QStringLiteral("costLabel"));
+    // The read-outs change on every mouse move: hosted, they repaint alone instead of laying
+    // out and repainting the whole status bar and the main window each time.
     for (QLabel *l : {m_pointerLabel, m_cosPhiLabel, m_strokeLabel, m_costLabel}) {
-        l->setMinimumWidth(120);
-        m_window->statusBar()->addPermanentWidget(l);
+        l->setMinimumWidth(l == m_pointerLabel ? 200 : 120);
+        m_window->statusBar()->addPermanentWidget(new ReadoutHost(l, m_window));
     }
-    m_pointerLabel->setMinimumWidth(200);
     // Why the stroke is infeasible: in the stretching part of the status bar, cut with "…" to
     // the room left of the read-outs (the whole sentence is in the tool tip and on the canvas).
     m_problemLabel->setObjectName(QStringLiteral("statusProblemLabel"));

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "design/parameterpanel.h"
 
+#include "common/readouthost.h"
 #include "design/designmodel.h"
 
 #include "dextra/design/servo.h"
@@ -240,7 +241,7 @@ ParameterPanel::ParameterPanel(DesignModel *model, QWidget *parent)
     m_problem->hide();
     m_result->setTextFormat(Qt::PlainText); // rich text would build a QTextDocument per change
     resLayout->addWidget(m_problem);
-    resLayout->addWidget(m_result);
+    resLayout->addWidget(new ReadoutHost(m_result, res)); // changes on every drag step: no relayout
     m_resultBox = res;
 
     m_refusal->setObjectName(QStringLiteral("refusalLabel"));
@@ -327,12 +328,14 @@ void ParameterPanel::syncFromModel()
                                           : units::toMm(si);
         QDoubleSpinBox *spin = m_spins[size_t(i)];
         QSignalBlocker block(spin);
-        if (std::isfinite(shown) && spin->value() != shown)
+        // Compared as the box rounds it: setValue() repaints the box even when nothing changes.
+        if (std::isfinite(shown) && spin->value() != QString::number(shown, 'f', spin->decimals()).toDouble())
             spin->setValue(shown);
     }
     {
         QSignalBlocker b1(m_candidates);
-        m_candidates->setValue(d.candidates);
+        if (m_candidates->value() != d.candidates)
+            m_candidates->setValue(d.candidates);
         QSignalBlocker b2(m_solver);
         m_solver->setCurrentIndex(m_solver->findData(int(d.solver)));
         QSignalBlocker b3(m_optimalStart);

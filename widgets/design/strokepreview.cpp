@@ -2,6 +2,7 @@
 #include "design/strokepreview.h"
 
 #include "design/designmodel.h"
+#include "common/readouthost.h"
 #include "common/settings.h"
 
 #include "dextra/design/servo.h"
@@ -51,7 +52,7 @@ StrokePreview::StrokePreview(DesignModel *model, QWidget *parent)
     row->addWidget(m_slowdown);
     auto *column = new QVBoxLayout;
     column->addLayout(row);
-    column->addWidget(m_readout);
+    column->addWidget(new ReadoutHost(m_readout, this)); // changes on every drag step: no relayout
     column->addStretch();
     m_outer = new QHBoxLayout(this);
     m_outer->setContentsMargins(6, 4, 6, 4);

@@ -7,7 +7,8 @@
 // done (the canvas painted, then a pass of the loop that painted nothing), so work deferred to
 // a later turn of the loop is counted as well.
 // Run offscreen: QT_QPA_PLATFORM=offscreen build/dev/tests/widgets/bench_workspace
-//     [iterations] [--no-optimizer] [--grab DIR]
+//     [iterations] [--no-optimizer] [--paints] [--grab DIR]
+// --paints lists the widgets that repaint or are laid out again per move of the drag.
 // --grab DIR writes DIR/idle.png and DIR/drag.png (the window at 1280×800, then in the middle of
 // a pulley drag) and exits: screenshots to compare two builds pixel by pixel.
 #include "design/designmodel.h"
@@ -25,6 +26,7 @@
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QGraphicsView>
+#include <QHash>
 #include <QMouseEvent>
 #include <QSet>
 #include <QSettings>
@@ -71,6 +73,35 @@ bool runUntilRepainted(PaintCounter &counter, QObject *mustPaint)
     return true;
 }
 
+/// With --paints: which widgets repaint or are laid out again during the drag, per move.
+class WindowActivity : public QObject
+{
+public:
+    bool recording = false;
+    QHash<QString, int> counts;
+    bool eventFilter(QObject *o, QEvent *e) override
+    {
+        if (recording && o->isWidgetType() && (e->type() == QEvent::Paint || e->type() == QEvent::LayoutRequest)) {
+            const QObject *parent = o->parent();
+            const auto name = [](const QObject *x) {
+                return QString::fromLatin1(x->metaObject()->className()) + QLatin1Char('/') + x->objectName();
+            };
+            counts[(e->type() == QEvent::Paint ? QStringLiteral("paint   ") : QStringLiteral("layout  ")) + name(o)
+                   + (parent ? QStringLiteral(" in ") + name(parent) : QString())]++;
+        }
+        return false;
+    }
+    void print(int moves) const
+    {
+        QList<std::pair<int, QString>> rows;
+        for (auto it = counts.begin(); it != counts.end(); ++it)
+            rows.append({it.value(), it.key()});
+        std::sort(rows.begin(), rows.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
+        for (const auto &[n, what] : rows)
+            std::printf("  %5.2f per move  %s\n", double(n) / moves, qPrintable(what));
+    }
+};
+
 double percentile(std::vector<double> v, double p)
 {
     std::sort(v.begin(), v.end());
@@ -96,11 +127,14 @@ int main(int argc, char **argv)
     QApplication::setOrganizationName(QStringLiteral("DextraBench"));
     int iterations = 200;
     bool optimizer = true;
+    bool paints = false;
     QString grabDir;
     const QStringList args = QApplication::arguments();
     for (int i = 1; i < args.size(); ++i) {
         if (args[i] == QLatin1String("--no-optimizer"))
             optimizer = false;
+        else if (args[i] == QLatin1String("--paints"))
+            paints = true;
         else if (args[i] == QLatin1String("--grab") && i + 1 < args.size())
             grabDir = args[++i];
         else
@@ -181,6 +215,10 @@ int main(int argc, char **argv)
     {
         const QPoint start = canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre);
         sendMouse(vp, QEvent::MouseButtonPress, start, Qt::LeftButton, Qt::LeftButton);
+        WindowActivity activity;
+        if (paints)
+            app.installEventFilter(&activity);
+        activity.recording = paints;
         std::vector<double> moves;
         int chartsMissed = 0;
         stuck = 0;
@@ -195,11 +233,14 @@ int main(int argc, char **argv)
             if (counter.painted.size() < views.size() + 1)
                 ++chartsMissed;
         }
+        activity.recording = false;
         sendMouse(vp, QEvent::MouseButtonRelease, start, Qt::LeftButton, Qt::NoButton);
         std::printf("drag of the pulley centre, per mouse move -> repainted: median %.2f ms, p95 %.2f ms, max %.2f ms "
                     "(target median <= 8 ms, p95 <= 12 ms); moves where a chart did not repaint: %d, did not "
                     "settle: %d\n",
                     percentile(moves, 0.5), percentile(moves, 0.95), percentile(moves, 1.0), chartsMissed, stuck);
+        if (paints)
+            activity.print(iterations);
     }
 
     if (!optimizer)
