@@ -4,7 +4,9 @@
 #include <QAreaSeries>
 #include <QChart>
 #include <QChartView>
+#include <QGraphicsLineItem>
 #include <QGraphicsScene>
+#include <QGraphicsTextItem>
 #include <QGraphicsLayout>
 #include <QGridLayout>
 #include <QLabel>
@@ -19,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -33,6 +36,26 @@ struct Band
     QLineSeries *lower = nullptr;
     QLineSeries *upper = nullptr;
     bool inLegend = true;
+};
+
+/// Calls a function before every paint event of the object it filters.
+class BeforePaint : public QObject
+{
+public:
+    explicit BeforePaint(std::function<void()> fn, QObject *parent)
+        : QObject(parent)
+        , m_fn(std::move(fn))
+    {
+    }
+    bool eventFilter(QObject *, QEvent *event) override
+    {
+        if (event->type() == QEvent::Paint)
+            m_fn();
+        return false;
+    }
+
+private:
+    std::function<void()> m_fn;
 };
 
 struct PlotWidgetPrivate
@@ -50,6 +73,30 @@ struct PlotWidgetPrivate
     bool customYTicks = false;
     bool hasData = true;
     double yCeiling = std::numeric_limits<double>::infinity();
+    bool exporting = false; ///< draws without the item pixmaps (cacheStaticItems())
+
+    /**
+     * Text and straight lines (tick labels, titles, legend entries, grid lines) keep a pixmap of
+     * themselves: they stay put while a drag changes the curves, and laying out and drawing
+     * the text again was the costliest part of a chart's repaint. Qt Charts creates such items
+     * whenever the axes or the legend change, so this runs before every repaint and only touches
+     * the new ones. Text is cached in item coordinates (with DeviceCoordinateCache, Qt 6.4 left
+     * some charts' labels blank); it lands on whole pixels, a sub-pixel shift of the shading.
+     * Exports draw without the pixmaps (vector text and lines in SVG).
+     */
+    void cacheStaticItems(bool on)
+    {
+        const auto items = view->scene()->items();
+        for (QGraphicsItem *item : items) {
+            const int type = item->type();
+            const bool text = type == QGraphicsTextItem::Type || type == QGraphicsSimpleTextItem::Type;
+            const QGraphicsItem::CacheMode mode = !on ? QGraphicsItem::NoCache
+                                                  : text ? QGraphicsItem::ItemCoordinateCache
+                                                         : QGraphicsItem::DeviceCoordinateCache;
+            if ((text || type == QGraphicsLineItem::Type) && item->cacheMode() != mode)
+                item->setCacheMode(mode);
+        }
+    }
 
     void updateAxesVisible()
     {
@@ -95,7 +142,16 @@ PlotWidget::PlotWidget(QWidget *parent)
     // bench_controlframes). Repainting the whole chart is cheaper than that.
     d->view->scene()->setItemIndexMethod(QGraphicsScene::NoIndex);
     d->view->setViewportUpdateMode(QGraphicsView::FullViewportUpdate);
+    // The chart's background covers the whole view: the viewport's own fill would be painted over.
+    d->view->viewport()->setAutoFillBackground(false);
+    d->view->viewport()->setAttribute(Qt::WA_OpaquePaintEvent);
     d->view->setMinimumSize(260, 180);
+    d->view->viewport()->installEventFilter(new detail::BeforePaint(
+        [p = d.get()] {
+            if (!p->exporting)
+                p->cacheStaticItems(true);
+        },
+        this));
     d->message = new QLabel(this);
     d->message->setObjectName(QStringLiteral("plotMessage"));
     d->message->setWordWrap(true);
@@ -459,8 +515,31 @@ void PlotWidget::setYTicks(double anchor, double interval)
     d->y->setTickType(QValueAxis::TicksDynamic);
 }
 
+namespace {
+
+/// While it lives, the chart draws every item itself (an export: SVG keeps vector text).
+class DrawWithoutItemPixmaps
+{
+public:
+    explicit DrawWithoutItemPixmaps(detail::PlotWidgetPrivate *d)
+        : m_d(d)
+    {
+        m_d->exporting = true;
+        m_d->cacheStaticItems(false);
+    }
+    ~DrawWithoutItemPixmaps() { m_d->exporting = false; }
+    DrawWithoutItemPixmaps(const DrawWithoutItemPixmaps &) = delete;
+    DrawWithoutItemPixmaps &operator=(const DrawWithoutItemPixmaps &) = delete;
+
+private:
+    detail::PlotWidgetPrivate *m_d;
+};
+
+} // namespace
+
 QImage PlotWidget::toImage(double scale) const
 {
+    const DrawWithoutItemPixmaps direct(d.get());
     QImage image(d->view->size() * scale, QImage::Format_ARGB32_Premultiplied);
     image.fill(Qt::white);
     QPainter painter(&image);
@@ -479,6 +558,7 @@ bool PlotWidget::savePng(const QString &path, QSize pixels, double scale) const
     QImage image(pixels.isEmpty() ? d->view->size() * scale : pixels, QImage::Format_ARGB32_Premultiplied);
     image.fill(Qt::white);
     {
+        const DrawWithoutItemPixmaps direct(d.get());
         // Laid out at the asked size (labels and legend where they belong there), then put back.
         const QSizeF onScreen = d->chart->size();
         d->chart->resize(logical);
@@ -512,6 +592,7 @@ bool PlotWidget::saveSvg(const QString &path) const
     generator.setSize(size);
     generator.setViewBox(QRect(QPoint(0, 0), size));
     generator.setTitle(d->chart->title());
+    const DrawWithoutItemPixmaps direct(d.get());
     QPainter painter;
     if (!painter.begin(&generator)) {
         file.cancelWriting();

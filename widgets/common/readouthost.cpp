@@ -51,8 +51,10 @@ int ReadoutHost::heightForWidth(int width) const
 
 QSize ReadoutHost::needed() const
 {
+    // Word-wrapped: only the number of lines decides (the minimum width, the longest word, costs
+    // three text layouts to know; the layout still asks for it whenever it runs).
     if (m_label->hasHeightForWidth())
-        return {std::max(m_label->minimumSizeHint().width(), m_label->minimumWidth()), heightForWidth(width())};
+        return {0, heightForWidth(width())};
     return m_label->sizeHint().expandedTo(m_label->minimumSize());
 }
 

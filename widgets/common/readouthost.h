@@ -13,7 +13,7 @@ namespace dextra {
  * climbs to the main window: the dock or the status bar around it was laid out and repainted
  * on every mouse move. The host takes the label as its only child, without a layout, and passes
  * the request on only when the new text does not fit the room it has (wider than the host, or,
- * word-wrapped, another number of lines, or a longer unbreakable word); otherwise only the label
+ * word-wrapped, another number of lines); otherwise only the label
  * repaints. It never shrinks sideways to a shorter text, so read-outs next to it stay put.
  * The label keeps its object name, text and flags; the host shows and hides with it.
  * GUI thread only.
@@ -39,8 +39,8 @@ protected:
     void resizeEvent(QResizeEvent *event) override;
 
 private:
-    /// The room the label's text needs: its size hint, or word-wrapped, its minimum width and
-    /// its height at the host's width.
+    /// The room the label's text needs: its size hint, or word-wrapped, its height at the
+    /// host's width.
     QSize needed() const;
 
     QLabel *m_label;

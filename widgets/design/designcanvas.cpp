@@ -181,6 +181,9 @@ DesignCanvas::DesignCanvas(DesignModel *model, QWidget *parent)
     setTransformationAnchor(QGraphicsView::NoAnchor);
     setResizeAnchor(QGraphicsView::AnchorViewCenter);
     setViewportUpdateMode(QGraphicsView::FullViewportUpdate); // the grid labels follow the view
+    // drawBackground() fills every pixel: the viewport's own fill would only be painted over.
+    viewport()->setAutoFillBackground(false);
+    viewport()->setAttribute(Qt::WA_OpaquePaintEvent);
     setMouseTracking(true);
     setMinimumSize(320, 280);
     setBackgroundBrush(Qt::white);

@@ -10,7 +10,8 @@
 //     [iterations] [--no-optimizer] [--paints] [--grab DIR]
 // --paints lists the widgets that repaint or are laid out again per move of the drag.
 // --grab DIR writes DIR/idle.png and DIR/drag.png (the window at 1280×800, then in the middle of
-// a pulley drag) and exits: screenshots to compare two builds pixel by pixel.
+// a pulley drag; screen-*.png: what was painted on screen, the others: QWidget::grab()) and exits:
+// screenshots to compare two builds pixel by pixel.
 #include "design/designmodel.h"
 #include "design/designworkspace.h"
 #include "shell/mainwindow.h"
@@ -29,12 +30,14 @@
 #include <QHash>
 #include <QMouseEvent>
 #include <QSet>
+#include <QScreen>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTimer>
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <vector>
 
 using namespace dextra;
@@ -102,6 +105,14 @@ public:
     }
 };
 
+/// CPU time of the whole process (every thread: Qt fills large areas on pool threads), ms.
+double processCpuMs()
+{
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) / 1e6;
+}
+
 double percentile(std::vector<double> v, double p)
 {
     std::sort(v.begin(), v.end());
@@ -163,7 +174,14 @@ int main(int argc, char **argv)
         // with the pointer's read-out shown.
         QDir().mkpath(grabDir);
         runUntilRepainted(counter, vp);
-        const bool idle = window.grab().save(QDir(grabDir).filePath(QStringLiteral("idle.png")));
+        // Both what the window paints on screen (the offscreen platform's backing store) and a
+        // fresh render of the widgets.
+        const auto save = [&](const QString &name) {
+            const QDir dir(grabDir);
+            return window.screen()->grabWindow(window.winId()).save(dir.filePath(QStringLiteral("screen-") + name))
+                   && window.grab().save(dir.filePath(name));
+        };
+        const bool idle = save(QStringLiteral("idle.png"));
         const QPoint start = canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre);
         sendMouse(vp, QEvent::MouseMove, start, Qt::NoButton, Qt::NoButton);
         sendMouse(vp, QEvent::MouseButtonPress, start, Qt::LeftButton, Qt::LeftButton);
@@ -172,7 +190,7 @@ int main(int argc, char **argv)
             sendMouse(vp, QEvent::MouseMove, start + QPoint(i, i / 2), Qt::NoButton, Qt::LeftButton);
             runUntilRepainted(counter, vp);
         }
-        const bool drag = window.grab().save(QDir(grabDir).filePath(QStringLiteral("drag.png")));
+        const bool drag = save(QStringLiteral("drag.png"));
         sendMouse(vp, QEvent::MouseButtonRelease, start + QPoint(12, 6), Qt::LeftButton, Qt::NoButton);
         std::printf("%s\n", idle && drag ? "wrote idle.png and drag.png" : "cannot write the screenshots");
         return idle && drag ? 0 : 1;
@@ -183,7 +201,7 @@ int main(int argc, char **argv)
     //    would on screen. The paint counter also checks that every chart did repaint on every
     //    change. Second figure: the worst case, a forced repaint of the whole window.
     QDoubleSpinBox *spin = window.design()->parameterPanel()->spinBox(ParameterPanel::L);
-    std::vector<double> ms, full;
+    std::vector<double> ms, full, cpu;
     ms.reserve(size_t(iterations));
     full.reserve(size_t(iterations));
     QElapsedTimer clock;
@@ -192,11 +210,13 @@ int main(int argc, char **argv)
     for (int i = 0; i < iterations; ++i) {
         const double value = 6.9 + 4.0 * ((i % 20 + 1) / 20.0); // mm, never the current value
         counter.painted.clear();
+        const double cpu0 = processCpuMs();
         clock.start();
         spin->setValue(value);
         if (!runUntilRepainted(counter, vp))
             ++stuck;
         ms.push_back(double(clock.nsecsElapsed()) / 1e6);
+        cpu.push_back(processCpuMs() - cpu0);
         if (counter.painted.size() < views.size() + 1)
             ++missed;
         clock.start();
@@ -208,6 +228,8 @@ int main(int argc, char **argv)
                 "repaint: %d, did not settle: %d\n",
                 int(views.size()), window.design()->model()->design().candidates, iterations, percentile(ms, 0.5),
                 percentile(ms, 0.95), percentile(ms, 1.0), missed, stuck);
+    std::printf("  CPU time of the process per change: median %.2f ms, p95 %.2f ms\n", percentile(cpu, 0.5),
+                percentile(cpu, 0.95));
     std::printf("  worst case, plus a forced repaint of the whole 1400x900 window: median %.2f ms, p95 %.2f ms\n",
                 percentile(full, 0.5), percentile(full, 0.95));
 
@@ -219,17 +241,19 @@ int main(int argc, char **argv)
         if (paints)
             app.installEventFilter(&activity);
         activity.recording = paints;
-        std::vector<double> moves;
+        std::vector<double> moves, moveCpu;
         int chartsMissed = 0;
         stuck = 0;
         for (int i = 1; i <= iterations; ++i) {
             const QPoint p = start + QPoint((i % 40) - 20, (i % 30) / 3);
             counter.painted.clear();
+            const double cpu0 = processCpuMs();
             clock.start();
             sendMouse(vp, QEvent::MouseMove, p, Qt::NoButton, Qt::LeftButton);
             if (!runUntilRepainted(counter, vp))
                 ++stuck;
             moves.push_back(double(clock.nsecsElapsed()) / 1e6);
+            moveCpu.push_back(processCpuMs() - cpu0);
             if (counter.painted.size() < views.size() + 1)
                 ++chartsMissed;
         }
@@ -239,6 +263,8 @@ int main(int argc, char **argv)
                     "(target median <= 8 ms, p95 <= 12 ms); moves where a chart did not repaint: %d, did not "
                     "settle: %d\n",
                     percentile(moves, 0.5), percentile(moves, 0.95), percentile(moves, 1.0), chartsMissed, stuck);
+        std::printf("  CPU time of the process per move: median %.2f ms, p95 %.2f ms\n", percentile(moveCpu, 0.5),
+                    percentile(moveCpu, 0.95));
         if (paints)
             activity.print(iterations);
     }
