@@ -3,6 +3,7 @@
 // point pairing, non-finite input, ranges, the PNG export, and the panel's CSV/PNG exports.
 #include "control/speedtestpanel.h"
 #include "common/plotwidget.h"
+#include "common/readouthost.h"
 
 #include "dextra/device/buscontroller.h"
 #include "dextra/device/speedtest.h"
@@ -16,6 +17,8 @@
 #include <QLocale>
 #include <QFile>
 #include <QImage>
+#include <QLabel>
+#include <QVBoxLayout>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -224,4 +227,111 @@ TEST(PlotWidget, TickLabelsFollowTheLocale)
         EXPECT_FALSE(labels.join(QLatin1Char(' ')).contains(QStringLiteral("0.9"))) << labels.join(QLatin1Char(' ')).toStdString();
     }
     QLocale::setDefault(previous);
+}
+
+TEST(PlotWidget, LabelsDrawnFromPixmapsOnScreenStayVectorTextInTheSvg)
+{
+    PlotWidget plot;
+    plot.setTitle(QStringLiteral("Cached title"));
+    plot.setAxisTitles(QStringLiteral("angle axis"), QStringLiteral("value axis"));
+    const int s = plot.addSeries(QStringLiteral("curve"), Qt::blue, PlotWidget::Style::Thin);
+    plot.setSeriesData(s, {{0, 0.2}, {0.5, 0.6}, {1, 0.9}});
+    plot.fitRanges(0.05, PlotWidget::Fit::Tight);
+    plot.resize(400, 300);
+    plot.show();
+    auto *view = plot.findChild<QGraphicsView *>();
+    ASSERT_TRUE(view);
+    view->viewport()->repaint();
+    QApplication::processEvents();
+
+    // On screen the labels repaint from pixmaps of themselves (a drag only changes the curves)...
+    int texts = 0;
+    for (QGraphicsItem *item : view->scene()->items()) {
+        if (item->type() == QGraphicsTextItem::Type && item->isVisible()) {
+            ++texts;
+            EXPECT_NE(item->cacheMode(), QGraphicsItem::NoCache) << static_cast<QGraphicsTextItem *>(item)->toPlainText().toStdString();
+        }
+    }
+    EXPECT_GE(texts, 4);
+    // ... and the picture on screen still shows them: dark pixels where the title is.
+    const QImage shown = view->viewport()->grab().toImage();
+    int dark = 0;
+    for (int y = 0; y < 30; ++y)
+        for (int x = 0; x < shown.width(); ++x)
+            dark += qGray(shown.pixel(x, y)) < 128;
+    EXPECT_GT(dark, 20) << "the title is drawn";
+
+    // An export draws every item itself: the SVG holds the words, not bitmaps of them.
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("plot.svg"));
+    ASSERT_TRUE(plot.saveSvg(path));
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QString svg = QString::fromUtf8(f.readAll());
+    EXPECT_TRUE(svg.contains(QStringLiteral("Cached title")));
+    EXPECT_TRUE(svg.contains(QStringLiteral("angle axis")));
+    EXPECT_FALSE(svg.contains(QStringLiteral("<image")));
+}
+
+namespace {
+
+class LayoutRequests : public QObject
+{
+public:
+    int count = 0;
+    bool eventFilter(QObject *, QEvent *e) override
+    {
+        count += e->type() == QEvent::LayoutRequest;
+        return false;
+    }
+};
+
+} // namespace
+
+TEST(ReadoutHost, LaysOutItsSurroundingsOnlyWhenTheTextNeedsAnotherSize)
+{
+    QWidget window;
+    auto *layout = new QVBoxLayout(&window);
+    auto *label = new QLabel(QStringLiteral("θ_A0 90.00° · Δθ_A 16.00°\ncos φ0 0.9989"));
+    label->setWordWrap(true);
+    label->setObjectName(QStringLiteral("numbers"));
+    auto *host = new ReadoutHost(label);
+    layout->addWidget(host);
+    layout->addStretch(1);
+    window.setFixedSize(320, 400);
+    window.show();
+    QApplication::processEvents();
+    ASSERT_EQ(host->label(), label);
+    EXPECT_EQ(label->parentWidget(), host);
+    EXPECT_EQ(label->geometry(), host->rect());
+    const int twoLines = host->height();
+    EXPECT_GE(twoLines, label->heightForWidth(host->width()));
+
+    // Other numbers on as many lines: only the label repaints, nothing is laid out.
+    LayoutRequests requests;
+    window.installEventFilter(&requests);
+    label->setText(QStringLiteral("θ_A0 91.50° · Δθ_A 15.75°\ncos φ0 0.9991"));
+    QApplication::processEvents();
+    QApplication::processEvents();
+    EXPECT_EQ(requests.count, 0);
+    EXPECT_EQ(host->height(), twoLines);
+
+    // Two more lines: the layout runs and gives the label the room it needs, then takes it back.
+    label->setText(QStringLiteral("one\ntwo\nthree\nfour"));
+    QApplication::processEvents();
+    QApplication::processEvents();
+    EXPECT_GT(requests.count, 0);
+    EXPECT_GT(host->height(), twoLines);
+    EXPECT_EQ(label->height(), host->height());
+    EXPECT_GE(label->height(), label->heightForWidth(label->width()));
+    label->setText(QStringLiteral("one\ntwo"));
+    QApplication::processEvents();
+    QApplication::processEvents();
+    EXPECT_EQ(host->height(), twoLines);
+
+    // The host shows and hides with its label.
+    label->hide();
+    EXPECT_TRUE(host->isHidden());
+    label->show();
+    EXPECT_FALSE(host->isHidden());
 }

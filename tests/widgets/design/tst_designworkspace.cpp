@@ -33,7 +33,9 @@
 #include <QProgressBar>
 #include <QRegularExpression>
 #include <QPushButton>
+#include <QSet>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -1033,4 +1035,92 @@ TEST_F(DesignWorkspaceTest, DraggingThePulleyAtTheOptimumVisiblyMovesTheStartAng
         << "and the lever drawn at it moves";
     EXPECT_TRUE(canvas->handleReadout(DesignCanvas::Handle::PulleyCentre)
                     .contains(units::angle(model->analysis().thetaA0, AngleUnit::Degrees)));
+}
+
+namespace {
+
+/// Counts the events of some types each watched widget receives.
+class EventCounter : public QObject
+{
+public:
+    explicit EventCounter(QSet<QEvent::Type> types)
+        : m_types(std::move(types))
+    {
+    }
+    QHash<QObject *, int> counts;
+    bool eventFilter(QObject *o, QEvent *e) override
+    {
+        if (m_types.contains(e->type()))
+            ++counts[o];
+        return false;
+    }
+
+private:
+    QSet<QEvent::Type> m_types;
+};
+
+} // namespace
+
+TEST_F(DesignWorkspaceTest, DraggingLaysOutNothingAndRepaintsOnlyWhatChanged)
+{
+    // The read-outs change on every move: their text must not lay out the status bar, the docks
+    // or the main window again, and boxes whose value stays must not repaint.
+    QWidget *vp = canvas->viewport();
+    const QPoint from = canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre);
+    QTest::mousePress(vp, Qt::LeftButton, {}, from);
+    moveWith(vp, from + QPoint(3, 0), {});
+    QApplication::processEvents();
+
+    EventCounter layouts({QEvent::LayoutRequest});
+    EventCounter paints({QEvent::Paint});
+    auto *dock = window->findChild<QDockWidget *>(QStringLiteral("previewDock"));
+    ASSERT_NE(dock, nullptr);
+    QWidget *watchedLayouts[] = {window.get(), window->statusBar(), dock, window->design()->parameterPanel()};
+    for (QWidget *w : watchedLayouts)
+        w->installEventFilter(&layouts);
+    QDoubleSpinBox *unchanged = spin(ParameterPanel::RA);
+    unchanged->installEventFilter(&paints);
+    vp->installEventFilter(&paints);
+    const QString before = window->design()->pointerLabel()->text();
+    for (int i = 1; i <= 10; ++i) {
+        moveWith(vp, from + QPoint(3 + 2 * i, i), {});
+        QApplication::processEvents();
+        QApplication::processEvents();
+    }
+    QTest::mouseRelease(vp, Qt::LeftButton, {}, from + QPoint(23, 10));
+
+    EXPECT_NE(window->design()->pointerLabel()->text(), before) << "the read-outs did change";
+    EXPECT_GE(paints.counts.value(vp), 10) << "the canvas repainted on every move";
+    for (QWidget *w : watchedLayouts)
+        EXPECT_EQ(layouts.counts.value(w), 0) << w->metaObject()->className() << " laid out again";
+    EXPECT_EQ(paints.counts.value(unchanged), 0) << "R_A did not change, its box must not repaint";
+}
+
+TEST_F(DesignWorkspaceTest, ReadoutsGrowForLongerTextAndStaySelectable)
+{
+    QLabel *result = window->findChild<QLabel *>(QStringLiteral("resultLabel"));
+    ASSERT_NE(result, nullptr);
+    QApplication::processEvents();
+    EXPECT_EQ(result->geometry(), result->parentWidget()->rect());
+
+    // A status read-out wider than before: it grows, and does not shrink back for a short text.
+    QLabel *pointer = window->design()->pointerLabel();
+    pointer->setText(QStringLiteral("x 123456789.0 mm  y 123456789.0 mm  (a long read-out)"));
+    QApplication::processEvents();
+    QApplication::processEvents();
+    EXPECT_GE(pointer->width(), pointer->sizeHint().width());
+    const int wide = pointer->width();
+    pointer->setText(QStringLiteral("x 1 mm"));
+    QApplication::processEvents();
+    EXPECT_EQ(pointer->width(), wide);
+
+    // Selectable while the pointer is over the numbers, as before.
+    EXPECT_EQ(result->textInteractionFlags(), Qt::NoTextInteraction);
+    QTest::mouseMove(result, result->rect().center());
+    QEvent enter(QEvent::Enter);
+    QApplication::sendEvent(result, &enter);
+    EXPECT_TRUE(result->textInteractionFlags().testFlag(Qt::TextSelectableByMouse));
+    QEvent leave(QEvent::Leave);
+    QApplication::sendEvent(result, &leave);
+    EXPECT_EQ(result->textInteractionFlags(), Qt::NoTextInteraction);
 }
