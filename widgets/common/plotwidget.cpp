@@ -230,7 +230,10 @@ void PlotWidget::setSeriesData(int series, const QList<QPointF> &points)
         if (std::isfinite(p.x()) && std::isfinite(p.y()))
             finite.append(p);
     }
-    d->series.at(size_t(series))->replace(finite);
+    // Replacing points makes Qt Charts rebuild the curve's path and outline: not for the same points.
+    QXYSeries *s = d->series.at(size_t(series));
+    if (s->points() != finite)
+        s->replace(finite);
 }
 
 void PlotWidget::setSeriesVisible(int series, bool visible)

@@ -15,6 +15,7 @@
 #include <QSaveFile>
 #include <QScrollBar>
 #include <QSvgGenerator>
+#include <QVarLengthArray>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -674,14 +675,18 @@ void DesignCanvas::drawBackground(QPainter *painter, const QRectF &rect)
         }
     }
     const double major = minor * ((minor == 2 || minor == 0.2 || minor == 20 || minor == 200) ? 5 : 10);
+    // One drawLines() call per colour: a call per line cost more than drawing it.
+    QVarLengthArray<QLineF, 256> lines;
     const auto drawLines = [&](double spacing, const QColor &colour) {
         painter->setPen(cosmeticPen(colour, 1));
+        lines.clear();
         const double x0 = std::floor(rect.left() / spacing) * spacing;
         for (double x = x0; x <= rect.right(); x += spacing)
-            painter->drawLine(QPointF(x, rect.top()), QPointF(x, rect.bottom()));
+            lines.append(QLineF(x, rect.top(), x, rect.bottom()));
         const double y0 = std::floor(rect.top() / spacing) * spacing;
         for (double y = y0; y <= rect.bottom(); y += spacing)
-            painter->drawLine(QPointF(rect.left(), y), QPointF(rect.right(), y));
+            lines.append(QLineF(rect.left(), y, rect.right(), y));
+        painter->drawLines(lines.constData(), int(lines.size()));
     };
     drawLines(minor, QColor(0xf1, 0xf3, 0xf5));
     drawLines(major, QColor(0xdc, 0xe0, 0xe4));
