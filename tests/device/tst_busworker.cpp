@@ -1,12 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The bus in its own thread (the GUI's path), against the simulated hand in real time.
 #include "dextra/device/busworker.h"
+#include "dextra/device/handconnection.h"
 #include "dextra/device/simhand.h"
 #include "dextra/device/stsprotocol.h"
 
 #include <QTest>
 
+#include <atomic>
+#include <mutex>
+#include <string>
 #include <tuple>
+#include <vector>
 
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -212,4 +217,101 @@ TEST(BusWorker, AGoalSentWithTorqueOffSaysSo)
     QMetaObject::invokeMethod(w, "setTorque", Q_ARG(int, 1), Q_ARG(bool, true));
     QMetaObject::invokeMethod(w, "setGoal", Q_ARG(int, 1), Q_ARG(int, 2300), Q_ARG(int, 0), Q_ARG(int, 0));
     EXPECT_FALSE(info.wait(300));
+}
+
+TEST(BusWorker, WaitingRequestsRunHighestPriorityFirstAndTheEmergencyStopBeforeAll)
+{
+    BusThread thread;
+    BusWorker *w = thread.worker();
+    // Hold the bus thread in a first request so that the others queue up behind it.
+    std::mutex gate;
+    gate.lock();
+    std::atomic<bool> holding{false};
+    w->submit(BusPriority::Logging, [&](BusWorker &) {
+        holding = true;
+        const std::lock_guard wait(gate);
+    });
+    QElapsedTimer waited;
+    waited.start();
+    while (!holding && waited.elapsed() < kSignalBoundMs)
+        QThread::msleep(1);
+    ASSERT_TRUE(holding);
+
+    std::vector<std::string> order; // written on the bus thread only, read after it is done
+    const auto note = [&order](std::string what) { return [&order, what](BusWorker &) { order.push_back(what); }; };
+    w->submit(BusPriority::Logging, note("logging"));
+    w->submit(BusPriority::Scan, note("scan"));
+    w->submit(BusPriority::Wizard, note("wizard"));
+    w->submit(BusPriority::Motion, note("jog 1"));
+    w->submit(BusPriority::Safety, note("torque"));
+    w->submit(BusPriority::Motion, note("jog 2"));
+    QSignalSpy stopped(w, &BusWorker::emergencyStopDone);
+    QObject::connect(w, &BusWorker::emergencyStopDone, w, [&order] { order.push_back("stop"); }, Qt::DirectConnection);
+    w->requestEmergencyStop(); // queued last, runs first
+    EXPECT_EQ(w->pendingJobs(), 7);
+    gate.unlock();
+    ASSERT_TRUE(stopped.wait(kSignalBoundMs));
+    std::atomic<bool> drained{false};
+    w->submit(BusPriority::Logging, [&drained](BusWorker &) { drained = true; });
+    waited.restart();
+    while (!drained && waited.elapsed() < kSignalBoundMs)
+        QThread::msleep(1);
+    ASSERT_TRUE(drained);
+    EXPECT_EQ(order, (std::vector<std::string>{"stop", "torque", "jog 1", "jog 2", "wizard", "scan", "logging"}));
+    EXPECT_EQ(w->pendingJobs(), 0);
+}
+
+TEST(HandConnection, OneLinkForEveryUserThatOnlyItOpensAndCloses)
+{
+    HandConnection hand;
+    QSignalSpy state(&hand, &HandConnection::stateChanged);
+    EXPECT_FALSE(hand.isConnected());
+    hand.connectTo(QStringLiteral("sim"));
+    EXPECT_TRUE(hand.isConnecting());
+    ASSERT_TRUE(state.wait(kSignalBoundMs));
+    EXPECT_TRUE(state.at(0).at(0).toBool());
+    EXPECT_TRUE(hand.isConnected());
+    EXPECT_EQ(hand.port(), QStringLiteral("sim"));
+    EXPECT_EQ(hand.connectCount(), 1);
+
+    // Two users on the one link: a jog and a reading, each through submit().
+    QSignalSpy found(hand.worker(), &BusWorker::servosFound);
+    hand.submit(BusPriority::Scan, [](BusWorker &w) { w.scan(0, 3); });
+    ASSERT_TRUE(found.wait(kSignalBoundMs));
+    std::atomic<int> position{-1};
+    hand.submit(BusPriority::Motion, [](BusWorker &w) {
+        (void)w.transact([](BusController &bus) { return bus.setTorque(1, true); });
+        (void)w.transact([](BusController &bus) { return bus.setGoal(1, 2300); });
+    });
+    QElapsedTimer waited;
+    waited.start();
+    while (std::abs(position - 2300) > 2 && waited.elapsed() < kSignalBoundMs) {
+        hand.submit(BusPriority::Logging, [&position](BusWorker &w) {
+            if (auto r = w.presentPositions({1}, 0))
+                position = r->second.at(0);
+        });
+        QTest::qWait(20);
+    }
+    EXPECT_NEAR(position.load(), 2300, 2);
+    // A goal outside the soft limits is refused by the bus, whoever sends it.
+    std::atomic<bool> refused{false};
+    hand.submit(BusPriority::Motion, [&refused](BusWorker &w) {
+        refused = !w.transact([](BusController &bus) { return bus.setGoal(1, 9000); });
+    });
+    waited.restart();
+    while (!refused && waited.elapsed() < kSignalBoundMs)
+        QTest::qWait(5);
+    EXPECT_TRUE(refused);
+
+    state.clear();
+    hand.disconnectFrom();
+    ASSERT_TRUE(state.wait(kSignalBoundMs));
+    EXPECT_FALSE(state.at(0).at(0).toBool());
+    EXPECT_FALSE(hand.isConnected());
+    // Reconnect goes back to the same port.
+    state.clear();
+    hand.reconnect();
+    ASSERT_TRUE(state.wait(kSignalBoundMs));
+    EXPECT_TRUE(hand.isConnected());
+    EXPECT_EQ(hand.connectCount(), 2);
 }

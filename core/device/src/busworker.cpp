@@ -35,7 +35,80 @@ BusWorker::~BusWorker()
 void BusWorker::requestEmergencyStop()
 {
     m_abort = true;
-    QMetaObject::invokeMethod(this, &BusWorker::emergencyStop, Qt::QueuedConnection);
+    submit(BusPriority::EmergencyStop, [](BusWorker &w) { w.emergencyStop(); });
+}
+
+void BusWorker::submit(BusPriority priority, Job job)
+{
+    {
+        const std::lock_guard lock(m_jobsMutex);
+        m_jobs.emplace(std::pair{int(priority), m_jobsSubmitted++}, std::move(job));
+    }
+    // One queued call per job; each runs whichever job is first at that moment.
+    QMetaObject::invokeMethod(this, &BusWorker::runNextJob, Qt::QueuedConnection);
+}
+
+int BusWorker::pendingJobs() const
+{
+    const std::lock_guard lock(m_jobsMutex);
+    return int(m_jobs.size());
+}
+
+void BusWorker::runNextJob()
+{
+    Job job;
+    {
+        const std::lock_guard lock(m_jobsMutex);
+        if (m_jobs.empty())
+            return;
+        auto first = m_jobs.begin();
+        job = std::move(first->second);
+        m_jobs.erase(first);
+    }
+    job(*this);
+}
+
+Status BusWorker::transact(const std::function<Status(BusController &)> &transaction)
+{
+    if (!m_bus || m_bus->linkLost())
+        return Error{tr("Not connected to the hand.")};
+    const Status s = transaction(*m_bus);
+    if (!s && m_bus->linkLost())
+        linkFailed(s.errorString());
+    return s;
+}
+
+double BusWorker::busTime() const
+{
+    return m_transport ? m_transport->now() : 0.0;
+}
+
+Result<std::pair<double, std::vector<int>>> BusWorker::presentPositions(const std::vector<int> &ids, double maxAge)
+{
+    if (!m_bus || m_bus->linkLost())
+        return Error{tr("Not connected to the hand.")};
+    if (m_logger && m_latestRow && m_transport->now() - m_latestRowAt <= maxAge) {
+        std::vector<int> positions;
+        for (int id : ids)
+            for (const ServoSample &s : m_latestRow->servos)
+                if (s.id == id && s.ok)
+                    positions.push_back(s.position);
+        if (positions.size() == ids.size())
+            return std::pair{m_transport->now() - m_latestRowAt, positions};
+    }
+    auto items = m_bus->syncRead(sts::RegPresentPosition, 2, ids);
+    if (!items) {
+        if (m_bus->linkLost())
+            linkFailed(items.errorString());
+        return items.error();
+    }
+    std::vector<int> positions;
+    for (const SyncReadItem &it : *items) {
+        if (!it.ok || it.data.size() < 2)
+            return Error{tr("Servo %1: no intact position in the reply.").arg(it.id)};
+        positions.push_back(sts::wordAt(it.data, 0));
+    }
+    return std::pair{0.0, positions};
 }
 
 bool BusWorker::ready()
@@ -308,6 +381,7 @@ void BusWorker::stopPolling()
         flushBatch();
         m_logger->finish(QStringLiteral("stopped"));
         m_logger.reset();
+        m_latestRow.reset();
         RealtimeScheduling::release();
         Q_EMIT pollingChanged(false);
     }
@@ -321,6 +395,8 @@ void BusWorker::pollOnce()
     if (!row)
         return linkFailed(tr("The link failed while logging: %1").arg(row.errorString()));
     m_batch.append(*row);
+    m_latestRow = *row;
+    m_latestRowAt = m_transport->now();
     for (const GoalCommand &hold : m_stallHold.update(*row)) {
         if (Status s = m_bus->setGoal(hold.id, hold.step); !s) {
             if (m_bus->linkLost())

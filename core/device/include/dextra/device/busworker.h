@@ -13,12 +13,26 @@
 #include <QThread>
 
 #include <atomic>
-#include <optional>
+#include <cstdint>
+#include <functional>
+#include <map>
 #include <memory>
+#include <mutex>
+#include <optional>
+#include <utility>
+#include <vector>
 
 class QTimer;
 
 namespace dextra {
+
+/**
+ * What a bus request is for. Requests waiting for the bus run in this order (the emergency
+ * stop first), and in the order they were submitted within one priority; the logger's polls
+ * run only when nothing else waits. A request already running is not interrupted, but the
+ * long ones (scans, the speed test) stop at the emergency stop's abort flag.
+ */
+enum class BusPriority { EmergencyStop, Safety, Motion, Wizard, Scan, Logging };
 
 /**
  * The servo bus off the GUI thread. A BusWorker lives in its own QThread (BusThread sets
@@ -44,8 +58,26 @@ public:
     /// thread only (tests reach it with a blocking queued call).
     sim::SimulatedHand *simulatedHand() { return m_transport ? m_transport->simulator() : nullptr; }
 
-    /// Thread-safe: aborts long operations and queues emergencyStop().
+    /// Thread-safe: aborts long operations and queues emergencyStop() ahead of everything.
     void requestEmergencyStop();
+
+    using Job = std::function<void(BusWorker &)>;
+    /// Thread-safe: `job` runs on the bus thread once every request of a higher priority
+    /// (and every earlier one of the same priority) has run.
+    void submit(BusPriority priority, Job job);
+    /// Requests submitted but not yet run (thread-safe).
+    int pendingJobs() const;
+
+    /// Bus thread only: runs `transaction` on the controller. A failure that lost the link is
+    /// handled as for every other request (torque off where possible, disconnected()).
+    /// Error when not connected.
+    Status transact(const std::function<Status(BusController &)> &transaction);
+    /// Bus thread only: the present positions of `ids` (steps) and how long ago (s) they were
+    /// read. While polling, the newest log row serves when it has every servo intact and is
+    /// at most `maxAge` s old, so a reader adds no transaction to the logger's.
+    Result<std::pair<double, std::vector<int>>> presentPositions(const std::vector<int> &ids, double maxAge);
+    /// Bus thread only: the transport's clock (s); 0 when not connected.
+    double busTime() const;
 
 public Q_SLOTS:
     /// "sim" = the simulated hand in real time; anything else a serial port.
@@ -103,6 +135,7 @@ Q_SIGNALS:
     void calibrationsCarried(const QList<dextra::MotorCalibration> &calibrations);
 
 private:
+    void runNextJob();
     void pollOnce();
     /// Takes what the bus carried along, keeps it for reconnects, tells the user.
     void publishCarried();
@@ -123,6 +156,11 @@ private:
     double m_lastEmit = 0;
     std::atomic<bool> m_abort{false};
     StallHold m_stallHold;
+    std::optional<LogRow> m_latestRow;
+    double m_latestRowAt = 0; ///< transport time of m_latestRow
+    mutable std::mutex m_jobsMutex;
+    std::map<std::pair<int, std::uint64_t>, Job> m_jobs; ///< (priority, submission) → job
+    std::uint64_t m_jobsSubmitted = 0;
     /// The emergency stop outlives the connection: a reconnect does not clear it, Resume does.
     bool m_stopLatched = false;
 };

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "dextra/device/busworker.h"
+
+#include <QObject>
+#include <QString>
+
+namespace dextra {
+
+/**
+ * The one link to the hand in a program: the only owner of the servo bus (a BusWorker in its
+ * own thread), shared by every part that talks to the hand — the Control workspace, the
+ * calibration wizard, Play, the Design workspace's live twin, the CLI's kiosk. Each sends its
+ * requests through submit() with its priority (BusPriority); the bus runs one at a time.
+ * Connecting and disconnecting happen here only, so every user sees the same state, and
+ * nothing that uses the link can close it for the others.
+ *
+ * Lives in the thread that created it (the GUI thread); its state follows the worker's
+ * connected()/disconnected() signals. Destruction disconnects (torque off) and joins.
+ */
+class HandConnection : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit HandConnection(QObject *parent = nullptr);
+    ~HandConnection() override;
+
+    /// The worker in the bus thread: connect to its signals; call it through submit() only.
+    BusWorker *worker() const { return m_thread->worker(); }
+    /// Thread-safe (BusWorker::submit()).
+    void submit(BusPriority priority, BusWorker::Job job) const { worker()->submit(priority, std::move(job)); }
+
+    /// "sim" (the simulated hand) or a serial port; a link already open is closed first.
+    void connectTo(const QString &port, int baud = 1000000);
+    /// Connects again to the last port and baud (after the link was lost); nothing if none.
+    void reconnect();
+    void disconnectFrom();
+    /// Thread-safe: pre-empts every waiting request and aborts a long one.
+    void emergencyStop() const { worker()->requestEmergencyStop(); }
+
+    bool isConnected() const { return m_connected; }
+    /// A connect was asked for and has not been answered yet.
+    bool isConnecting() const { return m_connecting; }
+    /// The port last asked for ("sim" or a serial port) and its baud rate.
+    QString port() const { return m_port; }
+    int baud() const { return m_baud; }
+    /// What the link is (e.g. "simulated hand"), while connected.
+    QString description() const { return m_description; }
+    /// How many times the link was opened since construction.
+    int connectCount() const { return m_connects; }
+
+Q_SIGNALS:
+    /// The link came up (`connected`, `text` = its description) or went down (`text` = why).
+    void stateChanged(bool connected, const QString &text);
+
+private:
+    BusThread *m_thread;
+    QString m_port;
+    int m_baud = 1000000;
+    QString m_description;
+    bool m_connected = false;
+    bool m_connecting = false;
+    int m_connects = 0;
+};
+
+} // namespace dextra
