@@ -1,12 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Hand outputs: the gesture firmware's exact bytes, bus/simulator poses from the design and
 // the calibration, soft limits that keep every refused goal off the bus.
+#include "dextra/device/handconnection.h"
+#include "dextra/device/simhand.h"
 #include "dextra/device/stsprotocol.h"
 #include "dextra/device/transport.h"
 #include "dextra/play/game.h"
 #include "dextra/play/handoutput.h"
 
 #include <QBuffer>
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QTest>
+
+#include <atomic>
+#include <functional>
 
 #include <gtest/gtest.h>
 
@@ -233,4 +241,138 @@ TEST(BusHandOutput, DisconnectIsAFailureAndReopenRecovers)
     EXPECT_FALSE(sim->simulator()->servo(0).torqueOn());
     ASSERT_TRUE(out->show(Symbol::Paper));
     EXPECT_TRUE(waitArrival(*out));
+}
+
+namespace {
+
+constexpr int kBoundMs = 30000; // only reached when something is broken (ASan, a loaded machine)
+
+/// Runs `job` on the bus thread and waits for it.
+void onBus(HandConnection &hand, std::function<void(BusWorker &)> job)
+{
+    std::atomic<bool> done{false};
+    hand.submit(BusPriority::Motion, [&](BusWorker &w) {
+        job(w);
+        done = true;
+    });
+    QElapsedTimer waited;
+    waited.start();
+    while (!done && waited.elapsed() < kBoundMs)
+        QTest::qWait(1);
+    ASSERT_TRUE(done);
+}
+
+bool connectSim(HandConnection &hand, const std::vector<MotorCalibration> &calibrations)
+{
+    QSignalSpy state(&hand, &HandConnection::stateChanged);
+    hand.connectTo(QStringLiteral("sim"));
+    if (!state.wait(kBoundMs) || !hand.isConnected())
+        return false;
+    const QList<MotorCalibration> list(calibrations.begin(), calibrations.end());
+    hand.submit(BusPriority::Safety, [list](BusWorker &w) { w.setCalibrations(list); });
+    return true;
+}
+
+/// Polls in the event loop, as the session's timer does, until arrival or an error.
+Result<std::optional<Arrival>> waitArrivalLive(HandOutput &out)
+{
+    QElapsedTimer waited;
+    waited.start();
+    while (waited.elapsed() < kBoundMs) {
+        auto r = out.poll();
+        if (!r || *r)
+            return r;
+        QTest::qWait(1);
+    }
+    return std::optional<Arrival>{};
+}
+
+} // namespace
+
+TEST(ConnectionHandOutput, ThrowsThroughTheSharedLinkWhileTheLoggerRuns)
+{
+    HandConnection hand;
+    ASSERT_TRUE(connectSim(hand, calibrationsFor(DesignDocument{})));
+    QSignalSpy samples(hand.worker(), &BusWorker::samples);
+    hand.submit(BusPriority::Logging, [](BusWorker &w) { w.startPolling(500, {1, 2}); });
+    ASSERT_TRUE(samples.wait(kBoundMs));
+
+    ConnectionHandOutput out(hand, defaultPositions());
+    ASSERT_TRUE(out.open());
+    EXPECT_EQ(out.kind(), QStringLiteral("sim"));
+    const HandPositions &p = out.positions();
+    for (Symbol s : {Symbol::Rock, Symbol::Paper}) {
+        const double before = monotonicSeconds();
+        ASSERT_TRUE(out.show(s));
+        EXPECT_LT(monotonicSeconds() - before, 0.005); // queued, not waited for
+        auto a = waitArrivalLive(out);
+        ASSERT_TRUE(a) << a.errorString().toStdString();
+        ASSERT_TRUE(*a) << symbolName(s).toStdString();
+        EXPECT_FALSE((*a)->timedOut);
+        const double took = (*a)->time - out.lastCommandTime();
+        EXPECT_GT(took, 0.018) << symbolName(s).toStdString(); // the servo's response latency
+        EXPECT_LT(took, 0.5);
+        ASSERT_TRUE(out.commandDelay());
+        EXPECT_GE(*out.commandDelay(), 0.0);
+    }
+    // Paper is every motor extended: on the simulated hand, within the tolerance.
+    onBus(hand, [&](BusWorker &w) {
+        for (int m = 0; m < 2; ++m)
+            EXPECT_NEAR(w.simulatedHand()->servo(m).rawPosition(), p.goalsFor(Symbol::Paper)[std::size_t(m)].step, 4);
+    });
+    // The logger kept going beside the throws, and closing Play leaves the link to the others.
+    samples.clear();
+    ASSERT_TRUE(samples.wait(kBoundMs));
+    out.close();
+    EXPECT_TRUE(hand.isConnected());
+    onBus(hand, [](BusWorker &w) {
+        EXPECT_FALSE(w.simulatedHand()->servo(0).torqueOn());
+        EXPECT_FALSE(w.simulatedHand()->servo(1).torqueOn());
+    });
+}
+
+TEST(ConnectionHandOutput, APoseOutsideTheBusLimitsNeverReachesTheServo)
+{
+    HandPositions p = defaultPositions();
+    p.motors[0].flexion = 4000;
+    std::vector<MotorCalibration> cals = calibrationsFor(DesignDocument{});
+    cals[0].maxStep = 2600;
+    HandConnection hand;
+    ASSERT_TRUE(connectSim(hand, cals));
+    ConnectionHandOutput out(hand, p);
+    ASSERT_TRUE(out.open());
+    int goalBefore = 0;
+    onBus(hand, [&](BusWorker &w) { goalBefore = w.simulatedHand()->servo(0).regWord(sts::RegGoalPosition); });
+    ASSERT_TRUE(out.show(Symbol::Rock)); // queued; the bus's guard answers
+    auto a = waitArrivalLive(out);
+    ASSERT_FALSE(a);
+    EXPECT_TRUE(a.errorString().contains(QLatin1String("4000"))) << a.errorString().toStdString();
+    onBus(hand, [&](BusWorker &w) {
+        EXPECT_EQ(w.simulatedHand()->servo(0).regWord(sts::RegGoalPosition), goalBefore);
+        EXPECT_FALSE(w.simulatedHand()->servo(0).torqueOn()); // refused before torque-on
+    });
+    EXPECT_TRUE(hand.isConnected()); // a refusal is not a link failure
+}
+
+TEST(ConnectionHandOutput, OpenNeedsTheLinkAndMayAskForItAgain)
+{
+    HandConnection hand;
+    ConnectionHandOutput never(hand, defaultPositions());
+    EXPECT_FALSE(never.open());
+    EXPECT_FALSE(never.show(Symbol::Rock));
+    ASSERT_TRUE(connectSim(hand, calibrationsFor(DesignDocument{})));
+    QSignalSpy state(&hand, &HandConnection::stateChanged);
+    hand.disconnectFrom();
+    ASSERT_TRUE(state.wait(kBoundMs));
+    ConnectionHandOutput kiosk(hand, defaultPositions(), {}, /*reconnect=*/true);
+    EXPECT_FALSE(kiosk.open()); // not yet: the link is asked for
+    state.clear();
+    ASSERT_TRUE(state.wait(kBoundMs));
+    EXPECT_TRUE(hand.isConnected());
+    EXPECT_EQ(hand.connectCount(), 2);
+    ASSERT_TRUE(kiosk.open());
+    ASSERT_TRUE(kiosk.show(Symbol::Rock));
+    auto a = waitArrivalLive(kiosk);
+    ASSERT_TRUE(a) << a.errorString().toStdString();
+    EXPECT_TRUE(*a);
 }

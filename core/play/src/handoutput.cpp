@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dextra/play/handoutput.h"
 
+#include "dextra/device/handconnection.h"
 #include "dextra/device/stsprotocol.h"
 #include "dextra/play/game.h"
 #include "dextra/design/stroke.h"
@@ -11,6 +12,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <mutex>
 
 namespace dextra::play {
 
@@ -86,6 +88,7 @@ BusHandOutput::BusHandOutput(std::unique_ptr<Transport> transport, std::vector<M
     , m_calibrations(std::move(calibrations))
     , m_positions(positions)
     , m_options(options)
+    , m_arrival(options)
 {
 }
 
@@ -192,9 +195,10 @@ Status BusHandOutput::show(Symbol s)
     m_goals = goals;
     m_commandTime = m_transport->now();
     m_lastPoll = m_commandTime;
-    m_lastMove = m_commandTime;
-    m_moved = false;
-    m_lastPositions.clear();
+    std::vector<int> steps;
+    for (const GoalCommand &g : goals)
+        steps.push_back(g.step);
+    m_arrival.start(std::move(steps), m_commandTime);
     m_inFlight = true;
     return Ok{};
 }
@@ -222,57 +226,303 @@ Result<std::optional<Arrival>> BusHandOutput::poll()
         return items.error();
     }
     const double t = m_transport->now();
-    bool all = true;
-    bool complete = true;
     std::vector<int> positions;
-    for (std::size_t i = 0; i < items->size(); ++i) {
-        const SyncReadItem &it = (*items)[i];
-        if (!it.ok || it.data.size() < 2) {
-            complete = false;
-            all = false;
+    for (const SyncReadItem &it : *items) {
+        if (!it.ok || it.data.size() < 2)
             break;
-        }
-        const int pos = sts::wordAt(it.data, 0);
-        positions.push_back(pos);
-        if (std::abs(pos - m_goals[i].step) > m_options.arrivalTolerance)
-            all = false;
+        positions.push_back(sts::wordAt(it.data, 0));
     }
-    if (complete) {
+    const bool complete = positions.size() == items->size();
+    const std::optional<Arrival> a = m_arrival.observe(t, complete ? &positions : nullptr);
+    if (a)
+        m_inFlight = false;
+    return a;
+}
+
+// ---- ArrivalTracker -------------------------------------------------------------------------
+
+void ArrivalTracker::start(std::vector<int> goals, double commandTime)
+{
+    m_goals = std::move(goals);
+    m_commandTime = commandTime;
+    m_lastMove = commandTime;
+    m_moved = false;
+    m_lastPositions.clear();
+}
+
+std::optional<Arrival> ArrivalTracker::observe(double t, const std::vector<int> *positions)
+{
+    bool all = positions != nullptr && positions->size() == m_goals.size();
+    if (all) {
+        for (std::size_t i = 0; i < m_goals.size(); ++i)
+            if (std::abs((*positions)[i] - m_goals[i]) > m_options.arrivalTolerance)
+                all = false;
         // Movement counts only beyond the tolerance from where the motors last were seen
         // moving: a motor pressing the finger on the palm creeps a step now and then, and
         // that must not postpone "stalled".
         if (m_lastPositions.empty()) {
-            m_lastPositions = positions;
+            m_lastPositions = *positions;
         } else {
-            for (std::size_t i = 0; i < positions.size(); ++i) {
-                if (std::abs(positions[i] - m_lastPositions[i]) > m_options.arrivalTolerance) {
+            for (std::size_t i = 0; i < positions->size(); ++i) {
+                if (std::abs((*positions)[i] - m_lastPositions[i]) > m_options.arrivalTolerance) {
                     m_moved = true;
                     m_lastMove = t;
-                    m_lastPositions = positions;
+                    m_lastPositions = *positions;
                     break;
                 }
             }
         }
     }
-    if (all) {
-        m_inFlight = false;
-        return std::optional<Arrival>(Arrival{t, false, false});
-    }
+    if (all)
+        return Arrival{t, false, false};
     if (!m_moved && t - m_commandTime >= m_options.noMotionTime) {
         // Nothing moved well past the response latency: the hand already showed this pose
         // (e.g. a tie after a beat with the same answer), stopped short on the palm.
-        m_inFlight = false;
         Arrival a{t, false, false};
         a.noMotion = true;
-        return std::optional<Arrival>(a);
+        return a;
     }
-    if (m_moved && t - m_lastMove >= m_options.stallTime) {
-        m_inFlight = false;
-        return std::optional<Arrival>(Arrival{m_lastMove, true, false});
+    if (m_moved && t - m_lastMove >= m_options.stallTime)
+        return Arrival{m_lastMove, true, false};
+    if (t - m_commandTime >= m_options.arrivalTimeout)
+        return Arrival{t, false, true};
+    return std::nullopt;
+}
+
+// ---- ConnectionHandOutput -------------------------------------------------------------------
+
+struct ConnectionHandOutput::Shared
+{
+    std::mutex mutex;
+    std::uint64_t command = 0;      ///< the show() the reply below belongs to
+    bool commandDone = false;
+    Status commandStatus = Ok{};
+    double commandTime = 0;         ///< monotonicSeconds() when the goals were written
+    double commandDelay = 0;        ///< s from show() to the goals written
+    bool readPending = false;
+    bool readDone = false;
+    Status readStatus = Ok{};
+    double readTime = 0;            ///< monotonicSeconds() of the reading
+    std::vector<int> positions;
+};
+
+ConnectionHandOutput::ConnectionHandOutput(HandConnection &connection, HandPositions positions,
+                                           BusOutputOptions options, bool reconnect)
+    : m_connection(connection)
+    , m_positions(positions)
+    , m_options(options)
+    , m_reconnect(reconnect)
+    , m_arrival(options)
+    , m_shared(std::make_shared<Shared>())
+{
+}
+
+ConnectionHandOutput::~ConnectionHandOutput()
+{
+    close();
+}
+
+QString ConnectionHandOutput::kind() const
+{
+    return m_connection.port() == QLatin1String("sim") ? QStringLiteral("sim") : QStringLiteral("bus");
+}
+
+QString ConnectionHandOutput::description() const
+{
+    return m_connection.isConnected() ? m_connection.description()
+                                      : QCoreApplication::translate("dextra", "the hand's connection");
+}
+
+double ConnectionHandOutput::now() const
+{
+    return monotonicSeconds();
+}
+
+double ConnectionHandOutput::lastCommandTime() const
+{
+    const std::lock_guard lock(m_shared->mutex);
+    return m_shared->commandTime;
+}
+
+std::optional<double> ConnectionHandOutput::commandDelay() const
+{
+    const std::lock_guard lock(m_shared->mutex);
+    if (!m_shared->commandDone)
+        return std::nullopt;
+    return m_shared->commandDelay;
+}
+
+bool ConnectionHandOutput::isOpen() const
+{
+    return m_open && m_connection.isConnected();
+}
+
+Status ConnectionHandOutput::open()
+{
+    m_inFlight = false;
+    if (!m_connection.isConnected()) {
+        m_open = false;
+        if (m_reconnect)
+            m_connection.reconnect();
+        return Error{QCoreApplication::translate("dextra", "The hand is not connected.")};
     }
-    if (t - m_commandTime >= m_options.arrivalTimeout) {
+    m_open = true;
+    return safeState();
+}
+
+void ConnectionHandOutput::close()
+{
+    if (isOpen())
+        (void)safeState(); // the link stays: it is not this output's to close
+    m_open = false;
+    m_inFlight = false;
+}
+
+Status ConnectionHandOutput::safeState()
+{
+    if (!isOpen())
+        return Error{QCoreApplication::translate("dextra", "%1: not connected").arg(description())};
+    m_inFlight = false;
+    m_torqueOn = false;
+    std::vector<int> ids;
+    for (const MotorTargets &m : m_positions.motors)
+        ids.push_back(m.id);
+    m_connection.submit(BusPriority::Safety, [ids](BusWorker &w) {
+        for (int id : ids)
+            if (!w.transact([id](BusController &bus) { return bus.setTorque(id, false); }))
+                return;
+    });
+    return Ok{};
+}
+
+Status ConnectionHandOutput::show(Symbol s)
+{
+    if (!isOpen())
+        return Error{QCoreApplication::translate("dextra", "%1: not connected").arg(description())};
+    const std::vector<GoalCommand> goals = m_positions.goalsFor(s);
+    const bool torqueFirst = !m_torqueOn;
+    m_torqueOn = true;
+    m_submitted = monotonicSeconds();
+    m_lastRead = m_submitted;
+    m_goalSteps.clear();
+    for (const GoalCommand &g : goals)
+        m_goalSteps.push_back(g.step);
+    std::uint64_t command = 0;
+    {
+        const std::lock_guard lock(m_shared->mutex);
+        command = ++m_shared->command;
+        m_shared->commandDone = false;
+        m_shared->readDone = false;
+    }
+    const double submitted = m_submitted;
+    m_connection.submit(BusPriority::Motion, [shared = m_shared, goals, torqueFirst, command, submitted](BusWorker &w) {
+        const Status st = w.transact([&](BusController &bus) -> Status {
+            // Checked before anything is sent (torque on included): a refused pose moves nothing.
+            for (const GoalCommand &g : goals)
+                if (Status c = bus.checkGoal(g.id, g.step); !c)
+                    return c;
+            if (torqueFirst)
+                for (const GoalCommand &g : goals)
+                    if (Status t = bus.setTorque(g.id, true); !t)
+                        return t;
+            return bus.setGoals(goals);
+        });
+        const std::lock_guard lock(shared->mutex);
+        if (shared->command != command)
+            return; // a newer throw superseded this one
+        shared->commandDone = true;
+        shared->commandStatus = st;
+        shared->commandTime = monotonicSeconds();
+        shared->commandDelay = shared->commandTime - submitted;
+    });
+    m_inFlight = true;
+    m_tracking = false;
+    return Ok{};
+}
+
+void ConnectionHandOutput::requestPositions()
+{
+    std::vector<int> ids;
+    for (const MotorTargets &m : m_positions.motors)
+        ids.push_back(m.id);
+    {
+        const std::lock_guard lock(m_shared->mutex);
+        m_shared->readPending = true;
+        m_shared->readDone = false;
+    }
+    const double maxAge = m_options.pollInterval;
+    m_connection.submit(BusPriority::Motion, [shared = m_shared, ids, maxAge](BusWorker &w) {
+        auto r = w.presentPositions(ids, maxAge);
+        const double t = monotonicSeconds();
+        const std::lock_guard lock(shared->mutex);
+        shared->readPending = false;
+        shared->readDone = true;
+        shared->readStatus = r ? Status(Ok{}) : Status(r.error());
+        if (r) {
+            shared->readTime = t - r->first;
+            shared->positions = r->second;
+        }
+    });
+}
+
+Result<std::optional<Arrival>> ConnectionHandOutput::poll()
+{
+    if (!m_inFlight)
+        return std::optional<Arrival>{};
+    if (!isOpen()) {
         m_inFlight = false;
-        return std::optional<Arrival>(Arrival{t, false, true});
+        return Error{QCoreApplication::translate("dextra", "%1: not connected").arg(description())};
+    }
+    const double t = monotonicSeconds();
+    bool readDone = false;
+    bool readPending = false;
+    Status readStatus = Ok{};
+    std::vector<int> positions;
+    double readTime = 0;
+    {
+        const std::lock_guard lock(m_shared->mutex);
+        if (!m_shared->commandDone) {
+            // The bus is busy with a longer request (a scan): the throw waits, but not for ever.
+            if (t - m_submitted >= m_options.arrivalTimeout) {
+                m_inFlight = false;
+                return std::optional<Arrival>(Arrival{t, false, true});
+            }
+            return std::optional<Arrival>{};
+        }
+        if (!m_shared->commandStatus) {
+            m_inFlight = false;
+            return m_shared->commandStatus.error();
+        }
+        if (!m_tracking) {
+            m_arrival.start(m_goalSteps, m_shared->commandTime);
+            m_tracking = true;
+        }
+        readPending = m_shared->readPending;
+        readDone = m_shared->readDone;
+        if (readDone) {
+            m_shared->readDone = false;
+            readStatus = m_shared->readStatus;
+            positions = m_shared->positions;
+            readTime = m_shared->readTime;
+        }
+    }
+    if (readDone) {
+        if (!readStatus && !m_connection.isConnected()) {
+            m_inFlight = false;
+            return readStatus.error();
+        }
+        // A reading from before the command says nothing about this throw.
+        if (readTime >= lastCommandTime()) {
+            const std::optional<Arrival> a = m_arrival.observe(readTime, readStatus ? &positions : nullptr);
+            if (a) {
+                m_inFlight = false;
+                return a;
+            }
+        }
+    }
+    if (!readPending && t >= m_lastRead + m_options.pollInterval) {
+        m_lastRead = t;
+        requestPositions();
     }
     return std::optional<Arrival>{};
 }

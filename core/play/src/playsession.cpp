@@ -253,6 +253,8 @@ void PlaySession::pollOutput()
     l.timedOut = a.timedOut;
     l.stalled = a.stalled;
     l.noMotion = a.noMotion;
+    if (const std::optional<double> delay = m_output->commandDelay())
+        l.toCommand += *delay;
     if (!a.timedOut && !a.noMotion)
         l.toArrival = std::max(0.0, a.time - m_output->lastCommandTime());
     record(l);

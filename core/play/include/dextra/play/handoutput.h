@@ -15,6 +15,10 @@
 
 class QIODevice;
 
+namespace dextra {
+class HandConnection;
+}
+
 namespace dextra::play {
 
 /// Extension and flexion goal of one motor, in its servo steps.
@@ -92,6 +96,9 @@ public:
     /// The output's clock (s) and the time the last command was sent on it.
     virtual double now() const = 0;
     virtual double lastCommandTime() const = 0;
+    /// For an output that queues its commands: the time from show() until the last command
+    /// was sent, once known (the session adds it to the time to command).
+    virtual std::optional<double> commandDelay() const { return std::nullopt; }
 };
 
 struct BusOutputOptions
@@ -108,6 +115,33 @@ struct BusOutputOptions
     double noMotionTime = 0.1;     ///< s without any movement after the command = the pose was held
     double arrivalTimeout = 1.0;   ///< s
     BusOptions bus;
+};
+
+/**
+ * Tells from encoder readings when a throw arrived: every motor within the tolerance of its
+ * goal, stalled short of it (moving, then still for stallTime), never moved (noMotionTime),
+ * or the arrival timeout. Times are seconds on one clock, the command's included.
+ */
+class ArrivalTracker
+{
+public:
+    explicit ArrivalTracker(const BusOutputOptions &options = {})
+        : m_options(options)
+    {
+    }
+    /// A new throw: `goals` (steps, one per motor) commanded at `commandTime`.
+    void start(std::vector<int> goals, double commandTime);
+    /// One reading at `t`: `positions` in the goals' order, or null for an incomplete one.
+    /// Returns the arrival once it is decided.
+    std::optional<Arrival> observe(double t, const std::vector<int> *positions);
+
+private:
+    BusOutputOptions m_options;
+    std::vector<int> m_goals;
+    double m_commandTime = 0;
+    double m_lastMove = 0;
+    bool m_moved = false;
+    std::vector<int> m_lastPositions;
 };
 
 /**
@@ -154,9 +188,65 @@ private:
     std::vector<GoalCommand> m_goals;
     double m_commandTime = 0;
     double m_lastPoll = 0;
-    double m_lastMove = 0;
-    bool m_moved = false;
-    std::vector<int> m_lastPositions;
+    ArrivalTracker m_arrival;
+};
+
+/**
+ * The hand through the program's one HandConnection (the bus thread), so Play shares the
+ * link with every other workspace and none of its transactions runs in the caller's thread:
+ * show() and poll() only queue requests (BusPriority::Motion) and return at once; poll()
+ * takes the replies that have come in. The bus enforces the soft limits as for every
+ * other command: a refused pose moves nothing and its error is what the next poll() returns.
+ * While the connection's logger runs, its newest row serves as the encoder reading.
+ *
+ * open() needs the connection up (with `reconnect`, it asks the connection to connect again
+ * to its last port, and a later open() succeeds: the kiosk's recovery); it switches torque
+ * off. close() switches torque off and leaves the link open for the others. Clock:
+ * monotonicSeconds(). lastCommandTime() is when the goals were written on the bus;
+ * commandDelay() the time from show() to then (the wait for the bus included).
+ */
+class ConnectionHandOutput : public HandOutput
+{
+public:
+    ConnectionHandOutput(HandConnection &connection, HandPositions positions, BusOutputOptions options = {},
+                         bool reconnect = false);
+    ~ConnectionHandOutput() override;
+
+    Status open() override;
+    void close() override;
+    bool isOpen() const override;
+    Status show(Symbol s) override;
+    Status safeState() override;
+    QString kind() const override;
+    QString description() const override;
+    bool tracksArrival() const override { return true; }
+    Result<std::optional<Arrival>> poll() override;
+    double now() const override;
+    double lastCommandTime() const override;
+    std::optional<double> commandDelay() const override;
+
+    const HandPositions &positions() const { return m_positions; }
+    /// Whether open() asks the connection to connect again (the kiosk) or only uses it.
+    void setReconnect(bool on) { m_reconnect = on; }
+
+    struct Shared; ///< what the bus thread reports back (mutex-protected)
+
+private:
+    void requestPositions();
+
+    HandConnection &m_connection;
+    HandPositions m_positions;
+    BusOutputOptions m_options;
+    bool m_reconnect;
+    bool m_open = false;
+    bool m_torqueOn = false;
+    bool m_inFlight = false;
+    bool m_tracking = false;
+    double m_submitted = 0;
+    double m_lastRead = 0;
+    std::vector<int> m_goalSteps;
+    ArrivalTracker m_arrival;
+    std::shared_ptr<Shared> m_shared;
 };
 
 /**
