@@ -71,8 +71,8 @@ int main(int argc, char **argv)
         }
     }
     if (parser.isSet(exhibitionOption)) {
-        // A kiosk: the game owns the hand. The bus is a port only one owner can open, so with
-        // --connect the Play workspace drives it and the Control workspace stays disconnected.
+        // A kiosk: with --connect, Play brings up the window's one link to the hand (the
+        // Control workspace shows the same link) and reconnects it after a disconnect.
         if (parser.isSet(connectOption)) {
             const QString port = parser.value(connectOption);
             hand.play->setOutputSelection(port == QLatin1String("sim") ? QStringLiteral("sim") : QStringLiteral("bus"), port);

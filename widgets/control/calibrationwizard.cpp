@@ -4,6 +4,7 @@
 #include "control/wrappedlabel.h"
 
 #include "dextra/device/busworker.h"
+#include "dextra/device/handconnection.h"
 #include "dextra/device/calibration.h"
 
 #include <QCheckBox>
@@ -507,10 +508,11 @@ private:
 
 // ---- the wizard ----------------------------------------------------------------------------
 
-CalibrationWizard::CalibrationWizard(BusWorker *bus, const QList<MotorCalibration> &calibrations,
+CalibrationWizard::CalibrationWizard(HandConnection *hand, const QList<MotorCalibration> &calibrations,
                                      const Stroke &designStroke, bool linkUp, const QList<int> &servoIds, QWidget *parent)
     : QWizard(parent)
-    , m_bus(bus)
+    , m_hand(hand)
+    , m_bus(hand ? hand->worker() : nullptr)
     , m_stroke(designStroke)
     , m_haveStroke(designStroke.feasible)
     , m_linkUp(linkUp)
@@ -606,10 +608,9 @@ CalibrationWizard::CalibrationWizard(BusWorker *bus, const QList<MotorCalibratio
 template<typename F>
 void CalibrationWizard::onBus(F call)
 {
-    if (!m_bus)
+    if (!m_hand)
         return;
-    BusWorker *w = m_bus;
-    QMetaObject::invokeMethod(w, [w, call] { call(w); }, Qt::QueuedConnection);
+    m_hand->submit(BusPriority::Wizard, [call](BusWorker &w) { call(&w); });
 }
 
 BusWorker *CalibrationWizard::busWorker() const

@@ -19,6 +19,7 @@ class QPushButton;
 namespace dextra {
 
 class BusWorker;
+class HandConnection;
 class IdsWizardPage;
 class MidpointWizardPage;
 class RecordWizardPage;
@@ -39,7 +40,8 @@ class FinishWizardPage;
  *  5. finish: calibrationsReady() (the workspace turns it into one undoable edit of the design
  *     file's `motors`) and, optionally, "apply design" with the core's designGoals().
  *
- * Every bus request is queued to the workspace's BusWorker (its own thread); results come
+ * Every bus request goes through the hand's one connection (HandConnection, its own thread)
+ * at the wizard's priority; results come
  * back as its signals. A disconnect disables the bus steps and says why; Esc and the red
  * button ask for the emergency stop. Next is enabled only when the page's step is done.
  * The wizard is modeless, so Connect and Resume stay usable in the workspace. GUI thread only.
@@ -53,7 +55,7 @@ public:
 
     /// `calibrations`: the motors' present calibrations (their IDs are the targets);
     /// `linkUp` / `servoIds`: whether the workspace is connected and which IDs it found.
-    CalibrationWizard(BusWorker *bus, const QList<MotorCalibration> &calibrations, const Stroke &designStroke,
+    CalibrationWizard(HandConnection *hand, const QList<MotorCalibration> &calibrations, const Stroke &designStroke,
                       bool linkUp, const QList<int> &servoIds, QWidget *parent = nullptr);
 
     BusWorker *busWorker() const;
@@ -124,6 +126,7 @@ private:
     void say(const QString &text, bool error = false);
     void refreshPages();
 
+    QPointer<HandConnection> m_hand;
     QPointer<BusWorker> m_bus;
     QList<MotorCalibration> m_calibrations;
     Stroke m_stroke;

@@ -10,6 +10,7 @@
 
 #include "dextra/device/busworker.h"
 #include "dextra/device/controltable.h"
+#include "dextra/device/handconnection.h"
 #include "dextra/device/simhand.h"
 #include "dextra/device/transport.h"
 
@@ -45,9 +46,9 @@ constexpr double kKeep = 12.0;       ///< s of history kept
 
 } // namespace
 
-ControlWorkspace::ControlWorkspace(QWidget *parent)
+ControlWorkspace::ControlWorkspace(HandConnection *hand, QWidget *parent)
     : QWidget(parent)
-    , m_bus(new BusThread(this))
+    , m_hand(hand ? hand : new HandConnection(this))
     , m_plotTimer(new QTimer(this))
 {
     setObjectName(QStringLiteral("controlWorkspace"));
@@ -61,7 +62,7 @@ ControlWorkspace::ControlWorkspace(QWidget *parent)
     }
     setCalibrations(m_calibrations);
 
-    BusWorker *w = m_bus->worker();
+    BusWorker *w = m_hand->worker();
     connect(w, &BusWorker::connected, this, &ControlWorkspace::onConnected);
     connect(w, &BusWorker::disconnected, this, &ControlWorkspace::onDisconnected);
     connect(w, &BusWorker::servosFound, this, &ControlWorkspace::onServosFound);
@@ -98,7 +99,12 @@ ControlWorkspace::ControlWorkspace(QWidget *parent)
     m_plotTimer->start();
 }
 
-ControlWorkspace::~ControlWorkspace() = default; // BusThread (a child) disconnects and joins
+ControlWorkspace::~ControlWorkspace() = default; // an own HandConnection (a child) disconnects and joins
+
+void ControlWorkspace::onBus(BusPriority priority, std::function<void(BusWorker &)> job)
+{
+    m_hand->submit(priority, std::move(job));
+}
 
 void ControlWorkspace::buildUi()
 {
@@ -115,14 +121,7 @@ void ControlWorkspace::buildUi()
     m_baud->setCurrentIndex(std::max(0, m_baud->findData(QSettings().value(kBaudKey, sts::kDefaultBaud).toInt())));
     m_connect = new QPushButton(tr("Connect"));
     m_connect->setObjectName(QStringLiteral("connect"));
-    connect(m_connect, &QPushButton::clicked, this, [this] {
-        if (m_connected)
-            return disconnectFromHand();
-        const int index = m_port->currentIndex();
-        const QString text = m_port->currentText();
-        const QString port = index >= 0 && m_port->itemText(index) == text ? m_port->itemData(index).toString() : text;
-        connectToHand(port.isEmpty() ? text : port);
-    });
+    connect(m_connect, &QPushButton::clicked, this, &ControlWorkspace::toggleConnection);
     m_scan = new QPushButton(tr("Scan"));
     m_scan->setObjectName(QStringLiteral("scan"));
     m_scanAllBauds = new QCheckBox(tr("every baud rate"));
@@ -130,13 +129,12 @@ void ControlWorkspace::buildUi()
     m_scanAllBauds->setToolTip(tr("Try all eight Feetech rates (1 M … 38400 baud), about 6 s, and stay at the one "
                                   "where the servos answer"));
     connect(m_scan, &QPushButton::clicked, this, [this] {
-        BusWorker *w = m_bus->worker();
         m_scanRange = tr("IDs 0–253");
         if (m_scanAllBauds->isChecked()) {
             m_scanRange = tr("IDs 0–253 at any baud rate");
-            QMetaObject::invokeMethod(w, [w] { w->stopPolling(); w->scanAllBauds(0, sts::kMaxId); }, Qt::QueuedConnection);
+            onBus(BusPriority::Scan, [](BusWorker &w) { w.stopPolling(); w.scanAllBauds(0, sts::kMaxId); });
         } else {
-            QMetaObject::invokeMethod(w, [w] { w->stopPolling(); w->scan(0, sts::kMaxId); }, Qt::QueuedConnection);
+            onBus(BusPriority::Scan, [](BusWorker &w) { w.stopPolling(); w.scan(0, sts::kMaxId); });
         }
     });
     m_stop = new QPushButton(tr("EMERGENCY STOP (Esc)"));
@@ -186,8 +184,7 @@ void ControlWorkspace::buildUi()
         connect(m_panels[i], &ServoPanel::goalRequested, this, &ControlWorkspace::sendGoal);
         connect(m_panels[i], &ServoPanel::jogRequested, this, &ControlWorkspace::sendJog);
         connect(m_panels[i], &ServoPanel::torqueRequested, this, [this](int id, bool on) {
-            BusWorker *w = m_bus->worker();
-            QMetaObject::invokeMethod(w, [w, id, on] { w->setTorque(id, on); }, Qt::QueuedConnection);
+            onBus(BusPriority::Safety, [id, on](BusWorker &w) { w.setTorque(id, on); });
         });
         panels->addWidget(m_panels[i]);
     }
@@ -267,29 +264,25 @@ void ControlWorkspace::buildUi()
             return;
         say(tr("Speed test running on servo %1 (%n trial(s)); Esc stops it.", nullptr, trials).arg(id));
         m_speedTest->setLinkUp(false);
-        BusWorker *w = m_bus->worker();
-        QMetaObject::invokeMethod(w, [w, id, trials] { w->runSpeedTest(id, trials); }, Qt::QueuedConnection);
+        onBus(BusPriority::Motion, [id, trials](BusWorker &w) { w.runSpeedTest(id, trials); });
     });
     m_table = new ControlTablePanel;
-    const auto onBus = [this](auto call) {
-        BusWorker *w = m_bus->worker();
-        QMetaObject::invokeMethod(w, [w, call] { call(w); }, Qt::QueuedConnection);
-    };
-    connect(m_table, &ControlTablePanel::readRequested, this, [onBus](int id, int address) {
-        onBus([id, address](BusWorker *w) { w->readRegister(id, address); });
+    // Control-table requests are one-off configuration, queued like the wizard's steps.
+    connect(m_table, &ControlTablePanel::readRequested, this, [this](int id, int address) {
+        onBus(BusPriority::Wizard, [id, address](BusWorker &w) { w.readRegister(id, address); });
     });
-    connect(m_table, &ControlTablePanel::writeRequested, this, [onBus](int id, int address, int value) {
-        onBus([id, address, value](BusWorker *w) { w->writeRegister(id, address, value); });
+    connect(m_table, &ControlTablePanel::writeRequested, this, [this](int id, int address, int value) {
+        onBus(BusPriority::Wizard, [id, address, value](BusWorker &w) { w.writeRegister(id, address, value); });
     });
-    connect(m_table, &ControlTablePanel::changeIdRequested, this, [onBus](int oldId, int newId) {
-        onBus([oldId, newId](BusWorker *w) { w->changeId(oldId, newId); });
+    connect(m_table, &ControlTablePanel::changeIdRequested, this, [this](int oldId, int newId) {
+        onBus(BusPriority::Wizard, [oldId, newId](BusWorker &w) { w.changeId(oldId, newId); });
     });
-    connect(m_table, &ControlTablePanel::midpointRequested, this, [onBus](int id) {
-        onBus([id](BusWorker *w) { w->calibrateMidpoint(id); });
+    connect(m_table, &ControlTablePanel::midpointRequested, this, [this](int id) {
+        onBus(BusPriority::Wizard, [id](BusWorker &w) { w.calibrateMidpoint(id); });
     });
     // An ID or offset change carried a calibration along: it belongs in the design file too,
     // or the next design sync would bring back limits that no longer describe the servo.
-    connect(m_bus->worker(), &BusWorker::calibrationsCarried, this, [this](const QList<MotorCalibration> &c) {
+    connect(m_hand->worker(), &BusWorker::calibrationsCarried, this, [this](const QList<MotorCalibration> &c) {
         setCalibrations(c);
         Q_EMIT calibrationsChanged(c);
     });
@@ -348,7 +341,7 @@ QList<QPointF> ControlWorkspace::plotData(int motor) const
 
 BusWorker *ControlWorkspace::busWorker() const
 {
-    return m_bus->worker();
+    return m_hand->worker();
 }
 
 void ControlWorkspace::setCalibrations(const QList<MotorCalibration> &calibrations)
@@ -358,9 +351,8 @@ void ControlWorkspace::setCalibrations(const QList<MotorCalibration> &calibratio
     for (int i = 0; i < 2; ++i)
         m_panels[i]->setCalibration(m_calibrations[i]);
     m_calibration->setCalibrations(m_calibrations);
-    BusWorker *w = m_bus->worker();
     const QList<MotorCalibration> c = m_calibrations;
-    QMetaObject::invokeMethod(w, [w, c] { w->setCalibrations(c); }, Qt::QueuedConnection);
+    onBus(BusPriority::Safety, [c](BusWorker &w) { w.setCalibrations(c); });
 }
 
 void ControlWorkspace::setDesignStroke(const Stroke &stroke)
@@ -371,8 +363,7 @@ void ControlWorkspace::setDesignStroke(const Stroke &stroke)
 
 void ControlWorkspace::setDesignDocument(const DesignDocument &doc)
 {
-    BusWorker *w = m_bus->worker();
-    QMetaObject::invokeMethod(w, [w, doc] { w->setDesign(doc); }, Qt::QueuedConnection);
+    onBus(BusPriority::Logging, [doc](BusWorker &w) { w.setDesign(doc); });
 }
 
 CalibrationWizard *ControlWorkspace::calibrationWizard() const
@@ -383,7 +374,7 @@ CalibrationWizard *ControlWorkspace::calibrationWizard() const
 void ControlWorkspace::openCalibrationWizard()
 {
     if (!m_wizard) {
-        m_wizard = new CalibrationWizard(m_bus->worker(), m_calibrations, m_designStroke, m_connected, m_ids, this);
+        m_wizard = new CalibrationWizard(m_hand, m_calibrations, m_designStroke, m_connected, m_ids, this);
         m_wizard->setAttribute(Qt::WA_DeleteOnClose);
         connect(m_wizard, &CalibrationWizard::message, this, &ControlWorkspace::say);
         connect(m_wizard, &CalibrationWizard::emergencyStopRequested, this, &ControlWorkspace::emergencyStop);
@@ -413,19 +404,27 @@ void ControlWorkspace::connectToHand(const QString &port)
     QSettings().setValue(kBaudKey, baud);
     say(port == kSim ? tr("Connecting to the simulated hand…") : tr("Connecting to %1…").arg(port));
     m_connect->setEnabled(false);
-    BusWorker *w = m_bus->worker();
-    QMetaObject::invokeMethod(w, [w, port, baud] { w->connectBus(port, baud); }, Qt::QueuedConnection);
+    m_hand->connectTo(port, baud);
 }
 
 void ControlWorkspace::disconnectFromHand()
 {
-    BusWorker *w = m_bus->worker();
-    QMetaObject::invokeMethod(w, [w] { w->disconnectBus(); }, Qt::QueuedConnection);
+    m_hand->disconnectFrom();
+}
+
+void ControlWorkspace::toggleConnection()
+{
+    if (m_connected)
+        return disconnectFromHand();
+    const int index = m_port->currentIndex();
+    const QString text = m_port->currentText();
+    const QString port = index >= 0 && m_port->itemText(index) == text ? m_port->itemData(index).toString() : text;
+    connectToHand(port.isEmpty() ? text : port);
 }
 
 void ControlWorkspace::emergencyStop()
 {
-    m_bus->worker()->requestEmergencyStop(); // thread-safe: aborts long operations too
+    m_hand->emergencyStop(); // pre-empts every waiting request and aborts long operations
     m_stopLatched = true;
     for (ServoPanel *p : m_panels)
         p->findChild<QCheckBox *>(QStringLiteral("torque"))->setChecked(false);
@@ -437,8 +436,7 @@ void ControlWorkspace::resume()
 {
     if (!m_stopLatched)
         return;
-    BusWorker *w = m_bus->worker();
-    QMetaObject::invokeMethod(w, [w] { w->clearEmergencyStop(); }, Qt::QueuedConnection);
+    onBus(BusPriority::Safety, [](BusWorker &w) { w.clearEmergencyStop(); });
     m_stopLatched = false;
     m_status->setStyleSheet(QString());
     refreshMotionControls();
@@ -469,9 +467,8 @@ void ControlWorkspace::onConnected(const QString &description)
     m_scanAllBauds->setEnabled(true);
     say(tr("Connected: %1. Scanning…").arg(description));
     Q_EMIT connectionChanged(true);
-    BusWorker *w = m_bus->worker();
     m_scanRange = tr("IDs 0–20");
-    QMetaObject::invokeMethod(w, [w] { w->scan(0, 20); }, Qt::QueuedConnection);
+    onBus(BusPriority::Scan, [](BusWorker &w) { w.scan(0, 20); });
 }
 
 void ControlWorkspace::onDisconnected(const QString &reason)
@@ -536,9 +533,7 @@ void ControlWorkspace::restartPolling(const QString &csvPath)
         return;
     const double rate = m_rate->value();
     const QList<int> ids = m_ids;
-    BusWorker *w = m_bus->worker();
-    QMetaObject::invokeMethod(w, [w, rate, ids, csvPath] { w->startPolling(rate, ids, csvPath, int(LogBlock::Full)); },
-                              Qt::QueuedConnection);
+    onBus(BusPriority::Logging, [rate, ids, csvPath](BusWorker &w) { w.startPolling(rate, ids, csvPath, int(LogBlock::Full)); });
 }
 
 void ControlWorkspace::toggleRecording()
@@ -664,8 +659,7 @@ void ControlWorkspace::sendGoal(int id, int step)
 {
     const int speed = m_speed->value();
     const int acc = m_acceleration->value();
-    BusWorker *w = m_bus->worker();
-    QMetaObject::invokeMethod(w, [w, id, step, speed, acc] { w->setGoal(id, step, speed, acc); }, Qt::QueuedConnection);
+    onBus(BusPriority::Motion, [id, step, speed, acc](BusWorker &w) { w.setGoal(id, step, speed, acc); });
 }
 
 void ControlWorkspace::sendJog(int id, int delta)
@@ -674,8 +668,7 @@ void ControlWorkspace::sendJog(int id, int delta)
         return;
     const int speed = m_speed->value();
     const int acc = m_acceleration->value();
-    BusWorker *w = m_bus->worker();
-    QMetaObject::invokeMethod(w, [w, id, delta, speed, acc] { w->jog(id, delta, speed, acc); }, Qt::QueuedConnection);
+    onBus(BusPriority::Motion, [id, delta, speed, acc](BusWorker &w) { w.jog(id, delta, speed, acc); });
 }
 
 void ControlWorkspace::sendGoals(const QList<int> &ids, const QList<int> &steps)
@@ -683,9 +676,7 @@ void ControlWorkspace::sendGoals(const QList<int> &ids, const QList<int> &steps)
     // A servo with torque off is reported by the bus (it asks the servo, not this window).
     const int speed = m_speed->value();
     const int acc = m_acceleration->value();
-    BusWorker *w = m_bus->worker();
-    QMetaObject::invokeMethod(w, [w, ids, steps, speed, acc] { w->setGoals(ids, steps, speed, acc); },
-                              Qt::QueuedConnection);
+    onBus(BusPriority::Motion, [ids, steps, speed, acc](BusWorker &w) { w.setGoals(ids, steps, speed, acc); });
 }
 
 void ControlWorkspace::rock()

@@ -22,8 +22,9 @@ class QTimer;
 
 namespace dextra {
 
-class BusThread;
 class BusWorker;
+class HandConnection;
+enum class BusPriority;
 class PlotWidget;
 class ServoPanel;
 class SpeedTestPanel;
@@ -40,16 +41,19 @@ struct ServoInfo;
  * speed and acceleration, a live position plot with command markers, CSV recording, and an
  * emergency stop (Esc or the red button) that switches torque off on every servo.
  *
- * The bus runs in its own thread (BusThread); this widget only sends requests and shows
- * results, so a busy bus never stalls the GUI. Soft limits are enforced by the bus: a goal
- * outside them is refused and the message shown. GUI thread only.
+ * The bus is the program's one HandConnection (its own thread), shared with Play and the
+ * Design workspace's twin; this widget only sends requests (BusPriority: torque and the
+ * emergency stop first, then jogs and gestures, scans, the logger's polls) and shows results,
+ * so a busy bus never stalls the GUI. Soft limits are enforced by the bus: a goal outside
+ * them is refused and the message shown. GUI thread only.
  */
 class ControlWorkspace : public QWidget
 {
     Q_OBJECT
 
 public:
-    explicit ControlWorkspace(QWidget *parent = nullptr);
+    /// `hand`: the program's connection (not owned); null: the workspace makes its own.
+    explicit ControlWorkspace(HandConnection *hand = nullptr, QWidget *parent = nullptr);
     ~ControlWorkspace() override;
 
     /// Calibrations (soft limits, step ↔ θ_A) of the two motors, e.g. from the design file.
@@ -75,11 +79,14 @@ public:
     QList<QPointF> plotData(int motor) const;
     /// The worker in the bus thread: queued or blocking-queued calls only. For tests.
     BusWorker *busWorker() const;
+    HandConnection *handConnection() const { return m_hand; }
 
 public Q_SLOTS:
     /// "sim" (the simulated hand) or a serial port path.
     void connectToHand(const QString &port = QStringLiteral("sim"));
     void disconnectFromHand();
+    /// Connect to the port chosen in the workspace, or disconnect when connected.
+    void toggleConnection();
     void emergencyStop();
     /// Clears a latched emergency stop (the Resume button).
     void resume();
@@ -119,7 +126,10 @@ private:
     void refreshPlot();
     void selectMotor(int motor);
 
-    BusThread *m_bus;
+    /// Queues `job` on the bus at `priority`.
+    void onBus(BusPriority priority, std::function<void(BusWorker &)> job);
+
+    HandConnection *m_hand;
     QList<MotorCalibration> m_calibrations;
     ServoPanel *m_panels[2];
     QComboBox *m_port;

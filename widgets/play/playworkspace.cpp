@@ -5,6 +5,7 @@
 #include "play/playsettings.h"
 #include "play/symboldisplay.h"
 
+#include "dextra/device/handconnection.h"
 #include "dextra/device/transport.h"
 #include "dextra/play/keyinput.h"
 #include "dextra/play/replayinput.h"
@@ -418,11 +419,31 @@ bool PlayWorkspace::setOutputSelection(const QString &kind, const QString &port)
     return true;
 }
 
+void PlayWorkspace::setHandConnection(HandConnection *connection)
+{
+    if (m_handConnection)
+        disconnect(m_handConnection, nullptr, this, nullptr);
+    m_handConnection = connection;
+    if (!connection)
+        return;
+    connect(connection, &HandConnection::stateChanged, this, [this](bool up, const QString &text) {
+        if (!m_connectWhenLinked)
+            return;
+        m_connectWhenLinked = false;
+        if (up)
+            connectOutput();
+        else
+            Q_EMIT statusMessage(text);
+    });
+}
+
 void PlayWorkspace::connectOutput()
 {
     const QString kind = m_outputKind->currentData().toString();
     const QString port = m_port->text().trimmed();
-    if (kind != QLatin1String("sim") && port.isEmpty()) {
+    const bool shared = m_handConnection && kind != QLatin1String("gesture");
+    const bool linked = shared && m_handConnection->isConnected();
+    if (kind != QLatin1String("sim") && port.isEmpty() && !linked) {
         Q_EMIT statusMessage(tr("Enter the serial port of the hand first."));
         return;
     }
@@ -434,6 +455,20 @@ void PlayWorkspace::connectOutput()
         if (!positions) {
             onState(OutputState::None, positions.errorString());
             Q_EMIT statusMessage(positions.errorString());
+            return;
+        }
+        if (shared && !linked) {
+            // The one link comes up first (for every workspace); Play follows it.
+            m_connectWhenLinked = true;
+            if (!m_handConnection->isConnecting())
+                m_handConnection->connectTo(kind == QLatin1String("sim") ? QStringLiteral("sim") : port);
+            Q_EMIT statusMessage(tr("Connecting to the hand…"));
+            return;
+        }
+        if (shared) {
+            BusOutputOptions options;
+            options.pollInterval = 0.002; // the session's timer; the logger's rows serve when it runs
+            connectOutput(std::make_unique<ConnectionHandOutput>(*m_handConnection, *positions, options, m_exhibition));
             return;
         }
         auto transport = kind == QLatin1String("sim") ? makeTransport(QStringLiteral("sim"), 1000000, SimTransport::Clock::RealTime)
@@ -459,6 +494,7 @@ void PlayWorkspace::connectOutput(std::unique_ptr<HandOutput> output)
 
 void PlayWorkspace::disconnectOutput()
 {
+    m_connectWhenLinked = false;
     m_session->setOutput(nullptr);
     onState(OutputState::None, {});
 }
@@ -525,6 +561,9 @@ void PlayWorkspace::setExhibitionMode(bool on)
             w->showNormal();
     }
     applyExhibitionLook();
+    // The kiosk brings the shared link back by itself after a disconnect.
+    if (auto *shared = dynamic_cast<ConnectionHandOutput *>(m_session->output()))
+        shared->setReconnect(on);
     if (on) {
         setFocus();
         m_idleTimer->start(int(m_idleTimeout * 1000));

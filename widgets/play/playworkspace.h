@@ -4,6 +4,7 @@
 #include "dextra/design/designfile.h"
 #include "dextra/play/playsession.h"
 
+#include <QPointer>
 #include <QWidget>
 
 #include <memory>
@@ -19,6 +20,8 @@ class QSpinBox;
 class QTimer;
 
 namespace dextra {
+
+class HandConnection;
 
 namespace play {
 class KeyPredictionInput;
@@ -44,9 +47,12 @@ class SymbolDisplay;
  * session reconnects on its own after a disconnect (the hand comes back torque-off), and an
  * idle animation plays after the idle timeout. Esc leaves it.
  *
- * Self-contained: it owns its session, inputs and output and needs nothing but an optional
- * design (setDesign) for the servo positions. Lives in the GUI thread; the bus transactions
- * of a throw are short and synchronous (see PlaySession).
+ * It owns its session, inputs and output and needs nothing but an optional design
+ * (setDesign) for the servo positions. Given the program's HandConnection
+ * (setHandConnection), the simulated hand and the servo bus are that one shared link: a
+ * throw's transactions run on its bus thread (ConnectionHandOutput), beside whatever the
+ * other workspaces do with the hand, and connecting Play connects the link only if it is
+ * down. Without one (a standalone workspace) it opens its own. Lives in the GUI thread.
  */
 class PlayWorkspace : public QWidget
 {
@@ -58,11 +64,13 @@ public:
     /// The design whose stroke and motor calibrations place the servos (bus and simulator);
     /// applied at the next connect. Default: the built hand (Table III, default calibrations).
     void setDesign(const DesignDocument &doc);
+    /// The program's one link to the hand (not owned): "sim" and "bus" go through it.
+    void setHandConnection(HandConnection *connection);
 
     /// Chooses the panel's output: `kind` "sim", "bus" or "gesture", `port` for the last two
     /// (e.g. a kiosk started with a port). Returns false for an unknown kind. Does not connect.
-    /// The servo bus is a serial port only one owner can open: the Control workspace must
-    /// not hold it while Play uses it.
+    /// Without a shared HandConnection the servo bus is a serial port only one owner can
+    /// open: the Control workspace must not hold it while Play uses it.
     bool setOutputSelection(const QString &kind, const QString &port = {});
     /// Connects the output chosen in the panel (simulated hand, bus port, gesture port).
     void connectOutput();
@@ -118,6 +126,8 @@ private:
     play::UdpPredictionInput *m_udp = nullptr;
     play::ReplayPredictionInput *m_replay = nullptr;
     DesignDocument m_design;
+    QPointer<HandConnection> m_handConnection;
+    bool m_connectWhenLinked = false; ///< connectOutput() waits for the shared link to come up
     bool m_exhibition = false;
     double m_idleTimeout = 30;
 

@@ -10,10 +10,12 @@
 #include "play/playworkspace.h"
 
 #include "dextra/design/exports.h"
+#include "dextra/device/handconnection.h"
 
 #include <QEvent>
 #include <QLabel>
 #include <QMenuBar>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QStatusBar>
 #include <QTabBar>
@@ -104,8 +106,10 @@ void syncDesign(const DesignModel &model, ControlWorkspace &control, PlayWorkspa
 HandWorkspaces installHandWorkspaces(MainWindow &window)
 {
     HandWorkspaces w;
-    w.control = new ControlWorkspace;
+    w.connection = new HandConnection(&window);
+    w.control = new ControlWorkspace(w.connection);
     w.play = new PlayWorkspace;
+    w.play->setHandConnection(w.connection);
     // In scroll areas: their many controls must not force the window wider than a laptop screen.
     // The Control status line and Play's latency summary stay in sight below the scrolled page.
     window.addWorkspace(new PinnedFooterScrollArea(w.control, w.control->findChild<QLabel *>(QStringLiteral("status"))),
@@ -138,6 +142,31 @@ HandWorkspaces installHandWorkspaces(MainWindow &window)
             window.design()->plots()->setMeasuredAngle(std::nullopt);
         }
     });
+
+    // The link's state in every workspace: a permanent part of the status bar.
+    auto *linkState = new QLabel;
+    linkState->setObjectName(QStringLiteral("handLink"));
+    auto *linkButton = new QPushButton(MainWindow::tr("Connect"));
+    linkButton->setObjectName(QStringLiteral("handLinkButton"));
+    linkButton->setFlat(true);
+    linkButton->setToolTip(MainWindow::tr("Connect to the port chosen in the Control workspace, or disconnect"));
+    window.statusBar()->addPermanentWidget(linkState);
+    window.statusBar()->addPermanentWidget(linkButton);
+    HandConnection *connection = w.connection;
+    const auto showLink = [connection, linkState, linkButton] {
+        if (connection->isConnected()) {
+            linkState->setText(MainWindow::tr("Hand: %1 (%2)").arg(connection->description(), connection->port()));
+            linkState->setStyleSheet(QStringLiteral("color: #2e7d32;"));
+            linkButton->setText(MainWindow::tr("Disconnect"));
+        } else {
+            linkState->setText(MainWindow::tr("Hand: not connected"));
+            linkState->setStyleSheet(QString());
+            linkButton->setText(MainWindow::tr("Connect"));
+        }
+    };
+    QObject::connect(connection, &HandConnection::stateChanged, linkState, showLink);
+    QObject::connect(linkButton, &QPushButton::clicked, w.control, &ControlWorkspace::toggleConnection);
+    showLink();
 
     const auto show = [&window](const QString &text) { window.statusBar()->showMessage(text, 8000); };
     QObject::connect(w.control, &ControlWorkspace::statusMessage, &window, show);

@@ -78,6 +78,12 @@ Status BusWorker::transact(const std::function<Status(BusController &)> &transac
     return s;
 }
 
+void BusWorker::logEvent(const QString &event)
+{
+    if (m_logger)
+        m_logger->addEvent(event);
+}
+
 double BusWorker::busTime() const
 {
     return m_transport ? m_transport->now() : 0.0;

@@ -1,6 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dextra/device/handconnection.h"
 
+#include <QEventLoop>
+#include <QTimer>
+
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+
 namespace dextra {
 
 HandConnection::HandConnection(QObject *parent)
@@ -37,6 +45,42 @@ void HandConnection::reconnect()
 {
     if (!m_port.isEmpty() && !m_connected && !m_connecting)
         connectTo(m_port, m_baud);
+}
+
+bool HandConnection::call(BusPriority priority, BusWorker::Job job, double timeoutSeconds) const
+{
+    struct Done
+    {
+        std::mutex mutex;
+        std::condition_variable cv;
+        bool done = false;
+    };
+    auto done = std::make_shared<Done>();
+    submit(priority, [done, job = std::move(job)](BusWorker &w) {
+        job(w);
+        const std::lock_guard lock(done->mutex);
+        done->done = true;
+        done->cv.notify_all();
+    });
+    std::unique_lock lock(done->mutex);
+    return done->cv.wait_for(lock, std::chrono::duration<double>(timeoutSeconds), [&] { return done->done; });
+}
+
+Status HandConnection::connectAndWait(const QString &port, int baud, double timeoutSeconds)
+{
+    QEventLoop loop;
+    QString why = tr("%1: no answer from the bus thread").arg(port);
+    const auto c = connect(this, &HandConnection::stateChanged, &loop, [&](bool up, const QString &text) {
+        why = up ? QString() : text;
+        loop.quit();
+    });
+    QTimer::singleShot(int(timeoutSeconds * 1000), &loop, &QEventLoop::quit);
+    connectTo(port, baud);
+    loop.exec();
+    disconnect(c);
+    if (m_connected)
+        return Ok{};
+    return Error{why};
 }
 
 void HandConnection::disconnectFrom()

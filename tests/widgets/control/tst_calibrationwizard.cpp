@@ -13,6 +13,7 @@
 #include "dextra/device/calibration.h"
 #include "dextra/device/controltable.h"
 #include "dextra/device/simhand.h"
+#include "clickon.h"
 #include "waitfor.h"
 
 #include <QAbstractButton>
@@ -36,22 +37,6 @@ namespace {
 
 /// How long a wizard step may take to show its result, ms (waitFor()'s default is 3000).
 constexpr int kStepWait = 4000;
-
-template<typename T = QWidget>
-T *child(QWidget *parent, const char *name)
-{
-    return parent->findChild<T *>(QLatin1String(name));
-}
-
-void click(QWidget *w)
-{
-    ASSERT_TRUE(w);
-    ASSERT_TRUE(w->isVisible()) << w->objectName().toStdString();
-    ASSERT_TRUE(w->isEnabled()) << w->objectName().toStdString();
-    // A check box reacts on its indicator and text only, not on the rest of a wide row.
-    const QPoint at = qobject_cast<QCheckBox *>(w) ? QPoint(8, w->height() / 2) : w->rect().center();
-    QTest::mouseClick(w, Qt::LeftButton, {}, at);
-}
 
 QAbstractButton *nextButton(CalibrationWizard *wiz)
 {

@@ -2,6 +2,7 @@
 // The Control and Play workspaces inside the main window: tabs, calibrations into the design
 // file (undoable), the live twin on the canvas and the cos φ plot, exhibition mode.
 #include "design/analysisplots.h"
+#include "control/calibrationwizard.h"
 #include "control/controlworkspace.h"
 #include "design/designcanvas.h"
 #include "design/designmodel.h"
@@ -10,9 +11,15 @@
 #include "shell/mainwindow.h"
 #include "play/playworkspace.h"
 #include "common/plotwidget.h"
+#include "clickon.h"
 #include "waitfor.h"
 
+#include "dextra/device/handconnection.h"
+
 #include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFileInfo>
 #include <QDockWidget>
 #include <QFile>
 #include <QLabel>
@@ -24,6 +31,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+#include <QWizard>
 
 #include <gtest/gtest.h>
 
@@ -218,4 +226,105 @@ TEST(FirstStart, FitsA1280x800ScreenWithTheImportantPartsInSight)
     QApplication::processEvents();
     EXPECT_TRUE(inSight(window.workspaces()->widget(2)->findChild<QLabel *>(QStringLiteral("latencySummary"))))
         << "Play's latency summary";
+}
+
+namespace {
+
+constexpr int kBound = 30000; // only reached when something is broken (ASan, a loaded machine)
+
+} // namespace
+
+TEST_F(HandWorkspacesTest, OneConnectionLogsThrowsCalibratesAndWatchesTheTwinWithoutReconnecting)
+{
+    ASSERT_TRUE(hand.connection);
+    auto *linkState = child<QLabel>(&window, "handLink");
+    auto *linkButton = child<QPushButton>(&window, "handLinkButton");
+    ASSERT_TRUE(linkState && linkButton);
+    EXPECT_TRUE(linkState->text().contains(QStringLiteral("not connected")));
+
+    // Connect once, from the status bar (the port chosen in Control: the simulated hand).
+    auto *port = child<QComboBox>(hand.control, "port");
+    ASSERT_TRUE(port);
+    port->setCurrentIndex(port->findData(QStringLiteral("sim")));
+    click(linkButton);
+    ASSERT_TRUE(waitFor([&] { return hand.connection->isConnected(); }, kBound));
+    EXPECT_TRUE(linkState->text().contains(QStringLiteral("(sim)"))) << linkState->text().toStdString();
+    EXPECT_EQ(linkButton->text(), MainWindow::tr("Disconnect"));
+
+    // Log: record a CSV in the Control workspace.
+    window.workspaces()->setCurrentIndex(1);
+    QTemporaryDir dir;
+    const QString csv = dir.filePath(QStringLiteral("shared.csv"));
+    hand.control->setRecordPathProvider([csv] { return csv; });
+    auto *record = child<QPushButton>(hand.control, "record");
+    ASSERT_TRUE(waitFor([&] { return record->isEnabled() && !hand.control->plotData(0).isEmpty(); }, kBound));
+    click(record);
+    ASSERT_TRUE(waitFor([&] { return QFileInfo(csv).size() > 0; }, kBound));
+
+    // Throw: Play on the same link, keys pressed in the Play workspace.
+    window.workspaces()->setCurrentIndex(2);
+    click(child<QPushButton>(hand.play, "connect"));
+    ASSERT_TRUE(waitFor([&] { return hand.play->session().outputState() == play::OutputState::Connected; }, kBound));
+    EXPECT_EQ(hand.play->session().output()->kind(), QStringLiteral("sim"));
+    hand.play->setFocus();
+    int arrived = 0;
+    for (Qt::Key key : {Qt::Key_R, Qt::Key_P, Qt::Key_S}) {
+        const std::size_t before = hand.play->session().latencies().size();
+        QTest::keyClick(hand.play, key);
+        ASSERT_TRUE(waitFor([&] { return hand.play->session().latencies().size() > before; }, kBound));
+        const play::ThrowLatency &l = hand.play->session().latencies().back();
+        EXPECT_TRUE(l.sent) << l.error.toStdString();
+        arrived += l.toArrival ? 1 : 0;
+    }
+    EXPECT_GE(arrived, 2); // a throw may be "no motion" when the pose was already held
+
+    // Calibrate: the wizard's record page for motor 1, on the same link.
+    window.workspaces()->setCurrentIndex(1);
+    click(child<QPushButton>(hand.control, "openCalibrationWizard"));
+    CalibrationWizard *wiz = hand.control->calibrationWizard();
+    ASSERT_TRUE(wiz);
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(wiz));
+    click(child(wiz->currentPage(), "skipIds"));
+    click(wiz->button(QWizard::NextButton));
+    click(child(wiz->currentPage(), "skipMidpoint"));
+    click(wiz->button(QWizard::NextButton));
+    QWidget *page = wiz->currentPage();
+    ASSERT_EQ(page->objectName(), QStringLiteral("recordPage1"));
+    ASSERT_TRUE(waitFor([&] { return wiz->presentPosition(0) >= 0; }, kBound));
+    click(child(page, "torque"));
+    QTest::qWait(300);
+    click(child(page, "recordExtension"));
+    const int extension = wiz->recordedExtension(0);
+    click(child(page, "jog+100"));
+    ASSERT_TRUE(waitFor([&] { return wiz->presentPosition(0) >= extension + 90; }, kBound));
+    QTest::qWait(300);
+    click(child(page, "recordFlexion"));
+    EXPECT_GE(wiz->recordedFlexion(0), extension + 90);
+    wiz->close();
+
+    // The twin follows motor 1 in the Design workspace.
+    window.workspaces()->setCurrentIndex(0);
+    ASSERT_TRUE(waitFor([&] { return window.design()->canvas()->measuredAngle().has_value(); }, kBound));
+    EXPECT_TRUE(std::isfinite(*window.design()->canvas()->measuredAngle()));
+
+    // All of it on the one link, opened once; the recording went on throughout.
+    EXPECT_TRUE(hand.connection->isConnected());
+    EXPECT_EQ(hand.connection->connectCount(), 1);
+    window.workspaces()->setCurrentIndex(1);
+    click(record); // stop
+    ASSERT_TRUE(waitFor([&] {
+        QFile f(csv);
+        return f.open(QIODevice::ReadOnly) && f.readAll().contains("# stopped");
+    }, kBound));
+    QFile f(csv);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QByteArray text = f.readAll();
+    EXPECT_GT(text.count('\n'), 200); // hundreds of rows at 500 Hz over the throws and the wizard
+    EXPECT_TRUE(text.contains("goal 1 ")); // the throws' and the jog's goals are events in the log
+
+    // Disconnect once, from the status bar: every workspace sees it.
+    click(linkButton);
+    ASSERT_TRUE(waitFor([&] { return !hand.connection->isConnected(); }, kBound));
+    EXPECT_TRUE(linkState->text().contains(QStringLiteral("not connected")));
+    EXPECT_FALSE(hand.control->isConnected());
 }

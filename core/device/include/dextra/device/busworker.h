@@ -76,6 +76,8 @@ public:
     /// read. While polling, the newest log row serves when it has every servo intact and is
     /// at most `maxAge` s old, so a reader adds no transaction to the logger's.
     Result<std::pair<double, std::vector<int>>> presentPositions(const std::vector<int> &ids, double maxAge);
+    /// Bus thread only: `event` goes into the recording's next row, if one is being made.
+    void logEvent(const QString &event);
     /// Bus thread only: the transport's clock (s); 0 when not connected.
     double busTime() const;
 

@@ -31,6 +31,13 @@ public:
     BusWorker *worker() const { return m_thread->worker(); }
     /// Thread-safe (BusWorker::submit()).
     void submit(BusPriority priority, BusWorker::Job job) const { worker()->submit(priority, std::move(job)); }
+    /// Runs `job` on the bus and waits up to `timeoutSeconds` for it, without an event loop
+    /// (a command-line tool before its loop starts). False on a timeout; the job then still
+    /// runs later, so it must capture what it touches by value.
+    bool call(BusPriority priority, BusWorker::Job job, double timeoutSeconds) const;
+    /// Connects and waits, processing events, for the outcome (up to `timeoutSeconds`):
+    /// Error with the reason when the link did not come up.
+    Status connectAndWait(const QString &port, int baud, double timeoutSeconds);
 
     /// "sim" (the simulated hand) or a serial port; a link already open is closed first.
     void connectTo(const QString &port, int baud = 1000000);
