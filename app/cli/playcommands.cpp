@@ -4,6 +4,7 @@
 // the simulated hand, or the published gesture firmware); a JSON summary goes to stdout.
 #include "cli.h"
 
+#include "dextra/device/handconnection.h"
 #include "dextra/device/transport.h"
 #include "dextra/play/keyinput.h"
 #include "dextra/play/playsession.h"
@@ -21,6 +22,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <memory>
 #include <unistd.h>
 
 namespace dextra::cli {
@@ -189,6 +191,7 @@ int runPlay(const QStringList &args)
 
     // ---- output ----------------------------------------------------------------------------
     const QString output = p.value(QStringLiteral("output"));
+    std::unique_ptr<HandConnection> connection; // outlives the session and its output (declared first)
     std::unique_ptr<HandOutput> out;
     std::optional<HandPositions> positions;
     if (output.startsWith(QLatin1String("gesture:"))) {
@@ -210,9 +213,30 @@ int runPlay(const QStringList &args)
         if (!pos)
             return fail(ExitInvalid, pos.errorString());
         positions = *pos;
-        // The kiosk's simulated hand runs in real time, like the hardware it stands in for.
-        auto transport = makeTransport(output, baud, SimTransport::Clock::RealTime);
-        out = std::make_unique<BusHandOutput>(std::move(transport), calibrationsFor(doc), *positions);
+        // The kiosk owns the hand through the same connection object as the GUI (the bus in
+        // its own thread); its simulated hand runs in real time, like the hardware.
+        connection = std::make_unique<HandConnection>();
+        if (Status s = connection->connectAndWait(output, baud, 10.0); !s)
+            return fail(ExitInvalid, s.errorString());
+        const std::vector<MotorCalibration> cals = calibrationsFor(doc);
+        const QList<MotorCalibration> limits(cals.begin(), cals.end());
+        auto silent = std::make_shared<QString>();
+        std::vector<int> ids;
+        for (const MotorTargets &m : positions->motors)
+            ids.push_back(m.id);
+        const QString where = connection->description();
+        // The soft limits go to the bus first; then every motor must answer.
+        const bool answered = connection->call(BusPriority::Safety, [limits, ids, silent, where](BusWorker &w) {
+            w.setCalibrations(limits);
+            for (int id : ids)
+                if (Status s = w.transact([id](BusController &bus) { return bus.ping(id); }); !s) {
+                    *silent = QStringLiteral("%1: servo %2 does not answer (%3)").arg(where).arg(id).arg(s.errorString());
+                    return;
+                }
+        }, 10.0);
+        if (!answered || !silent->isEmpty())
+            return fail(ExitInvalid, answered ? *silent : QStringLiteral("%1: the bus did not answer").arg(where));
+        out = std::make_unique<ConnectionHandOutput>(*connection, *positions, BusOutputOptions{}, /*reconnect=*/true);
     }
 
     PlaySession session;

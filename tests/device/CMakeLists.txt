@@ -32,7 +32,7 @@ gtest_discover_tests(device_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT ${_dev
 # Sync-read rate against dextra-sim over a pty: a benchmark, not a test (not run by ctest).
 if(DEXTRA_BUILD_BENCHMARKS)
     add_executable(bench_syncread bench_syncread.cpp)
-    target_link_libraries(bench_syncread PRIVATE dextra::device)
+    target_link_libraries(bench_syncread PRIVATE dextra::device dextra::play)
     target_include_directories(bench_syncread PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
     target_compile_definitions(bench_syncread PRIVATE DEXTRA_SIM_PATH="$<TARGET_FILE:dextra-sim>")
     add_dependencies(bench_syncread dextra-sim)

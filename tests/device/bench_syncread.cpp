@@ -1,21 +1,136 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Sync-read polling of both servos against dextra-sim over a pseudo-terminal, through the
 // real QSerialPort path. Not a test: the figures depend on the machine.
-//   bench_syncread [--seconds S] [--rate HZ] [--block position|motion|full]
+//   bench_syncread [--seconds S] [--rate HZ] [--block position|motion|full] [--phase burst|logger|both|shared]
+// --phase shared: the GUI's path instead, one HandConnection (the bus thread) logging at the
+// rate, first alone, then while Play throws rock / paper every 300 ms through the same link
+// (ConnectionHandOutput in a PlaySession-like loop: show, then encoder polls until arrival).
 #include "dextra/device/buscontroller.h"
 #include "dextra/device/datalogger.h"
+#include "dextra/device/handconnection.h"
 #include "dextra/device/realtime.h"
 #include "dextra/device/stsprotocol.h"
+#include "dextra/play/game.h"
+#include "dextra/play/handoutput.h"
 #include "simprocess.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QEventLoop>
+#include <QTimer>
 
 #include <algorithm>
 #include <cstdio>
 #include <vector>
 
 using namespace dextra;
+
+namespace {
+
+double percentile(std::vector<double> v, double q)
+{
+    if (v.empty())
+        return 0;
+    std::sort(v.begin(), v.end());
+    return v[std::size_t(q * double(v.size() - 1))];
+}
+
+/// The logger on the shared connection for `seconds`, with Play throwing every 300 ms if `throws`.
+int sharedRun(const QString &pty, double rate, double seconds, LogBlock block, bool throws)
+{
+    HandConnection hand;
+    if (Status s = hand.connectAndWait(pty, 1000000, 10); !s) {
+        std::fprintf(stderr, "bench_syncread: %s\n", qPrintable(s.errorString()));
+        return 1;
+    }
+    const std::vector<MotorCalibration> cals = play::calibrationsFor(DesignDocument{});
+    const QList<MotorCalibration> limits(cals.begin(), cals.end());
+    hand.submit(BusPriority::Safety, [limits](BusWorker &w) { w.setCalibrations(limits); });
+    std::uint64_t rows = 0, samples = 0, lost = 0;
+    double first = -1, last = 0;
+    QObject::connect(hand.worker(), &BusWorker::samples, [&](const QList<LogRow> &batch) {
+        for (const LogRow &r : batch) {
+            if (first < 0)
+                first = r.time;
+            last = r.time;
+            ++rows;
+            for (const ServoSample &s : r.servos) {
+                ++samples;
+                lost += s.ok ? 0 : 1;
+            }
+        }
+    });
+    hand.submit(BusPriority::Logging, [rate, block](BusWorker &w) { w.startPolling(rate, {1, 2}, {}, int(block)); });
+
+    auto positions = play::handPositionsFor(DesignDocument{});
+    play::ConnectionHandOutput out(hand, *positions);
+    std::vector<double> toCommand, toArrival;
+    int shown = 0, arrived = 0, timedOut = 0, errors = 0;
+    bool inFlight = false;
+    QTimer thrower, poller;
+    if (throws) {
+        if (Status s = out.open(); !s) {
+            std::fprintf(stderr, "bench_syncread: %s\n", qPrintable(s.errorString()));
+            return 1;
+        }
+        QObject::connect(&thrower, &QTimer::timeout, [&] {
+            if (inFlight)
+                ++timedOut; // superseded before it arrived
+            if (Status s = out.show(shown++ % 2 ? play::Symbol::Paper : play::Symbol::Rock); !s) {
+                ++errors;
+                return;
+            }
+            inFlight = true;
+            poller.start(1);
+        });
+        QObject::connect(&poller, &QTimer::timeout, [&] {
+            auto r = out.poll();
+            if (!r) {
+                ++errors;
+                inFlight = false;
+                poller.stop();
+                return;
+            }
+            if (!*r)
+                return;
+            inFlight = false;
+            poller.stop();
+            if (const auto d = out.commandDelay())
+                toCommand.push_back(*d);
+            if ((*r)->timedOut) {
+                ++timedOut;
+            } else if (!(*r)->noMotion) {
+                ++arrived;
+                toArrival.push_back((*r)->time - out.lastCommandTime());
+            }
+        });
+        thrower.start(300);
+    }
+    QEventLoop loop;
+    QTimer::singleShot(int(seconds * 1000), &loop, &QEventLoop::quit);
+    loop.exec();
+    thrower.stop();
+    poller.stop();
+    out.close();
+    hand.call(BusPriority::Logging, [](BusWorker &w) { w.stopPolling(); }, 10);
+    QCoreApplication::processEvents(); // the last batch of samples
+    const double span = last - first;
+    const double expected = span * rate;
+    std::printf("shared connection, logger at %.0f Hz for %.1f s%s: %llu rows (%.1f Hz, %.2f %% of the ticks), "
+                "%llu of %llu samples lost (%.3f %%)\n",
+                rate, span, throws ? " with Play throwing every 300 ms" : " alone", (unsigned long long)rows,
+                span > 0 ? double(rows) / span : 0.0, expected > 0 ? 100.0 * double(rows) / (expected + 1) : 0.0,
+                (unsigned long long)lost, (unsigned long long)samples,
+                samples ? 100.0 * double(lost) / double(samples) : 0.0);
+    if (throws)
+        std::printf("  Play: %d throws, %d arrived, %d timed out or superseded, %d errors; show -> goals on the bus "
+                    "p50 %.2f ms, p95 %.2f ms, max %.2f ms; command -> at target p50 %.1f ms, p95 %.1f ms\n",
+                    shown, arrived, timedOut, errors, percentile(toCommand, 0.5) * 1e3, percentile(toCommand, 0.95) * 1e3,
+                    percentile(toCommand, 1.0) * 1e3, percentile(toArrival, 0.5) * 1e3, percentile(toArrival, 0.95) * 1e3);
+    return 0;
+}
+
+} // namespace
 
 int main(int argc, char **argv)
 {
@@ -24,7 +139,7 @@ int main(int argc, char **argv)
     p.addHelpOption();
     p.addOption({QStringLiteral("seconds"), QStringLiteral("Duration of each phase (default 10)."), QStringLiteral("S"), QStringLiteral("10")});
     p.addOption({QStringLiteral("rate"), QStringLiteral("Fixed logger rate (default 1000)."), QStringLiteral("HZ"), QStringLiteral("1000")});
-    p.addOption({QStringLiteral("phase"), QStringLiteral("burst, logger or both (default)."), QStringLiteral("WHICH"), QStringLiteral("both")});
+    p.addOption({QStringLiteral("phase"), QStringLiteral("burst, logger, both (default) or shared."), QStringLiteral("WHICH"), QStringLiteral("both")});
     p.addOption({QStringLiteral("block"), QStringLiteral("position (default), motion or full."), QStringLiteral("WHAT"), QStringLiteral("position")});
     p.process(app);
     const double seconds = p.value(QStringLiteral("seconds")).toDouble();
@@ -49,6 +164,12 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "bench_syncread: dextra-sim did not start\n");
         return 1;
     }
+    const QString phase = p.value(QStringLiteral("phase"));
+    if (phase == QLatin1String("shared")) {
+        if (int r = sharedRun(sim.path(), rate, seconds, block, false))
+            return r;
+        return sharedRun(sim.path(), rate, seconds, block, true);
+    }
     SerialTransport port(PortSettings{sim.path(), 1000000});
     if (Status s = port.open(); !s) {
         std::fprintf(stderr, "bench_syncread: %s\n", qPrintable(s.errorString()));
@@ -58,7 +179,6 @@ int main(int argc, char **argv)
     options.timeout = 0.005;
     BusController bus(port, options);
 
-    const QString phase = p.value(QStringLiteral("phase"));
     // Phase 1: back to back, as fast as the path allows.
     std::vector<double> latency;
     std::uint64_t lost = 0;
