@@ -1090,6 +1090,14 @@
         <source>servo %1: midpoint calibration</source>
         <translation>Servo %1: Mittelpunkt-Kalibrierung</translation>
     </message>
+    <message>
+        <source>the hand&apos;s connection</source>
+        <translation>die Verbindung zur Hand</translation>
+    </message>
+    <message>
+        <source>The hand is not connected.</source>
+        <translation>Die Hand ist nicht verbunden.</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -1278,6 +1286,10 @@
     <message>
         <source>Servo %1 pushed at stall without moving: it now holds step %2, a little back from where it lies, with the torque that takes instead of pressing on and heating up.</source>
         <translation>Servo %1 drückte blockiert, ohne sich zu bewegen: Er hält jetzt Schritt %2, ein wenig zurück von seiner Lage, mit dem dafür nötigen Drehmoment, statt weiter zu drücken und heiß zu werden.</translation>
+    </message>
+    <message>
+        <source>Servo %1: no intact position in the reply.</source>
+        <translation>Servo %1: keine unversehrte Position in der Antwort.</translation>
     </message>
 </context>
 <context>
@@ -2525,6 +2537,13 @@ optimales θ_A0 = %3
     </message>
 </context>
 <context>
+    <name>dextra::HandConnection</name>
+    <message>
+        <source>%1: no answer from the bus thread</source>
+        <translation>%1: keine Antwort vom Bus-Thread</translation>
+    </message>
+</context>
+<context>
     <name>dextra::Language</name>
     <message>
         <source>System language</source>
@@ -2607,6 +2626,26 @@ optimales θ_A0 = %3
     <message>
         <source>Open r&amp;ecording…</source>
         <translation>Auf&amp;zeichnung öffnen…</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Verbinden</translation>
+    </message>
+    <message>
+        <source>Connect to the port chosen in the Control workspace, or disconnect</source>
+        <translation>Mit dem im Arbeitsbereich Steuerung gewählten Anschluss verbinden oder trennen</translation>
+    </message>
+    <message>
+        <source>Hand: %1 (%2)</source>
+        <translation>Hand: %1 (%2)</translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>Trennen</translation>
+    </message>
+    <message>
+        <source>Hand: not connected</source>
+        <translation>Hand: nicht verbunden</translation>
     </message>
 </context>
 <context>
@@ -3313,6 +3352,10 @@ min. Abstand %8 · Hubzeit %9</translation>
             <numerusform>Vorhersage → Befehl: Mittelwert %1, Maximum %2 (%n Wurf)</numerusform>
             <numerusform>Vorhersage → Befehl: Mittelwert %1, Maximum %2 (%n Würfe)</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Connecting to the hand…</source>
+        <translation>Verbinde mit der Hand…</translation>
     </message>
 </context>
 <context>

@@ -1089,6 +1089,14 @@
         <source>servo %1: midpoint calibration</source>
         <translation>舵机 %1：中点校准</translation>
     </message>
+    <message>
+        <source>the hand&apos;s connection</source>
+        <translation>与机械手的连接</translation>
+    </message>
+    <message>
+        <source>The hand is not connected.</source>
+        <translation>机械手未连接。</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -1277,6 +1285,10 @@
     <message>
         <source>Servo %1 pushed at stall without moving: it now holds step %2, a little back from where it lies, with the torque that takes instead of pressing on and heating up.</source>
         <translation>舵机 %1 在堵转中持续发力却不动：它现在保持在步数 %2（比当前位置略微后退），只用所需的扭矩，而不是继续压紧并发热。</translation>
+    </message>
+    <message>
+        <source>Servo %1: no intact position in the reply.</source>
+        <translation>舵机 %1：应答中没有完整的位置。</translation>
     </message>
 </context>
 <context>
@@ -2521,6 +2533,13 @@ H = %2
     </message>
 </context>
 <context>
+    <name>dextra::HandConnection</name>
+    <message>
+        <source>%1: no answer from the bus thread</source>
+        <translation>%1：总线线程没有应答</translation>
+    </message>
+</context>
+<context>
     <name>dextra::Language</name>
     <message>
         <source>System language</source>
@@ -2603,6 +2622,26 @@ H = %2
     <message>
         <source>Open r&amp;ecording…</source>
         <translation>打开记录(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>连接</translation>
+    </message>
+    <message>
+        <source>Connect to the port chosen in the Control workspace, or disconnect</source>
+        <translation>连接到控制工作区中选择的端口，或断开连接</translation>
+    </message>
+    <message>
+        <source>Hand: %1 (%2)</source>
+        <translation>机械手：%1（%2）</translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>断开</translation>
+    </message>
+    <message>
+        <source>Hand: not connected</source>
+        <translation>机械手：未连接</translation>
     </message>
 </context>
 <context>
@@ -3307,6 +3346,10 @@ J %6 · 拉动 %7
         <translation>
             <numerusform>预测 → 指令：均值 %1，最大 %2（%n 次出拳）</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Connecting to the hand…</source>
+        <translation>正在连接机械手…</translation>
     </message>
 </context>
 <context>
