@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The whole loop: inputs → vote → policy → hand, with latency figures, the CSV log and
 // recovery after a simulated disconnect.
+#include "dextra/device/handconnection.h"
 #include "dextra/device/transport.h"
 #include "dextra/play/keyinput.h"
 #include "dextra/play/playsession.h"
@@ -8,6 +9,7 @@
 #include "dextra/play/udpinput.h"
 
 #include <QBuffer>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -258,4 +260,55 @@ TEST(PlaySession, HoldOffTimerDeliversTheDeferredThrow)
     ASSERT_TRUE(throws.wait(1000)); // the timer fires at the end of the hold-off
     EXPECT_EQ(throws.last().at(0).value<Throw>().human, Symbol::Paper);
     EXPECT_GE(throws.last().at(0).value<Throw>().time - throws.first().at(0).value<Throw>().time, 0.05 - 1e-3);
+}
+
+TEST(PlaySession, TheKioskBringsTheSharedLinkBackAfterADisconnect)
+{
+    // dextra-cli play and the exhibition mode: the session on the program's one connection,
+    // whose link is lost (the port closed under it) and comes back by itself, torque-safe.
+    HandConnection hand;
+    QSignalSpy link(&hand, &HandConnection::stateChanged);
+    hand.connectTo(QStringLiteral("sim"));
+    ASSERT_TRUE(link.wait(30000));
+    ASSERT_TRUE(hand.isConnected());
+    const std::vector<MotorCalibration> cals = calibrationsFor(DesignDocument{});
+    const QList<MotorCalibration> limits(cals.begin(), cals.end());
+    hand.submit(BusPriority::Safety, [limits](BusWorker &w) { w.setCalibrations(limits); });
+    PlaySession session;
+    PlaySession::Options so;
+    so.reconnectInterval = 0.02;
+    session.setOptions(so);
+    GameOptions o;
+    o.policy = Policy::Beat;
+    o.holdOff = 0;
+    ASSERT_TRUE(session.setGameOptions(o));
+    auto positions = handPositionsFor(DesignDocument{});
+    ASSERT_TRUE(positions);
+    session.setOutput(std::make_unique<ConnectionHandOutput>(hand, *positions, BusOutputOptions{}, /*reconnect=*/true));
+    ASSERT_TRUE(session.start());
+    const auto waitFor = [](const auto &done) {
+        QElapsedTimer t;
+        t.start();
+        while (!done() && t.elapsed() < 30000)
+            QTest::qWait(2);
+        return done();
+    };
+    for (int i = 0; i < 5; ++i)
+        session.feed(now(Symbol::Rock));
+    ASSERT_TRUE(waitFor([&] { return session.latencies().size() >= 1; }));
+    EXPECT_TRUE(session.latencies().back().toArrival) << session.latencies().back().error.toStdString();
+
+    hand.disconnectFrom(); // torque off, link closed: as when the port goes away
+    ASSERT_TRUE(waitFor([&] { return !hand.isConnected(); }));
+    for (int i = 0; i < 5; ++i)
+        session.feed(now(Symbol::Paper));
+    ASSERT_TRUE(waitFor([&] { return session.outputState() == OutputState::Connected && session.reconnects() == 1; }))
+        << session.outputMessage().toStdString();
+    EXPECT_TRUE(hand.isConnected());
+    EXPECT_EQ(hand.connectCount(), 2);
+    for (int i = 0; i < 5; ++i)
+        session.feed(now(Symbol::Scissors));
+    ASSERT_TRUE(waitFor([&] { return !session.latencies().empty() && session.latencies().back().hand == Symbol::Rock; }));
+    EXPECT_TRUE(session.latencies().back().sent) << session.latencies().back().error.toStdString();
+    session.stop();
 }
