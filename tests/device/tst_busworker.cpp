@@ -315,3 +315,75 @@ TEST(HandConnection, OneLinkForEveryUserThatOnlyItOpensAndCloses)
     EXPECT_TRUE(hand.isConnected());
     EXPECT_EQ(hand.connectCount(), 2);
 }
+
+TEST(BusMonitor, ShowsEveryFrameWithItsSenderVerdictRoundTripAndValues)
+{
+    HandConnection hand;
+    const std::shared_ptr<BusMonitor> monitor = hand.startMonitor(60);
+    QSignalSpy state(&hand, &HandConnection::stateChanged);
+    hand.connectTo(QStringLiteral("sim"));
+    ASSERT_TRUE(state.wait(kSignalBoundMs));
+    QTemporaryDir dir;
+    const QString capture = dir.filePath(QStringLiteral("bus.capture"));
+    ASSERT_TRUE(monitor->startCapture(capture));
+    ASSERT_TRUE(hand.call(BusPriority::Motion, [](BusWorker &w) {
+        (void)w.transact([](BusController &bus) { return bus.ping(1); });
+        (void)w.transact([](BusController &bus) { return bus.setTorque(1, true); });
+        (void)w.transact([](BusController &bus) { return bus.setGoal(1, 2300); });
+    }, 30, QStringLiteral("test")));
+    monitor->stopCapture();
+    std::vector<BusFrame> frames = monitor->framesAfter(0);
+    ASSERT_GE(frames.size(), 6u);
+    const BusFrame &ping = frames[0];
+    EXPECT_EQ(ping.direction, BusFrame::Direction::Request);
+    EXPECT_EQ(ping.id, 1);
+    EXPECT_EQ(ping.decoded, QStringLiteral("PING"));
+    EXPECT_EQ(ping.raw, QByteArray::fromHex("FFFF010201FB"));
+    EXPECT_EQ(ping.source, QStringLiteral("test"));
+    const BusFrame &pong = frames[1];
+    EXPECT_EQ(pong.direction, BusFrame::Direction::Reply);
+    EXPECT_EQ(pong.id, 1);
+    EXPECT_EQ(pong.verdict, BusFrame::Verdict::Ok);
+    EXPECT_GT(pong.roundTrip, 0.0);
+    EXPECT_LT(pong.roundTrip, 0.1);
+    EXPECT_EQ(pong.source, QStringLiteral("test")); // its request's sender
+    bool goalShown = false;
+    for (const BusFrame &f : frames)
+        goalShown = goalShown || (f.direction == BusFrame::Direction::Request && f.decoded.contains(QStringLiteral("goal_position=2300")));
+    EXPECT_TRUE(goalShown);
+
+    // The capture holds the same frames, one line each.
+    QFile file(capture);
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = file.readAll().split('\n');
+    ASSERT_GE(lines.size(), 8);
+    EXPECT_EQ(lines[0], QByteArray(BusMonitor::kCaptureHeader));
+    EXPECT_TRUE(lines[2].endsWith(" tx 1 1 ok - test FF FF 01 02 01 FB")) << lines[2].toStdString();
+    EXPECT_TRUE(lines[3].contains(" rx 1 0 ok ")) << lines[3].toStdString();
+
+    // Corrupted replies are shown as rejected bytes, raw.
+    hand.call(BusPriority::Motion, [](BusWorker &w) { w.simulatedHand()->faults().corruptRate = 0.05; }, 30);
+    hand.call(BusPriority::Motion, [](BusWorker &w) {
+        for (int i = 0; i < 60; ++i)
+            (void)w.transact([](BusController &bus) { return bus.ping(1); });
+        w.simulatedHand()->faults().corruptRate = 0;
+    }, 60, QStringLiteral("test"));
+    bool rejected = false;
+    for (const BusFrame &f : monitor->framesAfter(0))
+        rejected = rejected || (f.verdict == BusFrame::Verdict::Rejected && !f.raw.isEmpty() && !f.reason.isEmpty());
+    EXPECT_TRUE(rejected);
+
+    // The logger's polls are named too, and the ring stays at its size.
+    const std::uint64_t before = monitor->seen();
+    QSignalSpy samples(hand.worker(), &BusWorker::samples);
+    hand.submit(BusPriority::Logging, [](BusWorker &w) { w.startPolling(500, {1, 2}); });
+    ASSERT_TRUE(samples.wait(kSignalBoundMs));
+    ASSERT_TRUE(samples.wait(kSignalBoundMs));
+    hand.call(BusPriority::Logging, [](BusWorker &w) { w.stopPolling(); }, 30);
+    frames = monitor->framesAfter(before);
+    ASSERT_FALSE(frames.empty());
+    EXPECT_EQ(frames.back().source, QStringLiteral("logger"));
+    EXPECT_TRUE(frames.back().decoded.contains(QStringLiteral("present_position"))) << frames.back().decoded.toStdString();
+    EXPECT_EQ(monitor->framesAfter(0).size(), 60u);
+    EXPECT_EQ(monitor->dropped(), monitor->seen() - 60);
+}

@@ -610,7 +610,7 @@ void CalibrationWizard::onBus(F call)
 {
     if (!m_hand)
         return;
-    m_hand->submit(BusPriority::Wizard, [call](BusWorker &w) { call(&w); });
+    m_hand->submit(BusPriority::Wizard, [call](BusWorker &w) { call(&w); }, QStringLiteral("wizard"));
 }
 
 BusWorker *CalibrationWizard::busWorker() const

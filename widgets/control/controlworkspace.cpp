@@ -103,7 +103,7 @@ ControlWorkspace::~ControlWorkspace() = default; // an own HandConnection (a chi
 
 void ControlWorkspace::onBus(BusPriority priority, std::function<void(BusWorker &)> job)
 {
-    m_hand->submit(priority, std::move(job));
+    m_hand->submit(priority, std::move(job), QStringLiteral("control"));
 }
 
 void ControlWorkspace::buildUi()

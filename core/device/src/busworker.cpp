@@ -38,11 +38,11 @@ void BusWorker::requestEmergencyStop()
     submit(BusPriority::EmergencyStop, [](BusWorker &w) { w.emergencyStop(); });
 }
 
-void BusWorker::submit(BusPriority priority, Job job)
+void BusWorker::submit(BusPriority priority, Job job, const QString &source)
 {
     {
         const std::lock_guard lock(m_jobsMutex);
-        m_jobs.emplace(std::pair{int(priority), m_jobsSubmitted++}, std::move(job));
+        m_jobs.emplace(std::pair{int(priority), m_jobsSubmitted++}, QueuedJob{std::move(job), source});
     }
     // One queued call per job; each runs whichever job is first at that moment.
     QMetaObject::invokeMethod(this, &BusWorker::runNextJob, Qt::QueuedConnection);
@@ -56,16 +56,25 @@ int BusWorker::pendingJobs() const
 
 void BusWorker::runNextJob()
 {
-    Job job;
+    QueuedJob next;
     {
         const std::lock_guard lock(m_jobsMutex);
         if (m_jobs.empty())
             return;
         auto first = m_jobs.begin();
-        job = std::move(first->second);
+        next = std::move(first->second);
         m_jobs.erase(first);
     }
-    job(*this);
+    if (m_monitor)
+        m_monitor->setSource(next.source);
+    next.job(*this);
+}
+
+void BusWorker::setMonitor(std::shared_ptr<BusMonitor> monitor)
+{
+    m_monitor = std::move(monitor);
+    if (m_tap)
+        m_tap->setMonitor(m_monitor);
 }
 
 Status BusWorker::transact(const std::function<Status(BusController &)> &transaction)
@@ -132,6 +141,7 @@ void BusWorker::linkFailed(const QString &why)
         m_bus->shutdown(); // torque off if the link still carries it
     m_bus.reset();
     m_transport.reset();
+    m_tap = nullptr;
     Q_EMIT disconnected(why);
 }
 
@@ -139,9 +149,13 @@ void BusWorker::connectBus(const QString &port, int baud)
 {
     if (m_bus)
         disconnectBus();
-    m_transport = makeTransport(port, baud, SimTransport::Clock::RealTime);
+    auto tap = std::make_unique<MonitoredTransport>(makeTransport(port, baud, SimTransport::Clock::RealTime));
+    tap->setMonitor(m_monitor);
+    m_tap = tap.get();
+    m_transport = std::move(tap);
     if (Status s = m_transport->open(); !s) {
         m_transport.reset();
+        m_tap = nullptr;
         Q_EMIT disconnected(s.errorString());
         return;
     }
@@ -161,6 +175,7 @@ void BusWorker::disconnectBus()
     m_bus->shutdown();
     m_bus.reset();
     m_transport.reset();
+    m_tap = nullptr;
     Q_EMIT disconnected(tr("Disconnected; torque switched off."));
 }
 
@@ -397,6 +412,8 @@ void BusWorker::pollOnce()
 {
     if (!m_logger || !m_bus)
         return;
+    if (m_monitor)
+        m_monitor->setSource(QStringLiteral("logger"));
     auto row = m_logger->step();
     if (!row)
         return linkFailed(tr("The link failed while logging: %1").arg(row.errorString()));

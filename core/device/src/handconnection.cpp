@@ -38,7 +38,7 @@ void HandConnection::connectTo(const QString &port, int baud)
     m_port = port;
     m_baud = baud;
     m_connecting = true;
-    submit(BusPriority::Safety, [port, baud](BusWorker &w) { w.connectBus(port, baud); });
+    submit(BusPriority::Safety, [port, baud](BusWorker &w) { w.connectBus(port, baud); }, QStringLiteral("connection"));
 }
 
 void HandConnection::reconnect()
@@ -47,7 +47,7 @@ void HandConnection::reconnect()
         connectTo(m_port, m_baud);
 }
 
-bool HandConnection::call(BusPriority priority, BusWorker::Job job, double timeoutSeconds) const
+bool HandConnection::call(BusPriority priority, BusWorker::Job job, double timeoutSeconds, const QString &source) const
 {
     struct Done
     {
@@ -61,7 +61,7 @@ bool HandConnection::call(BusPriority priority, BusWorker::Job job, double timeo
         const std::lock_guard lock(done->mutex);
         done->done = true;
         done->cv.notify_all();
-    });
+    }, source);
     std::unique_lock lock(done->mutex);
     return done->cv.wait_for(lock, std::chrono::duration<double>(timeoutSeconds), [&] { return done->done; });
 }
@@ -83,10 +83,22 @@ Status HandConnection::connectAndWait(const QString &port, int baud, double time
     return Error{why};
 }
 
+std::shared_ptr<BusMonitor> HandConnection::startMonitor(std::size_t capacity)
+{
+    auto monitor = std::make_shared<BusMonitor>(capacity);
+    submit(BusPriority::Safety, [monitor](BusWorker &w) { w.setMonitor(monitor); });
+    return monitor;
+}
+
+void HandConnection::stopMonitor()
+{
+    submit(BusPriority::Safety, [](BusWorker &w) { w.setMonitor(nullptr); });
+}
+
 void HandConnection::disconnectFrom()
 {
     m_connecting = false;
-    submit(BusPriority::Safety, [](BusWorker &w) { w.disconnectBus(); });
+    submit(BusPriority::Safety, [](BusWorker &w) { w.disconnectBus(); }, QStringLiteral("connection"));
 }
 
 } // namespace dextra

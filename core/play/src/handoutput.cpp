@@ -9,6 +9,7 @@
 
 #include <QCoreApplication>
 #include <QSerialPort>
+#include <QStringList>
 
 #include <cmath>
 #include <cstdlib>
@@ -291,6 +292,10 @@ std::optional<Arrival> ArrivalTracker::observe(double t, const std::vector<int> 
 
 // ---- ConnectionHandOutput -------------------------------------------------------------------
 
+namespace {
+const QString kPlaySource = QStringLiteral("play"); // the sender's name in the bus monitor
+}
+
 struct ConnectionHandOutput::Shared
 {
     std::mutex mutex;
@@ -308,7 +313,7 @@ struct ConnectionHandOutput::Shared
 
 ConnectionHandOutput::ConnectionHandOutput(HandConnection &connection, HandPositions positions,
                                            BusOutputOptions options, bool reconnect)
-    : m_connection(connection)
+    : m_connection(&connection)
     , m_positions(positions)
     , m_options(options)
     , m_reconnect(reconnect)
@@ -322,15 +327,19 @@ ConnectionHandOutput::~ConnectionHandOutput()
     close();
 }
 
+bool ConnectionHandOutput::linkUp() const
+{
+    return m_connection && m_connection->isConnected();
+}
+
 QString ConnectionHandOutput::kind() const
 {
-    return m_connection.port() == QLatin1String("sim") ? QStringLiteral("sim") : QStringLiteral("bus");
+    return m_connection && m_connection->port() == QLatin1String("sim") ? QStringLiteral("sim") : QStringLiteral("bus");
 }
 
 QString ConnectionHandOutput::description() const
 {
-    return m_connection.isConnected() ? m_connection.description()
-                                      : QCoreApplication::translate("dextra", "the hand's connection");
+    return linkUp() ? m_connection->description() : QCoreApplication::translate("dextra", "the hand's connection");
 }
 
 double ConnectionHandOutput::now() const
@@ -354,16 +363,16 @@ std::optional<double> ConnectionHandOutput::commandDelay() const
 
 bool ConnectionHandOutput::isOpen() const
 {
-    return m_open && m_connection.isConnected();
+    return m_open && linkUp();
 }
 
 Status ConnectionHandOutput::open()
 {
     m_inFlight = false;
-    if (!m_connection.isConnected()) {
+    if (!linkUp()) {
         m_open = false;
-        if (m_reconnect)
-            m_connection.reconnect();
+        if (m_reconnect && m_connection)
+            m_connection->reconnect();
         return Error{QCoreApplication::translate("dextra", "The hand is not connected.")};
     }
     m_open = true;
@@ -387,11 +396,11 @@ Status ConnectionHandOutput::safeState()
     std::vector<int> ids;
     for (const MotorTargets &m : m_positions.motors)
         ids.push_back(m.id);
-    m_connection.submit(BusPriority::Safety, [ids](BusWorker &w) {
+    m_connection->submit(BusPriority::Safety, [ids](BusWorker &w) {
         for (int id : ids)
             if (!w.transact([id](BusController &bus) { return bus.setTorque(id, false); }))
                 return;
-    });
+    }, kPlaySource);
     return Ok{};
 }
 
@@ -415,7 +424,7 @@ Status ConnectionHandOutput::show(Symbol s)
         m_shared->readDone = false;
     }
     const double submitted = m_submitted;
-    m_connection.submit(BusPriority::Motion, [shared = m_shared, goals, torqueFirst, command, submitted](BusWorker &w) {
+    m_connection->submit(BusPriority::Motion, [shared = m_shared, goals, torqueFirst, command, submitted](BusWorker &w) {
         const Status st = w.transact([&](BusController &bus) -> Status {
             // Checked before anything is sent (torque on included): a refused pose moves nothing.
             for (const GoalCommand &g : goals)
@@ -427,6 +436,12 @@ Status ConnectionHandOutput::show(Symbol s)
                         return t;
             return bus.setGoals(goals);
         });
+        if (st) {
+            QStringList event;
+            for (const GoalCommand &g : goals)
+                event << QStringLiteral("goal %1 %2").arg(g.id).arg(g.step);
+            w.logEvent(event.join(QStringLiteral("; "))); // as the Control workspace's goals are
+        }
         const std::lock_guard lock(shared->mutex);
         if (shared->command != command)
             return; // a newer throw superseded this one
@@ -434,7 +449,7 @@ Status ConnectionHandOutput::show(Symbol s)
         shared->commandStatus = st;
         shared->commandTime = monotonicSeconds();
         shared->commandDelay = shared->commandTime - submitted;
-    });
+    }, kPlaySource);
     m_inFlight = true;
     m_tracking = false;
     return Ok{};
@@ -451,7 +466,7 @@ void ConnectionHandOutput::requestPositions()
         m_shared->readDone = false;
     }
     const double maxAge = m_options.pollInterval;
-    m_connection.submit(BusPriority::Motion, [shared = m_shared, ids, maxAge](BusWorker &w) {
+    m_connection->submit(BusPriority::Motion, [shared = m_shared, ids, maxAge](BusWorker &w) {
         auto r = w.presentPositions(ids, maxAge);
         const double t = monotonicSeconds();
         const std::lock_guard lock(shared->mutex);
@@ -462,7 +477,7 @@ void ConnectionHandOutput::requestPositions()
             shared->readTime = t - r->first;
             shared->positions = r->second;
         }
-    });
+    }, kPlaySource);
 }
 
 Result<std::optional<Arrival>> ConnectionHandOutput::poll()
@@ -507,7 +522,7 @@ Result<std::optional<Arrival>> ConnectionHandOutput::poll()
         }
     }
     if (readDone) {
-        if (!readStatus && !m_connection.isConnected()) {
+        if (!readStatus && !linkUp()) {
             m_inFlight = false;
             return readStatus.error();
         }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "dextra/device/busmonitor.h"
 #include "dextra/device/buscontroller.h"
 #include "dextra/device/datalogger.h"
 #include "dextra/device/speedtest.h"
@@ -63,8 +64,12 @@ public:
 
     using Job = std::function<void(BusWorker &)>;
     /// Thread-safe: `job` runs on the bus thread once every request of a higher priority
-    /// (and every earlier one of the same priority) has run.
-    void submit(BusPriority priority, Job job);
+    /// (and every earlier one of the same priority) has run. `source` names the part of the
+    /// program that sends it, for the bus monitor.
+    void submit(BusPriority priority, Job job, const QString &source = {});
+    /// Bus thread only: every frame from now on goes to `monitor` (null: none), on this
+    /// link and the next ones.
+    void setMonitor(std::shared_ptr<BusMonitor> monitor);
     /// Requests submitted but not yet run (thread-safe).
     int pendingJobs() const;
 
@@ -161,7 +166,14 @@ private:
     std::optional<LogRow> m_latestRow;
     double m_latestRowAt = 0; ///< transport time of m_latestRow
     mutable std::mutex m_jobsMutex;
-    std::map<std::pair<int, std::uint64_t>, Job> m_jobs; ///< (priority, submission) → job
+    struct QueuedJob
+    {
+        Job job;
+        QString source;
+    };
+    std::map<std::pair<int, std::uint64_t>, QueuedJob> m_jobs; ///< (priority, submission) → job
+    std::shared_ptr<BusMonitor> m_monitor;
+    MonitoredTransport *m_tap = nullptr; ///< m_transport, which shows its bytes to m_monitor
     std::uint64_t m_jobsSubmitted = 0;
     /// The emergency stop outlives the connection: a reconnect does not clear it, Resume does.
     bool m_stopLatched = false;

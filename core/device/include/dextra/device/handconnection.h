@@ -29,12 +29,18 @@ public:
 
     /// The worker in the bus thread: connect to its signals; call it through submit() only.
     BusWorker *worker() const { return m_thread->worker(); }
-    /// Thread-safe (BusWorker::submit()).
-    void submit(BusPriority priority, BusWorker::Job job) const { worker()->submit(priority, std::move(job)); }
+    /// Thread-safe (BusWorker::submit()); `source` names the sender in the bus monitor.
+    void submit(BusPriority priority, BusWorker::Job job, const QString &source = {}) const
+    {
+        worker()->submit(priority, std::move(job), source);
+    }
+    /// Shows every frame on the link from now on to a new monitor of `capacity` frames.
+    std::shared_ptr<BusMonitor> startMonitor(std::size_t capacity = 10000);
+    void stopMonitor();
     /// Runs `job` on the bus and waits up to `timeoutSeconds` for it, without an event loop
     /// (a command-line tool before its loop starts). False on a timeout; the job then still
     /// runs later, so it must capture what it touches by value.
-    bool call(BusPriority priority, BusWorker::Job job, double timeoutSeconds) const;
+    bool call(BusPriority priority, BusWorker::Job job, double timeoutSeconds, const QString &source = {}) const;
     /// Connects and waits, processing events, for the outcome (up to `timeoutSeconds`):
     /// Error with the reason when the link did not come up.
     Status connectAndWait(const QString &port, int baud, double timeoutSeconds);

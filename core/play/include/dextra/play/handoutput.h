@@ -6,6 +6,7 @@
 #include "dextra/play/symbol.h"
 #include "dextra/common/result.h"
 
+#include <QPointer>
 #include <QString>
 
 #include <array>
@@ -234,7 +235,9 @@ public:
 private:
     void requestPositions();
 
-    HandConnection &m_connection;
+    bool linkUp() const;
+
+    QPointer<HandConnection> m_connection; ///< it may go first: then the output is closed
     HandPositions m_positions;
     BusOutputOptions m_options;
     bool m_reconnect;
