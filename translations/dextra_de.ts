@@ -1098,6 +1098,42 @@
         <source>The hand is not connected.</source>
         <translation>Die Hand ist nicht verbunden.</translation>
     </message>
+    <message>
+        <source>rejected (%1)</source>
+        <translation>verworfen (%1)</translation>
+    </message>
+    <message>
+        <source>%1: cannot write the capture (%2)</source>
+        <translation>%1: Mitschnitt kann nicht geschrieben werden (%2)</translation>
+    </message>
+    <message>
+        <source>%1: cannot read (%2)</source>
+        <translation>%1: kann nicht gelesen werden (%2)</translation>
+    </message>
+    <message>
+        <source>%1: not a bus capture (the first line must be &quot;%2&quot;)</source>
+        <translation>%1: kein Bus-Mitschnitt (die erste Zeile muss &quot;%2&quot; lauten)</translation>
+    </message>
+    <message>
+        <source>%1 line %2: %3 fields, expected time_us dir id code verdict rtt_us source and the bytes</source>
+        <translation>%1 Zeile %2: %3 Felder, erwartet time_us dir id code verdict rtt_us source und die Bytes</translation>
+    </message>
+    <message>
+        <source>%1 line %2: time_us &apos;%3&apos; is not a time</source>
+        <translation>%1 Zeile %2: time_us &apos;%3&apos; ist keine Zeit</translation>
+    </message>
+    <message>
+        <source>%1 line %2: dir &apos;%3&apos; is neither tx nor rx</source>
+        <translation>%1 Zeile %2: dir &apos;%3&apos; ist weder tx noch rx</translation>
+    </message>
+    <message>
+        <source>%1 line %2: byte &apos;%3&apos; is not two hex digits</source>
+        <translation>%1 Zeile %2: Byte &apos;%3&apos; sind nicht zwei Hex-Ziffern</translation>
+    </message>
+    <message>
+        <source>line %1 (%2): captured [%3], simulator [%4]</source>
+        <translation>Zeile %1 (%2): mitgeschnitten [%3], Simulator [%4]</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -1219,6 +1255,149 @@
     <message>
         <source>Nothing to plot. %1</source>
         <translation>Nichts darzustellen. %1</translation>
+    </message>
+</context>
+<context>
+    <name>dextra::BusMonitorPanel</name>
+    <message>
+        <source>Monitor the bus</source>
+        <translation>Bus beobachten</translation>
+    </message>
+    <message>
+        <source>Show every frame on the hand&apos;s connection (off: nothing is recorded)</source>
+        <translation>Jeden Rahmen auf der Verbindung zur Hand zeigen (aus: nichts wird aufgezeichnet)</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>every ID</source>
+        <translation>jede ID</translation>
+    </message>
+    <message>
+        <source>every instruction</source>
+        <translation>jeder Befehl</translation>
+    </message>
+    <message>
+        <source>errors only</source>
+        <translation>nur Fehler</translation>
+    </message>
+    <message>
+        <source>Rejected bytes and replies with a status bit set</source>
+        <translation>Verworfene Bytes und Antworten mit gesetztem Statusbit</translation>
+    </message>
+    <message>
+        <source>Capture…</source>
+        <translation>Mitschneiden…</translation>
+    </message>
+    <message>
+        <source>ID</source>
+        <translation>ID</translation>
+    </message>
+    <message>
+        <source>time (µs)</source>
+        <translation>Zeit (µs)</translation>
+    </message>
+    <message>
+        <source>dir</source>
+        <translation>Richtung</translation>
+    </message>
+    <message>
+        <source>instruction</source>
+        <translation>Befehl</translation>
+    </message>
+    <message>
+        <source>decoded</source>
+        <translation>dekodiert</translation>
+    </message>
+    <message>
+        <source>bytes</source>
+        <translation>Bytes</translation>
+    </message>
+    <message>
+        <source>checksum</source>
+        <translation>Prüfsumme</translation>
+    </message>
+    <message>
+        <source>round trip (µs)</source>
+        <translation>Umlaufzeit (µs)</translation>
+    </message>
+    <message>
+        <source>sent by</source>
+        <translation>gesendet von</translation>
+    </message>
+    <message>
+        <source>hex bytes, e.g. FC 08 (READ: the length)</source>
+        <translation>Hex-Bytes, z. B. FC 08 (READ: die Länge)</translation>
+    </message>
+    <message>
+        <source>Send</source>
+        <translation>Senden</translation>
+    </message>
+    <message>
+        <source>One request through the bus&apos;s own path: the soft limits apply</source>
+        <translation>Eine Anfrage über den Weg des Busses: die Software-Grenzen gelten</translation>
+    </message>
+    <message>
+        <source>Packet</source>
+        <translation>Paket</translation>
+    </message>
+    <message>
+        <source>address</source>
+        <translation>Adresse</translation>
+    </message>
+    <message>
+        <source>reply</source>
+        <translation>Antwort</translation>
+    </message>
+    <message>
+        <source>ok</source>
+        <translation>ok</translation>
+    </message>
+    <message>
+        <source>rejected: %1</source>
+        <translation>verworfen: %1</translation>
+    </message>
+    <message>
+        <source>%1 frames seen, %2 dropped from the ring</source>
+        <translation>%1 Rahmen gesehen, %2 aus dem Ringpuffer verworfen</translation>
+    </message>
+    <message>
+        <source>Capture stopped.</source>
+        <translation>Mitschnitt beendet.</translation>
+    </message>
+    <message>
+        <source>Capture the bus to</source>
+        <translation>Bus mitschneiden nach</translation>
+    </message>
+    <message>
+        <source>Bus captures (*.capture)</source>
+        <translation>Bus-Mitschnitte (*.capture)</translation>
+    </message>
+    <message>
+        <source>Stop capture</source>
+        <translation>Mitschnitt beenden</translation>
+    </message>
+    <message>
+        <source>Capturing every frame to %1.</source>
+        <translation>Jeder Rahmen wird nach %1 mitgeschnitten.</translation>
+    </message>
+    <message>
+        <source>Packet data: &apos;%1&apos; is not hex bytes</source>
+        <translation>Paketdaten: &apos;%1&apos; sind keine Hex-Bytes</translation>
+    </message>
+    <message>
+        <source>Packet data: a write needs at least one byte</source>
+        <translation>Paketdaten: ein Schreibbefehl braucht mindestens ein Byte</translation>
+    </message>
+    <message>
+        <source>Packet data: READ takes one byte, the length (1–%1)</source>
+        <translation>Paketdaten: READ nimmt ein Byte, die Länge (1–%1)</translation>
+    </message>
+    <message>
+        <source>%1 to servo %2 sent.</source>
+        <translation>%1 an Servo %2 gesendet.</translation>
     </message>
 </context>
 <context>
@@ -2102,6 +2281,10 @@ Software-Grenzen: %5…%6
     <message>
         <source>EMERGENCY STOP — torque is off on every servo. Nothing moves until you press Resume.</source>
         <translation>NOT-AUS — das Drehmoment ist an allen Servos aus. Nichts bewegt sich, bis Sie auf Fortsetzen drücken.</translation>
+    </message>
+    <message>
+        <source>Bus monitor</source>
+        <translation>Busmonitor</translation>
     </message>
 </context>
 <context>

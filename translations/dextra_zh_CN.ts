@@ -1097,6 +1097,42 @@
         <source>The hand is not connected.</source>
         <translation>机械手未连接。</translation>
     </message>
+    <message>
+        <source>rejected (%1)</source>
+        <translation>已丢弃（%1）</translation>
+    </message>
+    <message>
+        <source>%1: cannot write the capture (%2)</source>
+        <translation>%1：无法写入抓包文件（%2）</translation>
+    </message>
+    <message>
+        <source>%1: cannot read (%2)</source>
+        <translation>%1：无法读取（%2）</translation>
+    </message>
+    <message>
+        <source>%1: not a bus capture (the first line must be &quot;%2&quot;)</source>
+        <translation>%1：不是总线抓包文件（第一行必须是 &quot;%2&quot;）</translation>
+    </message>
+    <message>
+        <source>%1 line %2: %3 fields, expected time_us dir id code verdict rtt_us source and the bytes</source>
+        <translation>%1 第 %2 行：%3 个字段，应为 time_us dir id code verdict rtt_us source 和字节</translation>
+    </message>
+    <message>
+        <source>%1 line %2: time_us &apos;%3&apos; is not a time</source>
+        <translation>%1 第 %2 行：time_us &apos;%3&apos; 不是时间</translation>
+    </message>
+    <message>
+        <source>%1 line %2: dir &apos;%3&apos; is neither tx nor rx</source>
+        <translation>%1 第 %2 行：dir &apos;%3&apos; 既不是 tx 也不是 rx</translation>
+    </message>
+    <message>
+        <source>%1 line %2: byte &apos;%3&apos; is not two hex digits</source>
+        <translation>%1 第 %2 行：字节 &apos;%3&apos; 不是两位十六进制数</translation>
+    </message>
+    <message>
+        <source>line %1 (%2): captured [%3], simulator [%4]</source>
+        <translation>第 %1 行（%2）：抓包 [%3]，模拟器 [%4]</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -1218,6 +1254,149 @@
     <message>
         <source>Nothing to plot. %1</source>
         <translation>没有可绘制的内容。%1</translation>
+    </message>
+</context>
+<context>
+    <name>dextra::BusMonitorPanel</name>
+    <message>
+        <source>Monitor the bus</source>
+        <translation>监视总线</translation>
+    </message>
+    <message>
+        <source>Show every frame on the hand&apos;s connection (off: nothing is recorded)</source>
+        <translation>显示与机械手连接上的每一帧（关闭：不记录任何内容）</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>暂停</translation>
+    </message>
+    <message>
+        <source>every ID</source>
+        <translation>所有 ID</translation>
+    </message>
+    <message>
+        <source>every instruction</source>
+        <translation>所有指令</translation>
+    </message>
+    <message>
+        <source>errors only</source>
+        <translation>仅错误</translation>
+    </message>
+    <message>
+        <source>Rejected bytes and replies with a status bit set</source>
+        <translation>被丢弃的字节和置有状态位的应答</translation>
+    </message>
+    <message>
+        <source>Capture…</source>
+        <translation>抓包…</translation>
+    </message>
+    <message>
+        <source>ID</source>
+        <translation>ID</translation>
+    </message>
+    <message>
+        <source>time (µs)</source>
+        <translation>时间（µs）</translation>
+    </message>
+    <message>
+        <source>dir</source>
+        <translation>方向</translation>
+    </message>
+    <message>
+        <source>instruction</source>
+        <translation>指令</translation>
+    </message>
+    <message>
+        <source>decoded</source>
+        <translation>解码</translation>
+    </message>
+    <message>
+        <source>bytes</source>
+        <translation>字节</translation>
+    </message>
+    <message>
+        <source>checksum</source>
+        <translation>校验和</translation>
+    </message>
+    <message>
+        <source>round trip (µs)</source>
+        <translation>往返时间（µs）</translation>
+    </message>
+    <message>
+        <source>sent by</source>
+        <translation>发送方</translation>
+    </message>
+    <message>
+        <source>hex bytes, e.g. FC 08 (READ: the length)</source>
+        <translation>十六进制字节，例如 FC 08（READ：长度）</translation>
+    </message>
+    <message>
+        <source>Send</source>
+        <translation>发送</translation>
+    </message>
+    <message>
+        <source>One request through the bus&apos;s own path: the soft limits apply</source>
+        <translation>经由总线自身路径发送一个请求：软限位有效</translation>
+    </message>
+    <message>
+        <source>Packet</source>
+        <translation>数据包</translation>
+    </message>
+    <message>
+        <source>address</source>
+        <translation>地址</translation>
+    </message>
+    <message>
+        <source>reply</source>
+        <translation>应答</translation>
+    </message>
+    <message>
+        <source>ok</source>
+        <translation>正常</translation>
+    </message>
+    <message>
+        <source>rejected: %1</source>
+        <translation>已丢弃：%1</translation>
+    </message>
+    <message>
+        <source>%1 frames seen, %2 dropped from the ring</source>
+        <translation>已见 %1 帧，环形缓冲区丢弃 %2 帧</translation>
+    </message>
+    <message>
+        <source>Capture stopped.</source>
+        <translation>抓包已停止。</translation>
+    </message>
+    <message>
+        <source>Capture the bus to</source>
+        <translation>总线抓包保存到</translation>
+    </message>
+    <message>
+        <source>Bus captures (*.capture)</source>
+        <translation>总线抓包（*.capture）</translation>
+    </message>
+    <message>
+        <source>Stop capture</source>
+        <translation>停止抓包</translation>
+    </message>
+    <message>
+        <source>Capturing every frame to %1.</source>
+        <translation>正在将每一帧抓包到 %1。</translation>
+    </message>
+    <message>
+        <source>Packet data: &apos;%1&apos; is not hex bytes</source>
+        <translation>数据包数据：&apos;%1&apos; 不是十六进制字节</translation>
+    </message>
+    <message>
+        <source>Packet data: a write needs at least one byte</source>
+        <translation>数据包数据：写入至少需要一个字节</translation>
+    </message>
+    <message>
+        <source>Packet data: READ takes one byte, the length (1–%1)</source>
+        <translation>数据包数据：READ 需要一个字节，即长度（1–%1）</translation>
+    </message>
+    <message>
+        <source>%1 to servo %2 sent.</source>
+        <translation>%1 已发送到舵机 %2。</translation>
     </message>
 </context>
 <context>
@@ -2098,6 +2277,10 @@ Soft limits: %5…%6
     <message>
         <source>EMERGENCY STOP — torque is off on every servo. Nothing moves until you press Resume.</source>
         <translation>紧急停止 — 所有舵机的扭矩均已关闭。按下“恢复”之前不会有任何运动。</translation>
+    </message>
+    <message>
+        <source>Bus monitor</source>
+        <translation>总线监视器</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,7 @@
 // dextra-sim: serves the simulated hand (two ST3025 servos, the fingers and their flex
 // sensors) on a pseudo-terminal in real time. The first line on stdout is the pty's path;
 // point dextra-cli, Dextra Studio or any Feetech tool at it. Runs until SIGINT/SIGTERM.
+#include "dextra/device/busmonitor.h"
 #include "dextra/device/realtime.h"
 #include "dextra/device/simhand.h"
 
@@ -119,8 +120,25 @@ int main(int argc, char **argv)
     // the host's scheduling, often by many ms, so here the gap is a host's, not a wire's.
     const QCommandLineOption frameGap(QStringLiteral("frame-gap"), QStringLiteral("Drop a partial request after this many ms without bytes (0.1…10000; default 100: a client that writes a request in several parts on a busy host is still answered; the servo's own 0.5 ms suits only a real wire)."), QStringLiteral("MS"), QStringLiteral("100"));
     const QCommandLineOption normalScheduling(QStringLiteral("no-realtime"), QStringLiteral("Do not ask for real-time scheduling (SCHED_FIFO), which keeps replies on time on a busy machine."));
-    parser.addOptions({link, flex, flexLink, corrupt, drop, delay, echo, usbFrame, frameGap, seed, normalScheduling});
+    const QCommandLineOption replay(QStringLiteral("replay"),
+                                    QStringLiteral("Replay the requests of a bus capture (the bus monitor's file) into a fresh "
+                                                   "simulated hand at their captured times and compare its replies with the "
+                                                   "captured ones; prints the summary, exits 0 when every reply matched, 1 otherwise."),
+                                    QStringLiteral("CAPTURE"));
+    parser.addOptions({link, flex, flexLink, corrupt, drop, delay, echo, usbFrame, frameGap, seed, normalScheduling, replay});
     parser.process(app);
+    if (parser.isSet(replay)) {
+        auto r = replayCapture(parser.value(replay));
+        if (!r) {
+            std::fprintf(stderr, "dextra-sim: %s\n", qPrintable(r.errorString()));
+            return 1;
+        }
+        std::printf("%d requests replayed, %d with the captured replies, %d differing\n", r->requests, r->matched,
+                    r->requests - r->matched);
+        for (const QString &m : r->mismatches)
+            std::printf("%s\n", qPrintable(m));
+        return r->matched == r->requests ? 0 : 1;
+    }
     // Handlers before anything is announced, so a SIGTERM right after start is a clean exit.
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);

@@ -4,7 +4,8 @@
 //   bench_syncread [--seconds S] [--rate HZ] [--block position|motion|full] [--phase burst|logger|both|shared]
 // --phase shared: the GUI's path instead, one HandConnection (the bus thread) logging at the
 // rate, first alone, then while Play throws rock / paper every 300 ms through the same link
-// (ConnectionHandOutput in a PlaySession-like loop: show, then encoder polls until arrival).
+// (ConnectionHandOutput in a PlaySession-like loop: show, then encoder polls until arrival),
+// then the same with the bus monitor recording every frame.
 #include "dextra/device/buscontroller.h"
 #include "dextra/device/datalogger.h"
 #include "dextra/device/handconnection.h"
@@ -36,9 +37,12 @@ double percentile(std::vector<double> v, double q)
 }
 
 /// The logger on the shared connection for `seconds`, with Play throwing every 300 ms if `throws`.
-int sharedRun(const QString &pty, double rate, double seconds, LogBlock block, bool throws)
+int sharedRun(const QString &pty, double rate, double seconds, LogBlock block, bool throws, bool monitored)
 {
     HandConnection hand;
+    std::shared_ptr<BusMonitor> monitor;
+    if (monitored)
+        monitor = hand.startMonitor();
     if (Status s = hand.connectAndWait(pty, 1000000, 10); !s) {
         std::fprintf(stderr, "bench_syncread: %s\n", qPrintable(s.errorString()));
         return 1;
@@ -116,9 +120,12 @@ int sharedRun(const QString &pty, double rate, double seconds, LogBlock block, b
     QCoreApplication::processEvents(); // the last batch of samples
     const double span = last - first;
     const double expected = span * rate;
-    std::printf("shared connection, logger at %.0f Hz for %.1f s%s: %llu rows (%.1f Hz, %.2f %% of the ticks), "
+    if (monitor)
+        std::printf("bus monitor: %llu frames seen, %zu in its ring\n", (unsigned long long)monitor->seen(),
+                    monitor->framesAfter(0).size());
+    std::printf("shared connection%s, logger at %.0f Hz for %.1f s%s: %llu rows (%.1f Hz, %.2f %% of the ticks), "
                 "%llu of %llu samples lost (%.3f %%)\n",
-                rate, span, throws ? " with Play throwing every 300 ms" : " alone", (unsigned long long)rows,
+                monitored ? " with the bus monitor on" : "", rate, span, throws ? " with Play throwing every 300 ms" : " alone", (unsigned long long)rows,
                 span > 0 ? double(rows) / span : 0.0, expected > 0 ? 100.0 * double(rows) / (expected + 1) : 0.0,
                 (unsigned long long)lost, (unsigned long long)samples,
                 samples ? 100.0 * double(lost) / double(samples) : 0.0);
@@ -166,9 +173,11 @@ int main(int argc, char **argv)
     }
     const QString phase = p.value(QStringLiteral("phase"));
     if (phase == QLatin1String("shared")) {
-        if (int r = sharedRun(sim.path(), rate, seconds, block, false))
+        if (int r = sharedRun(sim.path(), rate, seconds, block, false, false))
             return r;
-        return sharedRun(sim.path(), rate, seconds, block, true);
+        if (int r = sharedRun(sim.path(), rate, seconds, block, true, false))
+            return r;
+        return sharedRun(sim.path(), rate, seconds, block, true, true);
     }
     SerialTransport port(PortSettings{sim.path(), 1000000});
     if (Status s = port.open(); !s) {

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The bus in its own thread (the GUI's path), against the simulated hand in real time.
+#include "dextra/device/busmonitor.h"
 #include "dextra/device/busworker.h"
 #include "dextra/device/handconnection.h"
 #include "dextra/device/simhand.h"
 #include "dextra/device/stsprotocol.h"
+#include "dextra/device/transport.h"
 
 #include <QTest>
 
@@ -386,4 +388,72 @@ TEST(BusMonitor, ShowsEveryFrameWithItsSenderVerdictRoundTripAndValues)
     EXPECT_TRUE(frames.back().decoded.contains(QStringLiteral("present_position"))) << frames.back().decoded.toStdString();
     EXPECT_EQ(monitor->framesAfter(0).size(), 60u);
     EXPECT_EQ(monitor->dropped(), monitor->seen() - 60);
+}
+
+TEST(BusCapture, ReplayedIntoTheSimulatorGivesTheCapturedRepliesAndBadFilesAreNamed)
+{
+    // A session on the virtual clock, captured through the monitor's tap.
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("session.capture"));
+    {
+        auto monitor = std::make_shared<BusMonitor>();
+        ASSERT_TRUE(monitor->startCapture(path));
+        MonitoredTransport tap(std::make_unique<SimTransport>(sim::HandConfig::builtHand(), SimTransport::Clock::Virtual));
+        tap.setMonitor(monitor);
+        ASSERT_TRUE(tap.open());
+        BusController bus(tap);
+        ASSERT_TRUE(bus.ping(1));
+        ASSERT_TRUE(bus.ping(2));
+        ASSERT_TRUE(bus.setTorque(1, true));
+        ASSERT_TRUE(bus.setGoal(1, 2300));
+        for (int i = 0; i < 50; ++i) {
+            tap.waitUntil(tap.now() + 0.002);
+            ASSERT_TRUE(bus.syncRead(sts::RegPresentPosition, 2, {1, 2}));
+        }
+        monitor->stopCapture();
+    }
+    auto replay = replayCapture(path);
+    ASSERT_TRUE(replay) << replay.errorString().toStdString();
+    EXPECT_GE(replay->requests, 54);
+    EXPECT_EQ(replay->matched, replay->requests) << replay->mismatches.join(QLatin1Char('\n')).toStdString();
+
+    // A reply changed in the file is found.
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    QList<QByteArray> lines = f.readAll().split('\n');
+    f.close();
+    const qsizetype pong = 3; // file line 4: the reply to PING 1 (line 3)
+    ASSERT_TRUE(lines[pong].contains(" rx ")) << lines[pong].toStdString();
+    lines[pong] = lines[pong].left(lines[pong].size() - 2) + "00";
+    const QString tampered = dir.filePath(QStringLiteral("tampered.capture"));
+    QFile t(tampered);
+    ASSERT_TRUE(t.open(QIODevice::WriteOnly));
+    t.write(lines.join('\n'));
+    t.close();
+    replay = replayCapture(tampered);
+    ASSERT_TRUE(replay);
+    EXPECT_EQ(replay->matched, replay->requests - 1);
+    ASSERT_EQ(replay->mismatches.size(), 1);
+    EXPECT_TRUE(replay->mismatches[0].startsWith(QStringLiteral("line 3 "))) << replay->mismatches[0].toStdString();
+
+    // Not a capture, a malformed line, a truncated byte: errors that name the line and field.
+    const auto write = [&](const char *name, const QByteArray &text) {
+        const QString p = dir.filePath(QLatin1String(name));
+        QFile out(p);
+        EXPECT_TRUE(out.open(QIODevice::WriteOnly));
+        out.write(text);
+        return p;
+    };
+    auto bad = replayCapture(write("none.capture", "hello\n"));
+    ASSERT_FALSE(bad);
+    EXPECT_TRUE(bad.errorString().contains(QStringLiteral("not a bus capture")));
+    bad = replayCapture(write("dir.capture", QByteArray(BusMonitor::kCaptureHeader) + "\n12 up 1 1 ok - x FF FF 01 02 01 FB\n"));
+    ASSERT_FALSE(bad);
+    EXPECT_TRUE(bad.errorString().contains(QStringLiteral("line 2: dir 'up'"))) << bad.errorString().toStdString();
+    bad = replayCapture(write("cut.capture", QByteArray(BusMonitor::kCaptureHeader) + "\n12 tx 1 1 ok - x FF FF 01 02 01 F\n"));
+    ASSERT_FALSE(bad);
+    EXPECT_TRUE(bad.errorString().contains(QStringLiteral("byte 'F'"))) << bad.errorString().toStdString();
+    bad = replayCapture(write("short.capture", QByteArray(BusMonitor::kCaptureHeader) + "\n12 tx 1\n"));
+    ASSERT_FALSE(bad);
+    EXPECT_TRUE(bad.errorString().contains(QStringLiteral("line 2: 3 fields"))) << bad.errorString().toStdString();
 }

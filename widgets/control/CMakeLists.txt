@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # dextra::control_widgets: the Control workspace. Servo panels, live plots, the control table,
-# calibration and its wizard, the speed test.
+# calibration and its wizard, the speed test, the bus monitor.
 add_library(dextra_control_widgets STATIC
     controlworkspace.h controlworkspace.cpp
     servopanel.h servopanel.cpp
@@ -10,6 +10,7 @@ add_library(dextra_control_widgets STATIC
     wrappedlabel.h
     overflexbox.h
     calibrationwizard.h calibrationwizard.cpp
+    busmonitorpanel.h busmonitorpanel.cpp
 )
 add_library(dextra::control_widgets ALIAS dextra_control_widgets)
 target_link_libraries(dextra_control_widgets

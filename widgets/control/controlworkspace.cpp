@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "control/controlworkspace.h"
 
+#include "control/busmonitorpanel.h"
 #include "control/calibrationpanel.h"
 #include "control/calibrationwizard.h"
 #include "control/controltablepanel.h"
@@ -299,6 +300,9 @@ void ControlWorkspace::buildUi()
         Q_EMIT calibrationsChanged(c);
     });
     tabs->addTab(m_calibration, tr("Calibration"));
+    m_monitor = new BusMonitorPanel(m_hand);
+    connect(m_monitor, &BusMonitorPanel::message, this, &ControlWorkspace::say);
+    tabs->addTab(m_monitor, tr("Bus monitor"));
     layout->addWidget(tabs, 1);
     layout->addLayout(logRow);
     layout->addWidget(m_status);

@@ -22,6 +22,7 @@ class QTimer;
 
 namespace dextra {
 
+class BusMonitorPanel;
 class BusWorker;
 class HandConnection;
 enum class BusPriority;
@@ -69,6 +70,7 @@ public:
     SpeedTestPanel *speedTestPanel() const { return m_speedTest; }
     ControlTablePanel *controlTablePanel() const { return m_table; }
     CalibrationPanel *calibrationPanel() const { return m_calibration; }
+    BusMonitorPanel *busMonitorPanel() const { return m_monitor; }
     /// The open calibration wizard, or null.
     CalibrationWizard *calibrationWizard() const;
     /// The design's stroke, for the calibration's reference angle and "apply design".
@@ -154,6 +156,7 @@ private:
     SpeedTestPanel *m_speedTest;
     ControlTablePanel *m_table;
     CalibrationPanel *m_calibration;
+    BusMonitorPanel *m_monitor;
     QPointer<CalibrationWizard> m_wizard;
     Stroke m_designStroke;
     int m_series[2] = {0, 0};

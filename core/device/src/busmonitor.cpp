@@ -287,6 +287,98 @@ void BusMonitor::stopCapture()
     m_capture.reset();
 }
 
+namespace {
+
+struct CapturedRequest
+{
+    int line = 0;
+    double time = 0;
+    QByteArray request;
+    std::vector<QByteArray> replies; ///< the whole frames captured after it
+};
+
+} // namespace
+
+Result<CaptureReplay> replayCapture(const QString &path)
+{
+    const auto tr = [](const char *text) { return QCoreApplication::translate("dextra", text); };
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly | QIODevice::Text))
+        return Error{tr("%1: cannot read (%2)").arg(path, file.errorString())};
+    if (file.readLine().trimmed() != QByteArray(BusMonitor::kCaptureHeader))
+        return Error{tr("%1: not a bus capture (the first line must be \"%2\")").arg(path, QLatin1String(BusMonitor::kCaptureHeader))};
+    std::vector<CapturedRequest> requests;
+    for (int number = 2; !file.atEnd(); ++number) {
+        const QByteArray line = file.readLine().trimmed();
+        if (line.isEmpty() || line.startsWith('#'))
+            continue;
+        const QList<QByteArray> f = line.split(' ');
+        if (f.size() < 8)
+            return Error{tr("%1 line %2: %3 fields, expected time_us dir id code verdict rtt_us source and the bytes")
+                             .arg(path).arg(number).arg(f.size())};
+        bool ok = false;
+        const double time = f[0].toLongLong(&ok) * 1e-6;
+        if (!ok || time < 0)
+            return Error{tr("%1 line %2: time_us '%3' is not a time").arg(path).arg(number).arg(QString::fromLatin1(f[0]))};
+        if (f[1] != "tx" && f[1] != "rx")
+            return Error{tr("%1 line %2: dir '%3' is neither tx nor rx").arg(path).arg(number).arg(QString::fromLatin1(f[1]))};
+        QByteArray bytes;
+        for (qsizetype i = 7; i < f.size(); ++i) {
+            const QByteArray b = QByteArray::fromHex(f[i]);
+            if (f[i].size() != 2 || b.size() != 1)
+                return Error{tr("%1 line %2: byte '%3' is not two hex digits").arg(path).arg(number).arg(QString::fromLatin1(f[i]))};
+            bytes += b;
+        }
+        if (f[1] == "tx") {
+            requests.push_back({number, time, bytes, {}});
+        } else if (f[4] == "ok" && !requests.empty()) {
+            requests.back().replies.push_back(bytes);
+        }
+    }
+    SimTransport sim(sim::HandConfig::builtHand(), SimTransport::Clock::Virtual);
+    if (Status s = sim.open(); !s)
+        return s.error();
+    CaptureReplay out;
+    const double start = requests.empty() ? 0 : requests.front().time;
+    for (const CapturedRequest &r : requests) {
+        sim.waitUntil(r.time - start);
+        if (Status s = sim.write(r.request); !s)
+            return s.error();
+        ++out.requests;
+        // Its replies: whole frames until as many as captured came, or 20 ms of silence
+        // (1 ms when none was captured, so a broadcast does not delay the next request).
+        sts::PacketParser parser(sts::PacketParser::Mode::Status);
+        std::vector<QByteArray> replies;
+        const std::size_t expected = r.replies.size();
+        while (true) {
+            auto bytes = sim.read(expected > 0 ? 0.02 : 0.001);
+            if (!bytes)
+                return bytes.error();
+            if (bytes->isEmpty())
+                break;
+            parser.feed(*bytes);
+            while (auto p = parser.next(replies.size() + 1 >= expected))
+                replies.push_back(sts::frame(p->id, p->code, p->params));
+            if (expected > 0 && replies.size() >= expected)
+                break;
+        }
+        if (replies == r.replies) {
+            ++out.matched;
+        } else if (out.mismatches.size() < 20) {
+            QStringList got, want;
+            for (const QByteArray &b : replies)
+                got << QString::fromLatin1(b.toHex(' ').toUpper());
+            for (const QByteArray &b : r.replies)
+                want << QString::fromLatin1(b.toHex(' ').toUpper());
+            out.mismatches << tr("line %1 (%2): captured [%3], simulator [%4]")
+                                  .arg(r.line)
+                                  .arg(QString::fromLatin1(r.request.toHex(' ').toUpper()), want.join(QStringLiteral(" | ")),
+                                       got.join(QStringLiteral(" | ")));
+        }
+    }
+    return out;
+}
+
 MonitoredTransport::MonitoredTransport(std::unique_ptr<Transport> inner)
     : m_inner(std::move(inner))
 {

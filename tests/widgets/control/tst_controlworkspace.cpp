@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Control workspace against the simulated hand (real time, bus in its own thread).
+#include "control/busmonitorpanel.h"
 #include "control/controlworkspace.h"
 #include "control/calibrationpanel.h"
 #include "control/controltablepanel.h"
@@ -7,8 +8,10 @@
 #include "control/speedtestpanel.h"
 #include "common/plotwidget.h"
 
+#include "dextra/device/busmonitor.h"
 #include "dextra/device/busworker.h"
 #include "dextra/device/simhand.h"
+#include "clickon.h"
 #include "waitfor.h"
 
 #include <QApplication>
@@ -16,6 +19,7 @@
 #include <QComboBox>
 #include <QFile>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -670,4 +674,84 @@ TEST(ControlWorkspace, AnOffsetEditInTheControlTableCarriesTheCalibrationAndMode
     // Wheel mode would make the limits meaningless.
     edit("operating_mode", QStringLiteral("1"));
     EXPECT_TRUE(said(QStringLiteral("operating_mode (33) = 1 for servo 1 refused")));
+}
+
+TEST(ControlWorkspace, TheBusMonitorShowsFilteredFramesCapturesAndSendsThroughTheGuard)
+{
+    QTemporaryDir dir;
+    const QString capture = dir.filePath(QStringLiteral("bus.capture"));
+    ControlWorkspace w;
+    w.resize(1200, 800);
+    w.show();
+    ASSERT_TRUE(connectToSim(w));
+    ASSERT_TRUE(waitFor([&] { return shownPosition(w, 0) > 0; }, 5000)); // the logger polls
+    BusMonitorPanel *panel = w.busMonitorPanel();
+    ASSERT_TRUE(panel);
+    w.findChild<QTabWidget *>()->setCurrentWidget(panel);
+    panel->setCapturePathProvider([capture] { return capture; });
+    auto *table = panel->findChild<QTableWidget *>(QStringLiteral("frames"));
+    ASSERT_TRUE(table);
+    EXPECT_EQ(table->rowCount(), 0);
+    click(child(panel, "monitorOn"));
+    ASSERT_TRUE(waitFor([&] { return table->rowCount() > 20; }, 5000));
+    // The logger's sync reads and the servos' replies, each named with its sender.
+    EXPECT_EQ(table->item(0, 8)->text(), QStringLiteral("logger"));
+    bool syncRead = false, reply = false;
+    for (int r = 0; r < table->rowCount(); ++r) {
+        syncRead = syncRead || table->item(r, 3)->text() == QStringLiteral("SYNC_READ");
+        reply = reply || (table->item(r, 1)->text() == QStringLiteral("←") && table->item(r, 6)->text() == QStringLiteral("ok")
+                          && !table->item(r, 7)->text().isEmpty());
+    }
+    EXPECT_TRUE(syncRead && reply);
+
+    // Pause freezes the view.
+    click(child(panel, "pause"));
+    QTest::qWait(150);
+    const int frozen = table->rowCount();
+    QTest::qWait(300);
+    EXPECT_EQ(table->rowCount(), frozen);
+    click(child(panel, "pause"));
+
+    // The ID filter: only servo 2's replies from now on (the sync reads go to 0xFE).
+    auto *id = child<QSpinBox>(panel, "filterId");
+    id->setValue(2);
+    const int before = table->rowCount();
+    ASSERT_TRUE(waitFor([&] { return table->rowCount() > before + 5; }, 5000));
+    for (int r = before; r < table->rowCount(); ++r)
+        EXPECT_EQ(table->item(r, 2)->text(), QStringLiteral("2"));
+    id->setValue(-1);
+
+    // Capture, then the packet builder: a PING goes out and is named; a goal past the soft
+    // limits is refused by the bus and never shows as a frame.
+    click(child(panel, "capture"));
+    QSignalSpy messages(&w, &ControlWorkspace::statusMessage);
+    auto *instruction = child<QComboBox>(panel, "builderInstruction");
+    instruction->setCurrentIndex(instruction->findText(QStringLiteral("PING")));
+    click(child(panel, "builderSend"));
+    ASSERT_TRUE(waitFor([&] {
+        for (int r = 0; r < table->rowCount(); ++r)
+            if (table->item(r, 3)->text() == QStringLiteral("PING") && table->item(r, 8)->text() == QStringLiteral("packet builder"))
+                return true;
+        return false;
+    }, 5000));
+    instruction->setCurrentIndex(instruction->findText(QStringLiteral("WRITE")));
+    child<QSpinBox>(panel, "builderAddress")->setValue(sts::RegGoalPosition);
+    child<QLineEdit>(panel, "builderData")->setText(QStringLiteral("88 13")); // 5000: past the encoder range, motor 1's limits
+    click(child(panel, "builderSend"));
+    ASSERT_TRUE(waitFor([&] {
+        for (const QList<QVariant> &m : messages)
+            if (m.at(0).toString().contains(QStringLiteral("soft limits")))
+                return true;
+        return false;
+    }, 5000));
+    QTest::qWait(200);
+    for (int r = 0; r < table->rowCount(); ++r)
+        EXPECT_FALSE(table->item(r, 5)->text().contains(QStringLiteral("2A 88 13"))) << r;
+    click(child(panel, "capture")); // stop
+    QFile f(capture);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QByteArray text = f.readAll();
+    EXPECT_TRUE(text.startsWith(BusMonitor::kCaptureHeader));
+    EXPECT_TRUE(text.contains(" packet_builder FF FF 01 02 01 FB")) << text.left(400).toStdString();
+    EXPECT_FALSE(text.contains("2A 88 13"));
 }

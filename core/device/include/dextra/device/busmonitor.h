@@ -7,6 +7,7 @@
 
 #include <QByteArray>
 #include <QString>
+#include <QStringList>
 
 #include <cstdint>
 #include <deque>
@@ -104,6 +105,22 @@ private:
     double m_lastReceived = 0;
     QString m_lastSource;
 };
+
+/// A capture's requests replayed into a fresh simulated hand, replies compared.
+struct CaptureReplay
+{
+    int requests = 0;      ///< requests sent to the simulator
+    int matched = 0;       ///< requests whose replies were byte for byte the captured ones
+    QStringList mismatches; ///< one line per request that differed (the first 20)
+};
+
+/**
+ * Reads a capture file (BusMonitor::startCapture()) and sends its requests, at their
+ * captured times, to a fresh simulated built hand on the virtual clock; each request's
+ * replies are compared with the whole frames captured after it. Error (naming the line and
+ * the field) for a file that is not a capture, or is truncated or malformed.
+ */
+Result<CaptureReplay> replayCapture(const QString &path);
 
 /// A transport that shows every byte it carries to a monitor (none: it only passes them on).
 class MonitoredTransport : public Transport
