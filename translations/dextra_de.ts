@@ -1090,6 +1090,50 @@
         <source>servo %1: midpoint calibration</source>
         <translation>Servo %1: Mittelpunkt-Kalibrierung</translation>
     </message>
+    <message>
+        <source>the hand&apos;s connection</source>
+        <translation>die Verbindung zur Hand</translation>
+    </message>
+    <message>
+        <source>The hand is not connected.</source>
+        <translation>Die Hand ist nicht verbunden.</translation>
+    </message>
+    <message>
+        <source>rejected (%1)</source>
+        <translation>verworfen (%1)</translation>
+    </message>
+    <message>
+        <source>%1: cannot write the capture (%2)</source>
+        <translation>%1: Mitschnitt kann nicht geschrieben werden (%2)</translation>
+    </message>
+    <message>
+        <source>%1: cannot read (%2)</source>
+        <translation>%1: kann nicht gelesen werden (%2)</translation>
+    </message>
+    <message>
+        <source>%1: not a bus capture (the first line must be &quot;%2&quot;)</source>
+        <translation>%1: kein Bus-Mitschnitt (die erste Zeile muss &quot;%2&quot; lauten)</translation>
+    </message>
+    <message>
+        <source>%1 line %2: %3 fields, expected time_us dir id code verdict rtt_us source and the bytes</source>
+        <translation>%1 Zeile %2: %3 Felder, erwartet time_us dir id code verdict rtt_us source und die Bytes</translation>
+    </message>
+    <message>
+        <source>%1 line %2: time_us &apos;%3&apos; is not a time</source>
+        <translation>%1 Zeile %2: time_us &apos;%3&apos; ist keine Zeit</translation>
+    </message>
+    <message>
+        <source>%1 line %2: dir &apos;%3&apos; is neither tx nor rx</source>
+        <translation>%1 Zeile %2: dir &apos;%3&apos; ist weder tx noch rx</translation>
+    </message>
+    <message>
+        <source>%1 line %2: byte &apos;%3&apos; is not two hex digits</source>
+        <translation>%1 Zeile %2: Byte &apos;%3&apos; sind nicht zwei Hex-Ziffern</translation>
+    </message>
+    <message>
+        <source>line %1 (%2): captured [%3], simulator [%4]</source>
+        <translation>Zeile %1 (%2): mitgeschnitten [%3], Simulator [%4]</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -1214,6 +1258,149 @@
     </message>
 </context>
 <context>
+    <name>dextra::BusMonitorPanel</name>
+    <message>
+        <source>Monitor the bus</source>
+        <translation>Bus beobachten</translation>
+    </message>
+    <message>
+        <source>Show every frame on the hand&apos;s connection (off: nothing is recorded)</source>
+        <translation>Jeden Rahmen auf der Verbindung zur Hand zeigen (aus: nichts wird aufgezeichnet)</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Anhalten</translation>
+    </message>
+    <message>
+        <source>every ID</source>
+        <translation>jede ID</translation>
+    </message>
+    <message>
+        <source>every instruction</source>
+        <translation>jeder Befehl</translation>
+    </message>
+    <message>
+        <source>errors only</source>
+        <translation>nur Fehler</translation>
+    </message>
+    <message>
+        <source>Rejected bytes and replies with a status bit set</source>
+        <translation>Verworfene Bytes und Antworten mit gesetztem Statusbit</translation>
+    </message>
+    <message>
+        <source>Capture…</source>
+        <translation>Mitschneiden…</translation>
+    </message>
+    <message>
+        <source>ID</source>
+        <translation>ID</translation>
+    </message>
+    <message>
+        <source>time (µs)</source>
+        <translation>Zeit (µs)</translation>
+    </message>
+    <message>
+        <source>dir</source>
+        <translation>Richtung</translation>
+    </message>
+    <message>
+        <source>instruction</source>
+        <translation>Befehl</translation>
+    </message>
+    <message>
+        <source>decoded</source>
+        <translation>dekodiert</translation>
+    </message>
+    <message>
+        <source>bytes</source>
+        <translation>Bytes</translation>
+    </message>
+    <message>
+        <source>checksum</source>
+        <translation>Prüfsumme</translation>
+    </message>
+    <message>
+        <source>round trip (µs)</source>
+        <translation>Umlaufzeit (µs)</translation>
+    </message>
+    <message>
+        <source>sent by</source>
+        <translation>gesendet von</translation>
+    </message>
+    <message>
+        <source>hex bytes, e.g. FC 08 (READ: the length)</source>
+        <translation>Hex-Bytes, z. B. FC 08 (READ: die Länge)</translation>
+    </message>
+    <message>
+        <source>Send</source>
+        <translation>Senden</translation>
+    </message>
+    <message>
+        <source>One request through the bus&apos;s own path: the soft limits apply</source>
+        <translation>Eine Anfrage über den Weg des Busses: die Software-Grenzen gelten</translation>
+    </message>
+    <message>
+        <source>Packet</source>
+        <translation>Paket</translation>
+    </message>
+    <message>
+        <source>address</source>
+        <translation>Adresse</translation>
+    </message>
+    <message>
+        <source>reply</source>
+        <translation>Antwort</translation>
+    </message>
+    <message>
+        <source>ok</source>
+        <translation>ok</translation>
+    </message>
+    <message>
+        <source>rejected: %1</source>
+        <translation>verworfen: %1</translation>
+    </message>
+    <message>
+        <source>%1 frames seen, %2 dropped from the ring</source>
+        <translation>%1 Rahmen gesehen, %2 aus dem Ringpuffer verworfen</translation>
+    </message>
+    <message>
+        <source>Capture stopped.</source>
+        <translation>Mitschnitt beendet.</translation>
+    </message>
+    <message>
+        <source>Capture the bus to</source>
+        <translation>Bus mitschneiden nach</translation>
+    </message>
+    <message>
+        <source>Bus captures (*.capture)</source>
+        <translation>Bus-Mitschnitte (*.capture)</translation>
+    </message>
+    <message>
+        <source>Stop capture</source>
+        <translation>Mitschnitt beenden</translation>
+    </message>
+    <message>
+        <source>Capturing every frame to %1.</source>
+        <translation>Jeder Rahmen wird nach %1 mitgeschnitten.</translation>
+    </message>
+    <message>
+        <source>Packet data: &apos;%1&apos; is not hex bytes</source>
+        <translation>Paketdaten: &apos;%1&apos; sind keine Hex-Bytes</translation>
+    </message>
+    <message>
+        <source>Packet data: a write needs at least one byte</source>
+        <translation>Paketdaten: ein Schreibbefehl braucht mindestens ein Byte</translation>
+    </message>
+    <message>
+        <source>Packet data: READ takes one byte, the length (1–%1)</source>
+        <translation>Paketdaten: READ nimmt ein Byte, die Länge (1–%1)</translation>
+    </message>
+    <message>
+        <source>%1 to servo %2 sent.</source>
+        <translation>%1 an Servo %2 gesendet.</translation>
+    </message>
+</context>
+<context>
     <name>dextra::BusWorker</name>
     <message>
         <source>Not connected to the hand.</source>
@@ -1278,6 +1465,10 @@
     <message>
         <source>Servo %1 pushed at stall without moving: it now holds step %2, a little back from where it lies, with the torque that takes instead of pressing on and heating up.</source>
         <translation>Servo %1 drückte blockiert, ohne sich zu bewegen: Er hält jetzt Schritt %2, ein wenig zurück von seiner Lage, mit dem dafür nötigen Drehmoment, statt weiter zu drücken und heiß zu werden.</translation>
+    </message>
+    <message>
+        <source>Servo %1: no intact position in the reply.</source>
+        <translation>Servo %1: keine unversehrte Position in der Antwort.</translation>
     </message>
 </context>
 <context>
@@ -2091,6 +2282,10 @@ Software-Grenzen: %5…%6
         <source>EMERGENCY STOP — torque is off on every servo. Nothing moves until you press Resume.</source>
         <translation>NOT-AUS — das Drehmoment ist an allen Servos aus. Nichts bewegt sich, bis Sie auf Fortsetzen drücken.</translation>
     </message>
+    <message>
+        <source>Bus monitor</source>
+        <translation>Busmonitor</translation>
+    </message>
 </context>
 <context>
     <name>dextra::DesignCanvas</name>
@@ -2525,6 +2720,13 @@ optimales θ_A0 = %3
     </message>
 </context>
 <context>
+    <name>dextra::HandConnection</name>
+    <message>
+        <source>%1: no answer from the bus thread</source>
+        <translation>%1: keine Antwort vom Bus-Thread</translation>
+    </message>
+</context>
+<context>
     <name>dextra::Language</name>
     <message>
         <source>System language</source>
@@ -2607,6 +2809,26 @@ optimales θ_A0 = %3
     <message>
         <source>Open r&amp;ecording…</source>
         <translation>Auf&amp;zeichnung öffnen…</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Verbinden</translation>
+    </message>
+    <message>
+        <source>Connect to the port chosen in the Control workspace, or disconnect</source>
+        <translation>Mit dem im Arbeitsbereich Steuerung gewählten Anschluss verbinden oder trennen</translation>
+    </message>
+    <message>
+        <source>Hand: %1 (%2)</source>
+        <translation>Hand: %1 (%2)</translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>Trennen</translation>
+    </message>
+    <message>
+        <source>Hand: not connected</source>
+        <translation>Hand: nicht verbunden</translation>
     </message>
 </context>
 <context>
@@ -3313,6 +3535,10 @@ min. Abstand %8 · Hubzeit %9</translation>
             <numerusform>Vorhersage → Befehl: Mittelwert %1, Maximum %2 (%n Wurf)</numerusform>
             <numerusform>Vorhersage → Befehl: Mittelwert %1, Maximum %2 (%n Würfe)</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Connecting to the hand…</source>
+        <translation>Verbinde mit der Hand…</translation>
     </message>
 </context>
 <context>

@@ -1,12 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The bus in its own thread (the GUI's path), against the simulated hand in real time.
+#include "dextra/device/busmonitor.h"
 #include "dextra/device/busworker.h"
+#include "dextra/device/handconnection.h"
 #include "dextra/device/simhand.h"
 #include "dextra/device/stsprotocol.h"
+#include "dextra/device/transport.h"
 
 #include <QTest>
 
+#include <atomic>
+#include <mutex>
+#include <string>
 #include <tuple>
+#include <vector>
 
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -212,4 +219,241 @@ TEST(BusWorker, AGoalSentWithTorqueOffSaysSo)
     QMetaObject::invokeMethod(w, "setTorque", Q_ARG(int, 1), Q_ARG(bool, true));
     QMetaObject::invokeMethod(w, "setGoal", Q_ARG(int, 1), Q_ARG(int, 2300), Q_ARG(int, 0), Q_ARG(int, 0));
     EXPECT_FALSE(info.wait(300));
+}
+
+TEST(BusWorker, WaitingRequestsRunHighestPriorityFirstAndTheEmergencyStopBeforeAll)
+{
+    BusThread thread;
+    BusWorker *w = thread.worker();
+    // Hold the bus thread in a first request so that the others queue up behind it.
+    std::mutex gate;
+    gate.lock();
+    std::atomic<bool> holding{false};
+    w->submit(BusPriority::Logging, [&](BusWorker &) {
+        holding = true;
+        const std::lock_guard wait(gate);
+    });
+    QElapsedTimer waited;
+    waited.start();
+    while (!holding && waited.elapsed() < kSignalBoundMs)
+        QThread::msleep(1);
+    ASSERT_TRUE(holding);
+
+    std::vector<std::string> order; // written on the bus thread only, read after it is done
+    const auto note = [&order](std::string what) { return [&order, what](BusWorker &) { order.push_back(what); }; };
+    w->submit(BusPriority::Logging, note("logging"));
+    w->submit(BusPriority::Scan, note("scan"));
+    w->submit(BusPriority::Wizard, note("wizard"));
+    w->submit(BusPriority::Motion, note("jog 1"));
+    w->submit(BusPriority::Safety, note("torque"));
+    w->submit(BusPriority::Motion, note("jog 2"));
+    QSignalSpy stopped(w, &BusWorker::emergencyStopDone);
+    QObject::connect(w, &BusWorker::emergencyStopDone, w, [&order] { order.push_back("stop"); }, Qt::DirectConnection);
+    w->requestEmergencyStop(); // queued last, runs first
+    EXPECT_EQ(w->pendingJobs(), 7);
+    gate.unlock();
+    ASSERT_TRUE(stopped.wait(kSignalBoundMs));
+    std::atomic<bool> drained{false};
+    w->submit(BusPriority::Logging, [&drained](BusWorker &) { drained = true; });
+    waited.restart();
+    while (!drained && waited.elapsed() < kSignalBoundMs)
+        QThread::msleep(1);
+    ASSERT_TRUE(drained);
+    EXPECT_EQ(order, (std::vector<std::string>{"stop", "torque", "jog 1", "jog 2", "wizard", "scan", "logging"}));
+    EXPECT_EQ(w->pendingJobs(), 0);
+}
+
+TEST(HandConnection, OneLinkForEveryUserThatOnlyItOpensAndCloses)
+{
+    HandConnection hand;
+    QSignalSpy state(&hand, &HandConnection::stateChanged);
+    EXPECT_FALSE(hand.isConnected());
+    hand.connectTo(QStringLiteral("sim"));
+    EXPECT_TRUE(hand.isConnecting());
+    ASSERT_TRUE(state.wait(kSignalBoundMs));
+    EXPECT_TRUE(state.at(0).at(0).toBool());
+    EXPECT_TRUE(hand.isConnected());
+    EXPECT_EQ(hand.port(), QStringLiteral("sim"));
+    EXPECT_EQ(hand.connectCount(), 1);
+
+    // Two users on the one link: a jog and a reading, each through submit().
+    QSignalSpy found(hand.worker(), &BusWorker::servosFound);
+    hand.submit(BusPriority::Scan, [](BusWorker &w) { w.scan(0, 3); });
+    ASSERT_TRUE(found.wait(kSignalBoundMs));
+    std::atomic<int> position{-1};
+    hand.submit(BusPriority::Motion, [](BusWorker &w) {
+        (void)w.transact([](BusController &bus) { return bus.setTorque(1, true); });
+        (void)w.transact([](BusController &bus) { return bus.setGoal(1, 2300); });
+    });
+    QElapsedTimer waited;
+    waited.start();
+    while (std::abs(position - 2300) > 2 && waited.elapsed() < kSignalBoundMs) {
+        hand.submit(BusPriority::Logging, [&position](BusWorker &w) {
+            if (auto r = w.presentPositions({1}, 0))
+                position = r->second.at(0);
+        });
+        QTest::qWait(20);
+    }
+    EXPECT_NEAR(position.load(), 2300, 2);
+    // A goal outside the soft limits is refused by the bus, whoever sends it.
+    std::atomic<bool> refused{false};
+    hand.submit(BusPriority::Motion, [&refused](BusWorker &w) {
+        refused = !w.transact([](BusController &bus) { return bus.setGoal(1, 9000); });
+    });
+    waited.restart();
+    while (!refused && waited.elapsed() < kSignalBoundMs)
+        QTest::qWait(5);
+    EXPECT_TRUE(refused);
+
+    state.clear();
+    hand.disconnectFrom();
+    ASSERT_TRUE(state.wait(kSignalBoundMs));
+    EXPECT_FALSE(state.at(0).at(0).toBool());
+    EXPECT_FALSE(hand.isConnected());
+    // Reconnect goes back to the same port.
+    state.clear();
+    hand.reconnect();
+    ASSERT_TRUE(state.wait(kSignalBoundMs));
+    EXPECT_TRUE(hand.isConnected());
+    EXPECT_EQ(hand.connectCount(), 2);
+}
+
+TEST(BusMonitor, ShowsEveryFrameWithItsSenderVerdictRoundTripAndValues)
+{
+    HandConnection hand;
+    const std::shared_ptr<BusMonitor> monitor = hand.startMonitor(60);
+    QSignalSpy state(&hand, &HandConnection::stateChanged);
+    hand.connectTo(QStringLiteral("sim"));
+    ASSERT_TRUE(state.wait(kSignalBoundMs));
+    QTemporaryDir dir;
+    const QString capture = dir.filePath(QStringLiteral("bus.capture"));
+    ASSERT_TRUE(monitor->startCapture(capture));
+    ASSERT_TRUE(hand.call(BusPriority::Motion, [](BusWorker &w) {
+        (void)w.transact([](BusController &bus) { return bus.ping(1); });
+        (void)w.transact([](BusController &bus) { return bus.setTorque(1, true); });
+        (void)w.transact([](BusController &bus) { return bus.setGoal(1, 2300); });
+    }, 30, QStringLiteral("test")));
+    monitor->stopCapture();
+    std::vector<BusFrame> frames = monitor->framesAfter(0);
+    ASSERT_GE(frames.size(), 6u);
+    const BusFrame &ping = frames[0];
+    EXPECT_EQ(ping.direction, BusFrame::Direction::Request);
+    EXPECT_EQ(ping.id, 1);
+    EXPECT_EQ(ping.decoded, QStringLiteral("PING"));
+    EXPECT_EQ(ping.raw, QByteArray::fromHex("FFFF010201FB"));
+    EXPECT_EQ(ping.source, QStringLiteral("test"));
+    const BusFrame &pong = frames[1];
+    EXPECT_EQ(pong.direction, BusFrame::Direction::Reply);
+    EXPECT_EQ(pong.id, 1);
+    EXPECT_EQ(pong.verdict, BusFrame::Verdict::Ok);
+    EXPECT_GT(pong.roundTrip, 0.0);
+    EXPECT_LT(pong.roundTrip, 0.1);
+    EXPECT_EQ(pong.source, QStringLiteral("test")); // its request's sender
+    bool goalShown = false;
+    for (const BusFrame &f : frames)
+        goalShown = goalShown || (f.direction == BusFrame::Direction::Request && f.decoded.contains(QStringLiteral("goal_position=2300")));
+    EXPECT_TRUE(goalShown);
+
+    // The capture holds the same frames, one line each.
+    QFile file(capture);
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = file.readAll().split('\n');
+    ASSERT_GE(lines.size(), 8);
+    EXPECT_EQ(lines[0], QByteArray(BusMonitor::kCaptureHeader));
+    EXPECT_TRUE(lines[2].endsWith(" tx 1 1 ok - test FF FF 01 02 01 FB")) << lines[2].toStdString();
+    EXPECT_TRUE(lines[3].contains(" rx 1 0 ok ")) << lines[3].toStdString();
+
+    // Corrupted replies are shown as rejected bytes, raw.
+    hand.call(BusPriority::Motion, [](BusWorker &w) { w.simulatedHand()->faults().corruptRate = 0.05; }, 30);
+    hand.call(BusPriority::Motion, [](BusWorker &w) {
+        for (int i = 0; i < 60; ++i)
+            (void)w.transact([](BusController &bus) { return bus.ping(1); });
+        w.simulatedHand()->faults().corruptRate = 0;
+    }, 60, QStringLiteral("test"));
+    bool rejected = false;
+    for (const BusFrame &f : monitor->framesAfter(0))
+        rejected = rejected || (f.verdict == BusFrame::Verdict::Rejected && !f.raw.isEmpty() && !f.reason.isEmpty());
+    EXPECT_TRUE(rejected);
+
+    // The logger's polls are named too, and the ring stays at its size.
+    const std::uint64_t before = monitor->seen();
+    QSignalSpy samples(hand.worker(), &BusWorker::samples);
+    hand.submit(BusPriority::Logging, [](BusWorker &w) { w.startPolling(500, {1, 2}); });
+    ASSERT_TRUE(samples.wait(kSignalBoundMs));
+    ASSERT_TRUE(samples.wait(kSignalBoundMs));
+    hand.call(BusPriority::Logging, [](BusWorker &w) { w.stopPolling(); }, 30);
+    frames = monitor->framesAfter(before);
+    ASSERT_FALSE(frames.empty());
+    EXPECT_EQ(frames.back().source, QStringLiteral("logger"));
+    EXPECT_TRUE(frames.back().decoded.contains(QStringLiteral("present_position"))) << frames.back().decoded.toStdString();
+    EXPECT_EQ(monitor->framesAfter(0).size(), 60u);
+    EXPECT_EQ(monitor->dropped(), monitor->seen() - 60);
+}
+
+TEST(BusCapture, ReplayedIntoTheSimulatorGivesTheCapturedRepliesAndBadFilesAreNamed)
+{
+    // A session on the virtual clock, captured through the monitor's tap.
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("session.capture"));
+    {
+        auto monitor = std::make_shared<BusMonitor>();
+        ASSERT_TRUE(monitor->startCapture(path));
+        MonitoredTransport tap(std::make_unique<SimTransport>(sim::HandConfig::builtHand(), SimTransport::Clock::Virtual));
+        tap.setMonitor(monitor);
+        ASSERT_TRUE(tap.open());
+        BusController bus(tap);
+        ASSERT_TRUE(bus.ping(1));
+        ASSERT_TRUE(bus.ping(2));
+        ASSERT_TRUE(bus.setTorque(1, true));
+        ASSERT_TRUE(bus.setGoal(1, 2300));
+        for (int i = 0; i < 50; ++i) {
+            tap.waitUntil(tap.now() + 0.002);
+            ASSERT_TRUE(bus.syncRead(sts::RegPresentPosition, 2, {1, 2}));
+        }
+        monitor->stopCapture();
+    }
+    auto replay = replayCapture(path);
+    ASSERT_TRUE(replay) << replay.errorString().toStdString();
+    EXPECT_GE(replay->requests, 54);
+    EXPECT_EQ(replay->matched, replay->requests) << replay->mismatches.join(QLatin1Char('\n')).toStdString();
+
+    // A reply changed in the file is found.
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    QList<QByteArray> lines = f.readAll().split('\n');
+    f.close();
+    const qsizetype pong = 3; // file line 4: the reply to PING 1 (line 3)
+    ASSERT_TRUE(lines[pong].contains(" rx ")) << lines[pong].toStdString();
+    lines[pong] = lines[pong].left(lines[pong].size() - 2) + "00";
+    const QString tampered = dir.filePath(QStringLiteral("tampered.capture"));
+    QFile t(tampered);
+    ASSERT_TRUE(t.open(QIODevice::WriteOnly));
+    t.write(lines.join('\n'));
+    t.close();
+    replay = replayCapture(tampered);
+    ASSERT_TRUE(replay);
+    EXPECT_EQ(replay->matched, replay->requests - 1);
+    ASSERT_EQ(replay->mismatches.size(), 1);
+    EXPECT_TRUE(replay->mismatches[0].startsWith(QStringLiteral("line 3 "))) << replay->mismatches[0].toStdString();
+
+    // Not a capture, a malformed line, a truncated byte: errors that name the line and field.
+    const auto write = [&](const char *name, const QByteArray &text) {
+        const QString p = dir.filePath(QLatin1String(name));
+        QFile out(p);
+        EXPECT_TRUE(out.open(QIODevice::WriteOnly));
+        out.write(text);
+        return p;
+    };
+    auto bad = replayCapture(write("none.capture", "hello\n"));
+    ASSERT_FALSE(bad);
+    EXPECT_TRUE(bad.errorString().contains(QStringLiteral("not a bus capture")));
+    bad = replayCapture(write("dir.capture", QByteArray(BusMonitor::kCaptureHeader) + "\n12 up 1 1 ok - x FF FF 01 02 01 FB\n"));
+    ASSERT_FALSE(bad);
+    EXPECT_TRUE(bad.errorString().contains(QStringLiteral("line 2: dir 'up'"))) << bad.errorString().toStdString();
+    bad = replayCapture(write("cut.capture", QByteArray(BusMonitor::kCaptureHeader) + "\n12 tx 1 1 ok - x FF FF 01 02 01 F\n"));
+    ASSERT_FALSE(bad);
+    EXPECT_TRUE(bad.errorString().contains(QStringLiteral("byte 'F'"))) << bad.errorString().toStdString();
+    bad = replayCapture(write("short.capture", QByteArray(BusMonitor::kCaptureHeader) + "\n12 tx 1\n"));
+    ASSERT_FALSE(bad);
+    EXPECT_TRUE(bad.errorString().contains(QStringLiteral("line 2: 3 fields"))) << bad.errorString().toStdString();
 }
