@@ -13,6 +13,10 @@
 #include <functional>
 #include <vector>
 
+namespace dextra {
+struct SpeedTestResult;
+}
+
 namespace dextra::cli {
 
 /// Exit codes every subcommand keeps (scripts rely on them).
@@ -69,5 +73,9 @@ void printText(const QByteArray &text);
 
 /// Every double that reaches output goes through here: non-finite values are a bug.
 QJsonValue number(double v);
+
+/// The speed test's per-trial timings, summary, outlier rule and thresholds as `speedtest`
+/// prints them (handcommands.cpp); `analyze --speedtest` prints the same object.
+QJsonObject speedTestJson(const SpeedTestResult &result, double low, double high);
 
 } // namespace dextra::cli

@@ -562,6 +562,53 @@ QJsonObject simulatorTruthJson(const sim::SimulatedHand &hand, const std::vector
     return o;
 }
 
+} // namespace
+
+QJsonObject speedTestJson(const SpeedTestResult &r, double low, double high)
+{
+    QJsonArray trials;
+    for (const TrialTimings &t : r.trials) {
+        QJsonObject o2{{QStringLiteral("latency_ms"), number(t.latency * 1e3)},
+                       {QStringLiteral("extension_latency_ms"), number(t.extensionLatency * 1e3)},
+                       // 0 = not timed (the servo did not settle in the window): null, not 0 ms
+                       {QStringLiteral("motor_flexion_ms"), t.motorFlexion > 0 ? number(t.motorFlexion * 1e3) : QJsonValue()},
+                       {QStringLiteral("motor_extension_ms"), t.motorExtension > 0 ? number(t.motorExtension * 1e3) : QJsonValue()},
+                       {QStringLiteral("excluded"), t.excluded()}};
+        if (t.excluded())
+            o2.insert(QStringLiteral("excluded_reason"), t.excludedBecause);
+        if (t.hasFlex) {
+            o2.insert(QStringLiteral("flexion_ms"), number(t.flexion * 1e3));
+            o2.insert(QStringLiteral("extension_ms"), number(t.extension * 1e3));
+            o2.insert(QStringLiteral("backlash_ms"), number(t.backlash * 1e3));
+        }
+        trials.append(o2);
+    }
+    QJsonObject summary{{QStringLiteral("latency"), meanStdJson(r.latency)},
+                        {QStringLiteral("extension_latency"), meanStdJson(r.extensionLatency)},
+                        {QStringLiteral("motor_flexion"), meanStdJson(r.motorFlexion)},
+                        {QStringLiteral("motor_extension"), meanStdJson(r.motorExtension)}};
+    if (r.hasFlex) {
+        summary.insert(QStringLiteral("flexion"), meanStdJson(r.flexion));
+        summary.insert(QStringLiteral("extension"), meanStdJson(r.extension));
+        summary.insert(QStringLiteral("backlash"), meanStdJson(r.backlash));
+        summary.insert(QStringLiteral("flexion_with_latency"),
+                       QJsonObject{{QStringLiteral("mean_ms"), msOrNull(r.latency.mean + r.flexion.mean)}});
+        summary.insert(QStringLiteral("extension_with_latency"),
+                       QJsonObject{{QStringLiteral("mean_ms"),
+                                    number((r.extensionLatency.mean + r.backlash.mean + r.extension.mean) * 1e3)}});
+    }
+    return QJsonObject{{QStringLiteral("trials"), trials},
+                       {QStringLiteral("summary"), summary},
+                       {QStringLiteral("excluded_trials"), r.excludedTrials},
+                       {QStringLiteral("included_trials"), int(r.trials.size()) - r.excludedTrials},
+                       {QStringLiteral("outlier_rule"), outlierRuleText(r.timingResolution)},
+                       {QStringLiteral("flex_sensor"), r.hasFlex},
+                       {QStringLiteral("thresholds"), QJsonObject{{QStringLiteral("low"), number(low)}, {QStringLiteral("high"), number(high)}}},
+                       {QStringLiteral("lost_samples"), number(double(r.lostSamples))}};
+}
+
+namespace {
+
 int runSpeedTestCommand(const QStringList &args)
 {
     QCommandLineParser p;
@@ -576,9 +623,11 @@ int runSpeedTestCommand(const QStringList &args)
     p.addOption({QStringLiteral("poll-rate"), QStringLiteral("Encoder polls per second (default 1000)."), QStringLiteral("HZ")});
     addFlexOptions(p);
     p.addOption({QStringLiteral("flex-timeout"), QStringLiteral("Seconds to wait for the first flex samples (default 2)."), QStringLiteral("S")});
+    p.addOption({QStringLiteral("log"), QStringLiteral("Also record the test to this Dextra log (`analyze LOG --speedtest` gives the same numbers)."), QStringLiteral("FILE")});
     if (auto exit = parseOrExit(p, args, {}))
         return *exit;
     SpeedTestOptions o;
+    o.logPath = p.value(QStringLiteral("log"));
     double flexTimeout = 2;
     if (auto exit = positiveOption(p, QStringLiteral("flex-timeout"), 60, QStringLiteral("s"), flexTimeout))
         return *exit;
@@ -627,48 +676,10 @@ int runSpeedTestCommand(const QStringList &args)
         s.bus->emergencyStop();
         return fail(ExitInvalid, flex.input ? QStringLiteral("--flex %1: %2").arg(flex.port, r.errorString()) : r.errorString());
     }
-    QJsonArray trials;
-    for (const TrialTimings &t : r->trials) {
-        QJsonObject o2{{QStringLiteral("latency_ms"), number(t.latency * 1e3)},
-                       {QStringLiteral("extension_latency_ms"), number(t.extensionLatency * 1e3)},
-                       // 0 = not timed (the servo did not settle in the window): null, not 0 ms
-                       {QStringLiteral("motor_flexion_ms"), t.motorFlexion > 0 ? number(t.motorFlexion * 1e3) : QJsonValue()},
-                       {QStringLiteral("motor_extension_ms"), t.motorExtension > 0 ? number(t.motorExtension * 1e3) : QJsonValue()},
-                       {QStringLiteral("excluded"), t.excluded()}};
-        if (t.excluded())
-            o2.insert(QStringLiteral("excluded_reason"), t.excludedBecause);
-        if (t.hasFlex) {
-            o2.insert(QStringLiteral("flexion_ms"), number(t.flexion * 1e3));
-            o2.insert(QStringLiteral("extension_ms"), number(t.extension * 1e3));
-            o2.insert(QStringLiteral("backlash_ms"), number(t.backlash * 1e3));
-        }
-        trials.append(o2);
-    }
-    QJsonObject summary{{QStringLiteral("latency"), meanStdJson(r->latency)},
-                        {QStringLiteral("extension_latency"), meanStdJson(r->extensionLatency)},
-                        {QStringLiteral("motor_flexion"), meanStdJson(r->motorFlexion)},
-                        {QStringLiteral("motor_extension"), meanStdJson(r->motorExtension)}};
-    if (r->hasFlex) {
-        summary.insert(QStringLiteral("flexion"), meanStdJson(r->flexion));
-        summary.insert(QStringLiteral("extension"), meanStdJson(r->extension));
-        summary.insert(QStringLiteral("backlash"), meanStdJson(r->backlash));
-        summary.insert(QStringLiteral("flexion_with_latency"),
-                       QJsonObject{{QStringLiteral("mean_ms"), msOrNull(r->latency.mean + r->flexion.mean)}});
-        summary.insert(QStringLiteral("extension_with_latency"),
-                       QJsonObject{{QStringLiteral("mean_ms"),
-                                    number((r->extensionLatency.mean + r->backlash.mean + r->extension.mean) * 1e3)}});
-    }
-    QJsonObject out{{QStringLiteral("port"), s.port},
-                    {QStringLiteral("id"), o.id},
-                    {QStringLiteral("trials"), trials},
-                    {QStringLiteral("summary"), summary},
-                    {QStringLiteral("excluded_trials"), r->excludedTrials},
-                    {QStringLiteral("included_trials"), int(r->trials.size()) - r->excludedTrials},
-                    {QStringLiteral("outlier_rule"), outlierRuleText(r->timingResolution)},
-                    {QStringLiteral("flex_sensor"), r->hasFlex},
-                    {QStringLiteral("thresholds"), QJsonObject{{QStringLiteral("low"), number(o.low)}, {QStringLiteral("high"), number(o.high)}}},
-                    {QStringLiteral("lost_samples"), number(double(r->lostSamples))},
-                    {QStringLiteral("bus"), countersJson(s.bus->counters())}};
+    QJsonObject out = speedTestJson(*r, o.low, o.high);
+    out.insert(QStringLiteral("port"), s.port);
+    out.insert(QStringLiteral("id"), o.id);
+    out.insert(QStringLiteral("bus"), countersJson(s.bus->counters()));
     if (flex.input) {
         out.insert(QStringLiteral("flex_port"), flex.port);
         out.insert(QStringLiteral("flex_lines"), number(double(flex.input->lines())));

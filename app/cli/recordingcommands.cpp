@@ -43,11 +43,34 @@ int runAnalyze(const QStringList &args)
     QCommandLineParser p;
     p.setApplicationDescription(QStringLiteral(
         "Summary of a recording (a Dextra log CSV) as JSON: rows, duration, achieved rate, lost samples, "
-        "per-servo ranges, events, and whether the file was cut."));
+        "per-servo ranges, events, and whether the file was cut. --speedtest adds the speed test's numbers "
+        "from the log's flexion/extension goals, computed by the live test's own analysis."));
+    p.addOption({QStringLiteral("speedtest"), QStringLiteral("Add the speed-test analysis (latency, flexion, extension, backlash, band).")});
+    p.addOption({QStringLiteral("id"), QStringLiteral("Servo ID of the speed test (default 1)."), QStringLiteral("N")});
+    p.addOption({QStringLiteral("extension"), QStringLiteral("Extension step (default: the lesser-θ of the two steps the goals go to)."), QStringLiteral("STEP")});
+    p.addOption({QStringLiteral("flexion"), QStringLiteral("Flexion step (default: the greater-θ of the two steps the goals go to)."), QStringLiteral("STEP")});
     int code = ExitOk;
     const std::optional<Recording> rec = parseAndRead(p, args, QStringLiteral("LOG.csv"), 1, &code);
     if (!rec)
         return code;
+    SpeedTestOptions speedTest;
+    if (p.isSet(QStringLiteral("id"))) {
+        auto v = intOption(p, QStringLiteral("id"), 0, 253);
+        if (!v)
+            return ExitUsage;
+        speedTest.id = *v;
+    }
+    for (const auto &[name, field] : {std::pair{QStringLiteral("extension"), &speedTest.extensionStep},
+                                      std::pair{QStringLiteral("flexion"), &speedTest.flexionStep}}) {
+        if (p.isSet(name)) {
+            auto v = intOption(p, name, 0, 4095);
+            if (!v)
+                return ExitUsage;
+            *field = *v;
+        }
+    }
+    if ((speedTest.extensionStep < 0) != (speedTest.flexionStep < 0))
+        return fail(ExitUsage, QStringLiteral("--extension and --flexion: give both or neither"));
     const RecordingSummary s = summarize(*rec);
     QJsonArray servos;
     for (const RecordedServoSummary &servo : s.servos)
@@ -78,6 +101,14 @@ int runAnalyze(const QStringList &args)
                     {QStringLiteral("has_design"), rec->design.has_value()}};
     if (!rec->stopped.isEmpty())
         out.insert(QStringLiteral("stopped"), rec->stopped);
+    if (p.isSet(QStringLiteral("speedtest"))) {
+        Result<SpeedTestResult> r = speedTestFromRecording(*rec, speedTest);
+        if (!r)
+            return fail(ExitInvalid, QStringLiteral("--speedtest: %1").arg(r.errorString()));
+        QJsonObject speed = speedTestJson(*r, speedTest.low, speedTest.high);
+        speed.insert(QStringLiteral("id"), speedTest.id);
+        out.insert(QStringLiteral("speedtest"), speed);
+    }
     printJson(out);
     return ExitOk;
 }

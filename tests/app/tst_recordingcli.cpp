@@ -92,3 +92,29 @@ TEST(RecordingCli, CompareLogReportsPerMotorAgainstTheDesign)
     }
     EXPECT_EQ(runCli({QStringLiteral("compare-log"), log}).exitCode, 2);
 }
+
+TEST(RecordingCli, AnalyzeSpeedtestGivesTheLiveSpeedTestsNumbers)
+{
+    QTemporaryDir dir;
+    const QString log = dir.filePath(QStringLiteral("speedtest.csv"));
+    const CliRun live = runCli({QStringLiteral("speedtest"), QStringLiteral("--port"), QStringLiteral("sim"), QStringLiteral("--trials"),
+                                QStringLiteral("4"), QStringLiteral("--log"), log});
+    ASSERT_EQ(live.exitCode, 0) << live.err.toStdString();
+    const CliRun offline = runCli({QStringLiteral("analyze"), log, QStringLiteral("--speedtest")});
+    ASSERT_EQ(offline.exitCode, 0) << offline.err.toStdString();
+    const QJsonObject a = live.json();
+    const QJsonObject b = offline.json().value(QStringLiteral("speedtest")).toObject();
+    ASSERT_EQ(a.value(QStringLiteral("trials")).toArray().size(), 4);
+    for (const char *key : {"trials", "summary", "excluded_trials", "included_trials", "outlier_rule", "flex_sensor",
+                            "thresholds", "lost_samples"})
+        EXPECT_EQ(b.value(QLatin1String(key)), a.value(QLatin1String(key))) << key;
+    EXPECT_TRUE(b.value(QStringLiteral("flex_sensor")).toBool());
+
+    const CliRun half = runCli({QStringLiteral("analyze"), log, QStringLiteral("--speedtest"), QStringLiteral("--flexion"),
+                                QStringLiteral("2465")});
+    EXPECT_EQ(half.exitCode, 2);
+    const CliRun other = runCli({QStringLiteral("analyze"), log, QStringLiteral("--speedtest"), QStringLiteral("--id"),
+                                 QStringLiteral("2")});
+    EXPECT_EQ(other.exitCode, 1);
+    EXPECT_TRUE(other.err.contains("servo 2 is not in the log")) << other.err.toStdString();
+}

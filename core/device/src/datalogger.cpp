@@ -194,10 +194,7 @@ Result<LogRow> DataLogger::step()
             }
             const auto c = m_bus.calibration(item.id);
             s.theta = (c ? *c : MotorCalibration{}).stepToTheta(s.position);
-        } else {
-            ++m_summary.lost;
         }
-        ++m_summary.samples;
         row.servos.push_back(s);
     }
     for (const sim::FlexSample &f : m_flexSource ? m_flexSource() : t.takeFlexSamples()) {
@@ -211,13 +208,32 @@ Result<LogRow> DataLogger::step()
         row.flexMv[1] = m_lastFlex.mv[1];
     }
     row.event = std::exchange(m_pendingEvent, QString());
+    record(row);
+    return row;
+}
+
+void DataLogger::record(const LogRow &row)
+{
+    if (m_start < 0) {
+        // A sampler of its own: only the flush clock needs a start.
+        m_start = m_bus.transport().now();
+        m_lastFlush = m_start;
+    }
     if (m_lastRow >= 0)
         m_summary.maxInterval = std::max(m_summary.maxInterval, row.time - m_lastRow);
     m_lastRow = row.time;
+    for (const ServoSample &s : row.servos) {
+        ++m_summary.samples;
+        m_summary.lost += s.ok ? 0 : 1;
+    }
     ++m_summary.rows;
     m_summary.duration = row.time;
     writeLines(formatRow(row), !row.event.isEmpty());
-    return row;
+}
+
+double DataLogger::asLogged(double value, int decimals)
+{
+    return std::isfinite(value) ? QByteArray::number(value, 'f', decimals).toDouble() : value;
 }
 
 LogSummary DataLogger::run(const std::function<bool(const LogRow &)> &keepGoing)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dextra/device/speedtest.h"
 
+#include "dextra/device/datalogger.h"
 #include "dextra/device/simhand.h"
 #include "dextra/device/stsprotocol.h"
 
@@ -198,13 +199,6 @@ void summarise(SpeedTestResult &r)
 
 namespace {
 
-struct Recording
-{
-    double commandTime = 0;
-    Series position;
-    Series flex;
-};
-
 double meanOver(const Series &s, double from, double to, double fallback)
 {
     double sum = 0;
@@ -266,6 +260,158 @@ double valueAt(const Series &s, double t)
 
 } // namespace
 
+std::vector<double> speedTestBandTime(const SpeedTestOptions &o)
+{
+    const double grid = 0.001;
+    std::vector<double> time;
+    for (int k = 0; k < int(o.window / grid); ++k)
+        time.push_back(k * grid);
+    return time;
+}
+
+Result<AnalysedTrial> analyseSpeedTrial(SpeedTrialSamples s, const SpeedTestOptions &o, int trialNumber)
+{
+    if (s.position.t.empty())
+        return Error{QCoreApplication::translate("dextra", "trial %1: no intact position sample").arg(trialNumber)};
+    AnalysedTrial out;
+    TrialTimings &tt = out.timings;
+    tt.flexionCommand = s.flexionCommand;
+    tt.extensionCommand = s.extensionCommand;
+    const auto startUp = motionStart(s.position, s.flexionCommand, o.rampSteps);
+    const auto startDown = motionStart(s.position, s.extensionCommand, o.rampSteps);
+    if (!startUp || !startDown)
+        return Error{QCoreApplication::translate("dextra", "servo %1 did not move during trial %2 (torque, limits or wiring?)").arg(o.id).arg(trialNumber)};
+    tt.latency = *startUp - s.flexionCommand;
+    tt.extensionLatency = *startDown - s.extensionCommand;
+    const auto arrival = [](const Series &series, double from, double to) -> std::optional<double> {
+        const double final = valueAt(series, to);
+        for (std::size_t i = 0; i < series.t.size(); ++i)
+            if (series.t[i] >= from && series.t[i] <= to && std::abs(series.v[i] - final) <= 2)
+                return series.t[i];
+        return std::nullopt;
+    };
+    const auto arriveUp = arrival(s.position, *startUp, s.extensionCommand);
+    const auto arriveDown = arrival(s.position, *startDown, s.position.t.back());
+    tt.motorFlexion = arriveUp ? *arriveUp - *startUp : 0;
+    tt.motorExtension = arriveDown ? *arriveDown - *startDown : 0;
+
+    // Normalised flex signal (or normalised position without a sensor) for the band.
+    sortByTime(s.flex);
+    const bool hasFlex = !s.flex.t.empty();
+    if (o.requireFlex
+        && std::none_of(s.flex.t.begin(), s.flex.t.end(), [&](double ft) { return ft >= s.flexionCommand; }))
+        return Error{QCoreApplication::translate("dextra", "no flex samples during trial %1 (did the flex sensor stop streaming?)")
+                         .arg(trialNumber)};
+    const Series &raw = hasFlex ? s.flex : s.position;
+    const double lo = meanOver(raw, s.flexionCommand - 0.05, s.flexionCommand, raw.v.front());
+    const double hi = meanOver(raw, s.extensionCommand - 0.05, s.extensionCommand, lo + 1);
+    Series norm;
+    norm.t = raw.t;
+    for (double v : raw.v)
+        norm.v.push_back(hi != lo ? (v - lo) / (hi - lo) : 0.0);
+    // A sensor that does not follow this finger (wrong column or motor) only shows noise;
+    // normalised, noise crosses any threshold. Timings need a step well above the noise.
+    const bool flexFollows = hasFlex && std::abs(hi - lo) > kMinFlexStepOverNoise * stdOver(raw, s.flexionCommand - 0.05, s.flexionCommand);
+    if (flexFollows) {
+        const auto l1 = crossing(norm, o.low, true, s.flexionCommand);
+        const auto h1 = l1 ? crossing(norm, o.high, true, *l1) : std::nullopt;
+        const auto h2 = crossing(norm, o.high, false, s.extensionCommand);
+        const auto l2 = h2 ? crossing(norm, o.low, false, *h2) : std::nullopt;
+        if (l1 && h1 && h2 && l2) {
+            tt.hasFlex = true;
+            tt.flexion = *h1 - *l1;
+            tt.extension = *l2 - *h2;
+            tt.backlash = *h2 - *startDown;
+        }
+    }
+    if (o.requireFlex && !tt.hasFlex)
+        return Error{QCoreApplication::translate("dextra", "trial %1: the flex signal did not go %2 % → %3 % → %2 % "
+                                                           "(is the sensor on motor %4's finger, and the right column?)")
+                         .arg(trialNumber)
+                         .arg(o.low * 100)
+                         .arg(o.high * 100)
+                         .arg(o.id)};
+    for (double g : speedTestBandTime(o)) {
+        out.flexionBand.push_back(valueAt(norm, s.flexionCommand + g));
+        out.extensionBand.push_back(valueAt(norm, s.extensionCommand + g));
+    }
+    return out;
+}
+
+SpeedTestResult combineSpeedTrials(const std::vector<AnalysedTrial> &trials, const SpeedTestOptions &o, double resolution)
+{
+    SpeedTestResult result;
+    result.bandTime = speedTestBandTime(o);
+    for (const AnalysedTrial &a : trials)
+        result.trials.push_back(a.timings);
+    // The outlier rule at the timings' quantum; the summary and the band leave the excluded
+    // trials out.
+    result.timingResolution = resolution;
+    flagOutliers(result.trials, resolution);
+    summarise(result);
+    for (std::size_t k = 0; k < result.bandTime.size(); ++k) {
+        std::vector<double> f, e;
+        for (std::size_t i = 0; i < trials.size(); ++i) {
+            if (result.trials[i].excluded())
+                continue;
+            f.push_back(trials[i].flexionBand[k]);
+            e.push_back(trials[i].extensionBand[k]);
+        }
+        // No trial left: no band (NaN is never drawn), rather than a made-up flat zero.
+        const MeanStd none{std::nan(""), std::nan("")};
+        result.flexionBand.push_back(f.empty() ? none : meanStd(f));
+        result.extensionBand.push_back(e.empty() ? none : meanStd(e));
+    }
+    return result;
+}
+
+Result<SpeedTestResult> analyseSpeedTest(const std::vector<SpeedTrialSamples> &trials, const SpeedTestOptions &o,
+                                         double resolution)
+{
+    if (trials.empty())
+        return Error{QCoreApplication::translate("dextra", "no trial: no flexion command followed by an extension command")};
+    std::vector<AnalysedTrial> analysed;
+    for (std::size_t i = 0; i < trials.size(); ++i) {
+        Result<AnalysedTrial> a = analyseSpeedTrial(trials[i], o, int(i) + 1);
+        if (!a)
+            return a.error();
+        analysed.push_back(std::move(a.value()));
+    }
+    return combineSpeedTrials(analysed, o, resolution);
+}
+
+QString goalEventText(int id, int step, std::optional<double> wireEnd)
+{
+    QString text = QStringLiteral("goal %1 %2").arg(id).arg(step);
+    if (wireEnd)
+        text += QStringLiteral(" wire_end_s=") + QString::number(*wireEnd, 'f', 6);
+    return text;
+}
+
+std::optional<GoalEvent> parseGoalEvent(const QString &text)
+{
+    const QStringList words = text.split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    if (words.size() < 3 || words.size() > 4 || words[0] != QLatin1String("goal"))
+        return std::nullopt;
+    GoalEvent e;
+    bool idOk = false, stepOk = false;
+    e.id = words[1].toInt(&idOk);
+    e.step = words[2].toInt(&stepOk);
+    if (!idOk || !stepOk)
+        return std::nullopt;
+    if (words.size() == 4) {
+        static const QString key = QStringLiteral("wire_end_s=");
+        if (!words[3].startsWith(key))
+            return std::nullopt;
+        bool ok = false;
+        const double t = words[3].sliced(key.size()).toDouble(&ok);
+        if (!ok || !std::isfinite(t))
+            return std::nullopt;
+        e.wireEnd = t;
+    }
+    return e;
+}
+
 Result<SpeedTestResult> runSpeedTest(BusController &bus, const SpeedTestOptions &o, const std::atomic<bool> *cancel,
                                      const std::function<void(int)> &progress)
 {
@@ -290,16 +436,37 @@ Result<SpeedTestResult> runSpeedTest(BusController &bus, const SpeedTestOptions 
         return s.error();
 
     Transport &t = bus.transport();
+    const double period = 1.0 / o.pollRate;
+    std::optional<DataLogger> logger;
+    if (!o.logPath.isEmpty()) {
+        LogOptions lo;
+        lo.rate = o.pollRate;
+        lo.ids = {o.id};
+        lo.block = LogBlock::Position;
+        logger.emplace(bus, lo);
+        if (Status s = logger->openCsv(o.logPath); !s)
+            return s.error();
+    }
     if (Status s = bus.setTorque(o.id, true); !s)
         return s.error();
-    const double period = 1.0 / o.pollRate;
     const double requestWire = wireTimeMicros(9) * 1e-6;
     const double goalWire = wireTimeMicros(14) * 1e-6;
-    SpeedTestResult result;
     const auto cancelled = [cancel] { return cancel && cancel->load(); };
+    // Every time and value is analysed as a log of the test holds it (times since the start
+    // in µs, flex in 0.1 mV): the analysis of that log then gives these very numbers.
+    const double origin = t.now();
+    const auto logTime = [origin](double busTime) { return DataLogger::asLogged(busTime - origin, 6); };
+    std::uint64_t lostSamples = 0;
+    QString pendingEvent;
+    std::optional<sim::FlexSample> newestFlex;
+    const auto stop = [&](const Error &e) -> Error {
+        if (logger)
+            logger->finish(e.message);
+        return e;
+    };
 
     // Polls for `seconds`, appending position and flex samples.
-    const auto poll = [&](Recording &rec, double seconds) -> Status {
+    const auto poll = [&](SpeedTrialSamples &rec, double seconds) -> Status {
         const double end = t.now() + seconds;
         double next = t.now();
         while (t.now() < end) {
@@ -307,147 +474,93 @@ Result<SpeedTestResult> runSpeedTest(BusController &bus, const SpeedTestOptions 
                 return Error{QCoreApplication::translate("dextra", "speed test cancelled")};
             t.waitUntil(next);
             next += period;
-            const double sampled = t.now() + requestWire;
+            const double sampled = logTime(t.now() + requestWire);
             auto r = bus.syncRead(RegPresentPosition, 2, {o.id});
             if (!r)
                 return r.error();
-            if (r->at(0).ok) {
+            LogRow row;
+            row.time = sampled;
+            ServoSample sample;
+            sample.id = o.id;
+            sample.ok = r->at(0).ok;
+            if (sample.ok) {
+                sample.position = wordAt(r->at(0).data, 0);
+                const auto c = bus.calibration(o.id);
+                sample.theta = (c ? *c : MotorCalibration{}).stepToTheta(sample.position);
                 rec.position.t.push_back(sampled);
-                rec.position.v.push_back(wordAt(r->at(0).data, 0));
+                rec.position.v.push_back(sample.position);
             } else {
-                ++result.lostSamples;
+                ++lostSamples;
             }
-            for (const sim::FlexSample &f : o.flexSource ? o.flexSource() : t.takeFlexSamples()) {
-                rec.flex.t.push_back(f.time);
-                rec.flex.v.push_back(f.mv[flexChannel]);
+            row.servos.push_back(sample);
+            const std::vector<sim::FlexSample> fresh = o.flexSource ? o.flexSource() : t.takeFlexSamples();
+            for (const sim::FlexSample &f : fresh) {
+                rec.flex.t.push_back(logTime(f.time));
+                rec.flex.v.push_back(DataLogger::asLogged(f.mv[flexChannel], 1));
+            }
+            if (!fresh.empty())
+                newestFlex = fresh.back();
+            if (logger) {
+                // Like DataLogger: the newest flex sample so far, repeated until the next one.
+                if (newestFlex) {
+                    row.hasFlex = true;
+                    row.flexTime = logTime(newestFlex->time);
+                    row.flexMv[0] = newestFlex->mv[0];
+                    row.flexMv[1] = newestFlex->mv[1];
+                }
+                row.event = std::exchange(pendingEvent, QString());
+                logger->record(row);
             }
         }
         return Ok{};
     };
-    const auto command = [&](Recording &rec, int step) -> Status {
+    const auto command = [&](int step, double *wireEnd) -> Status {
         const double sent = t.now();
         if (Status s = bus.setGoal(o.id, step, o.speed, o.acceleration); !s)
             return s;
-        rec.commandTime = sent + goalWire;
+        const std::optional<double> commandTime =
+            wireEnd ? std::optional<double>(logTime(sent + goalWire)) : std::nullopt;
+        if (wireEnd)
+            *wireEnd = *commandTime;
+        pendingEvent = goalEventText(o.id, step, commandTime);
         return Ok{};
     };
 
-    std::vector<std::vector<double>> flexBands, extBands;
-    const double grid = 0.001;
-    const int gridPoints = int(o.window / grid);
-    for (int k = 0; k < gridPoints; ++k)
-        result.bandTime.push_back(k * grid);
-
+    std::vector<AnalysedTrial> analysed;
     for (int trial = 0; trial < o.trials; ++trial) {
-        Recording pre, up, down;
+        SpeedTrialSamples rec;
         // Extension and rest; the last 50 ms are the "extended" flex level.
-        if (Status s = bus.setGoal(o.id, ext, o.speed, o.acceleration); !s)
-            return s.error();
-        pre.commandTime = t.now();
-        if (Status s = poll(pre, o.settle); !s)
-            return s.error();
-        if (Status s = command(up, flex); !s)
-            return s.error();
-        up.position = pre.position; // keep the pre-command samples for the reference position
-        up.flex = pre.flex;
-        if (Status s = poll(up, o.window); !s)
-            return s.error();
-        if (Status s = command(down, ext); !s)
-            return s.error();
-        down.position = up.position;
-        down.flex = up.flex;
-        if (Status s = poll(down, o.window); !s)
-            return s.error();
-
-        TrialTimings tt;
-        tt.flexionCommand = up.commandTime;
-        tt.extensionCommand = down.commandTime;
-        const auto startUp = motionStart(up.position, up.commandTime, o.rampSteps);
-        const auto startDown = motionStart(down.position, down.commandTime, o.rampSteps);
-        if (!startUp || !startDown)
-            return Error{QCoreApplication::translate("dextra", "servo %1 did not move during trial %2 (torque, limits or wiring?)").arg(o.id).arg(trial + 1)};
-        tt.latency = *startUp - up.commandTime;
-        tt.extensionLatency = *startDown - down.commandTime;
-        const auto arrival = [](const Series &s, double from, double to) -> std::optional<double> {
-            const double final = valueAt(s, to);
-            for (std::size_t i = 0; i < s.t.size(); ++i)
-                if (s.t[i] >= from && s.t[i] <= to && std::abs(s.v[i] - final) <= 2)
-                    return s.t[i];
-            return std::nullopt;
-        };
-        const auto arriveUp = arrival(up.position, *startUp, down.commandTime);
-        const auto arriveDown = arrival(down.position, *startDown, t.now());
-        tt.motorFlexion = arriveUp ? *arriveUp - *startUp : 0;
-        tt.motorExtension = arriveDown ? *arriveDown - *startDown : 0;
-
-        // Normalised flex signal (or normalised position without a sensor) for the band.
-        sortByTime(down.flex);
-        const bool hasFlex = !down.flex.t.empty();
-        if (o.requireFlex
-            && std::none_of(down.flex.t.begin(), down.flex.t.end(), [&](double ft) { return ft >= up.commandTime; }))
-            return Error{QCoreApplication::translate("dextra", "no flex samples during trial %1 (did the flex sensor stop streaming?)")
-                             .arg(trial + 1)};
-        const Series &raw = hasFlex ? down.flex : down.position;
-        const double lo = meanOver(raw, up.commandTime - 0.05, up.commandTime, raw.v.empty() ? 0 : raw.v.front());
-        const double hi = meanOver(raw, down.commandTime - 0.05, down.commandTime, lo + 1);
-        Series norm;
-        norm.t = raw.t;
-        for (double v : raw.v)
-            norm.v.push_back(hi != lo ? (v - lo) / (hi - lo) : 0.0);
-        // A sensor that does not follow this finger (wrong column or motor) only shows noise;
-        // normalised, noise crosses any threshold. Timings need a step well above the noise.
-        const bool flexFollows = hasFlex && std::abs(hi - lo) > kMinFlexStepOverNoise * stdOver(raw, up.commandTime - 0.05, up.commandTime);
-        if (flexFollows) {
-            const auto l1 = crossing(norm, o.low, true, up.commandTime);
-            const auto h1 = l1 ? crossing(norm, o.high, true, *l1) : std::nullopt;
-            const auto h2 = crossing(norm, o.high, false, down.commandTime);
-            const auto l2 = h2 ? crossing(norm, o.low, false, *h2) : std::nullopt;
-            if (l1 && h1 && h2 && l2) {
-                tt.hasFlex = true;
-                tt.flexion = *h1 - *l1;
-                tt.extension = *l2 - *h2;
-                tt.backlash = *h2 - *startDown;
-            }
-        }
-        if (o.requireFlex && !tt.hasFlex)
-            return Error{QCoreApplication::translate("dextra", "trial %1: the flex signal did not go %2 % → %3 % → %2 % "
-                                                               "(is the sensor on motor %4's finger, and the right column?)")
-                             .arg(trial + 1)
-                             .arg(o.low * 100)
-                             .arg(o.high * 100)
-                             .arg(o.id)};
-        std::vector<double> fb, eb;
-        for (double g : result.bandTime) {
-            fb.push_back(valueAt(norm, up.commandTime + g));
-            eb.push_back(valueAt(norm, down.commandTime + g));
-        }
-        flexBands.push_back(fb);
-        extBands.push_back(eb);
-        result.trials.push_back(tt);
+        if (Status s = command(ext, nullptr); !s)
+            return stop(s.error());
+        if (Status s = poll(rec, o.settle); !s)
+            return stop(s.error());
+        if (Status s = command(flex, &rec.flexionCommand); !s)
+            return stop(s.error());
+        if (Status s = poll(rec, o.window); !s)
+            return stop(s.error());
+        if (Status s = command(ext, &rec.extensionCommand); !s)
+            return stop(s.error());
+        if (Status s = poll(rec, o.window); !s)
+            return stop(s.error());
+        Result<AnalysedTrial> a = analyseSpeedTrial(std::move(rec), o, trial + 1);
+        if (!a)
+            return stop(a.error());
+        // The result's command times are on the bus clock, like the simulator's ground truth.
+        AnalysedTrial &done = a.value();
+        done.timings.flexionCommand += origin;
+        done.timings.extensionCommand += origin;
+        analysed.push_back(std::move(done));
         if (progress)
             progress(trial + 1);
     }
     // Leave the hand extended.
     (void)bus.setGoal(o.id, ext, o.speed, o.acceleration);
+    if (logger)
+        logger->finish();
 
-    // The outlier rule at the timings' quantum, one poll period; the summary and the band
-    // leave the excluded trials out.
-    result.timingResolution = period;
-    flagOutliers(result.trials, period);
-    summarise(result);
-    for (int k = 0; k < gridPoints; ++k) {
-        std::vector<double> f, e;
-        for (std::size_t i = 0; i < flexBands.size(); ++i) {
-            if (result.trials[i].excluded())
-                continue;
-            f.push_back(flexBands[i][std::size_t(k)]);
-            e.push_back(extBands[i][std::size_t(k)]);
-        }
-        // No trial left: no band (NaN is never drawn), rather than a made-up flat zero.
-        const MeanStd none{std::nan(""), std::nan("")};
-        result.flexionBand.push_back(f.empty() ? none : meanStd(f));
-        result.extensionBand.push_back(e.empty() ? none : meanStd(e));
-    }
+    // The timings' quantum is one poll period.
+    SpeedTestResult result = combineSpeedTrials(analysed, o, period);
+    result.lostSamples = lostSamples;
     return result;
 }
 

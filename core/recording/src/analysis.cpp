@@ -5,6 +5,7 @@
 #include "dextra/device/calibration.h"
 
 #include <QCoreApplication>
+#include <QStringList>
 
 #include <algorithm>
 #include <cmath>
@@ -65,6 +66,107 @@ RecordingSummary summarize(const Recording &recording)
         s.servos.push_back(out);
     }
     return s;
+}
+
+Result<SpeedTestResult> speedTestFromRecording(const Recording &recording, const SpeedTestOptions &o)
+{
+    const auto servo = std::find_if(recording.servos.begin(), recording.servos.end(),
+                                    [&o](const RecordedServo &s) { return s.id == o.id; });
+    if (servo == recording.servos.end()) {
+        QStringList ids;
+        for (const RecordedServo &s : recording.servos)
+            ids << QString::number(s.id);
+        return Error{QCoreApplication::translate("dextra", "id: servo %1 is not in the log (it has %2)")
+                         .arg(o.id)
+                         .arg(ids.isEmpty() ? QStringLiteral("none") : ids.join(QStringLiteral(", ")))};
+    }
+    struct Goal
+    {
+        std::size_t row;
+        int step;
+        double commandTime;
+    };
+    std::vector<Goal> goals;
+    std::vector<int> steps;
+    for (const RecordingEvent &e : recording.events) {
+        const std::optional<GoalEvent> g = parseGoalEvent(e.text);
+        if (!g || g->id != o.id)
+            continue;
+        goals.push_back({e.row, g->step, g->wireEnd.value_or(e.time)});
+        if (std::find(steps.begin(), steps.end(), g->step) == steps.end())
+            steps.push_back(g->step);
+    }
+    int extension = o.extensionStep, flexion = o.flexionStep;
+    if (extension < 0 || flexion < 0) {
+        if (steps.size() != 2) {
+            QStringList found;
+            for (int s : steps)
+                found << QString::number(s);
+            return Error{QCoreApplication::translate("dextra", "the log's goals for servo %1 go to %2 different steps (%3), "
+                                                               "not 2: give the flexion and extension steps")
+                             .arg(o.id)
+                             .arg(steps.size())
+                             .arg(found.join(QStringLiteral(", ")))};
+        }
+        const bool firstFlexes = servo->calibration.stepToTheta(steps[0]) > servo->calibration.stepToTheta(steps[1]);
+        flexion = firstFlexes ? steps[0] : steps[1];
+        extension = firstFlexes ? steps[1] : steps[0];
+    }
+
+    const ColumnValues &time = recording.time();
+    const ColumnValues &ok = recording.columns[std::size_t(servo->ok)].values;
+    const ColumnValues &position = recording.columns[std::size_t(servo->position)].values;
+    const int channel = o.flexChannel >= 0 ? o.flexChannel : (o.id == 2 ? 1 : 0);
+    const int flexColumn = channel == 0 ? recording.flex1 : recording.flex2;
+    const bool hasFlex = recording.flexTime >= 0 && flexColumn >= 0;
+    std::vector<SpeedTrialSamples> trials;
+    std::uint64_t lost = 0;
+    for (std::size_t i = 0; i + 1 < goals.size(); ++i) {
+        if (goals[i].step != flexion || goals[i + 1].step != extension)
+            continue;
+        const std::size_t from = i > 0 ? goals[i - 1].row : 0;
+        const std::size_t to = i + 2 < goals.size() ? goals[i + 2].row : recording.rows;
+        SpeedTrialSamples trial;
+        trial.flexionCommand = goals[i].commandTime;
+        trial.extensionCommand = goals[i + 1].commandTime;
+        // The sample the row before the trial held is not the trial's.
+        double heldFlex = std::numeric_limits<double>::quiet_NaN();
+        if (hasFlex && from > 0)
+            heldFlex = recording.columns[std::size_t(recording.flexTime)].values[from - 1];
+        for (std::size_t row = from; row < to; ++row) {
+            if (ok[row] == 1.0) {
+                trial.position.t.push_back(time[row]);
+                trial.position.v.push_back(position[row]);
+            } else {
+                ++lost;
+            }
+            if (!hasFlex)
+                continue;
+            const double flexTime = recording.columns[std::size_t(recording.flexTime)].values[row];
+            const double mv = recording.columns[std::size_t(flexColumn)].values[row];
+            if (!std::isfinite(flexTime) || !std::isfinite(mv) || flexTime == heldFlex)
+                continue;
+            heldFlex = flexTime;
+            trial.flex.t.push_back(flexTime);
+            trial.flex.v.push_back(mv);
+        }
+        trials.push_back(std::move(trial));
+    }
+    if (trials.empty())
+        return Error{QCoreApplication::translate("dextra", "no trial: the log has no goal of servo %1 to step %2 "
+                                                           "followed by one to step %3")
+                         .arg(o.id)
+                         .arg(flexion)
+                         .arg(extension)};
+    bool rateOk = false;
+    const double rate = recording.header.value(QStringLiteral("rate_hz")).toDouble(&rateOk);
+    if (!rateOk || !(rate > 0))
+        return Error{QCoreApplication::translate("dextra", "rate_hz: the header gives no sample rate ('%1')")
+                         .arg(recording.header.value(QStringLiteral("rate_hz")))};
+    Result<SpeedTestResult> result = analyseSpeedTest(trials, o, 1.0 / rate);
+    if (result)
+        result.value().lostSamples = lost;
+    return result;
 }
 
 Result<AsBuiltReport> compareWithDesign(const Recording &recording, const DesignDocument &design)

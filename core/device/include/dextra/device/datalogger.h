@@ -104,6 +104,14 @@ public:
     /// The duration is over: no tick of it is left to take (false without a duration).
     bool durationReached() const;
 
+    /// Writes a row another sampler took (the speed test polls the bus itself): its times are
+    /// already relative to that sampler's start. Updates the summary like step().
+    void record(const LogRow &row);
+    /// `value` as a log holds it: written with `decimals` and read back (time 6, theta 6, flex mV 1).
+    /// Who analyses live what a log will hold works on these values, so reading the log back
+    /// gives the same numbers, not nearly the same.
+    static double asLogged(double value, int decimals);
+
     /// Marks the next row with an event (command markers in the plots and the CSV).
     void addEvent(const QString &text) { m_pendingEvent = text; }
     /// Ends the CSV with a '# stopped: reason' line and closes it (idempotent).

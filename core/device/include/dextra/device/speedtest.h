@@ -69,6 +69,10 @@ struct SpeedTestOptions
     /// A flex sensor was given for this test: a trial without flex samples, or whose signal
     /// does not go low → high → low, is an error instead of a trial without flex timings.
     bool requireFlex = false;
+    /// Also records the test to this Dextra log (one row per poll, Position block, the flex
+    /// sample newest at each poll, every goal as an event; the trial commands carry their
+    /// wire time as `wire_end_s=…`), so analyseSpeedTest() on it gives the same numbers.
+    QString logPath;
 };
 
 struct TrialTimings
@@ -110,18 +114,60 @@ struct SpeedTestResult
     std::uint64_t lostSamples = 0;
 };
 
-/// Runs the test. `cancel` (may be null) is polled between samples; `progress(trial)` after
-/// each trial. Torque is switched on with the safe start and left on at extension.
-Result<SpeedTestResult> runSpeedTest(BusController &bus, const SpeedTestOptions &options,
-                                     const std::atomic<bool> *cancel = nullptr,
-                                     const std::function<void(int)> &progress = {});
-
 /// One polled time series, for analysis tests.
 struct Series
 {
     std::vector<double> t;
     std::vector<double> v;
 };
+
+/**
+ * One trial's samples, what the analysis takes: polled live, or read back from a log of the
+ * test. Times on one clock, s (the live test: since its start, as a log of it holds them).
+ */
+struct SpeedTrialSamples
+{
+    double flexionCommand = 0;   ///< the goal's last byte on the wire
+    double extensionCommand = 0;
+    Series position;             ///< steps, from the rest at extension to the end of the trial
+    Series flex;                 ///< this finger's flex sensor, mV; empty without one
+};
+
+/// One trial analysed: its timings and its normalised signal on the band's grid.
+struct AnalysedTrial
+{
+    TrialTimings timings;
+    std::vector<double> flexionBand, extensionBand;
+};
+
+/// The band's grid: every ms from the command to the end of the window.
+std::vector<double> speedTestBandTime(const SpeedTestOptions &options);
+/// The definitions above on one trial (`trialNumber` for messages; uses id, low, high,
+/// rampSteps, window and requireFlex of the options).
+Result<AnalysedTrial> analyseSpeedTrial(SpeedTrialSamples samples, const SpeedTestOptions &options, int trialNumber);
+/// Outliers flagged at `resolution` (s), the summary and the band over the included trials.
+SpeedTestResult combineSpeedTrials(const std::vector<AnalysedTrial> &trials, const SpeedTestOptions &options,
+                                   double resolution);
+/// The whole analysis on recorded trials: what the live test computes, on the same samples.
+Result<SpeedTestResult> analyseSpeedTest(const std::vector<SpeedTrialSamples> &trials, const SpeedTestOptions &options,
+                                         double resolution);
+
+/// The event a speed test log marks its trial commands with, and its parse (nullopt: another event).
+struct GoalEvent
+{
+    int id = 0;
+    int step = 0;
+    std::optional<double> wireEnd; ///< s on the log's clock; none for a plain "goal ID STEP"
+};
+QString goalEventText(int id, int step, std::optional<double> wireEnd = std::nullopt);
+std::optional<GoalEvent> parseGoalEvent(const QString &text);
+
+/// Runs the test. `cancel` (may be null) is polled between samples; `progress(trial)` after
+/// each trial. Torque is switched on with the safe start and left on at extension.
+Result<SpeedTestResult> runSpeedTest(BusController &bus, const SpeedTestOptions &options,
+                                     const std::atomic<bool> *cancel = nullptr,
+                                     const std::function<void(int)> &progress = {});
+
 /// Motion start by the √d fit described above; nullopt if the series never moves.
 std::optional<double> motionStart(const Series &position, double commandTime, double rampSteps = 12);
 /// First linear-interpolated crossing of `level` after `from`, upward or downward.

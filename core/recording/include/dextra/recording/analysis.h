@@ -4,6 +4,7 @@
 #include "dextra/common/result.h"
 #include "dextra/design/designfile.h"
 #include "dextra/design/stroke.h"
+#include "dextra/device/speedtest.h"
 #include "dextra/recording/recording.h"
 
 #include <optional>
@@ -76,6 +77,20 @@ struct AsBuiltReport
 
 constexpr int kStallSteps = 3;
 constexpr double kStallLoad = 500; ///< 0.1 % duty: half the servo's torque
+
+/**
+ * The speed test's analysis (analyseSpeedTest(), the live test's own code) on a recorded log.
+ * Trials are the log's goal events of servo `options.id`: a goal to the flexion step followed
+ * by a goal to the extension step. The steps are the options' (−1: the two steps the goals go
+ * to, flexion the one with the larger θ through the recorded calibration). A trial's samples
+ * run from the row of the goal before its flexion command to the row before the goal after its
+ * extension command (the live test's trial: rest at extension, flexion, extension); flex
+ * samples are the rows' flex_time_s/flexN_mv, each distinct sample once. A command's time is
+ * its event's `wire_end_s` (a speed test's log: the same as the live test used), else its row's
+ * time (the first sample after the command: the latencies then read up to one period short).
+ * The outlier rule's resolution is one period of the header's rate_hz.
+ */
+Result<SpeedTestResult> speedTestFromRecording(const Recording &recording, const SpeedTestOptions &options);
 
 /// Errors: the design has no feasible stroke, or no servo of the log has an intact sample.
 Result<AsBuiltReport> compareWithDesign(const Recording &recording, const DesignDocument &design);
