@@ -81,12 +81,9 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
 
     auto *plots = new QWidget(this);
     plots->setLayout(m_plotLayout);
-    const QStringList titles{tr("Position (steps)"), tr("Lever angle θ_A (rad)"), tr("Load (0.1 % duty)"),
-                             tr("Flex sensor (mV)")};
-    for (const QString &title : titles) {
+    for (int i = 0; i < 4; ++i) {
         auto *plot = new RecordingPlot(plots);
         plot->setObjectName(QStringLiteral("recordingPlot%1").arg(m_plots.size() + 1));
-        plot->setAxisTitles(tr("time (seconds)"), title);
         m_plotLayout->addWidget(plot, 1);
         m_plots.push_back(plot);
     }
@@ -229,6 +226,14 @@ void RecordingsWorkspace::showCurrent()
     for (const RecordingEvent &e : r.events)
         markers.push_back({e.time, e.text});
     const std::span<const double> time(r.time());
+    if (r.format != Recording::Format::Log) {
+        showResultTable(r, markers);
+        return;
+    }
+    const QString timeTitle = tr("time (seconds)");
+    const QString titles[] = {tr("Position (steps)"), tr("Lever angle θ_A (rad)"), tr("Load (0.1 % duty)"), tr("Flex sensor (mV)")};
+    for (std::size_t i = 0; i < m_plots.size(); ++i)
+        m_plots[i]->setAxisTitles(timeTitle, titles[i]);
     std::vector<RecordingPlot::Series> position, theta, load, flex;
     for (std::size_t i = 0; i < r.servos.size(); ++i) {
         const RecordedServo &s = r.servos[i];
@@ -278,6 +283,46 @@ void RecordingsWorkspace::showCurrent()
     m_details->setText(lines.join(QLatin1Char('\n')));
 }
 
+void RecordingsWorkspace::showResultTable(const Recording &r, const std::vector<RecordingPlot::Marker> &markers)
+{
+    const std::span<const double> time(r.time());
+    const auto series = [&](const char *column, const QString &name, int colour) {
+        const int c = r.columnIndex(QLatin1String(column));
+        return RecordingPlot::Series{name, kColours[colour], time, std::span<const double>(r.columns[std::size_t(c)].values)};
+    };
+    std::vector<RecordingPlot::Series> first, second;
+    QStringList lines;
+    if (r.format == Recording::Format::SpeedTest) {
+        m_plots[0]->setAxisTitles(tr("time since the command (seconds)"), tr("Flex signal, mean over the trials (0 = extended, 1 = flexed)"));
+        m_plots[1]->setAxisTitles(tr("time since the command (seconds)"), tr("Flex signal, standard deviation over the trials"));
+        first = {series("flexion_mean", tr("flexion"), 0), series("extension_mean", tr("extension"), 1)};
+        second = {series("flexion_std", tr("flexion"), 0), series("extension_std", tr("extension"), 1)};
+        lines << tr("Speed test: %n trial(s)", nullptr, r.header.value(QStringLiteral("trials")).toInt());
+        for (auto it = r.header.cbegin(); it != r.header.cend(); ++it)
+            if (it.key().endsWith(QLatin1String("_ms")))
+                lines << QStringLiteral("%1: %2").arg(it.key(), it.value());
+        if (r.header.contains(QStringLiteral("outliers")))
+            lines << tr("outliers: %1").arg(r.header.value(QStringLiteral("outliers")));
+    } else {
+        m_plots[0]->setAxisTitles(tr("received (seconds)"), tr("Latency (ms)"));
+        m_plots[1]->setAxisTitles(tr("received (seconds)"), tr("Confidence (0…1)"));
+        first = {series("to_command_ms", tr("to command"), 0), series("to_arrival_ms", tr("to arrival"), 1),
+                 series("total_ms", tr("total"), 2)};
+        second = {series("confidence", tr("confidence"), 3)};
+        lines << tr("Play latency log: %n throw(s)", nullptr, int(r.rows));
+        if (r.header.contains(QStringLiteral("comments")))
+            lines << r.header.value(QStringLiteral("comments"));
+    }
+    m_plots[0]->setData(first, markers);
+    m_plots[1]->setData(second, markers);
+    for (std::size_t i = 0; i < m_plots.size(); ++i) {
+        if (i >= 2)
+            m_plots[i]->setData({});
+        m_plots[i]->setVisible(i < 2);
+    }
+    m_details->setText(lines.join(QLatin1Char('\n')));
+}
+
 bool RecordingsWorkspace::exportVisibleRange(const QString &path)
 {
     const int row = m_list->currentRow();
@@ -311,7 +356,7 @@ bool RecordingsWorkspace::exportVisibleRange(const QString &path)
 
 void RecordingsWorkspace::openInteractive()
 {
-    const QString path = m_openPath ? m_openPath(tr("Open recording"), tr("Dextra logs (*.csv);;All files (*)")) : QString();
+    const QString path = m_openPath ? m_openPath(tr("Open recording"), tr("Dextra logs, speed tests, latency logs (*.csv);;All files (*)")) : QString();
     if (!path.isEmpty())
         open(path);
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dextra/recording/recording.h"
+#include "recording/recordingplot.h"
 
 #include <QWidget>
 
@@ -18,8 +19,6 @@ class QTimer;
 class QVBoxLayout;
 
 namespace dextra {
-
-class RecordingPlot;
 
 /**
  * The Recordings workspace: logs opened again. Each open recording is an entry of the list with
@@ -76,6 +75,8 @@ Q_SIGNALS:
 private:
     void finishLoading();
     void showCurrent();
+    /// A speed test's band or a Play latency log's throws, in the first two plots.
+    void showResultTable(const Recording &recording, const std::vector<RecordingPlot::Marker> &markers);
     void showError(const QString &text);
 
     QListWidget *m_list;

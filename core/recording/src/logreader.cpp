@@ -493,9 +493,10 @@ Result<Recording> readRecording(const QString &path, const ReadOptions &options)
     void *mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, file.handle(), 0);
     if (mapped == MAP_FAILED) {
         const QByteArray bytes = file.readAll();
-        return parseRecording(bytes, path, options);
+        return isResultTable(bytes) ? parseResultTable(bytes, path) : parseRecording(bytes, path, options);
     }
-    Result<Recording> r = parseRecording(QByteArrayView(static_cast<const char *>(mapped), qsizetype(size)), path, options);
+    const QByteArrayView bytes(static_cast<const char *>(mapped), qsizetype(size));
+    Result<Recording> r = isResultTable(bytes) ? parseResultTable(bytes, path) : parseRecording(bytes, path, options);
     ::munmap(mapped, size);
     return r;
 }

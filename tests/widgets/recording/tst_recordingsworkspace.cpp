@@ -6,10 +6,13 @@
 #include "recording/recordingsworkspace.h"
 #include "shell/mainwindow.h"
 #include "shell/recordingstab.h"
+#include "control/speedtestpanel.h"
 
 #include "dextra/device/buscontroller.h"
 #include "dextra/device/datalogger.h"
+#include "dextra/device/speedtest.h"
 #include "dextra/device/transport.h"
+#include "dextra/play/latency.h"
 
 #include <QAction>
 #include <QApplication>
@@ -262,4 +265,84 @@ TEST(RecordingsTab, FileMenuAndADroppedCsvOpenTheRecordingsWorkspace)
     ASSERT_TRUE(opened.wait(20000));
     EXPECT_EQ(recordings->count(), 2);
     EXPECT_FALSE(window.design()->isModified());
+}
+
+TEST_F(Workspace, OpensASpeedTestCsvAndAPlayLatencyLogRecognisedByTheirHeader)
+{
+    // The speed test's own CSV export, of a run on the simulated hand.
+    SimTransport sim;
+    ASSERT_TRUE(sim.open());
+    BusController bus(sim);
+    SpeedTestOptions o;
+    o.trials = 3;
+    Result<SpeedTestResult> result = runSpeedTest(bus, o);
+    ASSERT_TRUE(result) << result.errorString().toStdString();
+    const QString speedPath = dir.filePath(QStringLiteral("speed.csv"));
+    QFile speed(speedPath);
+    ASSERT_TRUE(speed.open(QIODevice::WriteOnly));
+    speed.write(SpeedTestPanel::resultCsv(*result));
+    speed.close();
+    ASSERT_TRUE(openAndWait(speedPath)) << messages.join(QLatin1Char('\n')).toStdString();
+    EXPECT_EQ(w.recording(0).format, Recording::Format::SpeedTest);
+    EXPECT_EQ(w.recording(0).rows, result->bandTime.size());
+    RecordingPlot *band = w.plots()[0];
+    ASSERT_EQ(band->series().size(), 2u);
+    EXPECT_EQ(band->series()[0].name, RecordingsWorkspace::tr("flexion"));
+    // The band read back: the flexion mean at 0.2 s after the command, to the CSV's 5 decimals.
+    EXPECT_NEAR(band->series()[0].values[200], result->flexionBand[200].mean, 1e-5);
+    EXPECT_NEAR(band->dataEnd(), result->bandTime.back(), 1e-9);
+    EXPECT_TRUE(band->isVisible());
+    EXPECT_FALSE(w.plots()[2]->isVisible());
+    EXPECT_TRUE(w.details()->text().contains(QStringLiteral("3 trial"))) << w.details()->text().toStdString();
+    EXPECT_TRUE(w.details()->text().contains(QStringLiteral("latency_ms: ") + QString::number(result->latency.mean * 1000, 'f', 3)))
+        << w.details()->text().toStdString();
+
+    // A Play latency log with two throws, one of them refused by the output.
+    const QString latencyPath = dir.filePath(QStringLiteral("latency.csv"));
+    {
+        play::LatencyLog log;
+        ASSERT_TRUE(log.open(latencyPath, {QStringLiteral("output: sim")}));
+        play::ThrowLatency a;
+        a.throwIndex = 1;
+        a.received = 10.5;
+        a.sent = true;
+        a.toCommand = 0.004;
+        a.toArrival = 0.120;
+        a.output = QStringLiteral("sim");
+        play::ThrowLatency b = a;
+        b.throwIndex = 2;
+        b.received = 12.25;
+        b.sent = false;
+        b.toArrival.reset();
+        b.error = QStringLiteral("link down, \"bus\"");
+        ASSERT_TRUE(log.write(a));
+        ASSERT_TRUE(log.write(b));
+    }
+    ASSERT_TRUE(openAndWait(latencyPath)) << messages.join(QLatin1Char('\n')).toStdString();
+    ASSERT_EQ(w.count(), 2);
+    const Recording &throws = w.recording(1);
+    EXPECT_EQ(throws.format, Recording::Format::PlayLatency);
+    ASSERT_EQ(throws.rows, 2u);
+    RecordingPlot *latency = w.plots()[0];
+    EXPECT_EQ(latency->yTitle(), RecordingsWorkspace::tr("Latency (ms)"));
+    ASSERT_EQ(latency->series().size(), 3u);
+    EXPECT_DOUBLE_EQ(latency->series()[2].values[0], 124.0); // total = 4 + 120 ms
+    EXPECT_TRUE(std::isnan(latency->series()[2].values[1]));   // not sent: no arrival, never 0
+    ASSERT_EQ(throws.events.size(), 2u);
+    EXPECT_TRUE(throws.events[1].text.contains(QStringLiteral("link down, \"bus\""))) << throws.events[1].text.toStdString();
+
+    // Back to the speed test: its titles again, not the latency log's.
+    w.setCurrentIndex(0);
+    EXPECT_NE(w.plots()[0]->yTitle(), RecordingsWorkspace::tr("Latency (ms)"));
+
+    // A damaged table is refused with its line.
+    const QString damaged = dir.filePath(QStringLiteral("damaged.csv"));
+    QFile d(damaged);
+    ASSERT_TRUE(d.open(QIODevice::WriteOnly));
+    d.write(QByteArray("# dextra play latency log; times in ms\n") + play::latencyCsvHeader() + "1,rock,paper,win,1,,x,1,4,120,124,0,0,0,0,sim,\n");
+    d.close();
+    EXPECT_FALSE(openAndWait(damaged));
+    ASSERT_FALSE(messages.isEmpty());
+    EXPECT_TRUE(messages.back().contains(QStringLiteral("line 3"))) << messages.back().toStdString();
+    EXPECT_TRUE(messages.back().contains(QStringLiteral("received_s"))) << messages.back().toStdString();
 }

@@ -75,7 +75,15 @@ struct RecordedServo
  */
 struct Recording
 {
+    /// What the file is: a Dextra log, or a table of results drawn like one.
+    enum class Format {
+        Log,         ///< `# dextra-log 1`: time in s since the start
+        SpeedTest,   ///< a speed test's result CSV: the Fig. 9 band over time since the command
+                     ///< (s), the per-trial table and mean/std as header lines
+        PlayLatency, ///< a Play latency log: one row per throw at its receive time (s)
+    };
     QString path;
+    Format format = Format::Log;
     int version = 0;
     /// The header's `# key: value` lines (started_utc, transport, rate_hz, scheduling, units, …).
     QMap<QString, QString> header;
@@ -113,5 +121,17 @@ struct ReadOptions
 Result<Recording> readRecording(const QString &path, const ReadOptions &options = {});
 /// The same on bytes already in memory (tests, fuzzing); `name` stands for the path in messages.
 Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, const ReadOptions &options = {});
+
+/**
+ * A speed test's result CSV (Control ▸ Speed test ▸ Export CSV, first line `# dextra speed
+ * test`) or a Play latency log (`# dextra play latency log`) as a Recording to draw: the
+ * band's columns over time_s = its time_ms / 1000, or the throws' to_command_ms, to_arrival_ms,
+ * total_ms and confidence over time_s = received_s, each throw an event ("throw N: human →
+ * hand, outcome"). Refused like a log, with the line and the reason. readRecording() calls it
+ * for files with these first lines.
+ */
+Result<Recording> parseResultTable(QByteArrayView bytes, const QString &name);
+/// The bytes start like a file parseResultTable() reads.
+bool isResultTable(QByteArrayView bytes);
 
 } // namespace dextra
