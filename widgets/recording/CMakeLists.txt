@@ -7,5 +7,6 @@ add_library(dextra_recording_widgets STATIC
 )
 add_library(dextra::recording_widgets ALIAS dextra_recording_widgets)
 target_link_libraries(dextra_recording_widgets
-    PUBLIC dextra::common_widgets dextra::recording Qt6::Widgets Qt6::Concurrent dextra_options)
+    PUBLIC dextra::common_widgets dextra::recording Qt6::Widgets Qt6::Concurrent dextra_options
+    PRIVATE Qt6::Svg)
 dextra_domain(dextra_recording_widgets widgets/recording)

@@ -3,6 +3,7 @@
 
 #include "dextra/recording/decimation.h"
 
+#include <QKeyEvent>
 #include <QLocale>
 #include <QMouseEvent>
 #include <QPainter>
@@ -60,6 +61,8 @@ void RecordingPlot::setData(std::vector<Series> series, std::vector<Marker> mark
 {
     m_series = std::move(series);
     m_markers = std::move(markers);
+    m_cursorA.reset(); // times of other data
+    m_cursorB.reset();
     m_dataT0 = std::numeric_limits<double>::infinity();
     m_dataT1 = -std::numeric_limits<double>::infinity();
     for (const Series &s : m_series) {
@@ -213,8 +216,27 @@ void RecordingPlot::paintEvent(QPaintEvent *)
         p.drawPath(path);
     }
 
-    // The box of a Shift+drag zoom, the hover cursor and its read-out.
+    // The two cursors and what differs between them.
+    const struct { const std::optional<double> &t; const char *label; QColor colour; } cursors[] = {
+        {m_cursorA, "A", QColor(230, 120, 0)}, {m_cursorB, "B", QColor(140, 60, 170)}};
+    for (const auto &c : cursors) {
+        if (!c.t || *c.t < m_t0 || *c.t > m_t1)
+            continue;
+        const double x = xAt(*c.t);
+        p.setPen(QPen(c.colour, 1.5));
+        p.drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
+        p.drawText(QPointF(x + 3, area.bottom() - 4), QLatin1String(c.label));
+    }
     p.setClipping(false);
+    if (const QString delta = cursorReadout(); !delta.isEmpty()) {
+        const QRectF box = fm.boundingRect(QRect(0, 0, int(area.width()) - 8, 200), Qt::TextWordWrap, delta);
+        const QRectF at(area.left() + 4, area.bottom() - box.height() - 8, box.width() + 8, box.height() + 4);
+        p.fillRect(at, QColor(255, 245, 225, 230));
+        p.setPen(Qt::black);
+        p.drawText(at.adjusted(4, 2, -4, -2), Qt::TextWordWrap, delta);
+    }
+
+    // The box of a Shift+drag zoom, the hover cursor and its read-out.
     if (m_boxZoom && m_press && m_dragX) {
         p.fillRect(QRectF(QPointF(std::min(m_press->x(), *m_dragX), area.top()),
                           QPointF(std::max(m_press->x(), *m_dragX), area.bottom())),
@@ -231,20 +253,73 @@ void RecordingPlot::paintEvent(QPaintEvent *)
     }
 }
 
+std::optional<double> RecordingPlot::valueAt(const Series &s, double t)
+{
+    // The newest sample at or before t: what the hand reported then.
+    const auto it = std::upper_bound(s.time.begin(), s.time.end(), t);
+    if (it == s.time.begin())
+        return std::nullopt;
+    return s.values[std::size_t(it - s.time.begin()) - 1];
+}
+
 void RecordingPlot::updateReadout(double x)
 {
     const double t = timeAt(x);
     const QLocale locale;
     QStringList parts{tr("t %1 s").arg(locale.toString(t, 'f', 4))};
     for (const Series &s : m_series) {
-        // The newest sample at or before t: what the hand reported then.
-        const auto it = std::upper_bound(s.time.begin(), s.time.end(), t);
-        if (it == s.time.begin())
+        const std::optional<double> v = valueAt(s, t);
+        if (!v)
             continue;
-        const double v = s.values[std::size_t(it - s.time.begin()) - 1];
-        parts << (std::isfinite(v) ? QStringLiteral("%1 %2").arg(s.name, locale.toString(v, 'g', 6)) : tr("%1 lost").arg(s.name));
+        parts << (std::isfinite(*v) ? QStringLiteral("%1 %2").arg(s.name, locale.toString(*v, 'g', 6)) : tr("%1 lost").arg(s.name));
     }
     m_readout = parts.join(QStringLiteral(" · "));
+}
+
+QString RecordingPlot::cursorReadout() const
+{
+    if (!m_cursorA || !m_cursorB)
+        return {};
+    const QLocale locale;
+    QStringList parts{tr("Δt %1 s").arg(locale.toString(*m_cursorB - *m_cursorA, 'f', 4))};
+    for (const Series &s : m_series) {
+        const std::optional<double> a = valueAt(s, *m_cursorA), b = valueAt(s, *m_cursorB);
+        if (!a || !b)
+            continue;
+        // A lost sample at either cursor gives no difference, never one against a guess.
+        parts << (std::isfinite(*a) && std::isfinite(*b) ? tr("%1 Δ %2").arg(s.name, locale.toString(*b - *a, 'g', 6))
+                                                         : tr("%1 Δ lost").arg(s.name));
+    }
+    return parts.join(QStringLiteral(" · "));
+}
+
+void RecordingPlot::setCursors(std::optional<double> a, std::optional<double> b)
+{
+    if (a == m_cursorA && b == m_cursorB)
+        return;
+    m_cursorA = a;
+    m_cursorB = b;
+    update();
+    Q_EMIT cursorsChanged(a, b);
+}
+
+void RecordingPlot::renderTo(QPainter &painter, const QRect &target)
+{
+    painter.save();
+    painter.translate(target.topLeft());
+    painter.scale(double(target.width()) / width(), double(target.height()) / height());
+    render(&painter, QPoint(), QRegion(), QWidget::DrawChildren);
+    painter.restore();
+}
+
+void RecordingPlot::keyPressEvent(QKeyEvent *event)
+{
+    if (event->key() == Qt::Key_Escape && (m_cursorA || m_cursorB)) {
+        setCursors(std::nullopt, std::nullopt);
+        event->accept();
+        return;
+    }
+    QWidget::keyPressEvent(event);
 }
 
 void RecordingPlot::wheelEvent(QWheelEvent *event)
@@ -260,6 +335,19 @@ void RecordingPlot::wheelEvent(QWheelEvent *event)
 
 void RecordingPlot::mousePressEvent(QMouseEvent *event)
 {
+    if (event->button() == Qt::RightButton) {
+        const double t = std::clamp(timeAt(event->position().x()), m_t0, m_t1);
+        if (!m_cursorA)
+            setCursors(t, m_cursorB);
+        else if (!m_cursorB)
+            setCursors(m_cursorA, t);
+        else if (std::abs(t - *m_cursorA) <= std::abs(t - *m_cursorB))
+            setCursors(t, m_cursorB);
+        else
+            setCursors(m_cursorA, t);
+        event->accept();
+        return;
+    }
     if (event->button() != Qt::LeftButton)
         return;
     m_press = event->position();

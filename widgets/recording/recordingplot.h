@@ -5,6 +5,8 @@
 #include <QString>
 #include <QWidget>
 
+class QPainter;
+
 #include <optional>
 #include <span>
 #include <vector>
@@ -17,7 +19,9 @@ namespace dextra {
  * is lost at any zoom. Lost samples (NaN) are gaps.
  *
  * Mouse: the wheel zooms about the pointer, a drag pans, Shift+drag zooms to the box's time
- * span, a double-click shows everything; hovering reads every series at that time. The data
+ * span, a double-click shows everything; hovering reads every series at that time. A right
+ * click places cursor A, the next cursor B, later ones move the nearer cursor; Escape removes
+ * both. With two cursors the plot reads Δt and, per series, Δvalue (B − A) between them. The data
  * is not copied: the spans must outlive the plot's use of them (the workspace keeps the
  * recording alive). GUI thread only.
  */
@@ -58,14 +62,27 @@ public:
     /// What the hover read-out says (empty when the pointer is away).
     QString readout() const { return m_readout; }
 
+    std::optional<double> cursorA() const { return m_cursorA; }
+    std::optional<double> cursorB() const { return m_cursorB; }
+    /// Δt and each series' Δvalue between the cursors (empty without both).
+    QString cursorReadout() const;
+    /// A series' value at t: its newest sample at or before t; nullopt before its first
+    /// sample, NaN when that sample was lost.
+    static std::optional<double> valueAt(const Series &series, double t);
+    /// Renders the plot as it is on screen into `painter` at `target` (image export).
+    void renderTo(QPainter &painter, const QRect &target);
+
 public Q_SLOTS:
     /// Shows [t0, t1] (clamped to the data; a span of at least a microsecond).
     void setView(double t0, double t1);
     void resetView();
+    /// Places (or with nullopt removes) the cursors; linked plots follow cursorsChanged.
+    void setCursors(std::optional<double> a, std::optional<double> b);
 
 Q_SIGNALS:
     /// The visible time range changed by the user or setView(): linked plots follow.
     void viewChanged(double t0, double t1);
+    void cursorsChanged(std::optional<double> a, std::optional<double> b);
 
 protected:
     void paintEvent(QPaintEvent *event) override;
@@ -75,6 +92,7 @@ protected:
     void mouseReleaseEvent(QMouseEvent *event) override;
     void mouseDoubleClickEvent(QMouseEvent *event) override;
     void leaveEvent(QEvent *event) override;
+    void keyPressEvent(QKeyEvent *event) override;
 
 private:
     QRectF plotArea() const;
@@ -94,6 +112,7 @@ private:
     std::optional<double> m_hoverX;
     std::optional<double> m_dragX;
     QString m_readout;
+    std::optional<double> m_cursorA, m_cursorB;
 };
 
 } // namespace dextra

@@ -9,9 +9,13 @@
 #include <QFileInfo>
 #include <QFutureWatcher>
 #include <QHBoxLayout>
+#include <QImage>
 #include <QLabel>
 #include <QListWidget>
 #include <QMessageBox>
+#include <QPainter>
+#include <QSaveFile>
+#include <QSvgGenerator>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSplitter>
@@ -49,6 +53,8 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     , m_progress(new QProgressBar(this))
     , m_cancel(new QPushButton(tr("Cancel"), this))
     , m_export(new QPushButton(tr("Export visible range…"), this))
+    , m_exportCursors(new QPushButton(tr("Export between cursors…"), this))
+    , m_exportImage(new QPushButton(tr("Export plots as image…"), this))
     , m_close(new QPushButton(tr("Close recording"), this))
     , m_plotLayout(new QVBoxLayout)
     , m_progressTimer(new QTimer(this))
@@ -64,6 +70,9 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     m_cancel->setObjectName(QStringLiteral("recordingCancel"));
     m_cancel->hide();
     m_export->setObjectName(QStringLiteral("recordingExport"));
+    m_exportCursors->setObjectName(QStringLiteral("recordingExportCursors"));
+    m_exportCursors->setToolTip(tr("Right-click a plot to place cursor A, again for cursor B; Escape removes them."));
+    m_exportImage->setObjectName(QStringLiteral("recordingExportImage"));
     m_close->setObjectName(QStringLiteral("recordingClose"));
     auto *open = new QPushButton(tr("Open recording…"), this);
     open->setObjectName(QStringLiteral("recordingOpen"));
@@ -77,6 +86,8 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     sideLayout->addWidget(m_progress);
     sideLayout->addWidget(m_cancel);
     sideLayout->addWidget(m_export);
+    sideLayout->addWidget(m_exportCursors);
+    sideLayout->addWidget(m_exportImage);
     sideLayout->addWidget(m_close);
 
     auto *plots = new QWidget(this);
@@ -90,8 +101,10 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     // Linked time axes: every plot follows the one the user zooms or pans.
     for (RecordingPlot *from : m_plots)
         for (RecordingPlot *to : m_plots)
-            if (from != to)
+            if (from != to) {
                 connect(from, &RecordingPlot::viewChanged, to, &RecordingPlot::setView);
+                connect(from, &RecordingPlot::cursorsChanged, to, &RecordingPlot::setCursors);
+            }
 
     auto *splitter = new QSplitter(this);
     splitter->addWidget(side);
@@ -103,6 +116,8 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     connect(open, &QPushButton::clicked, this, &RecordingsWorkspace::openInteractive);
     connect(m_cancel, &QPushButton::clicked, this, &RecordingsWorkspace::cancelLoading);
     connect(m_export, &QPushButton::clicked, this, &RecordingsWorkspace::exportVisibleRangeInteractive);
+    connect(m_exportCursors, &QPushButton::clicked, this, &RecordingsWorkspace::exportBetweenCursorsInteractive);
+    connect(m_exportImage, &QPushButton::clicked, this, &RecordingsWorkspace::exportImageInteractive);
     connect(m_close, &QPushButton::clicked, this, &RecordingsWorkspace::closeCurrent);
     connect(m_list, &QListWidget::currentRowChanged, this, &RecordingsWorkspace::showCurrent);
     connect(m_progressTimer, &QTimer::timeout, this, [this] {
@@ -214,6 +229,8 @@ void RecordingsWorkspace::showCurrent()
 {
     const int row = m_list->currentRow();
     m_export->setEnabled(row >= 0);
+    m_exportCursors->setEnabled(row >= 0);
+    m_exportImage->setEnabled(row >= 0);
     m_close->setEnabled(row >= 0);
     if (row < 0 || row >= count()) {
         for (RecordingPlot *plot : m_plots)
@@ -325,13 +342,83 @@ void RecordingsWorkspace::showResultTable(const Recording &r, const std::vector<
 
 bool RecordingsWorkspace::exportVisibleRange(const QString &path)
 {
+    return exportRange(path, m_plots.front()->viewStart(), m_plots.front()->viewEnd());
+}
+
+bool RecordingsWorkspace::exportBetweenCursors(const QString &path)
+{
+    const RecordingPlot *plot = m_plots.front();
+    if (!plot->cursorA() || !plot->cursorB()) {
+        showError(tr("Place two cursors first: right-click a plot for cursor A, again for cursor B."));
+        return false;
+    }
+    return exportRange(path, std::min(*plot->cursorA(), *plot->cursorB()), std::max(*plot->cursorA(), *plot->cursorB()));
+}
+
+bool RecordingsWorkspace::exportImage(const QString &path)
+{
+    if (m_list->currentRow() < 0) {
+        showError(tr("No recording is open."));
+        return false;
+    }
+    std::vector<RecordingPlot *> shown;
+    int height = 0, width = 0;
+    for (RecordingPlot *plot : m_plots)
+        if (plot->isVisible()) {
+            shown.push_back(plot);
+            height += plot->height();
+            width = std::max(width, plot->width());
+        }
+    QSaveFile file(path);
+    if (shown.empty() || !file.open(QIODevice::WriteOnly)) {
+        showError(tr("%1: cannot write: %2").arg(path, shown.empty() ? tr("no plot is shown") : file.errorString()));
+        return false;
+    }
+    const auto paintAll = [&](QPainter &painter) {
+        int y = 0;
+        for (RecordingPlot *plot : shown) {
+            plot->renderTo(painter, QRect(0, y, plot->width(), plot->height()));
+            y += plot->height();
+        }
+    };
+    bool written = false;
+    if (path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive)) {
+        QSvgGenerator svg;
+        svg.setOutputDevice(&file);
+        svg.setSize(QSize(width, height));
+        svg.setViewBox(QRect(0, 0, width, height));
+        svg.setTitle(QFileInfo(recording(m_list->currentRow()).path).fileName());
+        QPainter painter;
+        if (painter.begin(&svg)) {
+            paintAll(painter);
+            written = painter.end();
+        }
+    } else {
+        QImage image(QSize(width, height) * 2, QImage::Format_ARGB32_Premultiplied);
+        image.fill(Qt::white);
+        QPainter painter(&image);
+        painter.scale(2, 2);
+        paintAll(painter);
+        painter.end();
+        written = image.save(&file, "PNG");
+    }
+    if (!written || !file.commit()) {
+        file.cancelWriting();
+        showError(tr("%1: cannot write: %2").arg(path, file.errorString()));
+        return false;
+    }
+    Q_EMIT statusMessage(tr("Exported the plots to %1").arg(QFileInfo(path).fileName()));
+    return true;
+}
+
+bool RecordingsWorkspace::exportRange(const QString &path, double t0, double t1)
+{
     const int row = m_list->currentRow();
     if (row < 0 || m_plots.empty()) {
         showError(tr("No recording is open."));
         return false;
     }
     const Recording &r = *m_recordings[std::size_t(row)];
-    const double t0 = m_plots.front()->viewStart(), t1 = m_plots.front()->viewEnd();
     QByteArray csv = "# exported from " + QFileInfo(r.path).fileName().toUtf8() + ", time " + csvNumber(t0) + " to "
                      + csvNumber(t1) + " s\n";
     for (std::size_t c = 0; c < r.columns.size(); ++c)
@@ -366,6 +453,20 @@ void RecordingsWorkspace::exportVisibleRangeInteractive()
     const QString path = m_savePath ? m_savePath(tr("Export visible range"), tr("CSV (*.csv)")) : QString();
     if (!path.isEmpty())
         exportVisibleRange(path);
+}
+
+void RecordingsWorkspace::exportBetweenCursorsInteractive()
+{
+    const QString path = m_savePath ? m_savePath(tr("Export between cursors"), tr("CSV (*.csv)")) : QString();
+    if (!path.isEmpty())
+        exportBetweenCursors(path);
+}
+
+void RecordingsWorkspace::exportImageInteractive()
+{
+    const QString path = m_savePath ? m_savePath(tr("Export plots as image"), tr("PNG image (*.png);;SVG drawing (*.svg)")) : QString();
+    if (!path.isEmpty())
+        exportImage(path);
 }
 
 void RecordingsWorkspace::showError(const QString &text)

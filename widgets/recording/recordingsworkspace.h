@@ -58,6 +58,11 @@ public:
     /// Writes the selected recording's rows inside the plots' visible time range as CSV (the
     /// log's own columns, lost samples as empty fields). False after telling the message sink.
     bool exportVisibleRange(const QString &path);
+    /// The same for the rows between the two cursors (an error without both).
+    bool exportBetweenCursors(const QString &path);
+    /// The visible plots, one above the other, as on screen: SVG for a .svg path, else PNG
+    /// (twice the screen's resolution). Written atomically.
+    bool exportImage(const QString &path);
 
     void setMessageSink(MessageSink sink) { m_messageSink = std::move(sink); }
     void setOpenPathQuestion(PathQuestion q) { m_openPath = std::move(q); }
@@ -66,6 +71,8 @@ public:
 public Q_SLOTS:
     void openInteractive();
     void exportVisibleRangeInteractive();
+    void exportBetweenCursorsInteractive();
+    void exportImageInteractive();
 
 Q_SIGNALS:
     void opened(int index);
@@ -78,12 +85,15 @@ private:
     /// A speed test's band or a Play latency log's throws, in the first two plots.
     void showResultTable(const Recording &recording, const std::vector<RecordingPlot::Marker> &markers);
     void showError(const QString &text);
+    bool exportRange(const QString &path, double t0, double t1);
 
     QListWidget *m_list;
     QLabel *m_details;
     QProgressBar *m_progress;
     QPushButton *m_cancel;
     QPushButton *m_export;
+    QPushButton *m_exportCursors;
+    QPushButton *m_exportImage;
     QPushButton *m_close;
     QVBoxLayout *m_plotLayout;
     std::vector<RecordingPlot *> m_plots;

@@ -17,7 +17,9 @@
 #include <QAction>
 #include <QApplication>
 #include <QFile>
+#include <QImage>
 #include <QLabel>
+#include <QLocale>
 #include <QListWidget>
 #include <QMenu>
 #include <QMimeData>
@@ -345,4 +347,82 @@ TEST_F(Workspace, OpensASpeedTestCsvAndAPlayLatencyLogRecognisedByTheirHeader)
     ASSERT_FALSE(messages.isEmpty());
     EXPECT_TRUE(messages.back().contains(QStringLiteral("line 3"))) << messages.back().toStdString();
     EXPECT_TRUE(messages.back().contains(QStringLiteral("received_s"))) << messages.back().toStdString();
+}
+
+TEST_F(Workspace, TwoCursorsReadDeltasExportTheirRangeAndThePlotsExportAsPngAndSvg)
+{
+    ASSERT_TRUE(openAndWait(recordLog(dir)));
+    RecordingPlot *plot = w.plots()[0];
+    RecordingPlot *other = w.plots()[1];
+    const QRect area = plot->rect();
+    // Right-clicks at a quarter and at three quarters of the width: before and after the
+    // flexion command at 0.6 s.
+    const QPoint a(area.left() + area.width() / 6, area.center().y());
+    const QPoint b(area.right() - area.width() / 6, area.center().y());
+    QTest::mouseClick(plot, Qt::RightButton, Qt::NoModifier, a);
+    ASSERT_TRUE(plot->cursorA());
+    EXPECT_FALSE(plot->cursorB());
+    EXPECT_TRUE(plot->cursorReadout().isEmpty());
+    QTest::mouseClick(plot, Qt::RightButton, Qt::NoModifier, b);
+    ASSERT_TRUE(plot->cursorB());
+    const double ta = *plot->cursorA(), tb = *plot->cursorB();
+    EXPECT_LT(ta, 0.6);
+    EXPECT_GT(tb, 0.6);
+    EXPECT_EQ(other->cursorA(), plot->cursorA()); // linked like the time axes
+    EXPECT_EQ(other->cursorB(), plot->cursorB());
+    // Δvalue is the series' value at B minus at A: servo 1 flexed, servo 2 stayed.
+    const RecordingPlot::Series &id1 = plot->series()[0];
+    const double delta = *RecordingPlot::valueAt(id1, tb) - *RecordingPlot::valueAt(id1, ta);
+    EXPECT_GT(delta, 100);
+    const QString readout = plot->cursorReadout();
+    EXPECT_TRUE(readout.contains(QStringLiteral("Δt ") + QLocale().toString(tb - ta, 'f', 4))) << readout.toStdString();
+    EXPECT_TRUE(readout.contains(QStringLiteral("ID 1 Δ ") + QLocale().toString(delta, 'g', 6))) << readout.toStdString();
+    EXPECT_TRUE(readout.contains(QStringLiteral("ID 2 Δ "))) << readout.toStdString();
+
+    // A third right-click moves the nearer cursor (B), not A.
+    const QPoint c(area.right() - area.width() / 4, area.center().y());
+    QTest::mouseClick(plot, Qt::RightButton, Qt::NoModifier, c);
+    EXPECT_EQ(*plot->cursorA(), ta);
+    EXPECT_LT(*plot->cursorB(), tb);
+
+    const QString range = dir.filePath(QStringLiteral("cursors.csv"));
+    ASSERT_TRUE(w.exportBetweenCursors(range)) << messages.join(QLatin1Char('\n')).toStdString();
+    QFile f(range);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
+    std::size_t expected = 0;
+    for (double t : w.recording(0).time())
+        expected += t >= ta && t <= *plot->cursorB() ? 1 : 0;
+    ASSERT_EQ(std::size_t(lines.size() - 2), expected);
+    EXPECT_GE(lines[2].split(',').constFirst().toDouble(), ta);
+
+    const QString png = dir.filePath(QStringLiteral("plots.png"));
+    const QString svg = dir.filePath(QStringLiteral("plots.svg"));
+    ASSERT_TRUE(w.exportImage(png)) << messages.join(QLatin1Char('\n')).toStdString();
+    ASSERT_TRUE(w.exportImage(svg)) << messages.join(QLatin1Char('\n')).toStdString();
+    QImage image(png);
+    ASSERT_FALSE(image.isNull());
+    int visibleHeight = 0;
+    for (RecordingPlot *p : w.plots())
+        visibleHeight += p->isVisible() ? p->height() : 0;
+    EXPECT_EQ(image.height(), 2 * visibleHeight);
+    // Not blank: the series' colour is in it.
+    bool hasBlue = false;
+    for (int y = 0; y < image.height() && !hasBlue; y += 2)
+        for (int x = 0; x < image.width() && !hasBlue; x += 1)
+            hasBlue = image.pixelColor(x, y) == QColor(31, 119, 180);
+    EXPECT_TRUE(hasBlue);
+    QFile s(svg);
+    ASSERT_TRUE(s.open(QIODevice::ReadOnly));
+    const QByteArray svgText = s.readAll();
+    EXPECT_TRUE(svgText.contains("<svg"));
+    EXPECT_TRUE(svgText.contains(RecordingsWorkspace::tr("Position (steps)").toUtf8()));
+
+    // Escape removes both cursors; exporting between them then says what to do.
+    plot->setFocus();
+    QTest::keyClick(plot, Qt::Key_Escape);
+    EXPECT_FALSE(plot->cursorA());
+    EXPECT_FALSE(other->cursorB());
+    EXPECT_FALSE(w.exportBetweenCursors(range));
+    EXPECT_TRUE(messages.back().contains(QStringLiteral("two cursors"))) << messages.back().toStdString();
 }
