@@ -1090,6 +1090,66 @@
         <source>servo %1: midpoint calibration</source>
         <translation>Servo %1: Mittelpunkt-Kalibrierung</translation>
     </message>
+    <message>
+        <source>trial %1: no intact position sample</source>
+        <translation>Versuch %1: kein intakter Positionswert</translation>
+    </message>
+    <message>
+        <source>no trial: no flexion command followed by an extension command</source>
+        <translation>kein Versuch: kein Beugebefehl, auf den ein Streckbefehl folgt</translation>
+    </message>
+    <message>
+        <source>id: servo %1 is not in the log (it has %2)</source>
+        <translation>id: Servo %1 ist nicht im Log (es enthält %2)</translation>
+    </message>
+    <message>
+        <source>the log&apos;s goals for servo %1 go to %2 different steps (%3), not 2: give the flexion and extension steps</source>
+        <translation>die Ziele des Logs für Servo %1 gehen zu %2 verschiedenen Schritten (%3), nicht 2: Beuge- und Streckschritt angeben</translation>
+    </message>
+    <message>
+        <source>no trial: the log has no goal of servo %1 to step %2 followed by one to step %3</source>
+        <translation>kein Versuch: das Log hat kein Ziel von Servo %1 auf Schritt %2, gefolgt von einem auf Schritt %3</translation>
+    </message>
+    <message>
+        <source>rate_hz: the header gives no sample rate (&apos;%1&apos;)</source>
+        <translation>rate_hz: der Kopf nennt keine Abtastrate (‚%1‘)</translation>
+    </message>
+    <message>
+        <source>%1: no &apos;%2&apos; table</source>
+        <translation>%1: keine Tabelle ‚%2‘</translation>
+    </message>
+    <message>
+        <source>missing column &apos;%1&apos;</source>
+        <translation>Spalte ‚%1‘ fehlt</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is neither a trial number nor mean/std</source>
+        <translation>‚%1‘ ist weder eine Versuchsnummer noch mean/std</translation>
+    </message>
+    <message>
+        <source>time does not increase</source>
+        <translation>die Zeit nimmt nicht zu</translation>
+    </message>
+    <message>
+        <source>%1: the speed test has no band rows</source>
+        <translation>%1: der Geschwindigkeitstest hat keine Bandzeilen</translation>
+    </message>
+    <message>
+        <source>an empty line inside the latency log</source>
+        <translation>eine leere Zeile im Latenzprotokoll</translation>
+    </message>
+    <message>
+        <source>column received_s: &apos;%1&apos; is not a number</source>
+        <translation>Spalte received_s: ‚%1‘ ist keine Zahl</translation>
+    </message>
+    <message>
+        <source>%1: the latency log has no throws</source>
+        <translation>%1: das Latenzprotokoll enthält keine Würfe</translation>
+    </message>
+    <message>
+        <source>%1: not a speed test or Play latency log</source>
+        <translation>%1: weder ein Geschwindigkeitstest noch ein Play-Latenzprotokoll</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -3325,6 +3385,18 @@ min. Abstand %8 · Hubzeit %9</translation>
         <source>%1 lost</source>
         <translation>%1 verloren</translation>
     </message>
+    <message>
+        <source>Δt %1 s</source>
+        <translation>Δt %1 s</translation>
+    </message>
+    <message>
+        <source>%1 Δ %2</source>
+        <translation>%1 Δ %2</translation>
+    </message>
+    <message>
+        <source>%1 Δ lost</source>
+        <translation>%1 Δ verloren</translation>
+    </message>
 </context>
 <context>
     <name>dextra::RecordingsWorkspace</name>
@@ -3446,10 +3518,6 @@ min. Abstand %8 · Hubzeit %9</translation>
         <translation>Aufzeichnung öffnen</translation>
     </message>
     <message>
-        <source>Dextra logs (*.csv);;All files (*)</source>
-        <translation>Dextra-Logs (*.csv);;Alle Dateien (*)</translation>
-    </message>
-    <message>
         <source>Export visible range</source>
         <translation>Sichtbaren Bereich exportieren</translation>
     </message>
@@ -3464,6 +3532,116 @@ min. Abstand %8 · Hubzeit %9</translation>
     <message>
         <source>time (seconds)</source>
         <translation>Zeit (Sekunden)</translation>
+    </message>
+    <message>
+        <source>Export between cursors…</source>
+        <translation>Zwischen den Cursorn exportieren…</translation>
+    </message>
+    <message>
+        <source>Export plots as image…</source>
+        <translation>Diagramme als Bild exportieren…</translation>
+    </message>
+    <message>
+        <source>Right-click a plot to place cursor A, again for cursor B; Escape removes them.</source>
+        <translation>Rechtsklick in ein Diagramm setzt Cursor A, ein weiterer Cursor B; Esc entfernt beide.</translation>
+    </message>
+    <message>
+        <source>time since the command (seconds)</source>
+        <translation>Zeit seit dem Befehl (Sekunden)</translation>
+    </message>
+    <message>
+        <source>Flex signal, mean over the trials (0 = extended, 1 = flexed)</source>
+        <translation>Biegesignal, Mittelwert über die Versuche (0 = gestreckt, 1 = gebeugt)</translation>
+    </message>
+    <message>
+        <source>Flex signal, standard deviation over the trials</source>
+        <translation>Biegesignal, Standardabweichung über die Versuche</translation>
+    </message>
+    <message>
+        <source>flexion</source>
+        <translation>Beugung</translation>
+    </message>
+    <message>
+        <source>extension</source>
+        <translation>Streckung</translation>
+    </message>
+    <message numerus="yes">
+        <source>Speed test: %n trial(s)</source>
+        <translation>
+            <numerusform>Geschwindigkeitstest: %n Versuch</numerusform>
+            <numerusform>Geschwindigkeitstest: %n Versuche</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>outliers: %1</source>
+        <translation>Ausreißer: %1</translation>
+    </message>
+    <message>
+        <source>received (seconds)</source>
+        <translation>empfangen (Sekunden)</translation>
+    </message>
+    <message>
+        <source>Latency (ms)</source>
+        <translation>Latenz (ms)</translation>
+    </message>
+    <message>
+        <source>Confidence (0…1)</source>
+        <translation>Konfidenz (0…1)</translation>
+    </message>
+    <message>
+        <source>to command</source>
+        <translation>bis zum Befehl</translation>
+    </message>
+    <message>
+        <source>to arrival</source>
+        <translation>bis zum Ziel</translation>
+    </message>
+    <message>
+        <source>total</source>
+        <translation>gesamt</translation>
+    </message>
+    <message>
+        <source>confidence</source>
+        <translation>Konfidenz</translation>
+    </message>
+    <message numerus="yes">
+        <source>Play latency log: %n throw(s)</source>
+        <translation>
+            <numerusform>Play-Latenzprotokoll: %n Wurf</numerusform>
+            <numerusform>Play-Latenzprotokoll: %n Würfe</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Place two cursors first: right-click a plot for cursor A, again for cursor B.</source>
+        <translation>Zuerst zwei Cursor setzen: Rechtsklick in ein Diagramm für Cursor A, ein weiterer für Cursor B.</translation>
+    </message>
+    <message>
+        <source>%1: cannot write: %2</source>
+        <translation>%1: kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>no plot is shown</source>
+        <translation>kein Diagramm wird angezeigt</translation>
+    </message>
+    <message>
+        <source>Exported the plots to %1</source>
+        <translation>Diagramme nach %1 exportiert</translation>
+    </message>
+    <message>
+        <source>Dextra logs, speed tests, latency logs (*.csv);;All files (*)</source>
+        <translation>Dextra-Logs, Geschwindigkeitstests, Latenzprotokolle (*.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Export between cursors</source>
+        <translation>Zwischen den Cursorn exportieren</translation>
+    </message>
+    <message>
+        <source>Export plots as image</source>
+        <translation>Diagramme als Bild exportieren</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg)</source>
+        <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg)</translation>
     </message>
 </context>
 <context>

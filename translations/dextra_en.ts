@@ -75,6 +75,20 @@
             <numerusform>Exported %n rows to %1</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Speed test: %n trial(s)</source>
+        <translation>
+            <numerusform>Speed test: %n trial</numerusform>
+            <numerusform>Speed test: %n trials</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Play latency log: %n throw(s)</source>
+        <translation>
+            <numerusform>Play latency log: %n throw</numerusform>
+            <numerusform>Play latency log: %n throws</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>dextra::ServoPanel</name>

@@ -1089,6 +1089,66 @@
         <source>servo %1: midpoint calibration</source>
         <translation>舵机 %1：中点校准</translation>
     </message>
+    <message>
+        <source>trial %1: no intact position sample</source>
+        <translation>第 %1 次试验：没有完整的位置采样</translation>
+    </message>
+    <message>
+        <source>no trial: no flexion command followed by an extension command</source>
+        <translation>没有试验：没有紧跟伸展命令的屈曲命令</translation>
+    </message>
+    <message>
+        <source>id: servo %1 is not in the log (it has %2)</source>
+        <translation>id：日志中没有舵机 %1（日志中有 %2）</translation>
+    </message>
+    <message>
+        <source>the log&apos;s goals for servo %1 go to %2 different steps (%3), not 2: give the flexion and extension steps</source>
+        <translation>日志中舵机 %1 的目标指向 %2 个不同的步数（%3），而不是 2 个：请给出屈曲和伸展步数</translation>
+    </message>
+    <message>
+        <source>no trial: the log has no goal of servo %1 to step %2 followed by one to step %3</source>
+        <translation>没有试验：日志中没有舵机 %1 到步数 %2、随后到步数 %3 的目标</translation>
+    </message>
+    <message>
+        <source>rate_hz: the header gives no sample rate (&apos;%1&apos;)</source>
+        <translation>rate_hz：文件头没有给出采样率（“%1”）</translation>
+    </message>
+    <message>
+        <source>%1: no &apos;%2&apos; table</source>
+        <translation>%1：没有“%2”表</translation>
+    </message>
+    <message>
+        <source>missing column &apos;%1&apos;</source>
+        <translation>缺少列“%1”</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is neither a trial number nor mean/std</source>
+        <translation>“%1”既不是试验编号，也不是 mean/std</translation>
+    </message>
+    <message>
+        <source>time does not increase</source>
+        <translation>时间没有递增</translation>
+    </message>
+    <message>
+        <source>%1: the speed test has no band rows</source>
+        <translation>%1：速度测试没有带状区数据行</translation>
+    </message>
+    <message>
+        <source>an empty line inside the latency log</source>
+        <translation>延迟日志中有空行</translation>
+    </message>
+    <message>
+        <source>column received_s: &apos;%1&apos; is not a number</source>
+        <translation>列 received_s：“%1”不是数字</translation>
+    </message>
+    <message>
+        <source>%1: the latency log has no throws</source>
+        <translation>%1：延迟日志中没有出拳记录</translation>
+    </message>
+    <message>
+        <source>%1: not a speed test or Play latency log</source>
+        <translation>%1：既不是速度测试，也不是 Play 延迟日志</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -3319,6 +3379,18 @@ J %6 · 拉动 %7
         <source>%1 lost</source>
         <translation>%1 丢失</translation>
     </message>
+    <message>
+        <source>Δt %1 s</source>
+        <translation>Δt %1 秒</translation>
+    </message>
+    <message>
+        <source>%1 Δ %2</source>
+        <translation>%1 Δ %2</translation>
+    </message>
+    <message>
+        <source>%1 Δ lost</source>
+        <translation>%1 Δ 丢失</translation>
+    </message>
 </context>
 <context>
     <name>dextra::RecordingsWorkspace</name>
@@ -3437,10 +3509,6 @@ J %6 · 拉动 %7
         <translation>打开记录</translation>
     </message>
     <message>
-        <source>Dextra logs (*.csv);;All files (*)</source>
-        <translation>Dextra 日志 (*.csv);;所有文件 (*)</translation>
-    </message>
-    <message>
         <source>Export visible range</source>
         <translation>导出可见范围</translation>
     </message>
@@ -3455,6 +3523,114 @@ J %6 · 拉动 %7
     <message>
         <source>time (seconds)</source>
         <translation>时间（秒）</translation>
+    </message>
+    <message>
+        <source>Export between cursors…</source>
+        <translation>导出两光标之间的数据…</translation>
+    </message>
+    <message>
+        <source>Export plots as image…</source>
+        <translation>将图表导出为图片…</translation>
+    </message>
+    <message>
+        <source>Right-click a plot to place cursor A, again for cursor B; Escape removes them.</source>
+        <translation>在图表上右键单击放置光标 A，再次右键单击放置光标 B；按 Esc 移除光标。</translation>
+    </message>
+    <message>
+        <source>time since the command (seconds)</source>
+        <translation>自命令起的时间（秒）</translation>
+    </message>
+    <message>
+        <source>Flex signal, mean over the trials (0 = extended, 1 = flexed)</source>
+        <translation>弯曲信号，各次试验的平均值（0 = 伸展，1 = 屈曲）</translation>
+    </message>
+    <message>
+        <source>Flex signal, standard deviation over the trials</source>
+        <translation>弯曲信号，各次试验的标准差</translation>
+    </message>
+    <message>
+        <source>flexion</source>
+        <translation>屈曲</translation>
+    </message>
+    <message>
+        <source>extension</source>
+        <translation>伸展</translation>
+    </message>
+    <message numerus="yes">
+        <source>Speed test: %n trial(s)</source>
+        <translation>
+            <numerusform>速度测试：%n 次试验</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>outliers: %1</source>
+        <translation>离群值：%1</translation>
+    </message>
+    <message>
+        <source>received (seconds)</source>
+        <translation>接收时间（秒）</translation>
+    </message>
+    <message>
+        <source>Latency (ms)</source>
+        <translation>延迟（毫秒）</translation>
+    </message>
+    <message>
+        <source>Confidence (0…1)</source>
+        <translation>置信度（0…1）</translation>
+    </message>
+    <message>
+        <source>to command</source>
+        <translation>到命令</translation>
+    </message>
+    <message>
+        <source>to arrival</source>
+        <translation>到达目标</translation>
+    </message>
+    <message>
+        <source>total</source>
+        <translation>总计</translation>
+    </message>
+    <message>
+        <source>confidence</source>
+        <translation>置信度</translation>
+    </message>
+    <message numerus="yes">
+        <source>Play latency log: %n throw(s)</source>
+        <translation>
+            <numerusform>Play 延迟日志：%n 次出拳</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Place two cursors first: right-click a plot for cursor A, again for cursor B.</source>
+        <translation>请先放置两个光标：在图表上右键单击放置光标 A，再次右键单击放置光标 B。</translation>
+    </message>
+    <message>
+        <source>%1: cannot write: %2</source>
+        <translation>%1：无法写入：%2</translation>
+    </message>
+    <message>
+        <source>no plot is shown</source>
+        <translation>没有显示任何图表</translation>
+    </message>
+    <message>
+        <source>Exported the plots to %1</source>
+        <translation>已将图表导出到 %1</translation>
+    </message>
+    <message>
+        <source>Dextra logs, speed tests, latency logs (*.csv);;All files (*)</source>
+        <translation>Dextra 日志、速度测试、延迟日志 (*.csv);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Export between cursors</source>
+        <translation>导出两光标之间的数据</translation>
+    </message>
+    <message>
+        <source>Export plots as image</source>
+        <translation>将图表导出为图片</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg)</source>
+        <translation>PNG 图片 (*.png);;SVG 图形 (*.svg)</translation>
     </message>
 </context>
 <context>
