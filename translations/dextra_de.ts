@@ -1150,6 +1150,42 @@
         <source>%1: not a speed test or Play latency log</source>
         <translation>%1: weder ein Geschwindigkeitstest noch ein Play-Latenzprotokoll</translation>
     </message>
+    <message>
+        <source>%1: not valid JSON at offset %2: %3</source>
+        <translation>%1: kein gültiges JSON bei Offset %2: %3</translation>
+    </message>
+    <message>
+        <source>%1: the file must hold one JSON object</source>
+        <translation>%1: die Datei muss genau ein JSON-Objekt enthalten</translation>
+    </message>
+    <message>
+        <source>%1: format: expected &quot;%2&quot;, got &quot;%3&quot;</source>
+        <translation>%1: format: „%2“ erwartet, aber „%3“ erhalten</translation>
+    </message>
+    <message>
+        <source>%1: version: this build reads version %2, got %3</source>
+        <translation>%1: version: diese Version liest Version %2, erhalten %3</translation>
+    </message>
+    <message>
+        <source>%1: annotations: must be an array</source>
+        <translation>%1: annotations: muss ein Array sein</translation>
+    </message>
+    <message>
+        <source>%1: annotations[%2].time_s: must be a finite number</source>
+        <translation>%1: annotations[%2].time_s: muss eine endliche Zahl sein</translation>
+    </message>
+    <message>
+        <source>%1: annotations[%2].text: must be a non-empty string</source>
+        <translation>%1: annotations[%2].text: muss eine nicht leere Zeichenkette sein</translation>
+    </message>
+    <message>
+        <source>%1: annotations[%2].text: %3 characters, at most %4</source>
+        <translation>%1: annotations[%2].text: %3 Zeichen, höchstens %4</translation>
+    </message>
+    <message>
+        <source>%1: %2 bytes is too large for an annotations file (limit %3)</source>
+        <translation>%1: %2 Bytes sind zu groß für eine Anmerkungsdatei (Grenze %3)</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -3642,6 +3678,38 @@ min. Abstand %8 · Hubzeit %9</translation>
     <message>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg)</translation>
+    </message>
+    <message>
+        <source>%1 (the recording opens without them; the file is left as it is)</source>
+        <translation>%1 (die Aufzeichnung wird ohne sie geöffnet; die Datei bleibt unverändert)</translation>
+    </message>
+    <message>
+        <source>The annotations file could not be read, so it is not overwritten: %1</source>
+        <translation>Die Anmerkungsdatei konnte nicht gelesen werden und wird daher nicht überschrieben: %1</translation>
+    </message>
+    <message>
+        <source>annotation: %1 characters, at most %2</source>
+        <translation>Anmerkung: %1 Zeichen, höchstens %2</translation>
+    </message>
+    <message>
+        <source>Annotations saved to %1</source>
+        <translation>Anmerkungen in %1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Edit annotation</source>
+        <translation>Anmerkung bearbeiten</translation>
+    </message>
+    <message>
+        <source>Add annotation</source>
+        <translation>Anmerkung hinzufügen</translation>
+    </message>
+    <message>
+        <source>Note at %1 s (empty removes it):</source>
+        <translation>Notiz bei %1 s (leer entfernt sie):</translation>
+    </message>
+    <message>
+        <source>Note at %1 s:</source>
+        <translation>Notiz bei %1 s:</translation>
     </message>
 </context>
 <context>

@@ -1149,6 +1149,42 @@
         <source>%1: not a speed test or Play latency log</source>
         <translation>%1：既不是速度测试，也不是 Play 延迟日志</translation>
     </message>
+    <message>
+        <source>%1: not valid JSON at offset %2: %3</source>
+        <translation>%1：偏移 %2 处不是有效的 JSON：%3</translation>
+    </message>
+    <message>
+        <source>%1: the file must hold one JSON object</source>
+        <translation>%1：文件必须只包含一个 JSON 对象</translation>
+    </message>
+    <message>
+        <source>%1: format: expected &quot;%2&quot;, got &quot;%3&quot;</source>
+        <translation>%1：format：应为“%2”，实际为“%3”</translation>
+    </message>
+    <message>
+        <source>%1: version: this build reads version %2, got %3</source>
+        <translation>%1：version：此版本读取版本 %2，实际为 %3</translation>
+    </message>
+    <message>
+        <source>%1: annotations: must be an array</source>
+        <translation>%1：annotations：必须是数组</translation>
+    </message>
+    <message>
+        <source>%1: annotations[%2].time_s: must be a finite number</source>
+        <translation>%1：annotations[%2].time_s：必须是有限数值</translation>
+    </message>
+    <message>
+        <source>%1: annotations[%2].text: must be a non-empty string</source>
+        <translation>%1：annotations[%2].text：必须是非空字符串</translation>
+    </message>
+    <message>
+        <source>%1: annotations[%2].text: %3 characters, at most %4</source>
+        <translation>%1：annotations[%2].text：%3 个字符，最多 %4 个</translation>
+    </message>
+    <message>
+        <source>%1: %2 bytes is too large for an annotations file (limit %3)</source>
+        <translation>%1：%2 字节，对注释文件来说太大（上限 %3）</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -3631,6 +3667,38 @@ J %6 · 拉动 %7
     <message>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>PNG 图片 (*.png);;SVG 图形 (*.svg)</translation>
+    </message>
+    <message>
+        <source>%1 (the recording opens without them; the file is left as it is)</source>
+        <translation>%1（记录将在没有注释的情况下打开；文件保持不变）</translation>
+    </message>
+    <message>
+        <source>The annotations file could not be read, so it is not overwritten: %1</source>
+        <translation>无法读取注释文件，因此不会覆盖它：%1</translation>
+    </message>
+    <message>
+        <source>annotation: %1 characters, at most %2</source>
+        <translation>注释：%1 个字符，最多 %2 个</translation>
+    </message>
+    <message>
+        <source>Annotations saved to %1</source>
+        <translation>注释已保存到 %1</translation>
+    </message>
+    <message>
+        <source>Edit annotation</source>
+        <translation>编辑注释</translation>
+    </message>
+    <message>
+        <source>Add annotation</source>
+        <translation>添加注释</translation>
+    </message>
+    <message>
+        <source>Note at %1 s (empty removes it):</source>
+        <translation>%1 秒处的注释（留空则删除）：</translation>
+    </message>
+    <message>
+        <source>Note at %1 s:</source>
+        <translation>%1 秒处的注释：</translation>
     </message>
 </context>
 <context>

@@ -6,6 +6,7 @@ add_library(dextra_recording STATIC
     include/dextra/recording/recording.h src/logreader.cpp src/resulttable.cpp
     include/dextra/recording/decimation.h src/decimation.cpp
     include/dextra/recording/analysis.h src/analysis.cpp
+    include/dextra/recording/annotations.h src/annotations.cpp
 )
 add_library(dextra::recording ALIAS dextra_recording)
 target_include_directories(dextra_recording PUBLIC include)

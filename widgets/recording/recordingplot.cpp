@@ -61,7 +61,8 @@ void RecordingPlot::setData(std::vector<Series> series, std::vector<Marker> mark
 {
     m_series = std::move(series);
     m_markers = std::move(markers);
-    m_cursorA.reset(); // times of other data
+    m_annotations.clear(); // cursors and notes are times of other data
+    m_cursorA.reset();
     m_cursorB.reset();
     m_dataT0 = std::numeric_limits<double>::infinity();
     m_dataT1 = -std::numeric_limits<double>::infinity();
@@ -76,6 +77,26 @@ void RecordingPlot::setData(std::vector<Series> series, std::vector<Marker> mark
         m_dataT1 = m_dataT0 + 1;
     }
     resetView();
+}
+
+void RecordingPlot::setAnnotations(std::vector<Marker> annotations)
+{
+    m_annotations = std::move(annotations);
+    update();
+}
+
+std::optional<int> RecordingPlot::annotationNear(double x) const
+{
+    std::optional<int> best;
+    double bestDistance = 6; // px
+    for (std::size_t i = 0; i < m_annotations.size(); ++i) {
+        const double d = std::abs(xAt(m_annotations[i].time) - x);
+        if (d <= bestDistance) {
+            bestDistance = d;
+            best = int(i);
+        }
+    }
+    return best;
 }
 
 void RecordingPlot::resetView()
@@ -186,6 +207,17 @@ void RecordingPlot::paintEvent(QPaintEvent *)
         p.drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
         p.setPen(palette().color(QPalette::Text));
         p.drawText(QPointF(x + 2, area.top() - 4), fm.elidedText(m.text, Qt::ElideRight, 160));
+    }
+
+    // The user's annotations: solid, their text at the bottom (the events' is at the top).
+    const QColor note(0, 140, 90);
+    for (const Marker &m : m_annotations) {
+        if (m.time < m_t0 || m.time > m_t1)
+            continue;
+        const double x = xAt(m.time);
+        p.setPen(QPen(note, 1.5));
+        p.drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
+        p.drawText(QPointF(x + 3, area.bottom() - fm.height() - 6), fm.elidedText(m.text, Qt::ElideRight, 200));
     }
 
     // Series: per pixel column the extremes, in the order they happened; gaps stay gaps.
@@ -350,6 +382,12 @@ void RecordingPlot::mousePressEvent(QMouseEvent *event)
     }
     if (event->button() != Qt::LeftButton)
         return;
+    if (event->modifiers().testFlag(Qt::ControlModifier)) {
+        const double x = event->position().x();
+        Q_EMIT annotationRequested(std::clamp(timeAt(x), m_t0, m_t1), annotationNear(x).value_or(-1));
+        event->accept();
+        return;
+    }
     m_press = event->position();
     m_pressT0 = m_t0;
     m_pressT1 = m_t1;

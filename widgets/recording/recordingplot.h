@@ -21,7 +21,8 @@ namespace dextra {
  * Mouse: the wheel zooms about the pointer, a drag pans, Shift+drag zooms to the box's time
  * span, a double-click shows everything; hovering reads every series at that time. A right
  * click places cursor A, the next cursor B, later ones move the nearer cursor; Escape removes
- * both. With two cursors the plot reads Δt and, per series, Δvalue (B − A) between them. The data
+ * both. With two cursors the plot reads Δt and, per series, Δvalue (B − A) between them.
+ * Ctrl+click asks for an annotation there (or, on an annotation, to edit it). The data
  * is not copied: the spans must outlive the plot's use of them (the workspace keeps the
  * recording alive). GUI thread only.
  */
@@ -51,6 +52,11 @@ public:
     /// Replaces the series and markers and shows the whole time range.
     void setData(std::vector<Series> series, std::vector<Marker> markers = {});
     const std::vector<Series> &series() const { return m_series; }
+    /// The user's notes, drawn apart from the log's own events (the markers).
+    void setAnnotations(std::vector<Marker> annotations);
+    const std::vector<Marker> &annotations() const { return m_annotations; }
+    /// The annotation drawn within a few pixels of x, if any.
+    std::optional<int> annotationNear(double x) const;
 
     double viewStart() const { return m_t0; }
     double viewEnd() const { return m_t1; }
@@ -83,6 +89,8 @@ Q_SIGNALS:
     /// The visible time range changed by the user or setView(): linked plots follow.
     void viewChanged(double t0, double t1);
     void cursorsChanged(std::optional<double> a, std::optional<double> b);
+    /// Ctrl+click at time t: a new annotation (existing −1) or the one clicked on.
+    void annotationRequested(double t, int existing);
 
 protected:
     void paintEvent(QPaintEvent *event) override;
@@ -104,6 +112,7 @@ private:
     QString m_yTitle;
     std::vector<Series> m_series;
     std::vector<Marker> m_markers;
+    std::vector<Marker> m_annotations;
     double m_dataT0 = 0, m_dataT1 = 1;
     double m_t0 = 0, m_t1 = 1;
     std::optional<QPointF> m_press;

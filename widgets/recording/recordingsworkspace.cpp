@@ -10,6 +10,9 @@
 #include <QFutureWatcher>
 #include <QHBoxLayout>
 #include <QImage>
+#include <QInputDialog>
+#include <QLineEdit>
+#include <QLocale>
 #include <QLabel>
 #include <QListWidget>
 #include <QMessageBox>
@@ -23,6 +26,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <algorithm>
 #include <cmath>
 
 namespace dextra {
@@ -105,6 +109,8 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
                 connect(from, &RecordingPlot::viewChanged, to, &RecordingPlot::setView);
                 connect(from, &RecordingPlot::cursorsChanged, to, &RecordingPlot::setCursors);
             }
+    for (RecordingPlot *plot : m_plots)
+        connect(plot, &RecordingPlot::annotationRequested, this, &RecordingsWorkspace::editAnnotation);
 
     auto *splitter = new QSplitter(this);
     splitter->addWidget(side);
@@ -132,6 +138,11 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     };
     m_savePath = [this](const QString &title, const QString &filter) {
         return QFileDialog::getSaveFileName(this, title, QString(), filter);
+    };
+    m_textQuestion = [this](const QString &title, const QString &label, const QString &text) -> std::optional<QString> {
+        bool ok = false;
+        const QString answer = QInputDialog::getText(this, title, label, QLineEdit::Normal, text, &ok);
+        return ok ? std::optional<QString>(answer) : std::nullopt;
     };
     showCurrent();
 }
@@ -192,7 +203,12 @@ void RecordingsWorkspace::finishLoading()
         return;
     }
     auto recording = std::make_shared<const Recording>(std::move(result->value()));
+    Result<std::vector<Annotation>> notes = loadAnnotations(loading->path);
     m_recordings.push_back(recording);
+    m_annotations.push_back(notes ? notes.value() : std::vector<Annotation>{});
+    m_annotationErrors.push_back(notes.errorString());
+    if (!notes)
+        showError(tr("%1 (the recording opens without them; the file is left as it is)").arg(notes.errorString()));
     QString label = QFileInfo(loading->path).fileName();
     if (recording->truncated || !recording->finished())
         label += tr(" (cut)");
@@ -222,6 +238,8 @@ void RecordingsWorkspace::closeCurrent()
         plot->setData({});
     delete m_list->takeItem(row);
     m_recordings.erase(m_recordings.begin() + row);
+    m_annotations.erase(m_annotations.begin() + row);
+    m_annotationErrors.erase(m_annotationErrors.begin() + row);
     showCurrent();
 }
 
@@ -274,6 +292,7 @@ void RecordingsWorkspace::showCurrent()
         m_plots[i]->setData(*seriesOf[i], markers);
         m_plots[i]->setVisible(!seriesOf[i]->empty());
     }
+    showAnnotations();
 
     QStringList lines;
     lines << tr("%n row(s)", nullptr, int(r.rows));
@@ -337,6 +356,7 @@ void RecordingsWorkspace::showResultTable(const Recording &r, const std::vector<
             m_plots[i]->setData({});
         m_plots[i]->setVisible(i < 2);
     }
+    showAnnotations();
     m_details->setText(lines.join(QLatin1Char('\n')));
 }
 
@@ -453,6 +473,72 @@ void RecordingsWorkspace::exportVisibleRangeInteractive()
     const QString path = m_savePath ? m_savePath(tr("Export visible range"), tr("CSV (*.csv)")) : QString();
     if (!path.isEmpty())
         exportVisibleRange(path);
+}
+
+void RecordingsWorkspace::showAnnotations()
+{
+    const int row = m_list->currentRow();
+    std::vector<RecordingPlot::Marker> notes;
+    if (row >= 0 && row < count())
+        for (const Annotation &a : m_annotations[std::size_t(row)])
+            notes.push_back({a.time, a.text});
+    for (RecordingPlot *plot : m_plots)
+        plot->setAnnotations(notes);
+}
+
+bool RecordingsWorkspace::setAnnotation(double time, const QString &text, int existing)
+{
+    const int row = m_list->currentRow();
+    if (row < 0 || row >= count()) {
+        showError(tr("No recording is open."));
+        return false;
+    }
+    if (!m_annotationErrors[std::size_t(row)].isEmpty()) {
+        showError(tr("The annotations file could not be read, so it is not overwritten: %1").arg(m_annotationErrors[std::size_t(row)]));
+        return false;
+    }
+    const QString note = text.trimmed();
+    if (note.size() > kMaxAnnotationLength) {
+        showError(tr("annotation: %1 characters, at most %2").arg(note.size()).arg(kMaxAnnotationLength));
+        return false;
+    }
+    std::vector<Annotation> notes = m_annotations[std::size_t(row)];
+    if (existing >= 0 && existing < int(notes.size())) {
+        if (note.isEmpty())
+            notes.erase(notes.begin() + existing);
+        else
+            notes[std::size_t(existing)].text = note;
+    } else if (!note.isEmpty()) {
+        notes.push_back({time, note});
+        std::stable_sort(notes.begin(), notes.end(), [](const Annotation &a, const Annotation &b) { return a.time < b.time; });
+    } else {
+        return false;
+    }
+    // Saved before it is shown: what the plot shows is what the file holds.
+    if (Status s = saveAnnotations(recording(row).path, notes); !s) {
+        showError(s.errorString());
+        return false;
+    }
+    m_annotations[std::size_t(row)] = std::move(notes);
+    showAnnotations();
+    Q_EMIT statusMessage(tr("Annotations saved to %1").arg(QFileInfo(annotationsPath(recording(row).path)).fileName()));
+    return true;
+}
+
+void RecordingsWorkspace::editAnnotation(double time, int existing)
+{
+    const int row = m_list->currentRow();
+    if (row < 0 || row >= count() || !m_textQuestion)
+        return;
+    const std::vector<Annotation> &notes = m_annotations[std::size_t(row)];
+    const bool editing = existing >= 0 && existing < int(notes.size());
+    const std::optional<QString> text =
+        m_textQuestion(editing ? tr("Edit annotation") : tr("Add annotation"),
+                       editing ? tr("Note at %1 s (empty removes it):").arg(QLocale().toString(notes[std::size_t(existing)].time, 'f', 4))
+                               : tr("Note at %1 s:").arg(QLocale().toString(time, 'f', 4)),
+                       editing ? notes[std::size_t(existing)].text : QString());
+    if (text)
+        setAnnotation(time, *text, editing ? existing : -1);
 }
 
 void RecordingsWorkspace::exportBetweenCursorsInteractive()

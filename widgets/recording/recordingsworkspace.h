@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "dextra/recording/annotations.h"
 #include "dextra/recording/recording.h"
 #include "recording/recordingplot.h"
 
@@ -9,6 +10,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QLabel;
@@ -25,7 +27,9 @@ namespace dextra {
  * its header (date, transport, rate, design, calibration); the selected one is drawn in plots
  * with linked time axes (position, lever angle, and load and flex where logged), its events as
  * markers. Files load on a worker thread with progress and Cancel; a foreign or damaged file is
- * refused with the reader's one-line reason, and a cut one says so. GUI thread only.
+ * refused with the reader's one-line reason, and a cut one says so. Ctrl+click on a plot adds
+ * an annotation (Ctrl+click on one edits it; an empty text removes it); they are saved beside
+ * the recording at once (annotations.h) and shown again when it is opened. GUI thread only.
  */
 class RecordingsWorkspace : public QWidget
 {
@@ -34,6 +38,8 @@ class RecordingsWorkspace : public QWidget
 public:
     using MessageSink = std::function<void(const QString &title, const QString &text)>;
     using PathQuestion = std::function<QString(const QString &title, const QString &filter)>;
+    /// Asks for a text (initially `text`); nullopt when the user cancels.
+    using TextQuestion = std::function<std::optional<QString>(const QString &title, const QString &label, const QString &text)>;
 
     explicit RecordingsWorkspace(QWidget *parent = nullptr);
     ~RecordingsWorkspace() override;
@@ -67,6 +73,12 @@ public:
     void setMessageSink(MessageSink sink) { m_messageSink = std::move(sink); }
     void setOpenPathQuestion(PathQuestion q) { m_openPath = std::move(q); }
     void setSavePathQuestion(PathQuestion q) { m_savePath = std::move(q); }
+    void setTextQuestion(TextQuestion q) { m_textQuestion = std::move(q); }
+
+    const std::vector<Annotation> &annotations(int index) const { return m_annotations[std::size_t(index)]; }
+    /// Adds a note at `time` to the selected recording, or with `existing` ≥ 0 replaces that
+    /// one's text (an empty text removes it), and saves them. False after telling the sink.
+    bool setAnnotation(double time, const QString &text, int existing = -1);
 
 public Q_SLOTS:
     void openInteractive();
@@ -86,6 +98,8 @@ private:
     void showResultTable(const Recording &recording, const std::vector<RecordingPlot::Marker> &markers);
     void showError(const QString &text);
     bool exportRange(const QString &path, double t0, double t1);
+    void editAnnotation(double time, int existing);
+    void showAnnotations();
 
     QListWidget *m_list;
     QLabel *m_details;
@@ -98,6 +112,8 @@ private:
     QVBoxLayout *m_plotLayout;
     std::vector<RecordingPlot *> m_plots;
     std::vector<std::shared_ptr<const Recording>> m_recordings;
+    std::vector<std::vector<Annotation>> m_annotations;     ///< per recording
+    std::vector<QString> m_annotationErrors;                 ///< why its file could not be read
 
     struct Loading;
     std::unique_ptr<Loading> m_loading;
@@ -106,6 +122,7 @@ private:
     MessageSink m_messageSink;
     PathQuestion m_openPath;
     PathQuestion m_savePath;
+    TextQuestion m_textQuestion;
 };
 
 } // namespace dextra

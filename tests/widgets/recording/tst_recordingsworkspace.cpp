@@ -426,3 +426,68 @@ TEST_F(Workspace, TwoCursorsReadDeltasExportTheirRangeAndThePlotsExportAsPngAndS
     EXPECT_FALSE(w.exportBetweenCursors(range));
     EXPECT_TRUE(messages.back().contains(QStringLiteral("two cursors"))) << messages.back().toStdString();
 }
+
+TEST_F(Workspace, CtrlClickAnnotatesTheRecordingBesideItAndTheNotesComeBackOnOpen)
+{
+    const QString log = recordLog(dir);
+    ASSERT_TRUE(openAndWait(log));
+    QStringList answers{QStringLiteral("palm contact"), QStringLiteral("second note")};
+    QStringList asked;
+    w.setTextQuestion([&](const QString &, const QString &label, const QString &text) -> std::optional<QString> {
+        asked << label + QLatin1Char('|') + text;
+        if (answers.isEmpty())
+            return std::nullopt;
+        return answers.takeFirst();
+    });
+    RecordingPlot *plot = w.plots()[0];
+    const QPoint at(plot->width() / 2, plot->height() / 2);
+    QTest::mouseClick(plot, Qt::LeftButton, Qt::ControlModifier, at);
+    ASSERT_EQ(w.annotations(0).size(), 1u) << messages.join(QLatin1Char('\n')).toStdString();
+    // Drawn where it was clicked, at a time inside the view.
+    EXPECT_EQ(plot->annotationNear(at.x()), 0);
+    EXPECT_FALSE(plot->annotationNear(at.x() + 40));
+    EXPECT_GT(w.annotations(0)[0].time, plot->viewStart());
+    EXPECT_LT(w.annotations(0)[0].time, plot->viewEnd());
+    EXPECT_EQ(w.annotations(0)[0].text, QStringLiteral("palm contact"));
+    // Every plot shows it, and a plain click does not annotate.
+    ASSERT_EQ(w.plots()[1]->annotations().size(), 1u);
+    QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, at + QPoint(60, 0));
+    EXPECT_EQ(w.annotations(0).size(), 1u);
+    QTest::mouseClick(plot, Qt::LeftButton, Qt::ControlModifier, at + QPoint(80, 0));
+    ASSERT_EQ(w.annotations(0).size(), 2u);
+
+    // Saved beside the log: closed and opened again, the notes are back.
+    Result<std::vector<Annotation>> saved = loadAnnotations(log);
+    ASSERT_TRUE(saved) << saved.errorString().toStdString();
+    EXPECT_EQ(*saved, w.annotations(0));
+    w.closeCurrent();
+    ASSERT_TRUE(openAndWait(log));
+    ASSERT_EQ(w.annotations(0).size(), 2u);
+    EXPECT_EQ(w.plots()[0]->annotations().size(), 2u);
+
+    // Ctrl+click on a note edits it (its text offered); an empty text removes it.
+    answers = QStringList{QString()};
+    QTest::mouseClick(plot, Qt::LeftButton, Qt::ControlModifier, at + QPoint(2, 0));
+    EXPECT_TRUE(asked.back().endsWith(QStringLiteral("|palm contact"))) << asked.back().toStdString();
+    ASSERT_EQ(w.annotations(0).size(), 1u);
+    EXPECT_EQ(w.annotations(0)[0].text, QStringLiteral("second note"));
+    EXPECT_EQ(loadAnnotations(log)->size(), 1u);
+    // Cancelled: nothing changes.
+    QTest::mouseClick(plot, Qt::LeftButton, Qt::ControlModifier, at - QPoint(100, 0));
+    EXPECT_EQ(w.annotations(0).size(), 1u);
+
+    // A damaged annotations file: the recording opens, says why, and the file is not overwritten.
+    w.closeCurrent();
+    QFile damaged(annotationsPath(log));
+    ASSERT_TRUE(damaged.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    damaged.write("{\"format\": \"dextra-annotations\", \"version\": 1, \"annotations\": [{\"time_s\": \"x\"}]}");
+    damaged.close();
+    messages.clear();
+    ASSERT_TRUE(openAndWait(log));
+    ASSERT_FALSE(messages.isEmpty());
+    EXPECT_TRUE(messages.back().contains(QStringLiteral("annotations[0].time_s"))) << messages.back().toStdString();
+    EXPECT_TRUE(w.annotations(0).empty());
+    EXPECT_FALSE(w.setAnnotation(0.5, QStringLiteral("lost?")));
+    ASSERT_TRUE(damaged.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(damaged.readAll().contains("\"x\""));
+}
