@@ -8,6 +8,7 @@ add_executable(recording_tests
     tst_asbuilt.cpp
     tst_speedtestlog.cpp
     tst_annotations.cpp
+    tst_overlay.cpp
 )
 target_link_libraries(recording_tests PRIVATE dextra::recording dextra::device dextra_test_main_core)
 target_compile_definitions(recording_tests PRIVATE DEXTRA_RESOURCES="${PROJECT_SOURCE_DIR}/resources")

@@ -243,8 +243,9 @@ void sortByTime(Series &s)
     s = std::move(sorted);
 }
 
-/// Linear interpolation of s at t (clamped at the ends).
-double valueAt(const Series &s, double t)
+} // namespace
+
+double interpolateAt(const Series &s, double t)
 {
     if (s.t.empty())
         return 0;
@@ -257,6 +258,8 @@ double valueAt(const Series &s, double t)
     const double f = (t - s.t[i - 1]) / (s.t[i] - s.t[i - 1]);
     return s.v[i - 1] + f * (s.v[i] - s.v[i - 1]);
 }
+
+namespace {
 
 } // namespace
 
@@ -284,7 +287,7 @@ Result<AnalysedTrial> analyseSpeedTrial(SpeedTrialSamples s, const SpeedTestOpti
     tt.latency = *startUp - s.flexionCommand;
     tt.extensionLatency = *startDown - s.extensionCommand;
     const auto arrival = [](const Series &series, double from, double to) -> std::optional<double> {
-        const double final = valueAt(series, to);
+        const double final = interpolateAt(series, to);
         for (std::size_t i = 0; i < series.t.size(); ++i)
             if (series.t[i] >= from && series.t[i] <= to && std::abs(series.v[i] - final) <= 2)
                 return series.t[i];
@@ -332,8 +335,8 @@ Result<AnalysedTrial> analyseSpeedTrial(SpeedTrialSamples s, const SpeedTestOpti
                          .arg(o.high * 100)
                          .arg(o.id)};
     for (double g : speedTestBandTime(o)) {
-        out.flexionBand.push_back(valueAt(norm, s.flexionCommand + g));
-        out.extensionBand.push_back(valueAt(norm, s.extensionCommand + g));
+        out.flexionBand.push_back(interpolateAt(norm, s.flexionCommand + g));
+        out.extensionBand.push_back(interpolateAt(norm, s.extensionCommand + g));
     }
     return out;
 }

@@ -5,6 +5,7 @@
 #include "dextra/device/calibration.h"
 
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QStringList>
 
 #include <algorithm>
@@ -167,6 +168,70 @@ Result<SpeedTestResult> speedTestFromRecording(const Recording &recording, const
     if (result)
         result.value().lostSamples = lost;
     return result;
+}
+
+QString eventKey(const QString &text)
+{
+    const std::optional<GoalEvent> goal = parseGoalEvent(text);
+    return goal ? goalEventText(goal->id, goal->step) : text;
+}
+
+Result<AlignedOverlay> alignAtEvent(const std::vector<const Recording *> &recordings, const QString &column,
+                                    const QString &event, double before, double after, double grid)
+{
+    if (!(before >= 0 && after > 0 && std::isfinite(before) && std::isfinite(after)) || before + after > 3600)
+        return Error{QCoreApplication::translate("dextra", "window: need 0 ≤ before, 0 < after and before + after ≤ 3600 s, got %1 and %2")
+                         .arg(before)
+                         .arg(after)};
+    if (!(grid > 0) || (before + after) / grid > 100000)
+        return Error{QCoreApplication::translate("dextra", "grid: must be > 0 s with at most 100000 points, got %1").arg(grid)};
+    AlignedOverlay out;
+    for (double t = -before; t <= after + grid * 1e-9; t += grid)
+        out.time.push_back(std::abs(t) < grid * 1e-9 ? 0.0 : t);
+    const QString key = eventKey(event);
+    std::vector<std::vector<double>> columnsAt(out.time.size());
+    for (const Recording *r : recordings) {
+        const int c = r->columnIndex(column);
+        if (c < 0)
+            return Error{QCoreApplication::translate("dextra", "%1: no column '%2'").arg(r->path, column)};
+        const ColumnValues &time = r->time();
+        const ColumnValues &values = r->columns[std::size_t(c)].values;
+        for (const RecordingEvent &e : r->events) {
+            if (eventKey(e.text) != key)
+                continue;
+            const std::optional<GoalEvent> goal = parseGoalEvent(e.text);
+            const double at = goal && goal->wireEnd ? *goal->wireEnd : e.time;
+            // Only the rows around the window, one more on each side for the interpolation.
+            const auto first = std::lower_bound(time.begin(), time.end(), at - before);
+            const auto last = std::upper_bound(first, time.end(), at + after);
+            const std::size_t from = std::size_t(first - time.begin()) - (first != time.begin() ? 1 : 0);
+            const std::size_t to = std::min(std::size_t(last - time.begin()) + 1, r->rows);
+            Series slice;
+            slice.t.assign(time.begin() + qsizetype(from), time.begin() + qsizetype(to));
+            slice.v.assign(values.begin() + qsizetype(from), values.begin() + qsizetype(to));
+            AlignedOverlay::Trace trace;
+            trace.label = QStringLiteral("%1 @ %2 s").arg(QFileInfo(r->path).fileName()).arg(at, 0, 'f', 3);
+            for (double g : out.time) {
+                const double t = at + g;
+                const bool inside = !slice.t.empty() && t >= time.front() && t <= time.back();
+                trace.values.push_back(inside ? interpolateAt(slice, t) : std::numeric_limits<double>::quiet_NaN());
+            }
+            out.traces.push_back(std::move(trace));
+        }
+    }
+    if (out.traces.empty())
+        return Error{QCoreApplication::translate("dextra", "no event '%1' in the recordings").arg(key)};
+    for (std::size_t k = 0; k < out.time.size(); ++k) {
+        std::vector<double> at;
+        for (const AlignedOverlay::Trace &trace : out.traces)
+            if (std::isfinite(trace.values[k]))
+                at.push_back(trace.values[k]);
+        const MeanStd m = at.empty() ? MeanStd{std::nan(""), std::nan("")} : meanStd(at);
+        out.mean.push_back(m.mean);
+        out.lower.push_back(m.mean - m.std);
+        out.upper.push_back(m.mean + m.std);
+    }
+    return out;
 }
 
 Result<AsBuiltReport> compareWithDesign(const Recording &recording, const DesignDocument &design)

@@ -173,6 +173,9 @@ std::optional<double> motionStart(const Series &position, double commandTime, do
 /// First linear-interpolated crossing of `level` after `from`, upward or downward.
 std::optional<double> crossing(const Series &s, double level, bool upward, double from);
 MeanStd meanStd(const std::vector<double> &values);
+/// Linear interpolation of a time-sorted series at t (the end values beyond its ends); how
+/// the band samples each trial on its grid.
+double interpolateAt(const Series &s, double t);
 
 /// The outlier rule's threshold in robust standard deviations, and the fewest timed trials
 /// it compares (with fewer, only untimed motor travel excludes a trial).

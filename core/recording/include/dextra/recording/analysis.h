@@ -92,6 +92,33 @@ constexpr double kStallLoad = 500; ///< 0.1 % duty: half the servo's torque
  */
 Result<SpeedTestResult> speedTestFromRecording(const Recording &recording, const SpeedTestOptions &options);
 
+/**
+ * Overlays aligned at an event (the paper's Fig. 9): every occurrence of `event` in the
+ * recordings, one trace each of `column` on a grid from −before to +after s around the
+ * event's time (a goal's `wire_end_s` when it has one), linearly interpolated between the
+ * samples like the speed test's band; NaN where a neighbouring sample was lost or the grid
+ * leaves the recording, never a made-up value. The band is the mean ± std over the traces'
+ * finite values at each grid point (NaN where none is).
+ * An event matches when its text is `event`, or both are goals of the same servo and step
+ * (so "goal 1 2465" matches a speed test's "goal 1 2465 wire_end_s=…").
+ */
+struct AlignedOverlay
+{
+    std::vector<double> time; ///< s relative to the event
+    struct Trace
+    {
+        QString label;        ///< "run.csv @ 1.234 s"
+        std::vector<double> values;
+    };
+    std::vector<Trace> traces;
+    std::vector<double> mean, lower, upper; ///< mean, mean − std, mean + std
+};
+/// The key overlays group events by: the text without a goal's wire time.
+QString eventKey(const QString &eventText);
+/// Errors: a bad window or grid, a recording without the column, no matching event.
+Result<AlignedOverlay> alignAtEvent(const std::vector<const Recording *> &recordings, const QString &column,
+                                    const QString &event, double before, double after, double grid);
+
 /// Errors: the design has no feasible stroke, or no servo of the log has an intact sample.
 Result<AsBuiltReport> compareWithDesign(const Recording &recording, const DesignDocument &design);
 
