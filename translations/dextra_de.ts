@@ -1186,6 +1186,22 @@
         <source>%1: %2 bytes is too large for an annotations file (limit %3)</source>
         <translation>%1: %2 Bytes sind zu groß für eine Anmerkungsdatei (Grenze %3)</translation>
     </message>
+    <message>
+        <source>window: need 0 ≤ before, 0 &lt; after and before + after ≤ 3600 s, got %1 and %2</source>
+        <translation>window: erforderlich sind 0 ≤ davor, 0 &lt; danach und davor + danach ≤ 3600 s, erhalten %1 und %2</translation>
+    </message>
+    <message>
+        <source>grid: must be &gt; 0 s with at most 100000 points, got %1</source>
+        <translation>grid: muss &gt; 0 s sein, mit höchstens 100000 Punkten, erhalten %1</translation>
+    </message>
+    <message>
+        <source>%1: no column &apos;%2&apos;</source>
+        <translation>%1: keine Spalte ‚%2‘</translation>
+    </message>
+    <message>
+        <source>no event &apos;%1&apos; in the recordings</source>
+        <translation>kein Ereignis ‚%1‘ in den Aufzeichnungen</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -3710,6 +3726,48 @@ min. Abstand %8 · Hubzeit %9</translation>
     <message>
         <source>Note at %1 s:</source>
         <translation>Notiz bei %1 s:</translation>
+    </message>
+    <message>
+        <source>Overlay at event</source>
+        <translation>Am Ereignis überlagern</translation>
+    </message>
+    <message>
+        <source>Every open recording&apos;s column around each occurrence of the event, aligned at it, with the mean ± std over them (Fig. 9)</source>
+        <translation>Die Spalte jeder geöffneten Aufzeichnung um jedes Auftreten des Ereignisses, daran ausgerichtet, mit Mittelwert ± Standardabweichung (Abb. 9)</translation>
+    </message>
+    <message>
+        <source>Overlay of all open recordings:</source>
+        <translation>Überlagerung aller geöffneten Aufzeichnungen:</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>Mittelwert</translation>
+    </message>
+    <message>
+        <source>mean − std</source>
+        <translation>Mittelwert − Std.-Abw.</translation>
+    </message>
+    <message>
+        <source>mean + std</source>
+        <translation>Mittelwert + Std.-Abw.</translation>
+    </message>
+    <message>
+        <source>time since the event (seconds)</source>
+        <translation>Zeit seit dem Ereignis (Sekunden)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n trace(s), mean ± std</source>
+        <translation>
+            <numerusform>%1: %n Verlauf, Mittelwert ± Std.-Abw.</numerusform>
+            <numerusform>%1: %n Verläufe, Mittelwert ± Std.-Abw.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Overlaid %n occurrence(s) of %1</source>
+        <translation>
+            <numerusform>%n Auftreten von %1 überlagert</numerusform>
+            <numerusform>%n Auftreten von %1 überlagert</numerusform>
+        </translation>
     </message>
 </context>
 <context>

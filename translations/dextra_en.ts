@@ -89,6 +89,20 @@
             <numerusform>Play latency log: %n throws</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1: %n trace(s), mean ± std</source>
+        <translation>
+            <numerusform>%1: %n trace, mean ± std</numerusform>
+            <numerusform>%1: %n traces, mean ± std</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Overlaid %n occurrence(s) of %1</source>
+        <translation>
+            <numerusform>Overlaid %n occurrence of %1</numerusform>
+            <numerusform>Overlaid %n occurrences of %1</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>dextra::ServoPanel</name>

@@ -1185,6 +1185,22 @@
         <source>%1: %2 bytes is too large for an annotations file (limit %3)</source>
         <translation>%1：%2 字节，对注释文件来说太大（上限 %3）</translation>
     </message>
+    <message>
+        <source>window: need 0 ≤ before, 0 &lt; after and before + after ≤ 3600 s, got %1 and %2</source>
+        <translation>window：需要 0 ≤ 之前、0 &lt; 之后且之前 + 之后 ≤ 3600 秒，实际为 %1 和 %2</translation>
+    </message>
+    <message>
+        <source>grid: must be &gt; 0 s with at most 100000 points, got %1</source>
+        <translation>grid：必须 &gt; 0 秒且最多 100000 个点，实际为 %1</translation>
+    </message>
+    <message>
+        <source>%1: no column &apos;%2&apos;</source>
+        <translation>%1：没有列“%2”</translation>
+    </message>
+    <message>
+        <source>no event &apos;%1&apos; in the recordings</source>
+        <translation>记录中没有事件“%1”</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -3699,6 +3715,46 @@ J %6 · 拉动 %7
     <message>
         <source>Note at %1 s:</source>
         <translation>%1 秒处的注释：</translation>
+    </message>
+    <message>
+        <source>Overlay at event</source>
+        <translation>在事件处叠加</translation>
+    </message>
+    <message>
+        <source>Every open recording&apos;s column around each occurrence of the event, aligned at it, with the mean ± std over them (Fig. 9)</source>
+        <translation>每个已打开记录在该事件每次出现前后的该列数据，以事件对齐，并给出均值 ± 标准差（图 9）</translation>
+    </message>
+    <message>
+        <source>Overlay of all open recordings:</source>
+        <translation>叠加所有已打开的记录：</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>均值</translation>
+    </message>
+    <message>
+        <source>mean − std</source>
+        <translation>均值 − 标准差</translation>
+    </message>
+    <message>
+        <source>mean + std</source>
+        <translation>均值 + 标准差</translation>
+    </message>
+    <message>
+        <source>time since the event (seconds)</source>
+        <translation>自事件起的时间（秒）</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n trace(s), mean ± std</source>
+        <translation>
+            <numerusform>%1：%n 条曲线，均值 ± 标准差</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Overlaid %n occurrence(s) of %1</source>
+        <translation>
+            <numerusform>已叠加 %1 的 %n 次出现</numerusform>
+        </translation>
     </message>
 </context>
 <context>

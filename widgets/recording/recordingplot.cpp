@@ -244,7 +244,7 @@ void RecordingPlot::paintEvent(QPaintEvent *)
             path.lineTo(x, yAt(second));
             open = true;
         }
-        p.setPen(QPen(s.colour, 1.5));
+        p.setPen(QPen(s.colour, s.width, s.style));
         p.drawPath(path);
     }
 

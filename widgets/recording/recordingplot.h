@@ -37,6 +37,8 @@ public:
         QColor colour;
         std::span<const double> time;
         std::span<const double> values;
+        Qt::PenStyle style = Qt::SolidLine;
+        double width = 1.5;
     };
     struct Marker
     {

@@ -5,6 +5,7 @@
 
 #include "dextra/design/designfile.h"
 
+#include <QComboBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFutureWatcher>
@@ -61,6 +62,10 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     , m_exportImage(new QPushButton(tr("Export plots as image…"), this))
     , m_close(new QPushButton(tr("Close recording"), this))
     , m_plotLayout(new QVBoxLayout)
+    , m_overlayPlot(new RecordingPlot(this))
+    , m_overlayEvent(new QComboBox(this))
+    , m_overlayColumn(new QComboBox(this))
+    , m_overlay(new QPushButton(tr("Overlay at event"), this))
     , m_progressTimer(new QTimer(this))
 {
     setObjectName(QStringLiteral("recordingsWorkspace"));
@@ -93,6 +98,15 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     sideLayout->addWidget(m_exportCursors);
     sideLayout->addWidget(m_exportImage);
     sideLayout->addWidget(m_close);
+    m_overlayEvent->setObjectName(QStringLiteral("overlayEvent"));
+    m_overlayColumn->setObjectName(QStringLiteral("overlayColumn"));
+    m_overlay->setObjectName(QStringLiteral("overlayButton"));
+    m_overlay->setToolTip(tr("Every open recording's column around each occurrence of the event, aligned at it, "
+                             "with the mean ± std over them (Fig. 9)"));
+    sideLayout->addWidget(new QLabel(tr("Overlay of all open recordings:"), this));
+    sideLayout->addWidget(m_overlayColumn);
+    sideLayout->addWidget(m_overlayEvent);
+    sideLayout->addWidget(m_overlay);
 
     auto *plots = new QWidget(this);
     plots->setLayout(m_plotLayout);
@@ -102,6 +116,10 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
         m_plotLayout->addWidget(plot, 1);
         m_plots.push_back(plot);
     }
+    // The overlay's time is since the event, not the recording's: not linked.
+    m_overlayPlot->setObjectName(QStringLiteral("recordingOverlay"));
+    m_overlayPlot->hide();
+    m_plotLayout->addWidget(m_overlayPlot, 1);
     // Linked time axes: every plot follows the one the user zooms or pans.
     for (RecordingPlot *from : m_plots)
         for (RecordingPlot *to : m_plots)
@@ -125,6 +143,8 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     connect(m_exportCursors, &QPushButton::clicked, this, &RecordingsWorkspace::exportBetweenCursorsInteractive);
     connect(m_exportImage, &QPushButton::clicked, this, &RecordingsWorkspace::exportImageInteractive);
     connect(m_close, &QPushButton::clicked, this, &RecordingsWorkspace::closeCurrent);
+    connect(m_overlay, &QPushButton::clicked, this,
+            [this] { showOverlay(m_overlayColumn->currentText(), m_overlayEvent->currentText()); });
     connect(m_list, &QListWidget::currentRowChanged, this, &RecordingsWorkspace::showCurrent);
     connect(m_progressTimer, &QTimer::timeout, this, [this] {
         if (m_loading)
@@ -246,6 +266,7 @@ void RecordingsWorkspace::closeCurrent()
 void RecordingsWorkspace::showCurrent()
 {
     const int row = m_list->currentRow();
+    updateOverlayChoices();
     m_export->setEnabled(row >= 0);
     m_exportCursors->setEnabled(row >= 0);
     m_exportImage->setEnabled(row >= 0);
@@ -383,7 +404,9 @@ bool RecordingsWorkspace::exportImage(const QString &path)
     }
     std::vector<RecordingPlot *> shown;
     int height = 0, width = 0;
-    for (RecordingPlot *plot : m_plots)
+    std::vector<RecordingPlot *> candidates = m_plots;
+    candidates.push_back(m_overlayPlot);
+    for (RecordingPlot *plot : candidates)
         if (plot->isVisible()) {
             shown.push_back(plot);
             height += plot->height();
@@ -473,6 +496,54 @@ void RecordingsWorkspace::exportVisibleRangeInteractive()
     const QString path = m_savePath ? m_savePath(tr("Export visible range"), tr("CSV (*.csv)")) : QString();
     if (!path.isEmpty())
         exportVisibleRange(path);
+}
+
+void RecordingsWorkspace::updateOverlayChoices()
+{
+    const QString event = m_overlayEvent->currentText(), column = m_overlayColumn->currentText();
+    QStringList events;
+    for (const auto &r : m_recordings)
+        for (const RecordingEvent &e : r->events)
+            if (const QString key = eventKey(e.text); !events.contains(key))
+                events << key;
+    m_overlayEvent->clear();
+    m_overlayEvent->addItems(events);
+    m_overlayEvent->setCurrentText(event);
+    m_overlayColumn->clear();
+    const int row = m_list->currentRow();
+    if (row >= 0 && row < count())
+        for (std::size_t c = 1; c < recording(row).columns.size(); ++c)
+            m_overlayColumn->addItem(recording(row).columns[c].name);
+    m_overlayColumn->setCurrentText(column);
+    m_overlay->setEnabled(!events.isEmpty() && m_overlayColumn->count() > 0);
+}
+
+bool RecordingsWorkspace::showOverlay(const QString &column, const QString &event)
+{
+    std::vector<const Recording *> with;
+    for (const auto &r : m_recordings)
+        if (r->columnIndex(column) >= 0)
+            with.push_back(r.get());
+    Result<AlignedOverlay> aligned = alignAtEvent(with, column, event, 0.05, 0.4, 0.001);
+    if (!aligned) {
+        showError(aligned.errorString());
+        return false;
+    }
+    auto data = std::make_shared<const AlignedOverlay>(std::move(aligned.value()));
+    const std::span<const double> time(data->time);
+    std::vector<RecordingPlot::Series> series;
+    for (const AlignedOverlay::Trace &trace : data->traces)
+        series.push_back({trace.label, QColor(160, 160, 160), time, std::span<const double>(trace.values), Qt::SolidLine, 1});
+    series.push_back({tr("mean"), QColor(0, 0, 0), time, std::span<const double>(data->mean), Qt::SolidLine, 2.5});
+    series.push_back({tr("mean − std"), kColours[0], time, std::span<const double>(data->lower), Qt::DashLine, 1.5});
+    series.push_back({tr("mean + std"), kColours[0], time, std::span<const double>(data->upper), Qt::DashLine, 1.5});
+    m_overlayPlot->setData(std::move(series), {{0.0, event}});
+    m_overlayPlot->setAxisTitles(tr("time since the event (seconds)"),
+                                 tr("%1: %n trace(s), mean ± std", nullptr, int(data->traces.size())).arg(column));
+    m_overlayData = std::move(data);
+    m_overlayPlot->show();
+    Q_EMIT statusMessage(tr("Overlaid %n occurrence(s) of %1", nullptr, int(m_overlayData->traces.size())).arg(event));
+    return true;
 }
 
 void RecordingsWorkspace::showAnnotations()

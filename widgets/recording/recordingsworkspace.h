@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "dextra/recording/analysis.h"
 #include "dextra/recording/annotations.h"
 #include "dextra/recording/recording.h"
 #include "recording/recordingplot.h"
@@ -13,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+class QComboBox;
 class QLabel;
 class QListWidget;
 class QProgressBar;
@@ -60,6 +62,13 @@ public:
     QProgressBar *progressBar() const { return m_progress; }
     QPushButton *cancelButton() const { return m_cancel; }
     const std::vector<RecordingPlot *> &plots() const { return m_plots; }
+    /// Traces of every open recording aligned at an event, with their mean ± std band.
+    RecordingPlot *overlayPlot() const { return m_overlayPlot; }
+    QComboBox *overlayEventBox() const { return m_overlayEvent; }
+    QComboBox *overlayColumnBox() const { return m_overlayColumn; }
+    /// Overlays `column` of every open recording that has it around each `event` (−0.05 …
+    /// +0.4 s at 1 ms, the speed test's window); false after telling the message sink.
+    bool showOverlay(const QString &column, const QString &event);
 
     /// Writes the selected recording's rows inside the plots' visible time range as CSV (the
     /// log's own columns, lost samples as empty fields). False after telling the message sink.
@@ -99,6 +108,7 @@ private:
     void showError(const QString &text);
     bool exportRange(const QString &path, double t0, double t1);
     void editAnnotation(double time, int existing);
+    void updateOverlayChoices();
     void showAnnotations();
 
     QListWidget *m_list;
@@ -111,6 +121,11 @@ private:
     QPushButton *m_close;
     QVBoxLayout *m_plotLayout;
     std::vector<RecordingPlot *> m_plots;
+    RecordingPlot *m_overlayPlot;
+    QComboBox *m_overlayEvent;
+    QComboBox *m_overlayColumn;
+    QPushButton *m_overlay;
+    std::shared_ptr<const AlignedOverlay> m_overlayData; ///< what the overlay plot points into
     std::vector<std::shared_ptr<const Recording>> m_recordings;
     std::vector<std::vector<Annotation>> m_annotations;     ///< per recording
     std::vector<QString> m_annotationErrors;                 ///< why its file could not be read

@@ -16,6 +16,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QFile>
 #include <QImage>
 #include <QLabel>
@@ -41,9 +42,9 @@ using namespace dextra;
 namespace {
 
 /// 2 s of the simulated hand at 500 Hz with a flexion command half-way (the logger's own file).
-QString recordLog(const QTemporaryDir &dir)
+QString recordLog(const QTemporaryDir &dir, const QString &name = QStringLiteral("run.csv"))
 {
-    const QString path = dir.filePath(QStringLiteral("run.csv"));
+    const QString path = dir.filePath(name);
     SimTransport sim;
     EXPECT_TRUE(sim.open());
     BusController bus(sim);
@@ -490,4 +491,39 @@ TEST_F(Workspace, CtrlClickAnnotatesTheRecordingBesideItAndTheNotesComeBackOnOpe
     EXPECT_FALSE(w.setAnnotation(0.5, QStringLiteral("lost?")));
     ASSERT_TRUE(damaged.open(QIODevice::ReadOnly));
     EXPECT_TRUE(damaged.readAll().contains("\"x\""));
+}
+
+TEST_F(Workspace, OverlaysEveryOpenRecordingAlignedAtAnEventWithItsBand)
+{
+    ASSERT_TRUE(openAndWait(recordLog(dir, QStringLiteral("first.csv"))));
+    ASSERT_TRUE(openAndWait(recordLog(dir, QStringLiteral("second.csv"))));
+    EXPECT_FALSE(w.overlayPlot()->isVisible());
+    QComboBox *events = w.overlayEventBox();
+    QComboBox *columns = w.overlayColumnBox();
+    ASSERT_GE(events->findText(QStringLiteral("goal 1 2465")), 0);
+    events->setCurrentIndex(events->findText(QStringLiteral("goal 1 2465")));
+    ASSERT_GE(columns->findText(QStringLiteral("id1_position")), 0);
+    columns->setCurrentIndex(columns->findText(QStringLiteral("id1_position")));
+    auto *button = w.findChild<QPushButton *>(QStringLiteral("overlayButton"));
+    ASSERT_TRUE(button && button->isEnabled());
+    QTest::mouseClick(button, Qt::LeftButton);
+    ASSERT_TRUE(w.overlayPlot()->isVisible()) << messages.join(QLatin1Char('\n')).toStdString();
+    const std::vector<RecordingPlot::Series> &series = w.overlayPlot()->series();
+    ASSERT_EQ(series.size(), 5u); // two traces, mean, mean − std, mean + std
+    EXPECT_TRUE(series[0].name.startsWith(QStringLiteral("first.csv @ ")));
+    EXPECT_TRUE(series[1].name.startsWith(QStringLiteral("second.csv @ ")));
+    EXPECT_NEAR(w.overlayPlot()->dataStart(), -0.05, 1e-9);
+    EXPECT_NEAR(w.overlayPlot()->dataEnd(), 0.4, 1e-6);
+    // Before the command the finger rests; 0.3 s after it servo 1 has moved.
+    const double before = *RecordingPlot::valueAt(series[2], -0.02);
+    const double after = *RecordingPlot::valueAt(series[2], 0.3);
+    EXPECT_GT(after - before, 100);
+    // Its own time axis: zooming the recordings' plots leaves it alone.
+    w.plots()[0]->setView(0.1, 0.2);
+    EXPECT_NEAR(w.overlayPlot()->viewStart(), -0.05, 1e-9);
+
+    // An event no recording has: a reason, the overlay stays as it was.
+    EXPECT_FALSE(w.showOverlay(QStringLiteral("id1_position"), QStringLiteral("goal 1 1")));
+    EXPECT_TRUE(messages.back().contains(QStringLiteral("no event 'goal 1 1'"))) << messages.back().toStdString();
+    EXPECT_EQ(w.overlayPlot()->series().size(), 5u);
 }
