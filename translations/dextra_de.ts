@@ -3769,6 +3769,34 @@ min. Abstand %8 · Hubzeit %9</translation>
             <numerusform>%n Auftreten von %1 überlagert</numerusform>
         </translation>
     </message>
+    <message>
+        <source>no design in the header</source>
+        <translation>kein Design im Kopf</translation>
+    </message>
+    <message>
+        <source>As built vs as designed (θ_A0 %1 … %2 rad):</source>
+        <translation>Wie gebaut gegenüber wie entworfen (θ_A0 %1 … %2 rad):</translation>
+    </message>
+    <message>
+        <source>ID %1: measured %2 … %3 rad (steps %4 … %5); start offset %6 rad, stroke shortfall %7 rad, over-flex used %8 rad%9</source>
+        <translation>ID %1: gemessen %2 … %3 rad (Schritte %4 … %5); Startversatz %6 rad, Hubfehlbetrag %7 rad, genutzte Überbeugung %8 rad%9</translation>
+    </message>
+    <message>
+        <source>, stalled on the palm %1 s</source>
+        <translation>, an der Handfläche blockiert %1 s</translation>
+    </message>
+    <message>
+        <source>  suggested calibration: step_ref %1, θ_ref %2 rad, limits %3…%4</source>
+        <translation>  vorgeschlagene Kalibrierung: step_ref %1, θ_ref %2 rad, Grenzen %3…%4</translation>
+    </message>
+    <message>
+        <source>  no suggested calibration: %1</source>
+        <translation>  keine vorgeschlagene Kalibrierung: %1</translation>
+    </message>
+    <message>
+        <source>As built vs as designed: %1</source>
+        <translation>Wie gebaut gegenüber wie entworfen: %1</translation>
+    </message>
 </context>
 <context>
     <name>dextra::ServoPanel</name>

@@ -3756,6 +3756,34 @@ J %6 · 拉动 %7
             <numerusform>已叠加 %1 的 %n 次出现</numerusform>
         </translation>
     </message>
+    <message>
+        <source>no design in the header</source>
+        <translation>文件头中没有设计</translation>
+    </message>
+    <message>
+        <source>As built vs as designed (θ_A0 %1 … %2 rad):</source>
+        <translation>实际制造与设计对比（θ_A0 %1 … %2 rad）：</translation>
+    </message>
+    <message>
+        <source>ID %1: measured %2 … %3 rad (steps %4 … %5); start offset %6 rad, stroke shortfall %7 rad, over-flex used %8 rad%9</source>
+        <translation>ID %1：实测 %2 … %3 rad（步数 %4 … %5）；起始偏移 %6 rad，行程不足 %7 rad，已用过屈 %8 rad%9</translation>
+    </message>
+    <message>
+        <source>, stalled on the palm %1 s</source>
+        <translation>，在掌心处停滞 %1 秒</translation>
+    </message>
+    <message>
+        <source>  suggested calibration: step_ref %1, θ_ref %2 rad, limits %3…%4</source>
+        <translation>  建议校准：step_ref %1，θ_ref %2 rad，限位 %3…%4</translation>
+    </message>
+    <message>
+        <source>  no suggested calibration: %1</source>
+        <translation>  无建议校准：%1</translation>
+    </message>
+    <message>
+        <source>As built vs as designed: %1</source>
+        <translation>实际制造与设计对比：%1</translation>
+    </message>
 </context>
 <context>
     <name>dextra::ServoPanel</name>

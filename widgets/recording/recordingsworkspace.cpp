@@ -227,6 +227,8 @@ void RecordingsWorkspace::finishLoading()
     m_recordings.push_back(recording);
     m_annotations.push_back(notes ? notes.value() : std::vector<Annotation>{});
     m_annotationErrors.push_back(notes.errorString());
+    m_asBuilt.push_back(recording->design ? compareWithDesign(*recording, *recording->design)
+                                          : Result<AsBuiltReport>(Error{tr("no design in the header")}));
     if (!notes)
         showError(tr("%1 (the recording opens without them; the file is left as it is)").arg(notes.errorString()));
     QString label = QFileInfo(loading->path).fileName();
@@ -260,6 +262,7 @@ void RecordingsWorkspace::closeCurrent()
     m_recordings.erase(m_recordings.begin() + row);
     m_annotations.erase(m_annotations.begin() + row);
     m_annotationErrors.erase(m_annotationErrors.begin() + row);
+    m_asBuilt.erase(m_asBuilt.begin() + row);
     showCurrent();
 }
 
@@ -333,6 +336,34 @@ void RecordingsWorkspace::showCurrent()
                      .arg(s.calibration.minStep)
                      .arg(s.calibration.maxStep)
                      .arg(s.defaultCalibration ? tr(" (default)") : QString());
+    const Result<AsBuiltReport> &built = m_asBuilt[std::size_t(row)];
+    if (built) {
+        lines << tr("As built vs as designed (θ_A0 %1 … %2 rad):")
+                     .arg(built->designed.thetaA0, 0, 'f', 3)
+                     .arg(built->designed.thetaA0 + built->designed.deltaThetaA, 0, 'f', 3);
+        for (const AsBuiltMotor &m : built->motors) {
+            lines << tr("ID %1: measured %2 … %3 rad (steps %4 … %5); start offset %6 rad, stroke shortfall %7 rad, "
+                        "over-flex used %8 rad%9")
+                         .arg(m.id)
+                         .arg(m.extension, 0, 'f', 3)
+                         .arg(m.flexion, 0, 'f', 3)
+                         .arg(m.extensionStep)
+                         .arg(m.flexionStep)
+                         .arg(m.startOffset, 0, 'f', 3)
+                         .arg(m.strokeShortfall, 0, 'f', 3)
+                         .arg(m.overFlexUsed, 0, 'f', 3)
+                         .arg(m.stalledSeconds ? tr(", stalled on the palm %1 s").arg(*m.stalledSeconds, 0, 'f', 2) : QString());
+            lines << (m.suggestedCalibration
+                          ? tr("  suggested calibration: step_ref %1, θ_ref %2 rad, limits %3…%4")
+                                .arg(m.suggestedCalibration->stepRef)
+                                .arg(m.suggestedCalibration->thetaRef, 0, 'f', 4)
+                                .arg(m.suggestedCalibration->minStep)
+                                .arg(m.suggestedCalibration->maxStep)
+                          : tr("  no suggested calibration: %1").arg(m.suggestionError));
+        }
+    } else if (r.design) {
+        lines << tr("As built vs as designed: %1").arg(built.errorString());
+    }
     if (r.truncated)
         lines << tr("The file ends inside a row (an unplug or a crash): loaded up to the last complete row.");
     else if (!r.finished())

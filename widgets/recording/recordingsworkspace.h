@@ -62,6 +62,9 @@ public:
     QProgressBar *progressBar() const { return m_progress; }
     QPushButton *cancelButton() const { return m_cancel; }
     const std::vector<RecordingPlot *> &plots() const { return m_plots; }
+    /// As built vs as designed for a recording whose header holds its design (compare-log's
+    /// report); the error says why there is none (no design in the header, no feasible stroke).
+    const Result<AsBuiltReport> &asBuilt(int index) const { return m_asBuilt[std::size_t(index)]; }
     /// Traces of every open recording aligned at an event, with their mean ± std band.
     RecordingPlot *overlayPlot() const { return m_overlayPlot; }
     QComboBox *overlayEventBox() const { return m_overlayEvent; }
@@ -129,6 +132,7 @@ private:
     std::vector<std::shared_ptr<const Recording>> m_recordings;
     std::vector<std::vector<Annotation>> m_annotations;     ///< per recording
     std::vector<QString> m_annotationErrors;                 ///< why its file could not be read
+    std::vector<Result<AsBuiltReport>> m_asBuilt;            ///< per recording
 
     struct Loading;
     std::unique_ptr<Loading> m_loading;

@@ -42,7 +42,8 @@ using namespace dextra;
 namespace {
 
 /// 2 s of the simulated hand at 500 Hz with a flexion command half-way (the logger's own file).
-QString recordLog(const QTemporaryDir &dir, const QString &name = QStringLiteral("run.csv"))
+QString recordLog(const QTemporaryDir &dir, const QString &name = QStringLiteral("run.csv"),
+                  const std::optional<DesignDocument> &design = std::nullopt)
 {
     const QString path = dir.filePath(name);
     SimTransport sim;
@@ -52,6 +53,8 @@ QString recordLog(const QTemporaryDir &dir, const QString &name = QStringLiteral
     LogOptions o;
     o.rate = 500;
     DataLogger logger(bus, o);
+    if (design)
+        logger.setDesign(*design);
     EXPECT_TRUE(logger.openCsv(path));
     for (int i = 0; i < 1000; ++i) {
         if (i == 300) {
@@ -526,4 +529,27 @@ TEST_F(Workspace, OverlaysEveryOpenRecordingAlignedAtAnEventWithItsBand)
     EXPECT_FALSE(w.showOverlay(QStringLiteral("id1_position"), QStringLiteral("goal 1 1")));
     EXPECT_TRUE(messages.back().contains(QStringLiteral("no event 'goal 1 1'"))) << messages.back().toStdString();
     EXPECT_EQ(w.overlayPlot()->series().size(), 5u);
+}
+
+TEST_F(Workspace, ALogWithItsDesignShowsAsBuiltVsAsDesigned)
+{
+    Result<DesignDocument> doc = loadDesignDocument(QStringLiteral(":/designs/table3.json"));
+    ASSERT_TRUE(doc) << doc.errorString().toStdString();
+    ASSERT_TRUE(openAndWait(recordLog(dir, QStringLiteral("built.csv"), doc.value())));
+    const Result<AsBuiltReport> &shown = w.asBuilt(0);
+    ASSERT_TRUE(shown) << shown.errorString().toStdString();
+    // The same report compare-log prints, from the same core function.
+    Result<AsBuiltReport> direct = compareWithDesign(w.recording(0), doc.value());
+    ASSERT_TRUE(direct);
+    ASSERT_EQ(shown->motors.size(), direct->motors.size());
+    EXPECT_EQ(shown->motors[0].strokeShortfall, direct->motors[0].strokeShortfall);
+    const QString details = w.details()->text();
+    EXPECT_TRUE(details.contains(QStringLiteral("stroke shortfall ") + QString::number(direct->motors[0].strokeShortfall, 'f', 3)))
+        << details.toStdString();
+    EXPECT_TRUE(details.contains(QStringLiteral("suggested calibration")) || details.contains(QStringLiteral("no suggested calibration")));
+
+    // A log without its design says nothing about it.
+    ASSERT_TRUE(openAndWait(recordLog(dir)));
+    EXPECT_FALSE(w.asBuilt(1));
+    EXPECT_FALSE(w.details()->text().contains(QStringLiteral("As built")));
 }
