@@ -11,9 +11,11 @@
 #include <QStringList>
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace dextra {
+struct SpeedTestOptions;
 struct SpeedTestResult;
 }
 
@@ -77,5 +79,8 @@ QJsonValue number(double v);
 /// The speed test's per-trial timings, summary, outlier rule and thresholds as `speedtest`
 /// prints them (handcommands.cpp); `analyze --speedtest` prints the same object.
 QJsonObject speedTestJson(const SpeedTestResult &result, double low, double high);
+/// Reads the `--id`, `--extension` and `--flexion` options (when set) into `options`; the exit
+/// code after a usage error, nullopt when they are fine.
+std::optional<int> speedTestTargetOptions(const QCommandLineParser &parser, SpeedTestOptions &options);
 
 } // namespace dextra::cli

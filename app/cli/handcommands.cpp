@@ -564,6 +564,26 @@ QJsonObject simulatorTruthJson(const sim::SimulatedHand &hand, const std::vector
 
 } // namespace
 
+std::optional<int> speedTestTargetOptions(const QCommandLineParser &p, SpeedTestOptions &o)
+{
+    if (p.isSet(QStringLiteral("id"))) {
+        auto v = intOption(p, QStringLiteral("id"), 0, sts::kMaxId);
+        if (!v)
+            return ExitUsage;
+        o.id = *v;
+    }
+    for (const auto &[name, field] : {std::pair{QStringLiteral("extension"), &o.extensionStep},
+                                      std::pair{QStringLiteral("flexion"), &o.flexionStep}}) {
+        if (p.isSet(name)) {
+            auto v = intOption(p, name, 0, 4095);
+            if (!v)
+                return ExitUsage;
+            *field = *v;
+        }
+    }
+    return std::nullopt;
+}
+
 QJsonObject speedTestJson(const SpeedTestResult &r, double low, double high)
 {
     QJsonArray trials;
@@ -637,21 +657,8 @@ int runSpeedTestCommand(const QStringList &args)
             return ExitUsage;
         o.trials = *v;
     }
-    if (p.isSet(QStringLiteral("id"))) {
-        auto v = intOption(p, QStringLiteral("id"), 0, sts::kMaxId);
-        if (!v)
-            return ExitUsage;
-        o.id = *v;
-    }
-    for (const auto &[name, field] : {std::pair{QStringLiteral("extension"), &o.extensionStep},
-                                      std::pair{QStringLiteral("flexion"), &o.flexionStep}}) {
-        if (p.isSet(name)) {
-            auto v = intOption(p, name, 0, 4095);
-            if (!v)
-                return ExitUsage;
-            *field = *v;
-        }
-    }
+    if (auto exit = speedTestTargetOptions(p, o))
+        return *exit;
     if (auto exit = positiveOption(p, QStringLiteral("poll-rate"), 5000, QStringLiteral("Hz"), o.pollRate))
         return *exit;
     FlexPort flex;

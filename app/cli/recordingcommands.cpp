@@ -54,21 +54,8 @@ int runAnalyze(const QStringList &args)
     if (!rec)
         return code;
     SpeedTestOptions speedTest;
-    if (p.isSet(QStringLiteral("id"))) {
-        auto v = intOption(p, QStringLiteral("id"), 0, 253);
-        if (!v)
-            return ExitUsage;
-        speedTest.id = *v;
-    }
-    for (const auto &[name, field] : {std::pair{QStringLiteral("extension"), &speedTest.extensionStep},
-                                      std::pair{QStringLiteral("flexion"), &speedTest.flexionStep}}) {
-        if (p.isSet(name)) {
-            auto v = intOption(p, name, 0, 4095);
-            if (!v)
-                return ExitUsage;
-            *field = *v;
-        }
-    }
+    if (auto exit = speedTestTargetOptions(p, speedTest))
+        return *exit;
     if ((speedTest.extensionStep < 0) != (speedTest.flexionStep < 0))
         return fail(ExitUsage, QStringLiteral("--extension and --flexion: give both or neither"));
     const RecordingSummary s = summarize(*rec);
