@@ -71,7 +71,8 @@ struct SpeedTestOptions
     bool requireFlex = false;
     /// Also records the test to this Dextra log (one row per poll, Position block, the flex
     /// sample newest at each poll, every goal as an event; the trial commands carry their
-    /// wire time as `wire_end_s=…`), so analyseSpeedTest() on it gives the same numbers.
+    /// wire time as `wire_end_s=…`), so analyseSpeedTest() on it gives the same numbers; a flex
+    /// sensor delivering several samples in one poll loses all but the newest to the log.
     QString logPath;
 };
 
