@@ -1134,6 +1134,118 @@
         <source>line %1 (%2): captured [%3], simulator [%4]</source>
         <translation>Zeile %1 (%2): mitgeschnitten [%3], Simulator [%4]</translation>
     </message>
+    <message>
+        <source>trial %1: no intact position sample</source>
+        <translation>Versuch %1: kein intakter Positionswert</translation>
+    </message>
+    <message>
+        <source>no trial: no flexion command followed by an extension command</source>
+        <translation>kein Versuch: kein Beugebefehl, auf den ein Streckbefehl folgt</translation>
+    </message>
+    <message>
+        <source>id: servo %1 is not in the log (it has %2)</source>
+        <translation>id: Servo %1 ist nicht im Log (es enthält %2)</translation>
+    </message>
+    <message>
+        <source>the log&apos;s goals for servo %1 go to %2 different steps (%3), not 2: give the flexion and extension steps</source>
+        <translation>die Ziele des Logs für Servo %1 gehen zu %2 verschiedenen Schritten (%3), nicht 2: Beuge- und Streckschritt angeben</translation>
+    </message>
+    <message>
+        <source>no trial: the log has no goal of servo %1 to step %2 followed by one to step %3</source>
+        <translation>kein Versuch: das Log hat kein Ziel von Servo %1 auf Schritt %2, gefolgt von einem auf Schritt %3</translation>
+    </message>
+    <message>
+        <source>rate_hz: the header gives no sample rate (&apos;%1&apos;)</source>
+        <translation>rate_hz: der Kopf nennt keine Abtastrate (‚%1‘)</translation>
+    </message>
+    <message>
+        <source>window: need 0 ≤ before, 0 &lt; after and before + after ≤ 3600 s, got %1 and %2</source>
+        <translation>window: erforderlich sind 0 ≤ davor, 0 &lt; danach und davor + danach ≤ 3600 s, erhalten %1 und %2</translation>
+    </message>
+    <message>
+        <source>grid: must be &gt; 0 s with at most 100000 points, got %1</source>
+        <translation>grid: muss &gt; 0 s sein, mit höchstens 100000 Punkten, erhalten %1</translation>
+    </message>
+    <message>
+        <source>%1: no column &apos;%2&apos;</source>
+        <translation>%1: keine Spalte ‚%2‘</translation>
+    </message>
+    <message>
+        <source>no event &apos;%1&apos; in the recordings</source>
+        <translation>kein Ereignis ‚%1‘ in den Aufzeichnungen</translation>
+    </message>
+    <message>
+        <source>%1: not valid JSON at offset %2: %3</source>
+        <translation>%1: kein gültiges JSON bei Offset %2: %3</translation>
+    </message>
+    <message>
+        <source>%1: the file must hold one JSON object</source>
+        <translation>%1: die Datei muss genau ein JSON-Objekt enthalten</translation>
+    </message>
+    <message>
+        <source>%1: format: expected &quot;%2&quot;, got &quot;%3&quot;</source>
+        <translation>%1: format: „%2“ erwartet, aber „%3“ erhalten</translation>
+    </message>
+    <message>
+        <source>%1: version: this build reads version %2, got %3</source>
+        <translation>%1: version: diese Version liest Version %2, erhalten %3</translation>
+    </message>
+    <message>
+        <source>%1: annotations: must be an array</source>
+        <translation>%1: annotations: muss ein Array sein</translation>
+    </message>
+    <message>
+        <source>%1: annotations[%2].time_s: must be a finite number</source>
+        <translation>%1: annotations[%2].time_s: muss eine endliche Zahl sein</translation>
+    </message>
+    <message>
+        <source>%1: annotations[%2].text: must be a non-empty string</source>
+        <translation>%1: annotations[%2].text: muss eine nicht leere Zeichenkette sein</translation>
+    </message>
+    <message>
+        <source>%1: annotations[%2].text: %3 characters, at most %4</source>
+        <translation>%1: annotations[%2].text: %3 Zeichen, höchstens %4</translation>
+    </message>
+    <message>
+        <source>%1: %2 bytes is too large for an annotations file (limit %3)</source>
+        <translation>%1: %2 Bytes sind zu groß für eine Anmerkungsdatei (Grenze %3)</translation>
+    </message>
+    <message>
+        <source>%1: no &apos;%2&apos; table</source>
+        <translation>%1: keine Tabelle ‚%2‘</translation>
+    </message>
+    <message>
+        <source>missing column &apos;%1&apos;</source>
+        <translation>Spalte ‚%1‘ fehlt</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is neither a trial number nor mean/std</source>
+        <translation>‚%1‘ ist weder eine Versuchsnummer noch mean/std</translation>
+    </message>
+    <message>
+        <source>time does not increase</source>
+        <translation>die Zeit nimmt nicht zu</translation>
+    </message>
+    <message>
+        <source>%1: the speed test has no band rows</source>
+        <translation>%1: der Geschwindigkeitstest hat keine Bandzeilen</translation>
+    </message>
+    <message>
+        <source>an empty line inside the latency log</source>
+        <translation>eine leere Zeile im Latenzprotokoll</translation>
+    </message>
+    <message>
+        <source>column received_s: &apos;%1&apos; is not a number</source>
+        <translation>Spalte received_s: ‚%1‘ ist keine Zahl</translation>
+    </message>
+    <message>
+        <source>%1: the latency log has no throws</source>
+        <translation>%1: das Latenzprotokoll enthält keine Würfe</translation>
+    </message>
+    <message>
+        <source>%1: not a speed test or Play latency log</source>
+        <translation>%1: weder ein Geschwindigkeitstest noch ein Play-Latenzprotokoll</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -3551,6 +3663,18 @@ min. Abstand %8 · Hubzeit %9</translation>
         <source>%1 lost</source>
         <translation>%1 verloren</translation>
     </message>
+    <message>
+        <source>Δt %1 s</source>
+        <translation>Δt %1 s</translation>
+    </message>
+    <message>
+        <source>%1 Δ %2</source>
+        <translation>%1 Δ %2</translation>
+    </message>
+    <message>
+        <source>%1 Δ lost</source>
+        <translation>%1 Δ verloren</translation>
+    </message>
 </context>
 <context>
     <name>dextra::RecordingsWorkspace</name>
@@ -3672,10 +3796,6 @@ min. Abstand %8 · Hubzeit %9</translation>
         <translation>Aufzeichnung öffnen</translation>
     </message>
     <message>
-        <source>Dextra logs (*.csv);;All files (*)</source>
-        <translation>Dextra-Logs (*.csv);;Alle Dateien (*)</translation>
-    </message>
-    <message>
         <source>Export visible range</source>
         <translation>Sichtbaren Bereich exportieren</translation>
     </message>
@@ -3690,6 +3810,218 @@ min. Abstand %8 · Hubzeit %9</translation>
     <message>
         <source>time (seconds)</source>
         <translation>Zeit (Sekunden)</translation>
+    </message>
+    <message>
+        <source>Export between cursors…</source>
+        <translation>Zwischen den Cursorn exportieren…</translation>
+    </message>
+    <message>
+        <source>Export plots as image…</source>
+        <translation>Diagramme als Bild exportieren…</translation>
+    </message>
+    <message>
+        <source>Overlay at event</source>
+        <translation>Am Ereignis überlagern</translation>
+    </message>
+    <message>
+        <source>Right-click a plot to place cursor A, again for cursor B; Escape removes them.</source>
+        <translation>Rechtsklick in ein Diagramm setzt Cursor A, ein weiterer Cursor B; Esc entfernt beide.</translation>
+    </message>
+    <message>
+        <source>Every open recording&apos;s column around each occurrence of the event, aligned at it, with the mean ± std over them (Fig. 9)</source>
+        <translation>Die Spalte jeder geöffneten Aufzeichnung um jedes Auftreten des Ereignisses, daran ausgerichtet, mit Mittelwert ± Standardabweichung (Abb. 9)</translation>
+    </message>
+    <message>
+        <source>Overlay of all open recordings:</source>
+        <translation>Überlagerung aller geöffneten Aufzeichnungen:</translation>
+    </message>
+    <message>
+        <source>no design in the header</source>
+        <translation>kein Design im Kopf</translation>
+    </message>
+    <message>
+        <source>%1 (the recording opens without them; the file is left as it is)</source>
+        <translation>%1 (die Aufzeichnung wird ohne sie geöffnet; die Datei bleibt unverändert)</translation>
+    </message>
+    <message>
+        <source>As built vs as designed (θ_A0 %1 … %2 rad):</source>
+        <translation>Wie gebaut gegenüber wie entworfen (θ_A0 %1 … %2 rad):</translation>
+    </message>
+    <message>
+        <source>ID %1: measured %2 … %3 rad (steps %4 … %5); start offset %6 rad, stroke shortfall %7 rad, over-flex used %8 rad%9</source>
+        <translation>ID %1: gemessen %2 … %3 rad (Schritte %4 … %5); Startversatz %6 rad, Hubfehlbetrag %7 rad, genutzte Überbeugung %8 rad%9</translation>
+    </message>
+    <message>
+        <source>, stalled on the palm %1 s</source>
+        <translation>, an der Handfläche blockiert %1 s</translation>
+    </message>
+    <message>
+        <source>  suggested calibration: step_ref %1, θ_ref %2 rad, limits %3…%4</source>
+        <translation>  vorgeschlagene Kalibrierung: step_ref %1, θ_ref %2 rad, Grenzen %3…%4</translation>
+    </message>
+    <message>
+        <source>  no suggested calibration: %1</source>
+        <translation>  keine vorgeschlagene Kalibrierung: %1</translation>
+    </message>
+    <message>
+        <source>As built vs as designed: %1</source>
+        <translation>Wie gebaut gegenüber wie entworfen: %1</translation>
+    </message>
+    <message>
+        <source>time since the command (seconds)</source>
+        <translation>Zeit seit dem Befehl (Sekunden)</translation>
+    </message>
+    <message>
+        <source>Flex signal, mean over the trials (0 = extended, 1 = flexed)</source>
+        <translation>Biegesignal, Mittelwert über die Versuche (0 = gestreckt, 1 = gebeugt)</translation>
+    </message>
+    <message>
+        <source>Flex signal, standard deviation over the trials</source>
+        <translation>Biegesignal, Standardabweichung über die Versuche</translation>
+    </message>
+    <message>
+        <source>flexion</source>
+        <translation>Beugung</translation>
+    </message>
+    <message>
+        <source>extension</source>
+        <translation>Streckung</translation>
+    </message>
+    <message numerus="yes">
+        <source>Speed test: %n trial(s)</source>
+        <translation>
+            <numerusform>Geschwindigkeitstest: %n Versuch</numerusform>
+            <numerusform>Geschwindigkeitstest: %n Versuche</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>outliers: %1</source>
+        <translation>Ausreißer: %1</translation>
+    </message>
+    <message>
+        <source>received (seconds)</source>
+        <translation>empfangen (Sekunden)</translation>
+    </message>
+    <message>
+        <source>Latency (ms)</source>
+        <translation>Latenz (ms)</translation>
+    </message>
+    <message>
+        <source>Confidence (0…1)</source>
+        <translation>Konfidenz (0…1)</translation>
+    </message>
+    <message>
+        <source>to command</source>
+        <translation>bis zum Befehl</translation>
+    </message>
+    <message>
+        <source>to arrival</source>
+        <translation>bis zum Ziel</translation>
+    </message>
+    <message>
+        <source>total</source>
+        <translation>gesamt</translation>
+    </message>
+    <message>
+        <source>confidence</source>
+        <translation>Konfidenz</translation>
+    </message>
+    <message numerus="yes">
+        <source>Play latency log: %n throw(s)</source>
+        <translation>
+            <numerusform>Play-Latenzprotokoll: %n Wurf</numerusform>
+            <numerusform>Play-Latenzprotokoll: %n Würfe</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Place two cursors first: right-click a plot for cursor A, again for cursor B.</source>
+        <translation>Zuerst zwei Cursor setzen: Rechtsklick in ein Diagramm für Cursor A, ein weiterer für Cursor B.</translation>
+    </message>
+    <message>
+        <source>%1: cannot write: %2</source>
+        <translation>%1: kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>no plot is shown</source>
+        <translation>kein Diagramm wird angezeigt</translation>
+    </message>
+    <message>
+        <source>Exported the plots to %1</source>
+        <translation>Diagramme nach %1 exportiert</translation>
+    </message>
+    <message>
+        <source>Dextra logs, speed tests, latency logs (*.csv);;All files (*)</source>
+        <translation>Dextra-Logs, Geschwindigkeitstests, Latenzprotokolle (*.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>Mittelwert</translation>
+    </message>
+    <message>
+        <source>mean − std</source>
+        <translation>Mittelwert − Std.-Abw.</translation>
+    </message>
+    <message>
+        <source>mean + std</source>
+        <translation>Mittelwert + Std.-Abw.</translation>
+    </message>
+    <message>
+        <source>time since the event (seconds)</source>
+        <translation>Zeit seit dem Ereignis (Sekunden)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n trace(s), mean ± std</source>
+        <translation>
+            <numerusform>%1: %n Verlauf, Mittelwert ± Std.-Abw.</numerusform>
+            <numerusform>%1: %n Verläufe, Mittelwert ± Std.-Abw.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Overlaid %n occurrence(s) of %1</source>
+        <translation>
+            <numerusform>%n Auftreten von %1 überlagert</numerusform>
+            <numerusform>%n Auftreten von %1 überlagert</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The annotations file could not be read, so it is not overwritten: %1</source>
+        <translation>Die Anmerkungsdatei konnte nicht gelesen werden und wird daher nicht überschrieben: %1</translation>
+    </message>
+    <message>
+        <source>annotation: %1 characters, at most %2</source>
+        <translation>Anmerkung: %1 Zeichen, höchstens %2</translation>
+    </message>
+    <message>
+        <source>Annotations saved to %1</source>
+        <translation>Anmerkungen in %1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Edit annotation</source>
+        <translation>Anmerkung bearbeiten</translation>
+    </message>
+    <message>
+        <source>Add annotation</source>
+        <translation>Anmerkung hinzufügen</translation>
+    </message>
+    <message>
+        <source>Note at %1 s (empty removes it):</source>
+        <translation>Notiz bei %1 s (leer entfernt sie):</translation>
+    </message>
+    <message>
+        <source>Note at %1 s:</source>
+        <translation>Notiz bei %1 s:</translation>
+    </message>
+    <message>
+        <source>Export between cursors</source>
+        <translation>Zwischen den Cursorn exportieren</translation>
+    </message>
+    <message>
+        <source>Export plots as image</source>
+        <translation>Diagramme als Bild exportieren</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg)</source>
+        <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg)</translation>
     </message>
 </context>
 <context>

@@ -1133,6 +1133,118 @@
         <source>line %1 (%2): captured [%3], simulator [%4]</source>
         <translation>第 %1 行（%2）：抓包 [%3]，模拟器 [%4]</translation>
     </message>
+    <message>
+        <source>trial %1: no intact position sample</source>
+        <translation>第 %1 次试验：没有完整的位置采样</translation>
+    </message>
+    <message>
+        <source>no trial: no flexion command followed by an extension command</source>
+        <translation>没有试验：没有紧跟伸展命令的屈曲命令</translation>
+    </message>
+    <message>
+        <source>id: servo %1 is not in the log (it has %2)</source>
+        <translation>id：日志中没有舵机 %1（日志中有 %2）</translation>
+    </message>
+    <message>
+        <source>the log&apos;s goals for servo %1 go to %2 different steps (%3), not 2: give the flexion and extension steps</source>
+        <translation>日志中舵机 %1 的目标指向 %2 个不同的步数（%3），而不是 2 个：请给出屈曲和伸展步数</translation>
+    </message>
+    <message>
+        <source>no trial: the log has no goal of servo %1 to step %2 followed by one to step %3</source>
+        <translation>没有试验：日志中没有舵机 %1 到步数 %2、随后到步数 %3 的目标</translation>
+    </message>
+    <message>
+        <source>rate_hz: the header gives no sample rate (&apos;%1&apos;)</source>
+        <translation>rate_hz：文件头没有给出采样率（“%1”）</translation>
+    </message>
+    <message>
+        <source>window: need 0 ≤ before, 0 &lt; after and before + after ≤ 3600 s, got %1 and %2</source>
+        <translation>window：需要 0 ≤ 之前、0 &lt; 之后且之前 + 之后 ≤ 3600 秒，实际为 %1 和 %2</translation>
+    </message>
+    <message>
+        <source>grid: must be &gt; 0 s with at most 100000 points, got %1</source>
+        <translation>grid：必须 &gt; 0 秒且最多 100000 个点，实际为 %1</translation>
+    </message>
+    <message>
+        <source>%1: no column &apos;%2&apos;</source>
+        <translation>%1：没有列“%2”</translation>
+    </message>
+    <message>
+        <source>no event &apos;%1&apos; in the recordings</source>
+        <translation>记录中没有事件“%1”</translation>
+    </message>
+    <message>
+        <source>%1: not valid JSON at offset %2: %3</source>
+        <translation>%1：偏移 %2 处不是有效的 JSON：%3</translation>
+    </message>
+    <message>
+        <source>%1: the file must hold one JSON object</source>
+        <translation>%1：文件必须只包含一个 JSON 对象</translation>
+    </message>
+    <message>
+        <source>%1: format: expected &quot;%2&quot;, got &quot;%3&quot;</source>
+        <translation>%1：format：应为“%2”，实际为“%3”</translation>
+    </message>
+    <message>
+        <source>%1: version: this build reads version %2, got %3</source>
+        <translation>%1：version：此版本读取版本 %2，实际为 %3</translation>
+    </message>
+    <message>
+        <source>%1: annotations: must be an array</source>
+        <translation>%1：annotations：必须是数组</translation>
+    </message>
+    <message>
+        <source>%1: annotations[%2].time_s: must be a finite number</source>
+        <translation>%1：annotations[%2].time_s：必须是有限数值</translation>
+    </message>
+    <message>
+        <source>%1: annotations[%2].text: must be a non-empty string</source>
+        <translation>%1：annotations[%2].text：必须是非空字符串</translation>
+    </message>
+    <message>
+        <source>%1: annotations[%2].text: %3 characters, at most %4</source>
+        <translation>%1：annotations[%2].text：%3 个字符，最多 %4 个</translation>
+    </message>
+    <message>
+        <source>%1: %2 bytes is too large for an annotations file (limit %3)</source>
+        <translation>%1：%2 字节，对注释文件来说太大（上限 %3）</translation>
+    </message>
+    <message>
+        <source>%1: no &apos;%2&apos; table</source>
+        <translation>%1：没有“%2”表</translation>
+    </message>
+    <message>
+        <source>missing column &apos;%1&apos;</source>
+        <translation>缺少列“%1”</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is neither a trial number nor mean/std</source>
+        <translation>“%1”既不是试验编号，也不是 mean/std</translation>
+    </message>
+    <message>
+        <source>time does not increase</source>
+        <translation>时间没有递增</translation>
+    </message>
+    <message>
+        <source>%1: the speed test has no band rows</source>
+        <translation>%1：速度测试没有带状区数据行</translation>
+    </message>
+    <message>
+        <source>an empty line inside the latency log</source>
+        <translation>延迟日志中有空行</translation>
+    </message>
+    <message>
+        <source>column received_s: &apos;%1&apos; is not a number</source>
+        <translation>列 received_s：“%1”不是数字</translation>
+    </message>
+    <message>
+        <source>%1: the latency log has no throws</source>
+        <translation>%1：延迟日志中没有出拳记录</translation>
+    </message>
+    <message>
+        <source>%1: not a speed test or Play latency log</source>
+        <translation>%1：既不是速度测试，也不是 Play 延迟日志</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -3545,6 +3657,18 @@ J %6 · 拉动 %7
         <source>%1 lost</source>
         <translation>%1 丢失</translation>
     </message>
+    <message>
+        <source>Δt %1 s</source>
+        <translation>Δt %1 秒</translation>
+    </message>
+    <message>
+        <source>%1 Δ %2</source>
+        <translation>%1 Δ %2</translation>
+    </message>
+    <message>
+        <source>%1 Δ lost</source>
+        <translation>%1 Δ 丢失</translation>
+    </message>
 </context>
 <context>
     <name>dextra::RecordingsWorkspace</name>
@@ -3663,10 +3787,6 @@ J %6 · 拉动 %7
         <translation>打开记录</translation>
     </message>
     <message>
-        <source>Dextra logs (*.csv);;All files (*)</source>
-        <translation>Dextra 日志 (*.csv);;所有文件 (*)</translation>
-    </message>
-    <message>
         <source>Export visible range</source>
         <translation>导出可见范围</translation>
     </message>
@@ -3681,6 +3801,214 @@ J %6 · 拉动 %7
     <message>
         <source>time (seconds)</source>
         <translation>时间（秒）</translation>
+    </message>
+    <message>
+        <source>Export between cursors…</source>
+        <translation>导出两光标之间的数据…</translation>
+    </message>
+    <message>
+        <source>Export plots as image…</source>
+        <translation>将图表导出为图片…</translation>
+    </message>
+    <message>
+        <source>Overlay at event</source>
+        <translation>在事件处叠加</translation>
+    </message>
+    <message>
+        <source>Right-click a plot to place cursor A, again for cursor B; Escape removes them.</source>
+        <translation>在图表上右键单击放置光标 A，再次右键单击放置光标 B；按 Esc 移除光标。</translation>
+    </message>
+    <message>
+        <source>Every open recording&apos;s column around each occurrence of the event, aligned at it, with the mean ± std over them (Fig. 9)</source>
+        <translation>每个已打开记录在该事件每次出现前后的该列数据，以事件对齐，并给出均值 ± 标准差（图 9）</translation>
+    </message>
+    <message>
+        <source>Overlay of all open recordings:</source>
+        <translation>叠加所有已打开的记录：</translation>
+    </message>
+    <message>
+        <source>no design in the header</source>
+        <translation>文件头中没有设计</translation>
+    </message>
+    <message>
+        <source>%1 (the recording opens without them; the file is left as it is)</source>
+        <translation>%1（记录将在没有注释的情况下打开；文件保持不变）</translation>
+    </message>
+    <message>
+        <source>As built vs as designed (θ_A0 %1 … %2 rad):</source>
+        <translation>实际制造与设计对比（θ_A0 %1 … %2 rad）：</translation>
+    </message>
+    <message>
+        <source>ID %1: measured %2 … %3 rad (steps %4 … %5); start offset %6 rad, stroke shortfall %7 rad, over-flex used %8 rad%9</source>
+        <translation>ID %1：实测 %2 … %3 rad（步数 %4 … %5）；起始偏移 %6 rad，行程不足 %7 rad，已用过屈 %8 rad%9</translation>
+    </message>
+    <message>
+        <source>, stalled on the palm %1 s</source>
+        <translation>，在掌心处停滞 %1 秒</translation>
+    </message>
+    <message>
+        <source>  suggested calibration: step_ref %1, θ_ref %2 rad, limits %3…%4</source>
+        <translation>  建议校准：step_ref %1，θ_ref %2 rad，限位 %3…%4</translation>
+    </message>
+    <message>
+        <source>  no suggested calibration: %1</source>
+        <translation>  无建议校准：%1</translation>
+    </message>
+    <message>
+        <source>As built vs as designed: %1</source>
+        <translation>实际制造与设计对比：%1</translation>
+    </message>
+    <message>
+        <source>time since the command (seconds)</source>
+        <translation>自命令起的时间（秒）</translation>
+    </message>
+    <message>
+        <source>Flex signal, mean over the trials (0 = extended, 1 = flexed)</source>
+        <translation>弯曲信号，各次试验的平均值（0 = 伸展，1 = 屈曲）</translation>
+    </message>
+    <message>
+        <source>Flex signal, standard deviation over the trials</source>
+        <translation>弯曲信号，各次试验的标准差</translation>
+    </message>
+    <message>
+        <source>flexion</source>
+        <translation>屈曲</translation>
+    </message>
+    <message>
+        <source>extension</source>
+        <translation>伸展</translation>
+    </message>
+    <message numerus="yes">
+        <source>Speed test: %n trial(s)</source>
+        <translation>
+            <numerusform>速度测试：%n 次试验</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>outliers: %1</source>
+        <translation>离群值：%1</translation>
+    </message>
+    <message>
+        <source>received (seconds)</source>
+        <translation>接收时间（秒）</translation>
+    </message>
+    <message>
+        <source>Latency (ms)</source>
+        <translation>延迟（毫秒）</translation>
+    </message>
+    <message>
+        <source>Confidence (0…1)</source>
+        <translation>置信度（0…1）</translation>
+    </message>
+    <message>
+        <source>to command</source>
+        <translation>到命令</translation>
+    </message>
+    <message>
+        <source>to arrival</source>
+        <translation>到达目标</translation>
+    </message>
+    <message>
+        <source>total</source>
+        <translation>总计</translation>
+    </message>
+    <message>
+        <source>confidence</source>
+        <translation>置信度</translation>
+    </message>
+    <message numerus="yes">
+        <source>Play latency log: %n throw(s)</source>
+        <translation>
+            <numerusform>Play 延迟日志：%n 次出拳</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Place two cursors first: right-click a plot for cursor A, again for cursor B.</source>
+        <translation>请先放置两个光标：在图表上右键单击放置光标 A，再次右键单击放置光标 B。</translation>
+    </message>
+    <message>
+        <source>%1: cannot write: %2</source>
+        <translation>%1：无法写入：%2</translation>
+    </message>
+    <message>
+        <source>no plot is shown</source>
+        <translation>没有显示任何图表</translation>
+    </message>
+    <message>
+        <source>Exported the plots to %1</source>
+        <translation>已将图表导出到 %1</translation>
+    </message>
+    <message>
+        <source>Dextra logs, speed tests, latency logs (*.csv);;All files (*)</source>
+        <translation>Dextra 日志、速度测试、延迟日志 (*.csv);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>均值</translation>
+    </message>
+    <message>
+        <source>mean − std</source>
+        <translation>均值 − 标准差</translation>
+    </message>
+    <message>
+        <source>mean + std</source>
+        <translation>均值 + 标准差</translation>
+    </message>
+    <message>
+        <source>time since the event (seconds)</source>
+        <translation>自事件起的时间（秒）</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n trace(s), mean ± std</source>
+        <translation>
+            <numerusform>%1：%n 条曲线，均值 ± 标准差</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Overlaid %n occurrence(s) of %1</source>
+        <translation>
+            <numerusform>已叠加 %1 的 %n 次出现</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The annotations file could not be read, so it is not overwritten: %1</source>
+        <translation>无法读取注释文件，因此不会覆盖它：%1</translation>
+    </message>
+    <message>
+        <source>annotation: %1 characters, at most %2</source>
+        <translation>注释：%1 个字符，最多 %2 个</translation>
+    </message>
+    <message>
+        <source>Annotations saved to %1</source>
+        <translation>注释已保存到 %1</translation>
+    </message>
+    <message>
+        <source>Edit annotation</source>
+        <translation>编辑注释</translation>
+    </message>
+    <message>
+        <source>Add annotation</source>
+        <translation>添加注释</translation>
+    </message>
+    <message>
+        <source>Note at %1 s (empty removes it):</source>
+        <translation>%1 秒处的注释（留空则删除）：</translation>
+    </message>
+    <message>
+        <source>Note at %1 s:</source>
+        <translation>%1 秒处的注释：</translation>
+    </message>
+    <message>
+        <source>Export between cursors</source>
+        <translation>导出两光标之间的数据</translation>
+    </message>
+    <message>
+        <source>Export plots as image</source>
+        <translation>将图表导出为图片</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg)</source>
+        <translation>PNG 图片 (*.png);;SVG 图形 (*.svg)</translation>
     </message>
 </context>
 <context>

@@ -11,7 +11,13 @@
 #include <QStringList>
 
 #include <functional>
+#include <optional>
 #include <vector>
+
+namespace dextra {
+struct SpeedTestOptions;
+struct SpeedTestResult;
+}
 
 namespace dextra::cli {
 
@@ -69,5 +75,12 @@ void printText(const QByteArray &text);
 
 /// Every double that reaches output goes through here: non-finite values are a bug.
 QJsonValue number(double v);
+
+/// The speed test's per-trial timings, summary, outlier rule and thresholds as `speedtest`
+/// prints them (handcommands.cpp); `analyze --speedtest` prints the same object.
+QJsonObject speedTestJson(const SpeedTestResult &result, double low, double high);
+/// Reads the `--id`, `--extension` and `--flexion` options (when set) into `options`; the exit
+/// code after a usage error, nullopt when they are fine.
+std::optional<int> speedTestTargetOptions(const QCommandLineParser &parser, SpeedTestOptions &options);
 
 } // namespace dextra::cli

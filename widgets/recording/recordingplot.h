@@ -5,6 +5,8 @@
 #include <QString>
 #include <QWidget>
 
+class QPainter;
+
 #include <optional>
 #include <span>
 #include <vector>
@@ -17,7 +19,10 @@ namespace dextra {
  * is lost at any zoom. Lost samples (NaN) are gaps.
  *
  * Mouse: the wheel zooms about the pointer, a drag pans, Shift+drag zooms to the box's time
- * span, a double-click shows everything; hovering reads every series at that time. The data
+ * span, a double-click shows everything; hovering reads every series at that time. A right
+ * click places cursor A, the next cursor B, later ones move the nearer cursor; Escape removes
+ * both. With two cursors the plot reads Δt and, per series, Δvalue (B − A) between them.
+ * Ctrl+click asks for an annotation there (or, on an annotation, to edit it). The data
  * is not copied: the spans must outlive the plot's use of them (the workspace keeps the
  * recording alive). GUI thread only.
  */
@@ -32,6 +37,8 @@ public:
         QColor colour;
         std::span<const double> time;
         std::span<const double> values;
+        Qt::PenStyle style = Qt::SolidLine;
+        double width = 1.5;
     };
     struct Marker
     {
@@ -47,6 +54,11 @@ public:
     /// Replaces the series and markers and shows the whole time range.
     void setData(std::vector<Series> series, std::vector<Marker> markers = {});
     const std::vector<Series> &series() const { return m_series; }
+    /// The user's notes, drawn apart from the log's own events (the markers).
+    void setAnnotations(std::vector<Marker> annotations);
+    const std::vector<Marker> &annotations() const { return m_annotations; }
+    /// The annotation drawn within a few pixels of x, if any.
+    std::optional<int> annotationNear(double x) const;
 
     double viewStart() const { return m_t0; }
     double viewEnd() const { return m_t1; }
@@ -58,14 +70,29 @@ public:
     /// What the hover read-out says (empty when the pointer is away).
     QString readout() const { return m_readout; }
 
+    std::optional<double> cursorA() const { return m_cursorA; }
+    std::optional<double> cursorB() const { return m_cursorB; }
+    /// Δt and each series' Δvalue between the cursors (empty without both).
+    QString cursorReadout() const;
+    /// A series' value at t: its newest sample at or before t; nullopt before its first
+    /// sample, NaN when that sample was lost.
+    static std::optional<double> valueAt(const Series &series, double t);
+    /// Renders the plot as it is on screen into `painter` at `target` (image export).
+    void renderTo(QPainter &painter, const QRect &target);
+
 public Q_SLOTS:
     /// Shows [t0, t1] (clamped to the data; a span of at least a microsecond).
     void setView(double t0, double t1);
     void resetView();
+    /// Places (or with nullopt removes) the cursors; linked plots follow cursorsChanged.
+    void setCursors(std::optional<double> a, std::optional<double> b);
 
 Q_SIGNALS:
     /// The visible time range changed by the user or setView(): linked plots follow.
     void viewChanged(double t0, double t1);
+    void cursorsChanged(std::optional<double> a, std::optional<double> b);
+    /// Ctrl+click at time t: a new annotation (existing −1) or the one clicked on.
+    void annotationRequested(double t, int existing);
 
 protected:
     void paintEvent(QPaintEvent *event) override;
@@ -75,6 +102,7 @@ protected:
     void mouseReleaseEvent(QMouseEvent *event) override;
     void mouseDoubleClickEvent(QMouseEvent *event) override;
     void leaveEvent(QEvent *event) override;
+    void keyPressEvent(QKeyEvent *event) override;
 
 private:
     QRectF plotArea() const;
@@ -86,6 +114,7 @@ private:
     QString m_yTitle;
     std::vector<Series> m_series;
     std::vector<Marker> m_markers;
+    std::vector<Marker> m_annotations;
     double m_dataT0 = 0, m_dataT1 = 1;
     double m_t0 = 0, m_t1 = 1;
     std::optional<QPointF> m_press;
@@ -94,6 +123,7 @@ private:
     std::optional<double> m_hoverX;
     std::optional<double> m_dragX;
     QString m_readout;
+    std::optional<double> m_cursorA, m_cursorB;
 };
 
 } // namespace dextra

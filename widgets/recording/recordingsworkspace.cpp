@@ -5,13 +5,21 @@
 
 #include "dextra/design/designfile.h"
 
+#include <QComboBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFutureWatcher>
 #include <QHBoxLayout>
+#include <QImage>
+#include <QInputDialog>
+#include <QLineEdit>
+#include <QLocale>
 #include <QLabel>
 #include <QListWidget>
 #include <QMessageBox>
+#include <QPainter>
+#include <QSaveFile>
+#include <QSvgGenerator>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSplitter>
@@ -19,6 +27,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <algorithm>
 #include <cmath>
 
 namespace dextra {
@@ -49,8 +58,14 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     , m_progress(new QProgressBar(this))
     , m_cancel(new QPushButton(tr("Cancel"), this))
     , m_export(new QPushButton(tr("Export visible range…"), this))
+    , m_exportCursors(new QPushButton(tr("Export between cursors…"), this))
+    , m_exportImage(new QPushButton(tr("Export plots as image…"), this))
     , m_close(new QPushButton(tr("Close recording"), this))
     , m_plotLayout(new QVBoxLayout)
+    , m_overlayPlot(new RecordingPlot(this))
+    , m_overlayEvent(new QComboBox(this))
+    , m_overlayColumn(new QComboBox(this))
+    , m_overlay(new QPushButton(tr("Overlay at event"), this))
     , m_progressTimer(new QTimer(this))
 {
     setObjectName(QStringLiteral("recordingsWorkspace"));
@@ -64,6 +79,9 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     m_cancel->setObjectName(QStringLiteral("recordingCancel"));
     m_cancel->hide();
     m_export->setObjectName(QStringLiteral("recordingExport"));
+    m_exportCursors->setObjectName(QStringLiteral("recordingExportCursors"));
+    m_exportCursors->setToolTip(tr("Right-click a plot to place cursor A, again for cursor B; Escape removes them."));
+    m_exportImage->setObjectName(QStringLiteral("recordingExportImage"));
     m_close->setObjectName(QStringLiteral("recordingClose"));
     auto *open = new QPushButton(tr("Open recording…"), this);
     open->setObjectName(QStringLiteral("recordingOpen"));
@@ -77,24 +95,40 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     sideLayout->addWidget(m_progress);
     sideLayout->addWidget(m_cancel);
     sideLayout->addWidget(m_export);
+    sideLayout->addWidget(m_exportCursors);
+    sideLayout->addWidget(m_exportImage);
     sideLayout->addWidget(m_close);
+    m_overlayEvent->setObjectName(QStringLiteral("overlayEvent"));
+    m_overlayColumn->setObjectName(QStringLiteral("overlayColumn"));
+    m_overlay->setObjectName(QStringLiteral("overlayButton"));
+    m_overlay->setToolTip(tr("Every open recording's column around each occurrence of the event, aligned at it, "
+                             "with the mean ± std over them (Fig. 9)"));
+    sideLayout->addWidget(new QLabel(tr("Overlay of all open recordings:"), this));
+    sideLayout->addWidget(m_overlayColumn);
+    sideLayout->addWidget(m_overlayEvent);
+    sideLayout->addWidget(m_overlay);
 
     auto *plots = new QWidget(this);
     plots->setLayout(m_plotLayout);
-    const QStringList titles{tr("Position (steps)"), tr("Lever angle θ_A (rad)"), tr("Load (0.1 % duty)"),
-                             tr("Flex sensor (mV)")};
-    for (const QString &title : titles) {
+    for (int i = 0; i < 4; ++i) {
         auto *plot = new RecordingPlot(plots);
         plot->setObjectName(QStringLiteral("recordingPlot%1").arg(m_plots.size() + 1));
-        plot->setAxisTitles(tr("time (seconds)"), title);
         m_plotLayout->addWidget(plot, 1);
         m_plots.push_back(plot);
     }
+    // The overlay's time is since the event, not the recording's: not linked.
+    m_overlayPlot->setObjectName(QStringLiteral("recordingOverlay"));
+    m_overlayPlot->hide();
+    m_plotLayout->addWidget(m_overlayPlot, 1);
     // Linked time axes: every plot follows the one the user zooms or pans.
     for (RecordingPlot *from : m_plots)
         for (RecordingPlot *to : m_plots)
-            if (from != to)
+            if (from != to) {
                 connect(from, &RecordingPlot::viewChanged, to, &RecordingPlot::setView);
+                connect(from, &RecordingPlot::cursorsChanged, to, &RecordingPlot::setCursors);
+            }
+    for (RecordingPlot *plot : m_plots)
+        connect(plot, &RecordingPlot::annotationRequested, this, &RecordingsWorkspace::editAnnotation);
 
     auto *splitter = new QSplitter(this);
     splitter->addWidget(side);
@@ -106,7 +140,11 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     connect(open, &QPushButton::clicked, this, &RecordingsWorkspace::openInteractive);
     connect(m_cancel, &QPushButton::clicked, this, &RecordingsWorkspace::cancelLoading);
     connect(m_export, &QPushButton::clicked, this, &RecordingsWorkspace::exportVisibleRangeInteractive);
+    connect(m_exportCursors, &QPushButton::clicked, this, &RecordingsWorkspace::exportBetweenCursorsInteractive);
+    connect(m_exportImage, &QPushButton::clicked, this, &RecordingsWorkspace::exportImageInteractive);
     connect(m_close, &QPushButton::clicked, this, &RecordingsWorkspace::closeCurrent);
+    connect(m_overlay, &QPushButton::clicked, this,
+            [this] { showOverlay(m_overlayColumn->currentText(), m_overlayEvent->currentText()); });
     connect(m_list, &QListWidget::currentRowChanged, this, &RecordingsWorkspace::showCurrent);
     connect(m_progressTimer, &QTimer::timeout, this, [this] {
         if (m_loading)
@@ -120,6 +158,11 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     };
     m_savePath = [this](const QString &title, const QString &filter) {
         return QFileDialog::getSaveFileName(this, title, QString(), filter);
+    };
+    m_textQuestion = [this](const QString &title, const QString &label, const QString &text) -> std::optional<QString> {
+        bool ok = false;
+        const QString answer = QInputDialog::getText(this, title, label, QLineEdit::Normal, text, &ok);
+        return ok ? std::optional<QString>(answer) : std::nullopt;
     };
     showCurrent();
 }
@@ -180,7 +223,14 @@ void RecordingsWorkspace::finishLoading()
         return;
     }
     auto recording = std::make_shared<const Recording>(std::move(result->value()));
+    Result<std::vector<Annotation>> notes = loadAnnotations(loading->path);
     m_recordings.push_back(recording);
+    m_annotations.push_back(notes ? notes.value() : std::vector<Annotation>{});
+    m_annotationErrors.push_back(notes.errorString());
+    m_asBuilt.push_back(recording->design ? compareWithDesign(*recording, *recording->design)
+                                          : Result<AsBuiltReport>(Error{tr("no design in the header")}));
+    if (!notes)
+        showError(tr("%1 (the recording opens without them; the file is left as it is)").arg(notes.errorString()));
     QString label = QFileInfo(loading->path).fileName();
     if (recording->truncated || !recording->finished())
         label += tr(" (cut)");
@@ -210,13 +260,19 @@ void RecordingsWorkspace::closeCurrent()
         plot->setData({});
     delete m_list->takeItem(row);
     m_recordings.erase(m_recordings.begin() + row);
+    m_annotations.erase(m_annotations.begin() + row);
+    m_annotationErrors.erase(m_annotationErrors.begin() + row);
+    m_asBuilt.erase(m_asBuilt.begin() + row);
     showCurrent();
 }
 
 void RecordingsWorkspace::showCurrent()
 {
     const int row = m_list->currentRow();
+    updateOverlayChoices();
     m_export->setEnabled(row >= 0);
+    m_exportCursors->setEnabled(row >= 0);
+    m_exportImage->setEnabled(row >= 0);
     m_close->setEnabled(row >= 0);
     if (row < 0 || row >= count()) {
         for (RecordingPlot *plot : m_plots)
@@ -229,6 +285,14 @@ void RecordingsWorkspace::showCurrent()
     for (const RecordingEvent &e : r.events)
         markers.push_back({e.time, e.text});
     const std::span<const double> time(r.time());
+    if (r.format != Recording::Format::Log) {
+        showResultTable(r, markers);
+        return;
+    }
+    const QString timeTitle = tr("time (seconds)");
+    const QString titles[] = {tr("Position (steps)"), tr("Lever angle θ_A (rad)"), tr("Load (0.1 % duty)"), tr("Flex sensor (mV)")};
+    for (std::size_t i = 0; i < m_plots.size(); ++i)
+        m_plots[i]->setAxisTitles(timeTitle, titles[i]);
     std::vector<RecordingPlot::Series> position, theta, load, flex;
     for (std::size_t i = 0; i < r.servos.size(); ++i) {
         const RecordedServo &s = r.servos[i];
@@ -252,6 +316,7 @@ void RecordingsWorkspace::showCurrent()
         m_plots[i]->setData(*seriesOf[i], markers);
         m_plots[i]->setVisible(!seriesOf[i]->empty());
     }
+    showAnnotations();
 
     QStringList lines;
     lines << tr("%n row(s)", nullptr, int(r.rows));
@@ -271,6 +336,34 @@ void RecordingsWorkspace::showCurrent()
                      .arg(s.calibration.minStep)
                      .arg(s.calibration.maxStep)
                      .arg(s.defaultCalibration ? tr(" (default)") : QString());
+    const Result<AsBuiltReport> &built = m_asBuilt[std::size_t(row)];
+    if (built) {
+        lines << tr("As built vs as designed (θ_A0 %1 … %2 rad):")
+                     .arg(built->designed.thetaA0, 0, 'f', 3)
+                     .arg(built->designed.thetaA0 + built->designed.deltaThetaA, 0, 'f', 3);
+        for (const AsBuiltMotor &m : built->motors) {
+            lines << tr("ID %1: measured %2 … %3 rad (steps %4 … %5); start offset %6 rad, stroke shortfall %7 rad, "
+                        "over-flex used %8 rad%9")
+                         .arg(m.id)
+                         .arg(m.extension, 0, 'f', 3)
+                         .arg(m.flexion, 0, 'f', 3)
+                         .arg(m.extensionStep)
+                         .arg(m.flexionStep)
+                         .arg(m.startOffset, 0, 'f', 3)
+                         .arg(m.strokeShortfall, 0, 'f', 3)
+                         .arg(m.overFlexUsed, 0, 'f', 3)
+                         .arg(m.stalledSeconds ? tr(", stalled on the palm %1 s").arg(*m.stalledSeconds, 0, 'f', 2) : QString());
+            lines << (m.suggestedCalibration
+                          ? tr("  suggested calibration: step_ref %1, θ_ref %2 rad, limits %3…%4")
+                                .arg(m.suggestedCalibration->stepRef)
+                                .arg(m.suggestedCalibration->thetaRef, 0, 'f', 4)
+                                .arg(m.suggestedCalibration->minStep)
+                                .arg(m.suggestedCalibration->maxStep)
+                          : tr("  no suggested calibration: %1").arg(m.suggestionError));
+        }
+    } else if (r.design) {
+        lines << tr("As built vs as designed: %1").arg(built.errorString());
+    }
     if (r.truncated)
         lines << tr("The file ends inside a row (an unplug or a crash): loaded up to the last complete row.");
     else if (!r.finished())
@@ -278,7 +371,121 @@ void RecordingsWorkspace::showCurrent()
     m_details->setText(lines.join(QLatin1Char('\n')));
 }
 
+void RecordingsWorkspace::showResultTable(const Recording &r, const std::vector<RecordingPlot::Marker> &markers)
+{
+    const std::span<const double> time(r.time());
+    const auto series = [&](const char *column, const QString &name, int colour) {
+        const int c = r.columnIndex(QLatin1String(column));
+        return RecordingPlot::Series{name, kColours[colour], time, std::span<const double>(r.columns[std::size_t(c)].values)};
+    };
+    std::vector<RecordingPlot::Series> first, second;
+    QStringList lines;
+    if (r.format == Recording::Format::SpeedTest) {
+        m_plots[0]->setAxisTitles(tr("time since the command (seconds)"), tr("Flex signal, mean over the trials (0 = extended, 1 = flexed)"));
+        m_plots[1]->setAxisTitles(tr("time since the command (seconds)"), tr("Flex signal, standard deviation over the trials"));
+        first = {series("flexion_mean", tr("flexion"), 0), series("extension_mean", tr("extension"), 1)};
+        second = {series("flexion_std", tr("flexion"), 0), series("extension_std", tr("extension"), 1)};
+        lines << tr("Speed test: %n trial(s)", nullptr, r.header.value(QStringLiteral("trials")).toInt());
+        for (auto it = r.header.cbegin(); it != r.header.cend(); ++it)
+            if (it.key().endsWith(QLatin1String("_ms")))
+                lines << QStringLiteral("%1: %2").arg(it.key(), it.value());
+        if (r.header.contains(QStringLiteral("outliers")))
+            lines << tr("outliers: %1").arg(r.header.value(QStringLiteral("outliers")));
+    } else {
+        m_plots[0]->setAxisTitles(tr("received (seconds)"), tr("Latency (ms)"));
+        m_plots[1]->setAxisTitles(tr("received (seconds)"), tr("Confidence (0…1)"));
+        first = {series("to_command_ms", tr("to command"), 0), series("to_arrival_ms", tr("to arrival"), 1),
+                 series("total_ms", tr("total"), 2)};
+        second = {series("confidence", tr("confidence"), 3)};
+        lines << tr("Play latency log: %n throw(s)", nullptr, int(r.rows));
+        if (r.header.contains(QStringLiteral("comments")))
+            lines << r.header.value(QStringLiteral("comments"));
+    }
+    m_plots[0]->setData(first, markers);
+    m_plots[1]->setData(second, markers);
+    for (std::size_t i = 0; i < m_plots.size(); ++i) {
+        if (i >= 2)
+            m_plots[i]->setData({});
+        m_plots[i]->setVisible(i < 2);
+    }
+    showAnnotations();
+    m_details->setText(lines.join(QLatin1Char('\n')));
+}
+
 bool RecordingsWorkspace::exportVisibleRange(const QString &path)
+{
+    return exportRange(path, m_plots.front()->viewStart(), m_plots.front()->viewEnd());
+}
+
+bool RecordingsWorkspace::exportBetweenCursors(const QString &path)
+{
+    const RecordingPlot *plot = m_plots.front();
+    if (!plot->cursorA() || !plot->cursorB()) {
+        showError(tr("Place two cursors first: right-click a plot for cursor A, again for cursor B."));
+        return false;
+    }
+    return exportRange(path, std::min(*plot->cursorA(), *plot->cursorB()), std::max(*plot->cursorA(), *plot->cursorB()));
+}
+
+bool RecordingsWorkspace::exportImage(const QString &path)
+{
+    if (m_list->currentRow() < 0) {
+        showError(tr("No recording is open."));
+        return false;
+    }
+    std::vector<RecordingPlot *> shown;
+    int height = 0, width = 0;
+    std::vector<RecordingPlot *> candidates = m_plots;
+    candidates.push_back(m_overlayPlot);
+    for (RecordingPlot *plot : candidates)
+        if (plot->isVisible()) {
+            shown.push_back(plot);
+            height += plot->height();
+            width = std::max(width, plot->width());
+        }
+    QSaveFile file(path);
+    if (shown.empty() || !file.open(QIODevice::WriteOnly)) {
+        showError(tr("%1: cannot write: %2").arg(path, shown.empty() ? tr("no plot is shown") : file.errorString()));
+        return false;
+    }
+    const auto paintAll = [&](QPainter &painter) {
+        int y = 0;
+        for (RecordingPlot *plot : shown) {
+            plot->renderTo(painter, QRect(0, y, plot->width(), plot->height()));
+            y += plot->height();
+        }
+    };
+    bool written = false;
+    if (path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive)) {
+        QSvgGenerator svg;
+        svg.setOutputDevice(&file);
+        svg.setSize(QSize(width, height));
+        svg.setViewBox(QRect(0, 0, width, height));
+        svg.setTitle(QFileInfo(recording(m_list->currentRow()).path).fileName());
+        QPainter painter;
+        if (painter.begin(&svg)) {
+            paintAll(painter);
+            written = painter.end();
+        }
+    } else {
+        QImage image(QSize(width, height) * 2, QImage::Format_ARGB32_Premultiplied);
+        image.fill(Qt::white);
+        QPainter painter(&image);
+        painter.scale(2, 2);
+        paintAll(painter);
+        painter.end();
+        written = image.save(&file, "PNG");
+    }
+    if (!written || !file.commit()) {
+        file.cancelWriting();
+        showError(tr("%1: cannot write: %2").arg(path, file.errorString()));
+        return false;
+    }
+    Q_EMIT statusMessage(tr("Exported the plots to %1").arg(QFileInfo(path).fileName()));
+    return true;
+}
+
+bool RecordingsWorkspace::exportRange(const QString &path, double t0, double t1)
 {
     const int row = m_list->currentRow();
     if (row < 0 || m_plots.empty()) {
@@ -286,7 +493,6 @@ bool RecordingsWorkspace::exportVisibleRange(const QString &path)
         return false;
     }
     const Recording &r = *m_recordings[std::size_t(row)];
-    const double t0 = m_plots.front()->viewStart(), t1 = m_plots.front()->viewEnd();
     QByteArray csv = "# exported from " + QFileInfo(r.path).fileName().toUtf8() + ", time " + csvNumber(t0) + " to "
                      + csvNumber(t1) + " s\n";
     for (std::size_t c = 0; c < r.columns.size(); ++c)
@@ -311,7 +517,7 @@ bool RecordingsWorkspace::exportVisibleRange(const QString &path)
 
 void RecordingsWorkspace::openInteractive()
 {
-    const QString path = m_openPath ? m_openPath(tr("Open recording"), tr("Dextra logs (*.csv);;All files (*)")) : QString();
+    const QString path = m_openPath ? m_openPath(tr("Open recording"), tr("Dextra logs, speed tests, latency logs (*.csv);;All files (*)")) : QString();
     if (!path.isEmpty())
         open(path);
 }
@@ -321,6 +527,134 @@ void RecordingsWorkspace::exportVisibleRangeInteractive()
     const QString path = m_savePath ? m_savePath(tr("Export visible range"), tr("CSV (*.csv)")) : QString();
     if (!path.isEmpty())
         exportVisibleRange(path);
+}
+
+void RecordingsWorkspace::updateOverlayChoices()
+{
+    const QString event = m_overlayEvent->currentText(), column = m_overlayColumn->currentText();
+    QStringList events;
+    for (const auto &r : m_recordings)
+        for (const RecordingEvent &e : r->events)
+            if (const QString key = eventKey(e.text); !events.contains(key))
+                events << key;
+    m_overlayEvent->clear();
+    m_overlayEvent->addItems(events);
+    m_overlayEvent->setCurrentText(event);
+    m_overlayColumn->clear();
+    const int row = m_list->currentRow();
+    if (row >= 0 && row < count())
+        for (std::size_t c = 1; c < recording(row).columns.size(); ++c)
+            m_overlayColumn->addItem(recording(row).columns[c].name);
+    m_overlayColumn->setCurrentText(column);
+    m_overlay->setEnabled(!events.isEmpty() && m_overlayColumn->count() > 0);
+}
+
+bool RecordingsWorkspace::showOverlay(const QString &column, const QString &event)
+{
+    std::vector<const Recording *> with;
+    for (const auto &r : m_recordings)
+        if (r->columnIndex(column) >= 0)
+            with.push_back(r.get());
+    Result<AlignedOverlay> aligned = alignAtEvent(with, column, event, 0.05, 0.4, 0.001);
+    if (!aligned) {
+        showError(aligned.errorString());
+        return false;
+    }
+    auto data = std::make_shared<const AlignedOverlay>(std::move(aligned.value()));
+    const std::span<const double> time(data->time);
+    std::vector<RecordingPlot::Series> series;
+    for (const AlignedOverlay::Trace &trace : data->traces)
+        series.push_back({trace.label, QColor(160, 160, 160), time, std::span<const double>(trace.values), Qt::SolidLine, 1});
+    series.push_back({tr("mean"), QColor(0, 0, 0), time, std::span<const double>(data->mean), Qt::SolidLine, 2.5});
+    series.push_back({tr("mean − std"), kColours[0], time, std::span<const double>(data->lower), Qt::DashLine, 1.5});
+    series.push_back({tr("mean + std"), kColours[0], time, std::span<const double>(data->upper), Qt::DashLine, 1.5});
+    m_overlayPlot->setData(std::move(series), {{0.0, event}});
+    m_overlayPlot->setAxisTitles(tr("time since the event (seconds)"),
+                                 tr("%1: %n trace(s), mean ± std", nullptr, int(data->traces.size())).arg(column));
+    m_overlayData = std::move(data);
+    m_overlayPlot->show();
+    Q_EMIT statusMessage(tr("Overlaid %n occurrence(s) of %1", nullptr, int(m_overlayData->traces.size())).arg(event));
+    return true;
+}
+
+void RecordingsWorkspace::showAnnotations()
+{
+    const int row = m_list->currentRow();
+    std::vector<RecordingPlot::Marker> notes;
+    if (row >= 0 && row < count())
+        for (const Annotation &a : m_annotations[std::size_t(row)])
+            notes.push_back({a.time, a.text});
+    for (RecordingPlot *plot : m_plots)
+        plot->setAnnotations(notes);
+}
+
+bool RecordingsWorkspace::setAnnotation(double time, const QString &text, int existing)
+{
+    const int row = m_list->currentRow();
+    if (row < 0 || row >= count()) {
+        showError(tr("No recording is open."));
+        return false;
+    }
+    if (!m_annotationErrors[std::size_t(row)].isEmpty()) {
+        showError(tr("The annotations file could not be read, so it is not overwritten: %1").arg(m_annotationErrors[std::size_t(row)]));
+        return false;
+    }
+    const QString note = text.trimmed();
+    if (note.size() > kMaxAnnotationLength) {
+        showError(tr("annotation: %1 characters, at most %2").arg(note.size()).arg(kMaxAnnotationLength));
+        return false;
+    }
+    std::vector<Annotation> notes = m_annotations[std::size_t(row)];
+    if (existing >= 0 && existing < int(notes.size())) {
+        if (note.isEmpty())
+            notes.erase(notes.begin() + existing);
+        else
+            notes[std::size_t(existing)].text = note;
+    } else if (!note.isEmpty()) {
+        notes.push_back({time, note});
+        std::stable_sort(notes.begin(), notes.end(), [](const Annotation &a, const Annotation &b) { return a.time < b.time; });
+    } else {
+        return false;
+    }
+    // Saved before it is shown: what the plot shows is what the file holds.
+    if (Status s = saveAnnotations(recording(row).path, notes); !s) {
+        showError(s.errorString());
+        return false;
+    }
+    m_annotations[std::size_t(row)] = std::move(notes);
+    showAnnotations();
+    Q_EMIT statusMessage(tr("Annotations saved to %1").arg(QFileInfo(annotationsPath(recording(row).path)).fileName()));
+    return true;
+}
+
+void RecordingsWorkspace::editAnnotation(double time, int existing)
+{
+    const int row = m_list->currentRow();
+    if (row < 0 || row >= count() || !m_textQuestion)
+        return;
+    const std::vector<Annotation> &notes = m_annotations[std::size_t(row)];
+    const bool editing = existing >= 0 && existing < int(notes.size());
+    const std::optional<QString> text =
+        m_textQuestion(editing ? tr("Edit annotation") : tr("Add annotation"),
+                       editing ? tr("Note at %1 s (empty removes it):").arg(QLocale().toString(notes[std::size_t(existing)].time, 'f', 4))
+                               : tr("Note at %1 s:").arg(QLocale().toString(time, 'f', 4)),
+                       editing ? notes[std::size_t(existing)].text : QString());
+    if (text)
+        setAnnotation(time, *text, editing ? existing : -1);
+}
+
+void RecordingsWorkspace::exportBetweenCursorsInteractive()
+{
+    const QString path = m_savePath ? m_savePath(tr("Export between cursors"), tr("CSV (*.csv)")) : QString();
+    if (!path.isEmpty())
+        exportBetweenCursors(path);
+}
+
+void RecordingsWorkspace::exportImageInteractive()
+{
+    const QString path = m_savePath ? m_savePath(tr("Export plots as image"), tr("PNG image (*.png);;SVG drawing (*.svg)")) : QString();
+    if (!path.isEmpty())
+        exportImage(path);
 }
 
 void RecordingsWorkspace::showError(const QString &text)

@@ -1,15 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "dextra/recording/analysis.h"
+#include "dextra/recording/annotations.h"
 #include "dextra/recording/recording.h"
+#include "recording/recordingplot.h"
 
 #include <QWidget>
 
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
+class QComboBox;
 class QLabel;
 class QListWidget;
 class QProgressBar;
@@ -19,14 +24,14 @@ class QVBoxLayout;
 
 namespace dextra {
 
-class RecordingPlot;
-
 /**
  * The Recordings workspace: logs opened again. Each open recording is an entry of the list with
  * its header (date, transport, rate, design, calibration); the selected one is drawn in plots
  * with linked time axes (position, lever angle, and load and flex where logged), its events as
  * markers. Files load on a worker thread with progress and Cancel; a foreign or damaged file is
- * refused with the reader's one-line reason, and a cut one says so. GUI thread only.
+ * refused with the reader's one-line reason, and a cut one says so. Ctrl+click on a plot adds
+ * an annotation (Ctrl+click on one edits it; an empty text removes it); they are saved beside
+ * the recording at once (annotations.h) and shown again when it is opened. GUI thread only.
  */
 class RecordingsWorkspace : public QWidget
 {
@@ -35,6 +40,8 @@ class RecordingsWorkspace : public QWidget
 public:
     using MessageSink = std::function<void(const QString &title, const QString &text)>;
     using PathQuestion = std::function<QString(const QString &title, const QString &filter)>;
+    /// Asks for a text (initially `text`); nullopt when the user cancels.
+    using TextQuestion = std::function<std::optional<QString>(const QString &title, const QString &label, const QString &text)>;
 
     explicit RecordingsWorkspace(QWidget *parent = nullptr);
     ~RecordingsWorkspace() override;
@@ -55,18 +62,41 @@ public:
     QProgressBar *progressBar() const { return m_progress; }
     QPushButton *cancelButton() const { return m_cancel; }
     const std::vector<RecordingPlot *> &plots() const { return m_plots; }
+    /// As built vs as designed for a recording whose header holds its design (compare-log's
+    /// report); the error says why there is none (no design in the header, no feasible stroke).
+    const Result<AsBuiltReport> &asBuilt(int index) const { return m_asBuilt[std::size_t(index)]; }
+    /// Traces of every open recording aligned at an event, with their mean ± std band.
+    RecordingPlot *overlayPlot() const { return m_overlayPlot; }
+    QComboBox *overlayEventBox() const { return m_overlayEvent; }
+    QComboBox *overlayColumnBox() const { return m_overlayColumn; }
+    /// Overlays `column` of every open recording that has it around each `event` (−0.05 …
+    /// +0.4 s at 1 ms, the speed test's window); false after telling the message sink.
+    bool showOverlay(const QString &column, const QString &event);
 
     /// Writes the selected recording's rows inside the plots' visible time range as CSV (the
     /// log's own columns, lost samples as empty fields). False after telling the message sink.
     bool exportVisibleRange(const QString &path);
+    /// The same for the rows between the two cursors (an error without both).
+    bool exportBetweenCursors(const QString &path);
+    /// The visible plots, one above the other, as on screen: SVG for a .svg path, else PNG
+    /// (twice the screen's resolution). Written atomically.
+    bool exportImage(const QString &path);
 
     void setMessageSink(MessageSink sink) { m_messageSink = std::move(sink); }
     void setOpenPathQuestion(PathQuestion q) { m_openPath = std::move(q); }
     void setSavePathQuestion(PathQuestion q) { m_savePath = std::move(q); }
+    void setTextQuestion(TextQuestion q) { m_textQuestion = std::move(q); }
+
+    const std::vector<Annotation> &annotations(int index) const { return m_annotations[std::size_t(index)]; }
+    /// Adds a note at `time` to the selected recording, or with `existing` ≥ 0 replaces that
+    /// one's text (an empty text removes it), and saves them. False after telling the sink.
+    bool setAnnotation(double time, const QString &text, int existing = -1);
 
 public Q_SLOTS:
     void openInteractive();
     void exportVisibleRangeInteractive();
+    void exportBetweenCursorsInteractive();
+    void exportImageInteractive();
 
 Q_SIGNALS:
     void opened(int index);
@@ -76,17 +106,33 @@ Q_SIGNALS:
 private:
     void finishLoading();
     void showCurrent();
+    /// A speed test's band or a Play latency log's throws, in the first two plots.
+    void showResultTable(const Recording &recording, const std::vector<RecordingPlot::Marker> &markers);
     void showError(const QString &text);
+    bool exportRange(const QString &path, double t0, double t1);
+    void editAnnotation(double time, int existing);
+    void updateOverlayChoices();
+    void showAnnotations();
 
     QListWidget *m_list;
     QLabel *m_details;
     QProgressBar *m_progress;
     QPushButton *m_cancel;
     QPushButton *m_export;
+    QPushButton *m_exportCursors;
+    QPushButton *m_exportImage;
     QPushButton *m_close;
     QVBoxLayout *m_plotLayout;
     std::vector<RecordingPlot *> m_plots;
+    RecordingPlot *m_overlayPlot;
+    QComboBox *m_overlayEvent;
+    QComboBox *m_overlayColumn;
+    QPushButton *m_overlay;
+    std::shared_ptr<const AlignedOverlay> m_overlayData; ///< what the overlay plot points into
     std::vector<std::shared_ptr<const Recording>> m_recordings;
+    std::vector<std::vector<Annotation>> m_annotations;     ///< per recording
+    std::vector<QString> m_annotationErrors;                 ///< why its file could not be read
+    std::vector<Result<AsBuiltReport>> m_asBuilt;            ///< per recording
 
     struct Loading;
     std::unique_ptr<Loading> m_loading;
@@ -95,6 +141,7 @@ private:
     MessageSink m_messageSink;
     PathQuestion m_openPath;
     PathQuestion m_savePath;
+    TextQuestion m_textQuestion;
 };
 
 } // namespace dextra

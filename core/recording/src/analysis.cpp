@@ -5,6 +5,8 @@
 #include "dextra/device/calibration.h"
 
 #include <QCoreApplication>
+#include <QFileInfo>
+#include <QStringList>
 
 #include <algorithm>
 #include <cmath>
@@ -65,6 +67,171 @@ RecordingSummary summarize(const Recording &recording)
         s.servos.push_back(out);
     }
     return s;
+}
+
+Result<SpeedTestResult> speedTestFromRecording(const Recording &recording, const SpeedTestOptions &o)
+{
+    const auto servo = std::find_if(recording.servos.begin(), recording.servos.end(),
+                                    [&o](const RecordedServo &s) { return s.id == o.id; });
+    if (servo == recording.servos.end()) {
+        QStringList ids;
+        for (const RecordedServo &s : recording.servos)
+            ids << QString::number(s.id);
+        return Error{QCoreApplication::translate("dextra", "id: servo %1 is not in the log (it has %2)")
+                         .arg(o.id)
+                         .arg(ids.isEmpty() ? QStringLiteral("none") : ids.join(QStringLiteral(", ")))};
+    }
+    struct Goal
+    {
+        std::size_t row;
+        int step;
+        double commandTime;
+    };
+    std::vector<Goal> goals;
+    std::vector<int> steps;
+    for (const RecordingEvent &e : recording.events) {
+        const std::optional<GoalEvent> g = parseGoalEvent(e.text);
+        if (!g || g->id != o.id)
+            continue;
+        goals.push_back({e.row, g->step, g->wireEnd.value_or(e.time)});
+        if (std::find(steps.begin(), steps.end(), g->step) == steps.end())
+            steps.push_back(g->step);
+    }
+    int extension = o.extensionStep, flexion = o.flexionStep;
+    if (extension < 0 || flexion < 0) {
+        if (steps.size() != 2) {
+            QStringList found;
+            for (int s : steps)
+                found << QString::number(s);
+            return Error{QCoreApplication::translate("dextra", "the log's goals for servo %1 go to %2 different steps (%3), "
+                                                               "not 2: give the flexion and extension steps")
+                             .arg(o.id)
+                             .arg(steps.size())
+                             .arg(found.join(QStringLiteral(", ")))};
+        }
+        const bool firstFlexes = servo->calibration.stepToTheta(steps[0]) > servo->calibration.stepToTheta(steps[1]);
+        flexion = firstFlexes ? steps[0] : steps[1];
+        extension = firstFlexes ? steps[1] : steps[0];
+    }
+
+    const ColumnValues &time = recording.time();
+    const ColumnValues &ok = recording.columns[std::size_t(servo->ok)].values;
+    const ColumnValues &position = recording.columns[std::size_t(servo->position)].values;
+    const int channel = o.flexChannel >= 0 ? o.flexChannel : (o.id == 2 ? 1 : 0);
+    const int flexColumn = channel == 0 ? recording.flex1 : recording.flex2;
+    const bool hasFlex = recording.flexTime >= 0 && flexColumn >= 0;
+    std::vector<SpeedTrialSamples> trials;
+    std::uint64_t lost = 0;
+    for (std::size_t i = 0; i + 1 < goals.size(); ++i) {
+        if (goals[i].step != flexion || goals[i + 1].step != extension)
+            continue;
+        const std::size_t from = i > 0 ? goals[i - 1].row : 0;
+        const std::size_t to = i + 2 < goals.size() ? goals[i + 2].row : recording.rows;
+        SpeedTrialSamples trial;
+        trial.flexionCommand = goals[i].commandTime;
+        trial.extensionCommand = goals[i + 1].commandTime;
+        // The sample the row before the trial held is not the trial's.
+        double heldFlex = std::numeric_limits<double>::quiet_NaN();
+        if (hasFlex && from > 0)
+            heldFlex = recording.columns[std::size_t(recording.flexTime)].values[from - 1];
+        for (std::size_t row = from; row < to; ++row) {
+            if (ok[row] == 1.0) {
+                trial.position.t.push_back(time[row]);
+                trial.position.v.push_back(position[row]);
+            } else {
+                ++lost;
+            }
+            if (!hasFlex)
+                continue;
+            const double flexTime = recording.columns[std::size_t(recording.flexTime)].values[row];
+            const double mv = recording.columns[std::size_t(flexColumn)].values[row];
+            if (!std::isfinite(flexTime) || !std::isfinite(mv) || flexTime == heldFlex)
+                continue;
+            heldFlex = flexTime;
+            trial.flex.t.push_back(flexTime);
+            trial.flex.v.push_back(mv);
+        }
+        trials.push_back(std::move(trial));
+    }
+    if (trials.empty())
+        return Error{QCoreApplication::translate("dextra", "no trial: the log has no goal of servo %1 to step %2 "
+                                                           "followed by one to step %3")
+                         .arg(o.id)
+                         .arg(flexion)
+                         .arg(extension)};
+    bool rateOk = false;
+    const double rate = recording.header.value(QStringLiteral("rate_hz")).toDouble(&rateOk);
+    if (!rateOk || !(rate > 0))
+        return Error{QCoreApplication::translate("dextra", "rate_hz: the header gives no sample rate ('%1')")
+                         .arg(recording.header.value(QStringLiteral("rate_hz")))};
+    Result<SpeedTestResult> result = analyseSpeedTest(trials, o, 1.0 / rate);
+    if (result)
+        result.value().lostSamples = lost;
+    return result;
+}
+
+QString eventKey(const QString &text)
+{
+    const std::optional<GoalEvent> goal = parseGoalEvent(text);
+    return goal ? goalEventText(goal->id, goal->step) : text;
+}
+
+Result<AlignedOverlay> alignAtEvent(const std::vector<const Recording *> &recordings, const QString &column,
+                                    const QString &event, double before, double after, double grid)
+{
+    if (!(before >= 0 && after > 0 && std::isfinite(before) && std::isfinite(after)) || before + after > 3600)
+        return Error{QCoreApplication::translate("dextra", "window: need 0 ≤ before, 0 < after and before + after ≤ 3600 s, got %1 and %2")
+                         .arg(before)
+                         .arg(after)};
+    if (!(grid > 0) || (before + after) / grid > 100000)
+        return Error{QCoreApplication::translate("dextra", "grid: must be > 0 s with at most 100000 points, got %1").arg(grid)};
+    AlignedOverlay out;
+    for (double t = -before; t <= after + grid * 1e-9; t += grid)
+        out.time.push_back(std::abs(t) < grid * 1e-9 ? 0.0 : t);
+    const QString key = eventKey(event);
+    std::vector<std::vector<double>> columnsAt(out.time.size());
+    for (const Recording *r : recordings) {
+        const int c = r->columnIndex(column);
+        if (c < 0)
+            return Error{QCoreApplication::translate("dextra", "%1: no column '%2'").arg(r->path, column)};
+        const ColumnValues &time = r->time();
+        const ColumnValues &values = r->columns[std::size_t(c)].values;
+        for (const RecordingEvent &e : r->events) {
+            if (eventKey(e.text) != key)
+                continue;
+            const std::optional<GoalEvent> goal = parseGoalEvent(e.text);
+            const double at = goal && goal->wireEnd ? *goal->wireEnd : e.time;
+            // Only the rows around the window, one more on each side for the interpolation.
+            const auto first = std::lower_bound(time.begin(), time.end(), at - before);
+            const auto last = std::upper_bound(first, time.end(), at + after);
+            const std::size_t from = std::size_t(first - time.begin()) - (first != time.begin() ? 1 : 0);
+            const std::size_t to = std::min(std::size_t(last - time.begin()) + 1, r->rows);
+            Series slice;
+            slice.t.assign(time.begin() + qsizetype(from), time.begin() + qsizetype(to));
+            slice.v.assign(values.begin() + qsizetype(from), values.begin() + qsizetype(to));
+            AlignedOverlay::Trace trace;
+            trace.label = QStringLiteral("%1 @ %2 s").arg(QFileInfo(r->path).fileName()).arg(at, 0, 'f', 3);
+            for (double g : out.time) {
+                const double t = at + g;
+                const bool inside = !slice.t.empty() && t >= time.front() && t <= time.back();
+                trace.values.push_back(inside ? interpolateAt(slice, t) : std::numeric_limits<double>::quiet_NaN());
+            }
+            out.traces.push_back(std::move(trace));
+        }
+    }
+    if (out.traces.empty())
+        return Error{QCoreApplication::translate("dextra", "no event '%1' in the recordings").arg(key)};
+    for (std::size_t k = 0; k < out.time.size(); ++k) {
+        std::vector<double> at;
+        for (const AlignedOverlay::Trace &trace : out.traces)
+            if (std::isfinite(trace.values[k]))
+                at.push_back(trace.values[k]);
+        const MeanStd m = at.empty() ? MeanStd{std::nan(""), std::nan("")} : meanStd(at);
+        out.mean.push_back(m.mean);
+        out.lower.push_back(m.mean - m.std);
+        out.upper.push_back(m.mean + m.std);
+    }
+    return out;
 }
 
 Result<AsBuiltReport> compareWithDesign(const Recording &recording, const DesignDocument &design)

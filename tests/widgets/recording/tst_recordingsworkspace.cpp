@@ -6,15 +6,21 @@
 #include "recording/recordingsworkspace.h"
 #include "shell/mainwindow.h"
 #include "shell/recordingstab.h"
+#include "control/speedtestpanel.h"
 
 #include "dextra/device/buscontroller.h"
 #include "dextra/device/datalogger.h"
+#include "dextra/device/speedtest.h"
 #include "dextra/device/transport.h"
+#include "dextra/play/latency.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QFile>
+#include <QImage>
 #include <QLabel>
+#include <QLocale>
 #include <QListWidget>
 #include <QMenu>
 #include <QMimeData>
@@ -36,9 +42,10 @@ using namespace dextra;
 namespace {
 
 /// 2 s of the simulated hand at 500 Hz with a flexion command half-way (the logger's own file).
-QString recordLog(const QTemporaryDir &dir)
+QString recordLog(const QTemporaryDir &dir, const QString &name = QStringLiteral("run.csv"),
+                  const std::optional<DesignDocument> &design = std::nullopt)
 {
-    const QString path = dir.filePath(QStringLiteral("run.csv"));
+    const QString path = dir.filePath(name);
     SimTransport sim;
     EXPECT_TRUE(sim.open());
     BusController bus(sim);
@@ -46,6 +53,8 @@ QString recordLog(const QTemporaryDir &dir)
     LogOptions o;
     o.rate = 500;
     DataLogger logger(bus, o);
+    if (design)
+        logger.setDesign(*design);
     EXPECT_TRUE(logger.openCsv(path));
     for (int i = 0; i < 1000; ++i) {
         if (i == 300) {
@@ -262,4 +271,285 @@ TEST(RecordingsTab, FileMenuAndADroppedCsvOpenTheRecordingsWorkspace)
     ASSERT_TRUE(opened.wait(20000));
     EXPECT_EQ(recordings->count(), 2);
     EXPECT_FALSE(window.design()->isModified());
+}
+
+TEST_F(Workspace, OpensASpeedTestCsvAndAPlayLatencyLogRecognisedByTheirHeader)
+{
+    // The speed test's own CSV export, of a run on the simulated hand.
+    SimTransport sim;
+    ASSERT_TRUE(sim.open());
+    BusController bus(sim);
+    SpeedTestOptions o;
+    o.trials = 3;
+    Result<SpeedTestResult> result = runSpeedTest(bus, o);
+    ASSERT_TRUE(result) << result.errorString().toStdString();
+    const QString speedPath = dir.filePath(QStringLiteral("speed.csv"));
+    QFile speed(speedPath);
+    ASSERT_TRUE(speed.open(QIODevice::WriteOnly));
+    speed.write(SpeedTestPanel::resultCsv(*result));
+    speed.close();
+    ASSERT_TRUE(openAndWait(speedPath)) << messages.join(QLatin1Char('\n')).toStdString();
+    EXPECT_EQ(w.recording(0).format, Recording::Format::SpeedTest);
+    EXPECT_EQ(w.recording(0).rows, result->bandTime.size());
+    RecordingPlot *band = w.plots()[0];
+    ASSERT_EQ(band->series().size(), 2u);
+    EXPECT_EQ(band->series()[0].name, RecordingsWorkspace::tr("flexion"));
+    // The band read back: the flexion mean at 0.2 s after the command, to the CSV's 5 decimals.
+    EXPECT_NEAR(band->series()[0].values[200], result->flexionBand[200].mean, 1e-5);
+    EXPECT_NEAR(band->dataEnd(), result->bandTime.back(), 1e-9);
+    EXPECT_TRUE(band->isVisible());
+    EXPECT_FALSE(w.plots()[2]->isVisible());
+    EXPECT_TRUE(w.details()->text().contains(QStringLiteral("3 trial"))) << w.details()->text().toStdString();
+    EXPECT_TRUE(w.details()->text().contains(QStringLiteral("latency_ms: ") + QString::number(result->latency.mean * 1000, 'f', 3)))
+        << w.details()->text().toStdString();
+
+    // A Play latency log with two throws, one of them refused by the output.
+    const QString latencyPath = dir.filePath(QStringLiteral("latency.csv"));
+    {
+        play::LatencyLog log;
+        ASSERT_TRUE(log.open(latencyPath, {QStringLiteral("output: sim")}));
+        play::ThrowLatency a;
+        a.throwIndex = 1;
+        a.received = 10.5;
+        a.sent = true;
+        a.toCommand = 0.004;
+        a.toArrival = 0.120;
+        a.output = QStringLiteral("sim");
+        play::ThrowLatency b = a;
+        b.throwIndex = 2;
+        b.received = 12.25;
+        b.sent = false;
+        b.toArrival.reset();
+        b.error = QStringLiteral("link down, \"bus\"");
+        ASSERT_TRUE(log.write(a));
+        ASSERT_TRUE(log.write(b));
+    }
+    ASSERT_TRUE(openAndWait(latencyPath)) << messages.join(QLatin1Char('\n')).toStdString();
+    ASSERT_EQ(w.count(), 2);
+    const Recording &throws = w.recording(1);
+    EXPECT_EQ(throws.format, Recording::Format::PlayLatency);
+    ASSERT_EQ(throws.rows, 2u);
+    RecordingPlot *latency = w.plots()[0];
+    EXPECT_EQ(latency->yTitle(), RecordingsWorkspace::tr("Latency (ms)"));
+    ASSERT_EQ(latency->series().size(), 3u);
+    EXPECT_DOUBLE_EQ(latency->series()[2].values[0], 124.0); // total = 4 + 120 ms
+    EXPECT_TRUE(std::isnan(latency->series()[2].values[1]));   // not sent: no arrival, never 0
+    ASSERT_EQ(throws.events.size(), 2u);
+    EXPECT_TRUE(throws.events[1].text.contains(QStringLiteral("link down, \"bus\""))) << throws.events[1].text.toStdString();
+
+    // Back to the speed test: its titles again, not the latency log's.
+    w.setCurrentIndex(0);
+    EXPECT_NE(w.plots()[0]->yTitle(), RecordingsWorkspace::tr("Latency (ms)"));
+
+    // A damaged table is refused with its line.
+    const QString damaged = dir.filePath(QStringLiteral("damaged.csv"));
+    QFile d(damaged);
+    ASSERT_TRUE(d.open(QIODevice::WriteOnly));
+    d.write(QByteArray("# dextra play latency log; times in ms\n") + play::latencyCsvHeader() + "1,rock,paper,win,1,,x,1,4,120,124,0,0,0,0,sim,\n");
+    d.close();
+    EXPECT_FALSE(openAndWait(damaged));
+    ASSERT_FALSE(messages.isEmpty());
+    EXPECT_TRUE(messages.back().contains(QStringLiteral("line 3"))) << messages.back().toStdString();
+    EXPECT_TRUE(messages.back().contains(QStringLiteral("received_s"))) << messages.back().toStdString();
+}
+
+TEST_F(Workspace, TwoCursorsReadDeltasExportTheirRangeAndThePlotsExportAsPngAndSvg)
+{
+    ASSERT_TRUE(openAndWait(recordLog(dir)));
+    RecordingPlot *plot = w.plots()[0];
+    RecordingPlot *other = w.plots()[1];
+    const QRect area = plot->rect();
+    // Right-clicks at a quarter and at three quarters of the width: before and after the
+    // flexion command at 0.6 s.
+    const QPoint a(area.left() + area.width() / 6, area.center().y());
+    const QPoint b(area.right() - area.width() / 6, area.center().y());
+    QTest::mouseClick(plot, Qt::RightButton, Qt::NoModifier, a);
+    ASSERT_TRUE(plot->cursorA());
+    EXPECT_FALSE(plot->cursorB());
+    EXPECT_TRUE(plot->cursorReadout().isEmpty());
+    QTest::mouseClick(plot, Qt::RightButton, Qt::NoModifier, b);
+    ASSERT_TRUE(plot->cursorB());
+    const double ta = *plot->cursorA(), tb = *plot->cursorB();
+    EXPECT_LT(ta, 0.6);
+    EXPECT_GT(tb, 0.6);
+    EXPECT_EQ(other->cursorA(), plot->cursorA()); // linked like the time axes
+    EXPECT_EQ(other->cursorB(), plot->cursorB());
+    // Δvalue is the series' value at B minus at A: servo 1 flexed, servo 2 stayed.
+    const RecordingPlot::Series &id1 = plot->series()[0];
+    const double delta = *RecordingPlot::valueAt(id1, tb) - *RecordingPlot::valueAt(id1, ta);
+    EXPECT_GT(delta, 100);
+    const QString readout = plot->cursorReadout();
+    EXPECT_TRUE(readout.contains(QStringLiteral("Δt ") + QLocale().toString(tb - ta, 'f', 4))) << readout.toStdString();
+    EXPECT_TRUE(readout.contains(QStringLiteral("ID 1 Δ ") + QLocale().toString(delta, 'g', 6))) << readout.toStdString();
+    EXPECT_TRUE(readout.contains(QStringLiteral("ID 2 Δ "))) << readout.toStdString();
+
+    // A third right-click moves the nearer cursor (B), not A.
+    const QPoint c(area.right() - area.width() / 4, area.center().y());
+    QTest::mouseClick(plot, Qt::RightButton, Qt::NoModifier, c);
+    EXPECT_EQ(*plot->cursorA(), ta);
+    EXPECT_LT(*plot->cursorB(), tb);
+
+    const QString range = dir.filePath(QStringLiteral("cursors.csv"));
+    ASSERT_TRUE(w.exportBetweenCursors(range)) << messages.join(QLatin1Char('\n')).toStdString();
+    QFile f(range);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
+    std::size_t expected = 0;
+    for (double t : w.recording(0).time())
+        expected += t >= ta && t <= *plot->cursorB() ? 1 : 0;
+    ASSERT_EQ(std::size_t(lines.size() - 2), expected);
+    EXPECT_GE(lines[2].split(',').constFirst().toDouble(), ta);
+
+    const QString png = dir.filePath(QStringLiteral("plots.png"));
+    const QString svg = dir.filePath(QStringLiteral("plots.svg"));
+    ASSERT_TRUE(w.exportImage(png)) << messages.join(QLatin1Char('\n')).toStdString();
+    ASSERT_TRUE(w.exportImage(svg)) << messages.join(QLatin1Char('\n')).toStdString();
+    QImage image(png);
+    ASSERT_FALSE(image.isNull());
+    int visibleHeight = 0;
+    for (RecordingPlot *p : w.plots())
+        visibleHeight += p->isVisible() ? p->height() : 0;
+    EXPECT_EQ(image.height(), 2 * visibleHeight);
+    // Not blank: the series' colour is in it.
+    bool hasBlue = false;
+    for (int y = 0; y < image.height() && !hasBlue; y += 2)
+        for (int x = 0; x < image.width() && !hasBlue; x += 1)
+            hasBlue = image.pixelColor(x, y) == QColor(31, 119, 180);
+    EXPECT_TRUE(hasBlue);
+    QFile s(svg);
+    ASSERT_TRUE(s.open(QIODevice::ReadOnly));
+    const QByteArray svgText = s.readAll();
+    EXPECT_TRUE(svgText.contains("<svg"));
+    EXPECT_TRUE(svgText.contains(RecordingsWorkspace::tr("Position (steps)").toUtf8()));
+
+    // Escape removes both cursors; exporting between them then says what to do.
+    plot->setFocus();
+    QTest::keyClick(plot, Qt::Key_Escape);
+    EXPECT_FALSE(plot->cursorA());
+    EXPECT_FALSE(other->cursorB());
+    EXPECT_FALSE(w.exportBetweenCursors(range));
+    EXPECT_TRUE(messages.back().contains(QStringLiteral("two cursors"))) << messages.back().toStdString();
+}
+
+TEST_F(Workspace, CtrlClickAnnotatesTheRecordingBesideItAndTheNotesComeBackOnOpen)
+{
+    const QString log = recordLog(dir);
+    ASSERT_TRUE(openAndWait(log));
+    QStringList answers{QStringLiteral("palm contact"), QStringLiteral("second note")};
+    QStringList asked;
+    w.setTextQuestion([&](const QString &, const QString &label, const QString &text) -> std::optional<QString> {
+        asked << label + QLatin1Char('|') + text;
+        if (answers.isEmpty())
+            return std::nullopt;
+        return answers.takeFirst();
+    });
+    RecordingPlot *plot = w.plots()[0];
+    const QPoint at(plot->width() / 2, plot->height() / 2);
+    QTest::mouseClick(plot, Qt::LeftButton, Qt::ControlModifier, at);
+    ASSERT_EQ(w.annotations(0).size(), 1u) << messages.join(QLatin1Char('\n')).toStdString();
+    // Drawn where it was clicked, at a time inside the view.
+    EXPECT_EQ(plot->annotationNear(at.x()), 0);
+    EXPECT_FALSE(plot->annotationNear(at.x() + 40));
+    EXPECT_GT(w.annotations(0)[0].time, plot->viewStart());
+    EXPECT_LT(w.annotations(0)[0].time, plot->viewEnd());
+    EXPECT_EQ(w.annotations(0)[0].text, QStringLiteral("palm contact"));
+    // Every plot shows it, and a plain click does not annotate.
+    ASSERT_EQ(w.plots()[1]->annotations().size(), 1u);
+    QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, at + QPoint(60, 0));
+    EXPECT_EQ(w.annotations(0).size(), 1u);
+    QTest::mouseClick(plot, Qt::LeftButton, Qt::ControlModifier, at + QPoint(80, 0));
+    ASSERT_EQ(w.annotations(0).size(), 2u);
+
+    // Saved beside the log: closed and opened again, the notes are back.
+    Result<std::vector<Annotation>> saved = loadAnnotations(log);
+    ASSERT_TRUE(saved) << saved.errorString().toStdString();
+    EXPECT_EQ(*saved, w.annotations(0));
+    w.closeCurrent();
+    ASSERT_TRUE(openAndWait(log));
+    ASSERT_EQ(w.annotations(0).size(), 2u);
+    EXPECT_EQ(w.plots()[0]->annotations().size(), 2u);
+
+    // Ctrl+click on a note edits it (its text offered); an empty text removes it.
+    answers = QStringList{QString()};
+    QTest::mouseClick(plot, Qt::LeftButton, Qt::ControlModifier, at + QPoint(2, 0));
+    EXPECT_TRUE(asked.back().endsWith(QStringLiteral("|palm contact"))) << asked.back().toStdString();
+    ASSERT_EQ(w.annotations(0).size(), 1u);
+    EXPECT_EQ(w.annotations(0)[0].text, QStringLiteral("second note"));
+    EXPECT_EQ(loadAnnotations(log)->size(), 1u);
+    // Cancelled: nothing changes.
+    QTest::mouseClick(plot, Qt::LeftButton, Qt::ControlModifier, at - QPoint(100, 0));
+    EXPECT_EQ(w.annotations(0).size(), 1u);
+
+    // A damaged annotations file: the recording opens, says why, and the file is not overwritten.
+    w.closeCurrent();
+    QFile damaged(annotationsPath(log));
+    ASSERT_TRUE(damaged.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    damaged.write("{\"format\": \"dextra-annotations\", \"version\": 1, \"annotations\": [{\"time_s\": \"x\"}]}");
+    damaged.close();
+    messages.clear();
+    ASSERT_TRUE(openAndWait(log));
+    ASSERT_FALSE(messages.isEmpty());
+    EXPECT_TRUE(messages.back().contains(QStringLiteral("annotations[0].time_s"))) << messages.back().toStdString();
+    EXPECT_TRUE(w.annotations(0).empty());
+    EXPECT_FALSE(w.setAnnotation(0.5, QStringLiteral("lost?")));
+    ASSERT_TRUE(damaged.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(damaged.readAll().contains("\"x\""));
+}
+
+TEST_F(Workspace, OverlaysEveryOpenRecordingAlignedAtAnEventWithItsBand)
+{
+    ASSERT_TRUE(openAndWait(recordLog(dir, QStringLiteral("first.csv"))));
+    ASSERT_TRUE(openAndWait(recordLog(dir, QStringLiteral("second.csv"))));
+    EXPECT_FALSE(w.overlayPlot()->isVisible());
+    QComboBox *events = w.overlayEventBox();
+    QComboBox *columns = w.overlayColumnBox();
+    ASSERT_GE(events->findText(QStringLiteral("goal 1 2465")), 0);
+    events->setCurrentIndex(events->findText(QStringLiteral("goal 1 2465")));
+    ASSERT_GE(columns->findText(QStringLiteral("id1_position")), 0);
+    columns->setCurrentIndex(columns->findText(QStringLiteral("id1_position")));
+    auto *button = w.findChild<QPushButton *>(QStringLiteral("overlayButton"));
+    ASSERT_TRUE(button && button->isEnabled());
+    QTest::mouseClick(button, Qt::LeftButton);
+    ASSERT_TRUE(w.overlayPlot()->isVisible()) << messages.join(QLatin1Char('\n')).toStdString();
+    const std::vector<RecordingPlot::Series> &series = w.overlayPlot()->series();
+    ASSERT_EQ(series.size(), 5u); // two traces, mean, mean − std, mean + std
+    EXPECT_TRUE(series[0].name.startsWith(QStringLiteral("first.csv @ ")));
+    EXPECT_TRUE(series[1].name.startsWith(QStringLiteral("second.csv @ ")));
+    EXPECT_NEAR(w.overlayPlot()->dataStart(), -0.05, 1e-9);
+    EXPECT_NEAR(w.overlayPlot()->dataEnd(), 0.4, 1e-6);
+    // Before the command the finger rests; 0.3 s after it servo 1 has moved.
+    const double before = *RecordingPlot::valueAt(series[2], -0.02);
+    const double after = *RecordingPlot::valueAt(series[2], 0.3);
+    EXPECT_GT(after - before, 100);
+    // Its own time axis: zooming the recordings' plots leaves it alone.
+    w.plots()[0]->setView(0.1, 0.2);
+    EXPECT_NEAR(w.overlayPlot()->viewStart(), -0.05, 1e-9);
+
+    // An event no recording has: a reason, the overlay stays as it was.
+    EXPECT_FALSE(w.showOverlay(QStringLiteral("id1_position"), QStringLiteral("goal 1 1")));
+    EXPECT_TRUE(messages.back().contains(QStringLiteral("no event 'goal 1 1'"))) << messages.back().toStdString();
+    EXPECT_EQ(w.overlayPlot()->series().size(), 5u);
+}
+
+TEST_F(Workspace, ALogWithItsDesignShowsAsBuiltVsAsDesigned)
+{
+    Result<DesignDocument> doc = loadDesignDocument(QStringLiteral(":/designs/table3.json"));
+    ASSERT_TRUE(doc) << doc.errorString().toStdString();
+    ASSERT_TRUE(openAndWait(recordLog(dir, QStringLiteral("built.csv"), doc.value())));
+    const Result<AsBuiltReport> &shown = w.asBuilt(0);
+    ASSERT_TRUE(shown) << shown.errorString().toStdString();
+    // The same report compare-log prints, from the same core function.
+    Result<AsBuiltReport> direct = compareWithDesign(w.recording(0), doc.value());
+    ASSERT_TRUE(direct);
+    ASSERT_EQ(shown->motors.size(), direct->motors.size());
+    EXPECT_EQ(shown->motors[0].strokeShortfall, direct->motors[0].strokeShortfall);
+    const QString details = w.details()->text();
+    EXPECT_TRUE(details.contains(QStringLiteral("stroke shortfall ") + QString::number(direct->motors[0].strokeShortfall, 'f', 3)))
+        << details.toStdString();
+    EXPECT_TRUE(details.contains(QStringLiteral("suggested calibration")) || details.contains(QStringLiteral("no suggested calibration")));
+
+    // A log without its design says nothing about it.
+    ASSERT_TRUE(openAndWait(recordLog(dir)));
+    EXPECT_FALSE(w.asBuilt(1));
+    EXPECT_FALSE(w.details()->text().contains(QStringLiteral("As built")));
 }

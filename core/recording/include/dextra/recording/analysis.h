@@ -4,6 +4,7 @@
 #include "dextra/common/result.h"
 #include "dextra/design/designfile.h"
 #include "dextra/design/stroke.h"
+#include "dextra/device/speedtest.h"
 #include "dextra/recording/recording.h"
 
 #include <optional>
@@ -76,6 +77,47 @@ struct AsBuiltReport
 
 constexpr int kStallSteps = 3;
 constexpr double kStallLoad = 500; ///< 0.1 % duty: half the servo's torque
+
+/**
+ * The speed test's analysis (analyseSpeedTest(), the live test's own code) on a recorded log.
+ * Trials are the log's goal events of servo `options.id`: a goal to the flexion step followed
+ * by a goal to the extension step. The steps are the options' (−1: the two steps the goals go
+ * to, flexion the one with the larger θ through the recorded calibration). A trial's samples
+ * run from the row of the goal before its flexion command to the row before the goal after its
+ * extension command (the live test's trial: rest at extension, flexion, extension); flex
+ * samples are the rows' flex_time_s/flexN_mv, each distinct sample once. A command's time is
+ * its event's `wire_end_s` (a speed test's log: the same as the live test used), else its row's
+ * time (the first sample after the command: the latencies then read up to one period short).
+ * The outlier rule's resolution is one period of the header's rate_hz.
+ */
+Result<SpeedTestResult> speedTestFromRecording(const Recording &recording, const SpeedTestOptions &options);
+
+/**
+ * Overlays aligned at an event (the paper's Fig. 9): every occurrence of `event` in the
+ * recordings, one trace each of `column` on a grid from −before to +after s around the
+ * event's time (a goal's `wire_end_s` when it has one), linearly interpolated between the
+ * samples like the speed test's band; NaN where a neighbouring sample was lost or the grid
+ * leaves the recording, never a made-up value. The band is the mean ± std over the traces'
+ * finite values at each grid point (NaN where none is).
+ * An event matches when its text is `event`, or both are goals of the same servo and step
+ * (so "goal 1 2465" matches a speed test's "goal 1 2465 wire_end_s=…").
+ */
+struct AlignedOverlay
+{
+    std::vector<double> time; ///< s relative to the event
+    struct Trace
+    {
+        QString label;        ///< "run.csv @ 1.234 s"
+        std::vector<double> values;
+    };
+    std::vector<Trace> traces;
+    std::vector<double> mean, lower, upper; ///< mean, mean − std, mean + std
+};
+/// The key overlays group events by: the text without a goal's wire time.
+QString eventKey(const QString &eventText);
+/// Errors: a bad window or grid, a recording without the column, no matching event.
+Result<AlignedOverlay> alignAtEvent(const std::vector<const Recording *> &recordings, const QString &column,
+                                    const QString &event, double before, double after, double grid);
 
 /// Errors: the design has no feasible stroke, or no servo of the log has an intact sample.
 Result<AsBuiltReport> compareWithDesign(const Recording &recording, const DesignDocument &design);
