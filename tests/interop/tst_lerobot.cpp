@@ -214,3 +214,22 @@ TEST(LeRobot, WithoutAMotorsSectionTheTwoDefaultMotorsAreExported)
     EXPECT_EQ(file.value(QLatin1String("index_middle")).toObject().value(QLatin1String("range_max")).toInt(), 4095);
     EXPECT_EQ(file.value(QLatin1String("ring_little_thumb")).toObject().value(QLatin1String("id")).toInt(), 2);
 }
+
+TEST(LeRobot, ANameThatAnUnnamedMotorKeepsIsRefused)
+{
+    // The file names only motor 2, with the name motor 1 keeps by default: the result would
+    // hold two motors called index_middle, which LeRobot's file cannot hold.
+    QJsonObject file = QJsonDocument::fromJson(kLeRobotFile).object();
+    QJsonObject m = file.value(QLatin1String("ring_little_thumb")).toObject();
+    file = QJsonObject{{QStringLiteral("index_middle"), m}};
+    QString e = importError(QJsonDocument(file).toJson());
+    EXPECT_TRUE(e.contains(QLatin1String("index_middle.id: 2")) && e.contains(QLatin1String("motor 1"))) << e.toStdString();
+
+    // Swapping the two names in one file is fine, and exports again.
+    file = QJsonDocument::fromJson(kLeRobotFile).object();
+    file = QJsonObject{{QStringLiteral("index_middle"), file.value(QLatin1String("ring_little_thumb"))},
+                       {QStringLiteral("ring_little_thumb"), file.value(QLatin1String("index_middle"))}};
+    Result<DesignDocument> r = importLeRobotCalibration(twoMotors(), QJsonDocument(file).toJson());
+    ASSERT_TRUE(r) << r.errorString().toStdString();
+    EXPECT_TRUE(leRobotCalibration(r.value())) << leRobotCalibration(r.value()).errorString().toStdString();
+}

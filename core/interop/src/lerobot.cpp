@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 namespace dextra::interop {
@@ -143,6 +144,22 @@ Result<DesignDocument> importLeRobotCalibration(const DesignDocument &doc, const
         motor->maxStep = rangeMax.value();
         section.insert(idKey, QJsonObject{{QStringLiteral("name"), name},
                                           {QStringLiteral("homing_offset"), offset.value()}});
+    }
+    // A motor the file does not name keeps its name (or the default one): a file that gives
+    // that name to another motor would leave two motors of one name, which no export can write.
+    std::map<QString, int> nameOwner;
+    for (std::size_t i = 0; i < out.motors.size(); ++i) {
+        const int id = out.motors[i].id;
+        const QString name = section.value(QString::number(id)).toObject().value(QLatin1String("name"))
+                                 .toString(defaultLeRobotMotorName(int(i)));
+        const auto [owner, fresh] = nameOwner.emplace(name, id);
+        if (!fresh) {
+            const int named = file.value(name).toObject().value(QLatin1String("id")).toInt(); // validated above
+            const int kept = named == id ? owner->second : id;
+            return Error{QCoreApplication::translate("dextra", "%1.id: %2 takes the name of motor %3, which the file does not name "
+                                                               "(LeRobot names each motor once)")
+                             .arg(name).arg(named).arg(kept)};
+        }
     }
     out.extra.insert(QLatin1String(kLeRobotSection), section);
     return out;
