@@ -291,3 +291,27 @@ TEST(LogReader, ALargeLogReadInChunksIsWholeAndItsErrorsNameTheirLine)
             << bad.errorString().toStdString() << " (header " << headerLines << " lines)";
     }
 }
+
+// However many threads split the rows, the error is the one a single reader meets first: a row
+// after the summary, or a first row of a chunk out of time order, before a damaged row further
+// on (found by fuzz_recording).
+TEST(LogReader, TheFirstErrorInFileOrderWinsHoweverTheRowsAreSplit)
+{
+    const QByteArray head = "# dextra-log 1\ntime_s,id1_ok,id1_position,event\n";
+    const struct
+    {
+        QByteArray log;
+        const char *error;
+    } cases[] = {
+        {head + "1,1,100,\n# summary: rows=1\n3,1,100,\n4,1,100,\nx\n", "line 5: a row after the summary"},
+        {head + "1,1,100,\n2,1,100,\n3,1,100,\n1.5,1,100,\n4,1,100,\nx\n", "line 6: time 1.5 s does not come after 3 s"},
+    };
+    for (const auto &c : cases)
+        for (unsigned threads = 1; threads <= 8; ++threads) {
+            ReadOptions options;
+            options.threads = threads;
+            const Result<Recording> r = parseRecording(c.log, QStringLiteral("split.csv"), options);
+            ASSERT_FALSE(r.ok()) << threads << " threads";
+            EXPECT_EQ(r.errorString(), QStringLiteral("split.csv: ") + QLatin1String(c.error)) << threads << " threads";
+        }
+}

@@ -119,7 +119,7 @@ struct Chunk
     std::size_t lines = 0;
     std::size_t offset = 0;       ///< where its first row is written
     std::size_t rows = 0;
-    std::size_t firstRowLine = 0;
+    std::size_t firstDataLine = 0; ///< its first row's line, parsed or not; 0: none
     std::vector<RecordingEvent> events; ///< rows counted from the chunk's start
     QMap<QString, QString> summary;
     std::size_t summaryLine = 0;
@@ -357,7 +357,9 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
     // comment lines leave are closed afterwards by moving rows down within the same columns.
     const char *const data = cursor.p;
     const std::size_t dataBytes = std::size_t(cursor.end - data);
-    const unsigned threads = dataBytes < (std::size_t(8) << 20) ? 1u : std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
+    const unsigned threads = options.threads > 0            ? options.threads
+                             : dataBytes < (std::size_t(8) << 20) ? 1u
+                                                                  : std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
     std::vector<Chunk> chunks(threads);
     const char *from = data;
     std::size_t linesBefore = 0;
@@ -414,6 +416,8 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
             }
             if (line.isEmpty())
                 continue;
+            if (chunk.firstDataLine == 0)
+                chunk.firstDataLine = lines.number;
             if (chunk.summaryLine) {
                 chunk.error = lineError(name, lines.number, tr("a row after the summary"));
                 return;
@@ -422,9 +426,7 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
                 chunk.error = std::move(e);
                 return;
             }
-            if (chunk.rows == 0)
-                chunk.firstRowLine = lines.number;
-            else if (!(values[0] > out[0][chunk.offset + chunk.rows - 1])) {
+            if (chunk.rows > 0 && !(values[0] > out[0][chunk.offset + chunk.rows - 1])) {
                 chunk.error = lineError(name, lines.number, tr("time %1 s does not come after %2 s")
                                                                 .arg(values[0]).arg(out[0][chunk.offset + chunk.rows - 1]));
                 return;
@@ -446,17 +448,20 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
             w.join();
     }
 
-    // The first error in file order wins; then the seams between chunks, then compaction.
+    // The first error in file order wins, as if one thread had read every line: within a
+    // chunk, the checks against earlier chunks (a summary before it, its first row's time)
+    // concern its first row, which comes before any error the chunk found on its own (a first
+    // row that parsed comes before the error; one that did not is the error). Then compaction.
     std::optional<std::size_t> summaryLine;
     for (std::size_t k = 0; k < chunks.size(); ++k) {
         Chunk &c = chunks[k];
+        if (c.firstDataLine && summaryLine)
+            return lineError(name, c.firstDataLine, tr("a row after the summary"));
+        if (c.rows > 0 && rec.rows > 0 && !(out[0][c.offset] > out[0][rec.rows - 1]))
+            return lineError(name, c.firstDataLine, tr("time %1 s does not come after %2 s")
+                                                        .arg(out[0][c.offset]).arg(out[0][rec.rows - 1]));
         if (c.error)
             return *c.error;
-        if (c.rows > 0 && summaryLine)
-            return lineError(name, c.firstRowLine, tr("a row after the summary"));
-        if (c.rows > 0 && rec.rows > 0 && !(out[0][c.offset] > out[0][rec.rows - 1]))
-            return lineError(name, c.firstRowLine, tr("time %1 s does not come after %2 s")
-                                                       .arg(out[0][c.offset]).arg(out[0][rec.rows - 1]));
         if (c.offset != rec.rows)
             for (std::size_t col = 0; col < numeric; ++col)
                 std::memmove(out[col] + rec.rows, out[col] + c.offset, c.rows * sizeof(double));

@@ -102,6 +102,9 @@ struct ReadOptions
 {
     const std::atomic<bool> *cancel = nullptr;     ///< polled while reading; a cancelled read is an error
     std::function<void(double fraction)> progress; ///< 0…1, called a few hundred times at most
+    /// Threads that parse the rows, each a contiguous run of lines; 0: one below 8 MiB of rows,
+    /// else one per core (at most 8). The result never depends on it (the fuzzer checks that).
+    unsigned threads = 0;
 };
 
 /**
