@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # libFuzzer harnesses for everything the app parses from outside: the STS byte stream, the
-# design file, flex-sensor lines, prediction messages and replay logs.
+# design file, flex-sensor lines, prediction messages, replay logs, Dextra log CSVs (the
+# Recordings reader) and LeRobot calibration files.
 #
 # libFuzzer needs clang, the main build uses g++: this file is both the main build's entry
 # (it builds itself as an ExternalProject with clang, and registers one bounded ctest smoke
@@ -8,7 +9,8 @@
 # core sources they test compiled with -fsanitize=fuzzer-no-link,address,undefined.
 cmake_minimum_required(VERSION 3.25)
 
-set(DEXTRA_FUZZ_TARGETS fuzz_sts_stream fuzz_design_file fuzz_flex_line fuzz_prediction_message fuzz_replay_log)
+set(DEXTRA_FUZZ_TARGETS fuzz_sts_stream fuzz_design_file fuzz_flex_line fuzz_prediction_message fuzz_replay_log
+                        fuzz_recording fuzz_lerobot_calibration)
 
 if(NOT CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
     # ---- inside the main build ----------------------------------------------------------
@@ -62,10 +64,14 @@ add_library(dextra_fuzz_core STATIC
     ${DEXTRA_SOURCE_DIR}/core/design/src/geometry.cpp
     ${DEXTRA_SOURCE_DIR}/core/design/src/servo.cpp
     ${DEXTRA_SOURCE_DIR}/core/play/src/message.cpp
-    ${DEXTRA_SOURCE_DIR}/core/play/src/symbol.cpp)
+    ${DEXTRA_SOURCE_DIR}/core/play/src/symbol.cpp
+    ${DEXTRA_SOURCE_DIR}/core/recording/src/logreader.cpp
+    ${DEXTRA_SOURCE_DIR}/core/interop/src/lerobot.cpp
+    ${DEXTRA_SOURCE_DIR}/core/interop/src/motors.cpp)
 target_include_directories(dextra_fuzz_core PUBLIC
     ${DEXTRA_SOURCE_DIR}/core/common/include ${DEXTRA_SOURCE_DIR}/core/design/include
-    ${DEXTRA_SOURCE_DIR}/core/device/include ${DEXTRA_SOURCE_DIR}/core/play/include)
+    ${DEXTRA_SOURCE_DIR}/core/device/include ${DEXTRA_SOURCE_DIR}/core/play/include
+    ${DEXTRA_SOURCE_DIR}/core/recording/include ${DEXTRA_SOURCE_DIR}/core/interop/include)
 target_compile_definitions(dextra_fuzz_core PUBLIC QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII QT_NO_KEYWORDS)
 target_compile_options(dextra_fuzz_core PUBLIC ${_sanitizers} -fsanitize=fuzzer-no-link)
 target_link_libraries(dextra_fuzz_core PUBLIC Qt6::Core Eigen3::Eigen)
