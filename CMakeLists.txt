@@ -16,6 +16,7 @@ endif()
 option(DEXTRA_BUILD_GUI "Build the Qt Widgets application and its tests" ON)
 option(DEXTRA_BUILD_BENCHMARKS "Build the Google Benchmark programs (not run by ctest)" ON)
 option(DEXTRA_ENABLE_ASAN "Build with AddressSanitizer and UBSan" OFF)
+option(DEXTRA_BUILD_FUZZERS "Build the libFuzzer harnesses (clang) and run each briefly in ctest" ON)
 include(CTest)
 
 # Dependencies: Debian 12 packages only (see packaging/dev.sh for the package names).
@@ -41,7 +42,12 @@ target_compile_definitions(dextra_options INTERFACE
     QT_NO_KEYWORDS QT_DISABLE_DEPRECATED_BEFORE=0x060400
     DEXTRA_VERSION="${PROJECT_VERSION}")
 if(DEXTRA_ENABLE_ASAN)
-    target_compile_options(dextra_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    # A UBSan finding halts the test (and fails CI) instead of printing and going on;
+    # libstdc++'s assertions add the bounds checks ASan cannot see (an index inside a vector's
+    # capacity but past its size).
+    target_compile_options(dextra_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
+                                                    -fno-omit-frame-pointer)
+    target_compile_definitions(dextra_options INTERFACE _GLIBCXX_ASSERTIONS)
     target_link_options(dextra_options INTERFACE -fsanitize=address,undefined)
 endif()
 
