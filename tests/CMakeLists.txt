@@ -3,6 +3,17 @@
 # widgets/<domain>, tests/app for the programs; plus the translations, the package and the
 # layout itself.
 include(GoogleTest)
+# Sanitizers slow every test several times (more on a loaded machine): each test's time limit
+# is its normal one times this. A limit only catches a hang; no test measures speed.
+if(DEXTRA_ENABLE_ASAN)
+    set(DEXTRA_TIMEOUT_SCALE 5)
+else()
+    set(DEXTRA_TIMEOUT_SCALE 1)
+endif()
+function(dextra_scaled_timeout var seconds)
+    math(EXPR scaled "${seconds} * ${DEXTRA_TIMEOUT_SCALE}")
+    set(${var} ${scaled} PARENT_SCOPE)
+endfunction()
 if(DEXTRA_BUILD_BENCHMARKS)
     find_package(benchmark REQUIRED)
 endif()

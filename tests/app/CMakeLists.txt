@@ -16,4 +16,5 @@ target_compile_definitions(cli_tests PRIVATE
     DEXTRA_CLI_PATH="$<TARGET_FILE:dextra-cli>"
     DEXTRA_SIM_PATH="$<TARGET_FILE:dextra-sim>"
     DEXTRA_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
-gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+dextra_scaled_timeout(_cli_timeout 60)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${_cli_timeout})

@@ -21,12 +21,7 @@ add_executable(device_tests
 target_link_libraries(device_tests PRIVATE dextra::device dextra_test_main_core Qt6::Test)
 target_compile_definitions(device_tests PRIVATE DEXTRA_SIM_PATH="$<TARGET_FILE:dextra-sim>")
 add_dependencies(device_tests dextra-sim)
-# Sanitizers slow the simulator several times (the 10⁵-sequence soft-limit property test).
-if(DEXTRA_ENABLE_ASAN)
-    set(_device_test_timeout 300)
-else()
-    set(_device_test_timeout 60)
-endif()
+dextra_scaled_timeout(_device_test_timeout 60)
 gtest_discover_tests(device_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT ${_device_test_timeout})
 
 # Sync-read rate against dextra-sim over a pty: a benchmark, not a test (not run by ctest).

@@ -17,4 +17,5 @@ pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
 target_link_libraries(interop_tests PRIVATE dextra::interop dextra::fabrication dextra::device dextra_test_main_core mujoco::mujoco
     PkgConfig::DXFLIB)
 target_compile_definitions(interop_tests PRIVATE DEXTRA_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
-gtest_discover_tests(interop_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+dextra_scaled_timeout(_interop_timeout 120)
+gtest_discover_tests(interop_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${_interop_timeout})

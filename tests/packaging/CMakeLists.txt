@@ -3,7 +3,8 @@
 if(DEXTRA_BUILD_GUI)
     add_test(NAME package_contents
              COMMAND bash ${PROJECT_SOURCE_DIR}/packaging/check-package.sh ${CMAKE_BINARY_DIR})
-    set_tests_properties(package_contents PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+    dextra_scaled_timeout(_package_timeout 300)
+    set_tests_properties(package_contents PROPERTIES TIMEOUT ${_package_timeout} RUN_SERIAL TRUE)
 endif()
 
 # The desktop file and the AppStream metainfo validate.

@@ -11,4 +11,5 @@ add_executable(play_tests
     tst_session.cpp
 )
 target_link_libraries(play_tests PRIVATE dextra::play dextra_test_main_core Qt6::Test Qt6::Network)
-gtest_discover_tests(play_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)
+dextra_scaled_timeout(_play_timeout 60)
+gtest_discover_tests(play_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT ${_play_timeout})

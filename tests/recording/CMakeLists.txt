@@ -9,7 +9,8 @@ add_executable(recording_tests
 )
 target_link_libraries(recording_tests PRIVATE dextra::recording dextra::device dextra_test_main_core)
 target_compile_definitions(recording_tests PRIVATE DEXTRA_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
-gtest_discover_tests(recording_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+dextra_scaled_timeout(_recording_timeout 120)
+gtest_discover_tests(recording_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT ${_recording_timeout})
 
 # Opening a 10⁷-row log and its first picture: a benchmark, not run by ctest.
 if(DEXTRA_BUILD_BENCHMARKS)

@@ -3,7 +3,8 @@
 # widgets/ domain. Three executables keep the link count of the build low: the window with the
 # Design and Recordings workspaces (shell/, design/, recording/, common/), the Control
 # workspace, the Play workspace.
-set(_dextra_offscreen ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 60)
+dextra_scaled_timeout(_widget_timeout 60)
+set(_dextra_offscreen ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${_widget_timeout})
 
 add_executable(widgets_tests
     common/tst_plotwidget.cpp
