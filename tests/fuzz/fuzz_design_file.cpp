@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The design file on arbitrary bytes: parse; what parses serialises and parses back to the
 // same document, and serialising that gives the same bytes.
+#include "require.h"
 #include "dextra/design/designfile.h"
 
 #include <cmath>
@@ -8,19 +9,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+using dextra::fuzz::require;
 using namespace dextra;
-
-namespace {
-
-void require(bool ok, const char *what)
-{
-    if (!ok) {
-        std::fprintf(stderr, "fuzz_design_file: %s\n", what);
-        std::abort();
-    }
-}
-
-} // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {

@@ -3,6 +3,7 @@
 // previous import (homing offsets already set). What is accepted gives motors that validate,
 // inside the encoder's range, with the design's ids; the design itself is untouched; and the
 // result exports to a file that imports back to the same motors, names and offsets.
+#include "require.h"
 #include "dextra/interop/lerobot.h"
 #include "dextra/interop/motors.h"
 
@@ -12,18 +13,11 @@
 #include <cstdio>
 #include <cstdlib>
 
+using dextra::fuzz::require;
 using namespace dextra;
 using namespace dextra::interop;
 
 namespace {
-
-void require(bool ok, const char *what)
-{
-    if (!ok) {
-        std::fprintf(stderr, "fuzz_lerobot_calibration: %s\n", what);
-        std::abort();
-    }
-}
 
 DesignDocument importedBefore()
 {

@@ -2,6 +2,7 @@
 // Prediction messages (a UDP datagram) on arbitrary bytes: a valid message has a confidence
 // in [0, 1] and a finite non-negative sender time, and its compact text form parses back to
 // the same prediction; anything else is refused with a reason.
+#include "require.h"
 #include "dextra/play/message.h"
 
 #include <cmath>
@@ -9,17 +10,10 @@
 #include <cstdio>
 #include <cstdlib>
 
+using dextra::fuzz::require;
 using namespace dextra::play;
 
 namespace {
-
-void require(bool ok, const char *what)
-{
-    if (!ok) {
-        std::fprintf(stderr, "fuzz_prediction_message: %s\n", what);
-        std::abort();
-    }
-}
 
 bool close(double a, double b)
 {

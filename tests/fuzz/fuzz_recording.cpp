@@ -4,6 +4,7 @@
 // where the servo's sample was not lost (NaN where it was), events on rows that exist. And the
 // outcome, value for value or word for word of the error, does not depend on how many threads
 // split the rows between them.
+#include "require.h"
 #include "dextra/recording/recording.h"
 
 #include <cmath>
@@ -12,17 +13,10 @@
 #include <cstdlib>
 #include <cstring>
 
+using dextra::fuzz::require;
 using namespace dextra;
 
 namespace {
-
-void require(bool ok, const char *what)
-{
-    if (!ok) {
-        std::fprintf(stderr, "fuzz_recording: %s\n", what);
-        std::abort();
-    }
-}
 
 bool sameValue(double a, double b)
 {

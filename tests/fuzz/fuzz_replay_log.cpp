@@ -2,6 +2,7 @@
 // Replay logs on arbitrary bytes: the entries kept have finite, non-negative, non-decreasing
 // times and valid predictions, every other line is counted, and the entries written back
 // as a log parse to the same entries.
+#include "require.h"
 #include "dextra/play/message.h"
 
 #include <cmath>
@@ -9,19 +10,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+using dextra::fuzz::require;
 using namespace dextra::play;
-
-namespace {
-
-void require(bool ok, const char *what)
-{
-    if (!ok) {
-        std::fprintf(stderr, "fuzz_replay_log: %s\n", what);
-        std::abort();
-    }
-}
-
-} // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {

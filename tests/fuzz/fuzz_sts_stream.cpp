@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The STS stream parser on arbitrary bytes: no crash, no undefined behaviour, and the frames
 // it finds do not depend on how the bytes arrive (all at once, byte by byte, or in chunks).
+#include "require.h"
 #include "dextra/device/stsparser.h"
 #include "dextra/device/stsprotocol.h"
 
@@ -9,6 +10,7 @@
 #include <cstdlib>
 #include <vector>
 
+using dextra::fuzz::require;
 using namespace dextra::sts;
 
 namespace {
@@ -19,14 +21,6 @@ std::vector<Packet> drain(PacketParser &p)
     while (auto f = p.next())
         out.push_back(*f);
     return out;
-}
-
-void require(bool ok, const char *what)
-{
-    if (!ok) {
-        std::fprintf(stderr, "fuzz_sts_stream: %s\n", what);
-        std::abort();
-    }
 }
 
 } // namespace
