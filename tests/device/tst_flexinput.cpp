@@ -60,7 +60,7 @@ TEST(FlexInput, LoggerMergesTheFlexPtyWithTheBus)
     QTemporaryDir dir;
     LogOptions lo;
     lo.rate = 200;
-    lo.duration = 0.5;
+    lo.duration = 30; // a bound only: the run ends once enough rows carry flex (slow under ASan)
     DataLogger logger(controller, lo);
     logger.setFlexSource([&] { return flex.poll(&bus); });
     ASSERT_TRUE(logger.openCsv(dir.filePath(QStringLiteral("flex.csv"))));
@@ -72,7 +72,7 @@ TEST(FlexInput, LoggerMergesTheFlexPtyWithTheBus)
             EXPECT_NEAR(row.flexMv[0], 1200, 20); // extended finger
             worstLag = std::max(worstLag, row.time - row.flexTime);
         }
-        return true;
+        return withFlex <= 100 || flex.lines() <= 200u;
     });
     EXPECT_GT(withFlex, 50);
     EXPECT_GT(flex.lines(), 200u);
