@@ -16,5 +16,9 @@ target_compile_definitions(cli_tests PRIVATE
     DEXTRA_CLI_PATH="$<TARGET_FILE:dextra-cli>"
     DEXTRA_SIM_PATH="$<TARGET_FILE:dextra-sim>"
     DEXTRA_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
+# Real-time figures over ptys are not asserted where sanitizers slow both processes.
+if(DEXTRA_ENABLE_ASAN)
+    target_compile_definitions(cli_tests PRIVATE DEXTRA_SANITIZED)
+endif()
 dextra_scaled_timeout(_cli_timeout 60)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${_cli_timeout})

@@ -184,10 +184,18 @@ TEST(HandCli, SpeedTestTimesFlexionFromAFlexSensorPort)
         std::sort(v.begin(), v.end());
         return v[v.size() / 2];
     };
+#ifndef DEXTRA_SANITIZED
+    // Figures of two real-time processes over ptys: with both under ASan they measure its
+    // overhead (latency 24–34 ms), not the servo model, which the virtual-clock test above
+    // holds to 2 ms in every build.
     EXPECT_NEAR(median("latency_ms"), 18, 4);
     EXPECT_NEAR(median("flexion_ms"), 54, 8);
     EXPECT_NEAR(median("extension_ms"), 97, 8);
     EXPECT_NEAR(median("backlash_ms"), 9, 5);
+#endif
+    for (const QJsonValue &t : trials)
+        for (const char *field : {"latency_ms", "flexion_ms", "extension_ms"})
+            EXPECT_GT(t.toObject().value(QLatin1String(field)).toDouble(-1), 0) << field;
     EXPECT_FALSE(r.out.contains("nan"));
     EXPECT_FALSE(r.out.contains("null"));
 }
