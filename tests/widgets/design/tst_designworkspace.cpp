@@ -554,13 +554,12 @@ TEST_F(DesignWorkspaceTest, PaperSolverRunsOnAWorkerAndReplacesTheExactPreview)
     const double exactDelta = model->analysis().stroke.deltaThetaA;
     QSignalSpy analysed(model, &DesignModel::analysisChanged);
     QComboBox *solver = window->design()->parameterPanel()->solverBox();
-    QElapsedTimer clock;
-    clock.start();
     solver->setCurrentIndex(solver->findData(int(Solver::Paper)));
-    const qint64 blocked = clock.elapsed();
     EXPECT_EQ(model->design().solver, Solver::Paper);
     EXPECT_TRUE(model->analysisPending()) << "the paper sweep runs off the GUI thread";
-    EXPECT_LT(blocked, 200) << "the GUI shows the exact answer at once";
+    // What the GUI shows meanwhile is the exact answer, so the paper sweep cannot have run on
+    // the GUI thread (how fast that is, is bench_workspace's business, not a test's).
+    EXPECT_EQ(model->analysis().sweep.design.solver, Solver::Exact) << "the GUI shows the exact answer at once";
     for (int i = 0; i < 200 && model->analysisPending(); ++i)
         analysed.wait(100);
     ASSERT_FALSE(model->analysisPending());
