@@ -1090,6 +1090,10 @@
         <source>servo %1: midpoint calibration</source>
         <translation>Servo %1: Mittelpunkt-Kalibrierung</translation>
     </message>
+    <message>
+        <source>%1.id: %2 takes the name of motor %3, which the file does not name (LeRobot names each motor once)</source>
+        <translation>%1.id: %2 übernimmt den Namen von Motor %3, den die Datei nicht nennt (LeRobot vergibt jeden Motornamen nur einmal)</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>

@@ -1089,6 +1089,10 @@
         <source>servo %1: midpoint calibration</source>
         <translation>舵机 %1：中点校准</translation>
     </message>
+    <message>
+        <source>%1.id: %2 takes the name of motor %3, which the file does not name (LeRobot names each motor once)</source>
+        <translation>%1.id：%2 使用了电机 %3 的名称，而文件未为该电机命名（LeRobot 中每个电机名称只能使用一次）</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
