@@ -89,7 +89,9 @@ void RecordingPlot::setView(double t0, double t1)
     const double full = m_dataT1 - m_dataT0;
     double span = std::clamp(t1 - t0, kMinSpan, full);
     // Keep the view inside the data: zooming out past it or panning beyond its ends stops there.
-    t0 = std::clamp(t0, m_dataT0, m_dataT1 - span);
+    // At the full span, m_dataT1 − span can round to just below m_dataT0 (0.7 − (0.7 − 0.1) <
+    // 0.1), and std::clamp needs its bounds in order (found by _GLIBCXX_ASSERTIONS under ASan).
+    t0 = std::clamp(t0, m_dataT0, std::max(m_dataT0, m_dataT1 - span));
     t1 = t0 + span;
     if (t0 == m_t0 && t1 == m_t1)
         return;

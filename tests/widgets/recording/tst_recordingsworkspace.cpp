@@ -263,3 +263,17 @@ TEST(RecordingsTab, FileMenuAndADroppedCsvOpenTheRecordingsWorkspace)
     EXPECT_EQ(recordings->count(), 2);
     EXPECT_FALSE(window.design()->isModified());
 }
+
+// The whole view of data from 0.1 s to 0.7 s starts at 0.1 s exactly: 0.7 − (0.7 − 0.1) rounds
+// below 0.1, which once put the view an ulp before the data (and broke std::clamp's contract).
+TEST(RecordingPlot, TheWholeViewStartsAtTheDataEvenWhereTheSpanRounds)
+{
+    const std::vector<double> time{0.1, 0.4, 0.7};
+    const std::vector<double> values{1, 2, 3};
+    RecordingPlot plot;
+    plot.setData({{QStringLiteral("s"), Qt::black, time, values}});
+    EXPECT_EQ(plot.viewStart(), 0.1);
+    EXPECT_GE(plot.viewEnd(), 0.7 - 1e-12);
+    plot.setView(-5, 50);
+    EXPECT_EQ(plot.viewStart(), 0.1);
+}
