@@ -3,11 +3,12 @@
 # The README's set-up commands on a fresh Debian 12 machine:
 #   bash packaging/dev.sh run    install what is missing, build, launch dextra-studio
 #   bash packaging/dev.sh test   install what is missing, build, run the whole ctest suite
-#   bash packaging/dev.sh asan   the same suite built with AddressSanitizer and UBSan (preset asan)
+#   bash packaging/dev.sh asan   the same suite built with AddressSanitizer and UBSan (preset asan:
+#                                -O1, halts on the first finding; no benchmarks, no fuzzers)
 #   bash packaging/dev.sh fuzz [SECONDS]   every libFuzzer harness for SECONDS each (default 600)
 #   bash packaging/dev.sh packages   print the package list, one a line (the ctest
 #                                    dependencies_complete checks the build needs nothing else)
-# Both are idempotent: packages already present are not touched, the build is incremental.
+# All are idempotent: packages already present are not touched, the build is incremental.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
