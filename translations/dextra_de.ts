@@ -1246,6 +1246,10 @@
         <source>%1: not a speed test or Play latency log</source>
         <translation>%1: weder ein Geschwindigkeitstest noch ein Play-Latenzprotokoll</translation>
     </message>
+    <message>
+        <source>%1.id: %2 takes the name of motor %3, which the file does not name (LeRobot names each motor once)</source>
+        <translation>%1.id: %2 übernimmt den Namen von Motor %3, den die Datei nicht nennt (LeRobot vergibt jeden Motornamen nur einmal)</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
