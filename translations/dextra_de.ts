@@ -1250,6 +1250,14 @@
         <source>%1.id: %2 takes the name of motor %3, which the file does not name (LeRobot names each motor once)</source>
         <translation>%1.id: %2 übernimmt den Namen von Motor %3, den die Datei nicht nennt (LeRobot vergibt jeden Motornamen nur einmal)</translation>
     </message>
+    <message>
+        <source>%1 line %2: time_us %3 is before the previous request&apos;s</source>
+        <translation>%1 Zeile %2: time_us %3 liegt vor dem der vorigen Anfrage</translation>
+    </message>
+    <message>
+        <source>%1 line %2: time_us %3 is %4 s after the first request, more than the %5 s a replay covers</source>
+        <translation>%1 Zeile %2: time_us %3 liegt %4 s nach der ersten Anfrage, mehr als die %5 s, die eine Wiedergabe abdeckt</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>

@@ -1249,6 +1249,14 @@
         <source>%1.id: %2 takes the name of motor %3, which the file does not name (LeRobot names each motor once)</source>
         <translation>%1.id：%2 使用了电机 %3 的名称，而文件未为该电机命名（LeRobot 中每个电机名称只能使用一次）</translation>
     </message>
+    <message>
+        <source>%1 line %2: time_us %3 is before the previous request&apos;s</source>
+        <translation>%1 第 %2 行：time_us %3 早于上一个请求的时间</translation>
+    </message>
+    <message>
+        <source>%1 line %2: time_us %3 is %4 s after the first request, more than the %5 s a replay covers</source>
+        <translation>%1 第 %2 行：time_us %3 在第一个请求之后 %4 s，超过回放所覆盖的 %5 s</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>

@@ -456,4 +456,14 @@ TEST(BusCapture, ReplayedIntoTheSimulatorGivesTheCapturedRepliesAndBadFilesAreNa
     bad = replayCapture(write("short.capture", QByteArray(BusMonitor::kCaptureHeader) + "\n12 tx 1\n"));
     ASSERT_FALSE(bad);
     EXPECT_TRUE(bad.errorString().contains(QStringLiteral("line 2: 3 fields"))) << bad.errorString().toStdString();
+    // A capture whose times jump days ahead is refused rather than simulated second by second.
+    bad = replayCapture(write("gap.capture", QByteArray(BusMonitor::kCaptureHeader)
+                                                 + "\n0 tx 1 1 ok - x FF FF 01 02 01 FB\n900000000000 tx 1 1 ok - x FF FF 01 02 01 FB\n"));
+    ASSERT_FALSE(bad);
+    EXPECT_TRUE(bad.errorString().contains(QStringLiteral("line 3: time_us 900000000000 is 900000 s after the first request, more than the 3600 s")))
+        << bad.errorString().toStdString();
+    bad = replayCapture(write("back.capture", QByteArray(BusMonitor::kCaptureHeader)
+                                                  + "\n5000 tx 1 1 ok - x FF FF 01 02 01 FB\n4000 tx 1 1 ok - x FF FF 01 02 01 FB\n"));
+    ASSERT_FALSE(bad);
+    EXPECT_TRUE(bad.errorString().contains(QStringLiteral("line 3: time_us 4000 is before"))) << bad.errorString().toStdString();
 }

@@ -289,6 +289,9 @@ void BusMonitor::stopCapture()
 
 namespace {
 
+/// The longest capture a replay simulates: an hour of bus time takes about ten seconds.
+constexpr double kMaxReplaySpan = 3600.0;
+
 struct CapturedRequest
 {
     int line = 0;
@@ -330,6 +333,14 @@ Result<CaptureReplay> replayCapture(const QString &path)
             bytes += b;
         }
         if (f[1] == "tx") {
+            // The replay simulates every second between the requests (at a few hundred times
+            // real time), so a capture spanning days would hang it; and time never runs back.
+            if (!requests.empty() && time < requests.back().time)
+                return Error{tr("%1 line %2: time_us %3 is before the previous request's").arg(path).arg(number).arg(QString::fromLatin1(f[0]))};
+            if (!requests.empty() && time - requests.front().time > kMaxReplaySpan)
+                return Error{tr("%1 line %2: time_us %3 is %4 s after the first request, more than the %5 s a replay covers")
+                                 .arg(path).arg(number).arg(QString::fromLatin1(f[0]))
+                                 .arg(time - requests.front().time, 0, 'f', 0).arg(kMaxReplaySpan, 0, 'f', 0)};
             requests.push_back({number, time, bytes, {}});
         } else if (f[4] == "ok" && !requests.empty()) {
             requests.back().replies.push_back(bytes);
