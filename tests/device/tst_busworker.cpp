@@ -247,12 +247,19 @@ TEST(BusWorker, WaitingRequestsRunHighestPriorityFirstAndTheEmergencyStopBeforeA
     w->submit(BusPriority::Motion, note("jog 1"));
     w->submit(BusPriority::Safety, note("torque"));
     w->submit(BusPriority::Motion, note("jog 2"));
-    QSignalSpy stopped(w, &BusWorker::emergencyStopDone);
-    QObject::connect(w, &BusWorker::emergencyStopDone, w, [&order] { order.push_back("stop"); }, Qt::DirectConnection);
+    // Seen on the bus thread itself: a QSignalSpy's wait() would miss a stop emitted before it began.
+    std::atomic<bool> stopped{false};
+    QObject::connect(w, &BusWorker::emergencyStopDone, w, [&order, &stopped] {
+        order.push_back("stop");
+        stopped = true;
+    }, Qt::DirectConnection);
     w->requestEmergencyStop(); // queued last, runs first
     EXPECT_EQ(w->pendingJobs(), 7);
     gate.unlock();
-    ASSERT_TRUE(stopped.wait(kSignalBoundMs));
+    waited.restart();
+    while (!stopped && waited.elapsed() < kSignalBoundMs)
+        QThread::msleep(1);
+    ASSERT_TRUE(stopped);
     std::atomic<bool> drained{false};
     w->submit(BusPriority::Logging, [&drained](BusWorker &) { drained = true; });
     waited.restart();
