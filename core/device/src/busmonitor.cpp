@@ -49,6 +49,20 @@ QString hex(const QByteArray &bytes)
     return QString::fromLatin1(bytes.toHex(' ').toUpper());
 }
 
+/// A whole frame the parser found, as the monitor lists it (decoding is left to the caller,
+/// since a reply is read against its request).
+BusFrame parsedFrame(double time, BusFrame::Direction direction, const sts::Packet &packet, const QString &source)
+{
+    BusFrame f;
+    f.time = time;
+    f.direction = direction;
+    f.id = packet.id;
+    f.code = packet.code;
+    f.raw = sts::frame(packet.id, packet.code, packet.params);
+    f.source = source;
+    return f;
+}
+
 } // namespace
 
 QString instructionName(int code)
@@ -189,14 +203,8 @@ void BusMonitor::flushRejected(double time)
 void BusMonitor::takeReplies(double time, bool lastFrame)
 {
     while (auto packet = m_parser.next(lastFrame)) {
-        BusFrame f;
-        f.time = time;
-        f.direction = BusFrame::Direction::Reply;
-        f.id = packet->id;
-        f.code = packet->code;
-        f.raw = sts::frame(packet->id, packet->code, packet->params);
+        BusFrame f = parsedFrame(time, BusFrame::Direction::Reply, *packet, m_lastSource);
         f.roundTrip = m_lastRequest.isEmpty() ? -1 : time - m_lastRequestTime;
-        f.source = m_lastSource;
         f.decoded = decodeFrame(f, m_lastRequest);
         // Whatever came before this frame was thrown away by the parser.
         const qsizetype at = m_pending.indexOf(f.raw);
@@ -223,13 +231,7 @@ void BusMonitor::sent(double time, const QByteArray &bytes)
     sts::PacketParser requests(sts::PacketParser::Mode::Instruction);
     requests.feed(bytes);
     while (auto packet = requests.next(true)) {
-        BusFrame f;
-        f.time = time;
-        f.direction = BusFrame::Direction::Request;
-        f.id = packet->id;
-        f.code = packet->code;
-        f.raw = sts::frame(packet->id, packet->code, packet->params);
-        f.source = m_source;
+        BusFrame f = parsedFrame(time, BusFrame::Direction::Request, *packet, m_source);
         f.decoded = decodeFrame(f);
         m_lastRequest = f.raw;
         add(std::move(f));
@@ -378,12 +380,12 @@ Result<CaptureReplay> replayCapture(const QString &path)
         } else if (out.mismatches.size() < 20) {
             QStringList got, want;
             for (const QByteArray &b : replies)
-                got << QString::fromLatin1(b.toHex(' ').toUpper());
+                got << hex(b);
             for (const QByteArray &b : r.replies)
-                want << QString::fromLatin1(b.toHex(' ').toUpper());
+                want << hex(b);
             out.mismatches << tr("line %1 (%2): captured [%3], simulator [%4]")
                                   .arg(r.line)
-                                  .arg(QString::fromLatin1(r.request.toHex(' ').toUpper()), want.join(QStringLiteral(" | ")),
+                                  .arg(hex(r.request), want.join(QStringLiteral(" | ")),
                                        got.join(QStringLiteral(" | ")));
         }
     }
