@@ -1119,10 +1119,6 @@
         <translation>%1 Zeile %2: %3 Felder, erwartet time_us dir id code verdict rtt_us source und die Bytes</translation>
     </message>
     <message>
-        <source>%1 line %2: time_us &apos;%3&apos; is not a time</source>
-        <translation>%1 Zeile %2: time_us &apos;%3&apos; ist keine Zeit</translation>
-    </message>
-    <message>
         <source>%1 line %2: dir &apos;%3&apos; is neither tx nor rx</source>
         <translation>%1 Zeile %2: dir &apos;%3&apos; ist weder tx noch rx</translation>
     </message>
@@ -1257,6 +1253,26 @@
     <message>
         <source>%1 line %2: time_us %3 is %4 s after the first request, more than the %5 s a replay covers</source>
         <translation>%1 Zeile %2: time_us %3 liegt %4 s nach der ersten Anfrage, mehr als die %5 s, die eine Wiedergabe abdeckt</translation>
+    </message>
+    <message>
+        <source>%1 line %2: field %3 is empty (the fields are separated by one space)</source>
+        <translation>%1 Zeile %2: Feld %3 ist leer (die Felder sind durch genau ein Leerzeichen getrennt)</translation>
+    </message>
+    <message>
+        <source>%1 line %2: time_us &apos;%3&apos; is not a time in µs from 0 to %4</source>
+        <translation>%1 Zeile %2: time_us &apos;%3&apos; ist keine Zeit in µs von 0 bis %4</translation>
+    </message>
+    <message>
+        <source>%1 line %2: id &apos;%3&apos; is neither &apos;-&apos; nor 0…255</source>
+        <translation>%1 Zeile %2: id &apos;%3&apos; ist weder &apos;-&apos; noch 0…255</translation>
+    </message>
+    <message>
+        <source>%1 line %2: code &apos;%3&apos; is neither &apos;-&apos; nor 0…255</source>
+        <translation>%1 Zeile %2: code &apos;%3&apos; ist weder &apos;-&apos; noch 0…255</translation>
+    </message>
+    <message>
+        <source>%1 line %2: rtt_us &apos;%3&apos; is neither &apos;-&apos; nor a time in µs from 0 to %4</source>
+        <translation>%1 Zeile %2: rtt_us &apos;%3&apos; ist weder &apos;-&apos; noch eine Zeit in µs von 0 bis %4</translation>
     </message>
 </context>
 <context>

@@ -1118,10 +1118,6 @@
         <translation>%1 第 %2 行：%3 个字段，应为 time_us dir id code verdict rtt_us source 和字节</translation>
     </message>
     <message>
-        <source>%1 line %2: time_us &apos;%3&apos; is not a time</source>
-        <translation>%1 第 %2 行：time_us &apos;%3&apos; 不是时间</translation>
-    </message>
-    <message>
         <source>%1 line %2: dir &apos;%3&apos; is neither tx nor rx</source>
         <translation>%1 第 %2 行：dir &apos;%3&apos; 既不是 tx 也不是 rx</translation>
     </message>
@@ -1256,6 +1252,26 @@
     <message>
         <source>%1 line %2: time_us %3 is %4 s after the first request, more than the %5 s a replay covers</source>
         <translation>%1 第 %2 行：time_us %3 在第一个请求之后 %4 s，超过回放所覆盖的 %5 s</translation>
+    </message>
+    <message>
+        <source>%1 line %2: field %3 is empty (the fields are separated by one space)</source>
+        <translation>%1 第 %2 行：第 %3 个字段为空（字段之间只能用一个空格分隔）</translation>
+    </message>
+    <message>
+        <source>%1 line %2: time_us &apos;%3&apos; is not a time in µs from 0 to %4</source>
+        <translation>%1 第 %2 行：time_us &apos;%3&apos; 不是 0 到 %4 µs 之间的时间</translation>
+    </message>
+    <message>
+        <source>%1 line %2: id &apos;%3&apos; is neither &apos;-&apos; nor 0…255</source>
+        <translation>%1 第 %2 行：id &apos;%3&apos; 既不是 &apos;-&apos; 也不在 0…255 之内</translation>
+    </message>
+    <message>
+        <source>%1 line %2: code &apos;%3&apos; is neither &apos;-&apos; nor 0…255</source>
+        <translation>%1 第 %2 行：code &apos;%3&apos; 既不是 &apos;-&apos; 也不在 0…255 之内</translation>
+    </message>
+    <message>
+        <source>%1 line %2: rtt_us &apos;%3&apos; is neither &apos;-&apos; nor a time in µs from 0 to %4</source>
+        <translation>%1 第 %2 行：rtt_us &apos;%3&apos; 既不是 &apos;-&apos; 也不是 0 到 %4 µs 之间的时间</translation>
     </message>
 </context>
 <context>

@@ -15,7 +15,7 @@ add_library(dextra_device STATIC
     include/dextra/device/speedtest.h src/speedtest.cpp
     include/dextra/device/busworker.h src/busworker.cpp
     include/dextra/device/handconnection.h src/handconnection.cpp
-    include/dextra/device/busmonitor.h src/busmonitor.cpp
+    include/dextra/device/busmonitor.h src/busmonitor.cpp src/bustap.cpp
     include/dextra/device/stallhold.h src/stallhold.cpp
     include/dextra/device/calibration.h src/calibration.cpp
     include/dextra/device/flexinput.h src/flexinput.cpp

@@ -18,6 +18,7 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QElapsedTimer>
+#include <QBuffer>
 #include <QFile>
 
 #include <gtest/gtest.h>
@@ -473,4 +474,50 @@ TEST(BusCapture, ReplayedIntoTheSimulatorGivesTheCapturedRepliesAndBadFilesAreNa
                                                   + "\n5000 tx 1 1 ok - x FF FF 01 02 01 FB\n4000 tx 1 1 ok - x FF FF 01 02 01 FB\n"));
     ASSERT_FALSE(bad);
     EXPECT_TRUE(bad.errorString().contains(QStringLiteral("line 3: time_us 4000 is before"))) << bad.errorString().toStdString();
+}
+
+TEST(BusCapture, EveryFieldIsReadBackAsWrittenAndCheckedAgainstItsRange)
+{
+    const auto read = [](const QByteArray &text) {
+        QBuffer in;
+        in.setData(QByteArray(BusMonitor::kCaptureHeader) + '\n' + text);
+        in.open(QIODevice::ReadOnly | QIODevice::Text);
+        return readCapture(in, QStringLiteral("t.capture"));
+    };
+    BusFrame request;
+    request.time = 1000250 * 1e-6; // a capture keeps whole µs
+    request.id = 254;
+    request.code = 0x82;
+    request.raw = QByteArray::fromHex("FFFFFE0482380201");
+    request.source = QStringLiteral("packet builder 100%1"); // a sender's text is not a format string
+    BusFrame rejected;
+    rejected.time = 1000700 * 1e-6;
+    rejected.direction = BusFrame::Direction::Reply;
+    rejected.raw = QByteArray::fromHex("00FF7E");
+    rejected.verdict = BusFrame::Verdict::Rejected;
+    rejected.reason = QStringLiteral("checksum,overlap");
+    rejected.roundTrip = 450 * 1e-6;
+    const QByteArray text = captureLine(request) + "\n# a comment\n" + captureLine(rejected) + '\n';
+    EXPECT_EQ(captureLine(request), QByteArray("1000250 tx 254 130 ok - packet_builder_100%1 FF FF FE 04 82 38 02 01"));
+    auto frames = read(text);
+    ASSERT_TRUE(frames) << frames.errorString().toStdString();
+    ASSERT_EQ(frames->size(), 2u);
+    EXPECT_EQ((*frames)[0].line, 2);
+    EXPECT_EQ((*frames)[1].line, 4);
+    request.source = QStringLiteral("packet_builder_100%1"); // spaces are written as '_'
+    EXPECT_EQ((*frames)[0].frame, request);
+    EXPECT_EQ((*frames)[1].frame, rejected);
+
+    const auto refused = [&](const QByteArray &line) {
+        const auto r = read(line + '\n');
+        return r ? std::string("accepted") : r.errorString().toStdString();
+    };
+    EXPECT_EQ(refused("12 tx 1 1  - x FF"), "t.capture line 2: field 5 is empty (the fields are separated by one space)");
+    EXPECT_EQ(refused("12 tx 256 1 ok - x FF"), "t.capture line 2: id '256' is neither '-' nor 0…255");
+    EXPECT_EQ(refused("12 tx 1 x ok - x FF"), "t.capture line 2: code 'x' is neither '-' nor 0…255");
+    EXPECT_EQ(refused("12 rx 1 0 ok -3 x FF"),
+              "t.capture line 2: rtt_us '-3' is neither '-' nor a time in µs from 0 to 10000000000000");
+    EXPECT_EQ(refused("20000000000000 tx 1 1 ok - x FF"),
+              "t.capture line 2: time_us '20000000000000' is not a time in µs from 0 to 10000000000000");
+    EXPECT_EQ(refused("12 tx 1 1 ok - x 0G"), "t.capture line 2: byte '0G' is not two hex digits");
 }

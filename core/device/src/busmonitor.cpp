@@ -8,7 +8,10 @@
 #include <QFile>
 #include <QStringList>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <optional>
 
 namespace dextra {
 
@@ -44,11 +47,6 @@ QByteArray paramsOf(const QByteArray &raw)
     return raw.size() >= 6 ? raw.mid(5, raw.size() - 6) : QByteArray();
 }
 
-QString hex(const QByteArray &bytes)
-{
-    return QString::fromLatin1(bytes.toHex(' ').toUpper());
-}
-
 /// A whole frame the parser found, as the monitor lists it (decoding is left to the caller,
 /// since a reply is read against its request).
 BusFrame parsedFrame(double time, BusFrame::Direction direction, const sts::Packet &packet, const QString &source)
@@ -64,6 +62,11 @@ BusFrame parsedFrame(double time, BusFrame::Direction direction, const sts::Pack
 }
 
 } // namespace
+
+QString hexBytes(const QByteArray &bytes)
+{
+    return QString::fromLatin1(bytes.toHex(' ').toUpper());
+}
 
 QString instructionName(int code)
 {
@@ -153,17 +156,7 @@ void BusMonitor::add(BusFrame frame)
     const std::lock_guard lock(m_mutex);
     frame.sequence = ++m_seen;
     if (m_capture) {
-        // One line per frame: time_us dir id code verdict rtt_us source bytes…
-        const QString line = QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8\n")
-                                 .arg(std::llround(frame.time * 1e6))
-                                 .arg(frame.direction == BusFrame::Direction::Request ? QStringLiteral("tx") : QStringLiteral("rx"))
-                                 .arg(frame.id >= 0 ? QString::number(frame.id) : QStringLiteral("-"))
-                                 .arg(frame.code >= 0 ? QString::number(frame.code) : QStringLiteral("-"))
-                                 .arg(frame.verdict == BusFrame::Verdict::Ok ? QStringLiteral("ok") : frame.reason)
-                                 .arg(frame.roundTrip >= 0 ? QString::number(std::llround(frame.roundTrip * 1e6)) : QStringLiteral("-"))
-                                 .arg(frame.source.isEmpty() ? QStringLiteral("-") : QString(frame.source).replace(QLatin1Char(' '), QLatin1Char('_')))
-                                 .arg(hex(frame.raw));
-        if (m_capture->write(line.toLatin1()) < 0)
+        if (m_capture->write(captureLine(frame) + '\n') < 0)
             m_capture.reset(); // a full disk ends the capture, not the bus
     }
     m_ring.push_back(std::move(frame));
@@ -289,127 +282,95 @@ void BusMonitor::stopCapture()
     m_capture.reset();
 }
 
-namespace {
-
-/// The longest capture a replay simulates: an hour of bus time takes about ten seconds.
-constexpr double kMaxReplaySpan = 3600.0;
-
-struct CapturedRequest
+QByteArray captureLine(const BusFrame &frame)
 {
-    int line = 0;
-    double time = 0;
-    QByteArray request;
-    std::vector<QByteArray> replies; ///< the whole frames captured after it
-};
+    // Joined, not QString::arg()-chained: a field's own text may hold "%1".
+    const QStringList fields{
+        QString::number(std::llround(frame.time * 1e6)),
+        frame.direction == BusFrame::Direction::Request ? QStringLiteral("tx") : QStringLiteral("rx"),
+        frame.id >= 0 ? QString::number(frame.id) : QStringLiteral("-"),
+        frame.code >= 0 ? QString::number(frame.code) : QStringLiteral("-"),
+        frame.verdict == BusFrame::Verdict::Ok ? QStringLiteral("ok") : frame.reason,
+        frame.roundTrip >= 0 ? QString::number(std::llround(frame.roundTrip * 1e6)) : QStringLiteral("-"),
+        frame.source.isEmpty() ? QStringLiteral("-") : QString(frame.source).replace(QLatin1Char(' '), QLatin1Char('_')),
+        hexBytes(frame.raw)};
+    return fields.join(QLatin1Char(' ')).toLatin1();
+}
 
-} // namespace
-
-Result<CaptureReplay> replayCapture(const QString &path)
+Result<std::vector<CapturedFrame>> readCapture(QIODevice &in, const QString &name)
 {
     const auto tr = [](const char *text) { return QCoreApplication::translate("dextra", text); };
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly | QIODevice::Text))
-        return Error{tr("%1: cannot read (%2)").arg(path, file.errorString())};
-    if (file.readLine().trimmed() != QByteArray(BusMonitor::kCaptureHeader))
-        return Error{tr("%1: not a bus capture (the first line must be \"%2\")").arg(path, QLatin1String(BusMonitor::kCaptureHeader))};
-    std::vector<CapturedRequest> requests;
-    for (int number = 2; !file.atEnd(); ++number) {
-        const QByteArray line = file.readLine().trimmed();
+    // Times up to 10^13 µs (116 days of a transport's clock) survive µs → s → µs exactly.
+    constexpr qlonglong kMaxMicros = 10'000'000'000'000LL;
+    if (in.readLine().trimmed() != QByteArray(BusMonitor::kCaptureHeader))
+        return Error{tr("%1: not a bus capture (the first line must be \"%2\")").arg(name, QLatin1String(BusMonitor::kCaptureHeader))};
+    std::vector<CapturedFrame> frames;
+    double lastRequest = -1;
+    for (int number = 2; !in.atEnd(); ++number) {
+        const QByteArray line = in.readLine().trimmed();
         if (line.isEmpty() || line.startsWith('#'))
             continue;
         const QList<QByteArray> f = line.split(' ');
         if (f.size() < 8)
             return Error{tr("%1 line %2: %3 fields, expected time_us dir id code verdict rtt_us source and the bytes")
-                             .arg(path).arg(number).arg(f.size())};
-        bool ok = false;
-        const double time = f[0].toLongLong(&ok) * 1e-6;
-        if (!ok || time < 0)
-            return Error{tr("%1 line %2: time_us '%3' is not a time").arg(path).arg(number).arg(QString::fromLatin1(f[0]))};
+                             .arg(name).arg(number).arg(f.size())};
+        const auto field = [&](int i) { return QString::fromLatin1(f[i]); };
+        if (const auto empty = std::find(f.begin(), f.end(), QByteArray()); empty != f.end())
+            return Error{tr("%1 line %2: field %3 is empty (the fields are separated by one space)")
+                             .arg(name).arg(number).arg(empty - f.begin() + 1)};
+        // A number in [0, max], or −1 for "-" where the field may be unknown.
+        const auto number_ = [&](int i, qlonglong max, bool dashAllowed) -> std::optional<qlonglong> {
+            if (dashAllowed && f[i] == "-")
+                return -1;
+            bool ok = false;
+            const qlonglong v = f[i].toLongLong(&ok);
+            if (!ok || v < 0 || v > max)
+                return std::nullopt;
+            return v;
+        };
+        CapturedFrame c;
+        c.line = number;
+        BusFrame &frame = c.frame;
+        const auto time = number_(0, kMaxMicros, false);
+        if (!time)
+            return Error{tr("%1 line %2: time_us '%3' is not a time in µs from 0 to %4").arg(name).arg(number).arg(field(0)).arg(kMaxMicros)};
+        frame.time = double(*time) * 1e-6;
         if (f[1] != "tx" && f[1] != "rx")
-            return Error{tr("%1 line %2: dir '%3' is neither tx nor rx").arg(path).arg(number).arg(QString::fromLatin1(f[1]))};
-        QByteArray bytes;
+            return Error{tr("%1 line %2: dir '%3' is neither tx nor rx").arg(name).arg(number).arg(field(1))};
+        frame.direction = f[1] == "tx" ? BusFrame::Direction::Request : BusFrame::Direction::Reply;
+        const auto id = number_(2, 255, true);
+        if (!id)
+            return Error{tr("%1 line %2: id '%3' is neither '-' nor 0…255").arg(name).arg(number).arg(field(2))};
+        frame.id = int(*id);
+        const auto code = number_(3, 255, true);
+        if (!code)
+            return Error{tr("%1 line %2: code '%3' is neither '-' nor 0…255").arg(name).arg(number).arg(field(3))};
+        frame.code = int(*code);
+        if (f[4] == "ok") {
+            frame.verdict = BusFrame::Verdict::Ok;
+        } else {
+            frame.verdict = BusFrame::Verdict::Rejected;
+            frame.reason = field(4);
+        }
+        const auto rtt = number_(5, kMaxMicros, true);
+        if (!rtt)
+            return Error{tr("%1 line %2: rtt_us '%3' is neither '-' nor a time in µs from 0 to %4").arg(name).arg(number).arg(field(5)).arg(kMaxMicros)};
+        frame.roundTrip = *rtt < 0 ? -1.0 : double(*rtt) * 1e-6;
+        frame.source = f[6] == "-" ? QString() : field(6);
         for (qsizetype i = 7; i < f.size(); ++i) {
             const QByteArray b = QByteArray::fromHex(f[i]);
-            if (f[i].size() != 2 || b.size() != 1)
-                return Error{tr("%1 line %2: byte '%3' is not two hex digits").arg(path).arg(number).arg(QString::fromLatin1(f[i]))};
-            bytes += b;
+            if (f[i].size() != 2 || b.size() != 1 || !std::isxdigit(uchar(f[i][0])) || !std::isxdigit(uchar(f[i][1])))
+                return Error{tr("%1 line %2: byte '%3' is not two hex digits").arg(name).arg(number).arg(field(int(i)))};
+            frame.raw += b;
         }
-        if (f[1] == "tx") {
-            // The replay simulates every second between the requests (at a few hundred times
-            // real time), so a capture spanning days would hang it; and time never runs back.
-            if (!requests.empty() && time < requests.back().time)
-                return Error{tr("%1 line %2: time_us %3 is before the previous request's").arg(path).arg(number).arg(QString::fromLatin1(f[0]))};
-            if (!requests.empty() && time - requests.front().time > kMaxReplaySpan)
-                return Error{tr("%1 line %2: time_us %3 is %4 s after the first request, more than the %5 s a replay covers")
-                                 .arg(path).arg(number).arg(QString::fromLatin1(f[0]))
-                                 .arg(time - requests.front().time, 0, 'f', 0).arg(kMaxReplaySpan, 0, 'f', 0)};
-            requests.push_back({number, time, bytes, {}});
-        } else if (f[4] == "ok" && !requests.empty()) {
-            requests.back().replies.push_back(bytes);
+        if (frame.direction == BusFrame::Direction::Request) {
+            if (frame.time < lastRequest)
+                return Error{tr("%1 line %2: time_us %3 is before the previous request's").arg(name).arg(number).arg(field(0))};
+            lastRequest = frame.time;
         }
+        frames.push_back(std::move(c));
     }
-    SimTransport sim(sim::HandConfig::builtHand(), SimTransport::Clock::Virtual);
-    if (Status s = sim.open(); !s)
-        return s.error();
-    CaptureReplay out;
-    const double start = requests.empty() ? 0 : requests.front().time;
-    for (const CapturedRequest &r : requests) {
-        sim.waitUntil(r.time - start);
-        if (Status s = sim.write(r.request); !s)
-            return s.error();
-        ++out.requests;
-        // Its replies: whole frames until as many as captured came, or 20 ms of silence
-        // (1 ms when none was captured, so a broadcast does not delay the next request).
-        sts::PacketParser parser(sts::PacketParser::Mode::Status);
-        std::vector<QByteArray> replies;
-        const std::size_t expected = r.replies.size();
-        while (true) {
-            auto bytes = sim.read(expected > 0 ? 0.02 : 0.001);
-            if (!bytes)
-                return bytes.error();
-            if (bytes->isEmpty())
-                break;
-            parser.feed(*bytes);
-            while (auto p = parser.next(replies.size() + 1 >= expected))
-                replies.push_back(sts::frame(p->id, p->code, p->params));
-            if (expected > 0 && replies.size() >= expected)
-                break;
-        }
-        if (replies == r.replies) {
-            ++out.matched;
-        } else if (out.mismatches.size() < 20) {
-            QStringList got, want;
-            for (const QByteArray &b : replies)
-                got << hex(b);
-            for (const QByteArray &b : r.replies)
-                want << hex(b);
-            out.mismatches << tr("line %1 (%2): captured [%3], simulator [%4]")
-                                  .arg(r.line)
-                                  .arg(hex(r.request), want.join(QStringLiteral(" | ")),
-                                       got.join(QStringLiteral(" | ")));
-        }
-    }
-    return out;
-}
-
-MonitoredTransport::MonitoredTransport(std::unique_ptr<Transport> inner)
-    : m_inner(std::move(inner))
-{
-}
-
-Status MonitoredTransport::write(const QByteArray &bytes)
-{
-    if (m_monitor)
-        m_monitor->sent(m_inner->now(), bytes);
-    return m_inner->write(bytes);
-}
-
-Result<QByteArray> MonitoredTransport::read(double timeout)
-{
-    auto r = m_inner->read(timeout);
-    if (m_monitor && r && !r->isEmpty())
-        m_monitor->received(m_inner->now(), *r);
-    return r;
+    return frames;
 }
 
 } // namespace dextra

@@ -16,6 +16,7 @@
 #include <vector>
 
 class QFile;
+class QIODevice;
 
 namespace dextra {
 
@@ -42,6 +43,8 @@ struct BusFrame
     bool operator==(const BusFrame &) const = default;
 };
 
+/// Bytes as the monitor and captures show them: "FF FF 01 02 01 FB".
+QString hexBytes(const QByteArray &bytes);
 /// "PING", "READ", "SYNC_WRITE", …; "0x%02X" for a code the protocol does not define.
 QString instructionName(int code);
 /// What a frame means: instruction, register names and values; for a reply, the values of
@@ -105,6 +108,25 @@ private:
     double m_lastReceived = 0;
     QString m_lastSource;
 };
+
+/// One frame of a capture file as read back, with its line number in the file.
+struct CapturedFrame
+{
+    int line = 0;
+    BusFrame frame; ///< every field but `sequence` and `decoded`
+};
+
+/// A frame's capture line (without the newline): time_us dir id code verdict rtt_us source
+/// bytes (the README's "Bus capture"). readCapture() reads it back to the same frame.
+QByteArray captureLine(const BusFrame &frame);
+
+/**
+ * Reads a capture file's frames in file order. Error, naming the file, the line and the field,
+ * for a file that is not a capture, a line with too few fields, a field out of its range
+ * (`id` and `code` 0…255, times and `rtt_us` 0…10^13 µs, so that each is exact as a double), a
+ * byte that is not two hex digits, or a request earlier than the request before it.
+ */
+Result<std::vector<CapturedFrame>> readCapture(QIODevice &in, const QString &name);
 
 /// A capture's requests replayed into a fresh simulated hand, replies compared.
 struct CaptureReplay
