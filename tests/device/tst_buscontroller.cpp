@@ -348,7 +348,7 @@ TEST(BusController, ThePatienceIsOnlyForServosThatAnsweredLastTime)
     const BusOptions o;
     double t0 = b.wire.now();
     EXPECT_FALSE(b.bus.syncRead(kFeedbackAddress, 2, {1, 2})->at(1).ok);
-    EXPECT_GT(b.wire.now() - t0, o.timeout + o.lateReplyGrace);
+    EXPECT_GT(b.wire.now() - t0, o.lateReplyGrace); // the (adaptive) timeout and the grace
     t0 = b.wire.now();
     EXPECT_FALSE(b.bus.syncRead(kFeedbackAddress, 2, {1, 2})->at(1).ok);
     EXPECT_LT(b.wire.now() - t0, o.timeout + o.drainTime + 0.001);
@@ -447,13 +447,68 @@ TEST(BusController, AGraceThatBringsNothingIsNotGrantedAgainSoon)
     b.wire.simulator()->servo(1).write(RegBaudRate, QByteArray(1, 4), b.wire.now());
     double t0 = b.wire.now();
     EXPECT_FALSE(b.bus.syncRead(kFeedbackAddress, 2, {1, 2})->at(1).ok);
-    EXPECT_GT(b.wire.now() - t0, o.timeout + o.lateReplyGrace);
+    EXPECT_GT(b.wire.now() - t0, o.lateReplyGrace); // the (adaptive) timeout and the grace
     b.wire.simulator()->servo(1).write(RegBaudRate, QByteArray(1, 0), b.wire.now());
     ASSERT_TRUE(b.bus.syncRead(kFeedbackAddress, 2, {1, 2})->at(1).ok);
     b.wire.simulator()->servo(1).write(RegBaudRate, QByteArray(1, 4), b.wire.now());
     t0 = b.wire.now();
     EXPECT_FALSE(b.bus.syncRead(kFeedbackAddress, 2, {1, 2})->at(1).ok);
     EXPECT_LT(b.wire.now() - t0, o.timeout + o.drainTime + 0.001);
+}
+
+TEST(BusController, ASyncReadWaitsWhatTheRepliesTakeAndBacksOffWhenTheyTakeLonger)
+{
+    // Replies take 0.5 ms on the simulated wire: a request the servos never saw (both deaf at
+    // another baud rate) costs about the floor and the drain, not the 5 ms timeout. When the
+    // replies then take 3 ms, the first reads are lost (never wrong) and the wait backs off
+    // until they arrive again. Without adaptiveTimeout the whole timeout is spent.
+    BusOptions o;
+    o.lateReplyGrace = 0;
+    const auto silentReadCost = [](BusOptions options) {
+        SimTransport sim;
+        EXPECT_TRUE(sim.open());
+        BusController bus(sim, options);
+        for (int i = 0; i < 20; ++i)
+            EXPECT_TRUE(bus.syncRead(kFeedbackAddress, 6, {1, 2})->at(1).ok);
+        for (int index : {0, 1})
+            sim.simulator()->servo(index).write(RegBaudRate, QByteArray(1, 4), sim.now());
+        const double t0 = sim.now();
+        EXPECT_FALSE(bus.syncRead(kFeedbackAddress, 6, {1, 2})->at(0).ok);
+        return sim.now() - t0;
+    };
+    const double adaptive = silentReadCost(o);
+    EXPECT_LT(adaptive, o.adaptiveFloor + o.drainTime + 0.001);
+    BusOptions fixed = o;
+    fixed.adaptiveTimeout = false;
+    EXPECT_GT(silentReadCost(fixed), fixed.timeout);
+
+    SimTransport sim;
+    ASSERT_TRUE(sim.open());
+    BusController bus(sim, o);
+    for (int i = 0; i < 20; ++i)
+        ASSERT_TRUE(bus.syncRead(kFeedbackAddress, 2, {1, 2})->at(1).ok);
+    const int true1 = sim.simulator()->servo(0).regWord(RegPresentPosition);
+    const int true2 = sim.simulator()->servo(1).regWord(RegPresentPosition);
+    sim.simulator()->faults().extraDelay = 0.003;
+    int lost = 0;
+    int read = 0;
+    for (; read < 20; ++read) {
+        auto r = bus.syncRead(kFeedbackAddress, 2, {1, 2});
+        ASSERT_TRUE(r);
+        for (const SyncReadItem &item : *r)
+            if (item.ok)
+                EXPECT_EQ(wordAt(item.data, 0), item.id == 1 ? true1 : true2);
+        if (r->at(0).ok && r->at(1).ok)
+            break;
+        ++lost;
+    }
+    EXPECT_GE(lost, 1);  // the wait had been shorter than 3 ms
+    EXPECT_LT(read, 10); // and grew back within a few reads
+    for (int i = 0; i < 20; ++i) {
+        auto r = bus.syncRead(kFeedbackAddress, 2, {1, 2});
+        ASSERT_TRUE(r);
+        EXPECT_TRUE(r->at(0).ok && r->at(1).ok) << "read " << i << " after the back-off";
+    }
 }
 
 TEST(BusController, ALateReplyIsNeverTakenForTheNextTransaction)

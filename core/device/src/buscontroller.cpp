@@ -7,6 +7,7 @@
 #include <QStringList>
 
 #include <algorithm>
+#include <cmath>
 
 namespace dextra {
 
@@ -469,6 +470,7 @@ Result<std::vector<std::optional<Packet>>> BusController::exchange(const QByteAr
             else
                 ++m_counters.wrongId;
         }
+    m_lastReplyBytes = receivedBytes;
     for (std::size_t i = 0; i < ids.size(); ++i)
         m_answeredLast[ids[i]] = results[i].has_value();
     const auto missing = std::count(results.begin(), results.end(), std::nullopt);
@@ -628,12 +630,37 @@ Result<std::vector<SyncReadItem>> BusController::syncRead(int address, int lengt
     std::vector<std::uint8_t> raw;
     for (int id : ids)
         raw.push_back(std::uint8_t(id));
-    // Wire time of the request and all replies plus the usual timeout as margin.
+    // Wire time of the request and all replies plus the usual timeout as margin, or (adaptive)
+    // plus what this bus's replies have taken.
     const double wire = wireTimeMicros(int(8 + ids.size()) + int(ids.size()) * (length + 6)) * 1e-6;
-    auto r = exchange(syncReadPacket(std::uint8_t(address), std::uint8_t(length), raw), ids, length,
-                      m_options.timeout + wire);
+    double timeout = m_options.timeout + wire;
+    const auto known = m_turnaround.find(ids.size());
+    if (m_options.adaptiveTimeout && known != m_turnaround.end())
+        timeout = std::min(timeout, wire + known->second.smoothed
+                                        + std::max(m_options.adaptiveFloor, 4 * known->second.deviation));
+    const double sent = m_transport.now();
+    const std::uint64_t stallsBefore = m_counters.stalls;
+    const std::uint64_t damageBefore = damageCount();
+    auto r = exchange(syncReadPacket(std::uint8_t(address), std::uint8_t(length), raw), ids, length, timeout);
     if (!r)
         return r.error();
+    // Only a clean, complete exchange measures the bus: a stall of this process or a damaged
+    // reply says nothing about how long the servos take.
+    const bool complete = std::all_of(r.value().begin(), r.value().end(), [](const auto &p) { return p.has_value(); });
+    if (complete && m_counters.stalls == stallsBefore && damageCount() == damageBefore) {
+        const double sample = std::max(0.0, m_transport.now() - sent - wire);
+        const auto [it, first] = m_turnaround.try_emplace(ids.size(), Turnaround{sample, sample / 2});
+        if (!first) { // RFC 6298 §2.3, with its gains 1/4 and 1/8
+            it->second.deviation = 0.75 * it->second.deviation + 0.25 * std::abs(it->second.smoothed - sample);
+            it->second.smoothed = 0.875 * it->second.smoothed + 0.125 * sample;
+        }
+    } else if (!complete && m_lastReplyBytes == 0 && known != m_turnaround.end()) {
+        // Back off (RFC 6298 §5.5) after a read that brought nothing at all: if the replies now
+        // take longer (a slower baud rate, a busier host) the wait grows back towards `timeout`
+        // within a few such reads, and complete ones measure the bus again. Damaged bytes came
+        // in time: they say nothing against the wait.
+        known->second.deviation = std::clamp(2 * known->second.deviation, m_options.adaptiveFloor / 4, m_options.timeout / 4);
+    }
     std::vector<SyncReadItem> out;
     for (std::size_t i = 0; i < ids.size(); ++i) {
         SyncReadItem item;

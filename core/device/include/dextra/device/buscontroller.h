@@ -44,6 +44,14 @@ struct BusOptions
     /// implausible value. While noisy, feedback must agree with the previous frame
     /// (FeedbackCheck) and no late-reply grace is given.
     double noiseMemory = 10;
+    /// Sync reads wait for what the bus's own replies take, not the fixed `timeout`: the wire
+    /// time plus the smoothed turnaround of earlier complete sync reads of as many servos and
+    /// four of its mean deviations (RFC 6298's retransmission timeout), at least
+    /// adaptiveFloor, never more than `timeout` + wire. On a noisy bus a corrupted request
+    /// leaves every servo silent and costs the whole wait; where replies take 0.5 ms a 5 ms
+    /// wait spends the logger's ticks waiting for nothing. A late reply is still drained.
+    bool adaptiveTimeout = true;
+    double adaptiveFloor = 0.001; ///< s; covers waitForReadyRead's 1 ms rounding and a USB frame
     bool echo = false;            ///< the adapter echoes what it sends (echo cancel)
     bool torqueOffOnError = true; ///< a failed command or a lost link switches torque off
 };
@@ -293,6 +301,15 @@ private:
     double m_noisyUntil = -1;
     double m_graceBudget = -1;   ///< s of unrewarded grace still allowed (−1: full)
     double m_graceBudgetTime = 0;
+    /// Per number of servos sync-read: smoothed turnaround (reply time beyond the wire time)
+    /// and its mean deviation, s (adaptiveTimeout).
+    struct Turnaround
+    {
+        double smoothed = 0;
+        double deviation = 0;
+    };
+    std::map<std::size_t, Turnaround> m_turnaround;
+    int m_lastReplyBytes = 0; ///< bytes the last exchange received in its wait
     mutable BusCounters m_counters;
     bool m_stopped = false;
     bool m_linkLost = false;
