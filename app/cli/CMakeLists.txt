@@ -8,6 +8,7 @@ add_executable(dextra-cli
     playcommands.cpp
     recordingcommands.cpp
     interopcommands.cpp
+    backupcommands.cpp
 )
 target_link_libraries(dextra-cli PRIVATE
     dextra::play dextra::recording dextra::device dextra::design dextra::interop dextra::fabrication)

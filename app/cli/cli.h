@@ -14,9 +14,14 @@
 #include <optional>
 #include <vector>
 
+#include <memory>
+
 namespace dextra {
 struct SpeedTestOptions;
 struct SpeedTestResult;
+struct BusCounters;
+class BusController;
+class Transport;
 }
 
 namespace dextra::cli {
@@ -37,6 +42,23 @@ std::vector<Command> handCommands(); ///< handcommands.cpp
 std::vector<Command> playCommands(); ///< playcommands.cpp
 std::vector<Command> recordingCommands(); ///< recordingcommands.cpp
 std::vector<Command> interopCommands(); ///< interopcommands.cpp: import-calibration, provenance
+std::vector<Command> backupCommands(); ///< backupcommands.cpp: backup, restore, diff
+
+/// An open bus on --port, with the design's calibrations (handcommands.cpp).
+struct HandSession
+{
+    std::unique_ptr<Transport> transport;
+    std::unique_ptr<BusController> bus;
+    std::optional<DesignDocument> doc;
+    QString port;
+    int baud = 1000000;
+};
+/// --port, --baud, --echo, --timeout and --design, as every hand command takes them.
+void addHandPortOptions(QCommandLineParser &parser);
+/// Opens --port; the exit code after printing the error, nullopt when the bus is open.
+std::optional<int> openHandSession(const QCommandLineParser &parser, HandSession &session, bool needDesignLimits = true);
+/// The bus's fault counters as every hand command prints them under "bus".
+QJsonObject busCountersJson(const BusCounters &counters);
 
 /// The `export` formats for other tools and fabrication (interopcommands.cpp).
 QStringList toolExportFormats();

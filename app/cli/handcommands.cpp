@@ -137,15 +137,7 @@ std::optional<int> waitForFlexSamples(FlexPort &f, const Transport &clock, doubl
                                  .arg(f.columns, QString::fromLatin1(f.input->lastBadLine())));
 }
 
-/// An open bus on --port, with the design's calibrations. Exit code on failure.
-struct Session
-{
-    std::unique_ptr<Transport> transport;
-    std::unique_ptr<BusController> bus;
-    std::optional<DesignDocument> doc;
-    QString port;
-    int baud = sts::kDefaultBaud;
-};
+using Session = HandSession;
 
 std::optional<int> openSession(const QCommandLineParser &p, Session &s, bool needDesignLimits = true)
 {
@@ -701,6 +693,21 @@ int runSpeedTestCommand(const QStringList &args)
 }
 
 } // namespace
+
+void addHandPortOptions(QCommandLineParser &parser)
+{
+    addPortOptions(parser);
+}
+
+std::optional<int> openHandSession(const QCommandLineParser &parser, HandSession &session, bool needDesignLimits)
+{
+    return openSession(parser, session, needDesignLimits);
+}
+
+QJsonObject busCountersJson(const BusCounters &counters)
+{
+    return countersJson(counters);
+}
 
 std::vector<Command> handCommands()
 {

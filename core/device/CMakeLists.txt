@@ -2,7 +2,7 @@
 # dextra::device: the hand on its servo bus. The Feetech STS protocol and stream parser, the
 # ST3025 control table, transports (serial port, in-process wire), the bus controller and its
 # worker thread, the simulated hand, the data logger, the speed test, calibration, the flex
-# sensor input and real-time scheduling.
+# sensor input, real-time scheduling and configuration backups (file, diff, restore).
 add_library(dextra_device STATIC
     include/dextra/device/stsprotocol.h src/stsprotocol.cpp
     include/dextra/device/controltable.h src/controltable.cpp
@@ -18,6 +18,8 @@ add_library(dextra_device STATIC
     include/dextra/device/busmonitor.h src/busmonitor.cpp
     include/dextra/device/stallhold.h src/stallhold.cpp
     include/dextra/device/calibration.h src/calibration.cpp
+    include/dextra/device/configbackup.h src/configbackup.cpp
+    include/dextra/device/configrestore.h src/configrestore.cpp
     include/dextra/device/flexinput.h src/flexinput.cpp
     include/dextra/device/realtime.h src/realtime.cpp
 )
