@@ -9,6 +9,7 @@ add_executable(cli_tests
     tst_playcli.cpp
     tst_exportcli.cpp
     tst_recordingcli.cpp
+    tst_backupcli.cpp
 )
 target_link_libraries(cli_tests PRIVATE dextra_test_main_core Qt6::Test Qt6::Network)
 add_dependencies(cli_tests dextra-cli dextra-sim)

@@ -128,10 +128,12 @@ QString RestoreReport::summary() const
     const QString lock = open.isEmpty() ? tr("EEPROM locked")
                                         : tr("EEPROM lock NOT confirmed on servo %1").arg(open.join(QStringLiteral(", ")));
     const QString list = done.isEmpty() ? tr("nothing written") : tr("written: %1").arg(done.join(QStringLiteral(", ")));
+    // No servo touched, no lock to speak of.
+    const QString state = eepromLocked.empty() ? list : list + QStringLiteral("; ") + lock;
     if (ok)
-        return tr("Restored %1 registers (%2 already held their value); %3; %4; link at %5 baud")
-            .arg(written.size()).arg(unchanged).arg(list, lock).arg(linkBaud);
-    return tr("Restore stopped: %1; %2; %3; link at %4 baud").arg(error, list, lock).arg(linkBaud);
+        return tr("Restored %1 registers (%2 already held their value); %3; link at %4 baud")
+            .arg(written.size()).arg(unchanged).arg(state).arg(linkBaud);
+    return tr("Restore stopped: %1; %2; link at %3 baud").arg(error, state).arg(linkBaud);
 }
 
 RestoreReport restoreConfigBackup(BusController &bus, const ConfigBackup &backup, const RestoreOptions &options)
