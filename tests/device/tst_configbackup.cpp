@@ -254,6 +254,15 @@ TEST(ConfigBackup, DiffShowsChangedRegistersAndARestoreEmptiesIt)
     EXPECT_EQ(differingNames(diffConfigBackups(before, b.backup())),
               (std::vector<std::string>{"1:p_coefficient", "2:return_delay", "2:goal_speed"}));
 
+    // A selection per servo (the GUI's ticked rows): servo 2's return_delay, nothing of servo 1.
+    RestoreOptions ticked;
+    ticked.selection = {{2, {QStringLiteral("return_delay")}}};
+    r = restoreConfigBackup(b.bus, before, ticked);
+    ASSERT_TRUE(r.ok) << r.summary().toStdString();
+    EXPECT_EQ(writtenNames(r), (std::vector<std::string>{"2:return_delay"}));
+    EXPECT_FALSE(r.eepromLocked.count(1));
+    b.set(2, "return_delay", 10);
+
     int lastDone = 0, lastTotal = 0;
     RestoreOptions all;
     all.progress = [&](int done, int total) {

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # libFuzzer harnesses for everything the app parses from outside: the STS byte stream, the
 # design file, flex-sensor lines, prediction messages, replay logs, Dextra log CSVs (the
-# Recordings reader) and LeRobot calibration files.
+# Recordings reader), LeRobot calibration files and servo configuration backups.
 #
 # libFuzzer needs clang, the main build uses g++: this file is both the main build's entry
 # (it builds itself as an ExternalProject with clang, and registers one bounded ctest smoke
@@ -10,7 +10,7 @@
 cmake_minimum_required(VERSION 3.25)
 
 set(DEXTRA_FUZZ_TARGETS fuzz_sts_stream fuzz_design_file fuzz_flex_line fuzz_prediction_message fuzz_replay_log
-                        fuzz_recording fuzz_lerobot_calibration)
+                        fuzz_recording fuzz_lerobot_calibration fuzz_config_backup)
 
 if(NOT CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
     # ---- inside the main build ----------------------------------------------------------
@@ -59,6 +59,8 @@ add_library(dextra_fuzz_core STATIC
     ${DEXTRA_SOURCE_DIR}/core/device/src/stsparser.cpp
     ${DEXTRA_SOURCE_DIR}/core/device/src/stsprotocol.cpp
     ${DEXTRA_SOURCE_DIR}/core/device/src/flexinput.cpp
+    ${DEXTRA_SOURCE_DIR}/core/device/src/controltable.cpp
+    ${DEXTRA_SOURCE_DIR}/core/device/src/configbackup.cpp
     ${DEXTRA_SOURCE_DIR}/core/design/src/designfile.cpp
     ${DEXTRA_SOURCE_DIR}/core/design/src/design.cpp
     ${DEXTRA_SOURCE_DIR}/core/design/src/geometry.cpp

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "control/controlworkspace.h"
 
+#include "control/backuppanel.h"
 #include "control/busmonitorpanel.h"
 #include "control/calibrationpanel.h"
 #include "control/calibrationwizard.h"
@@ -303,6 +304,9 @@ void ControlWorkspace::buildUi()
     m_monitor = new BusMonitorPanel(m_hand);
     connect(m_monitor, &BusMonitorPanel::message, this, &ControlWorkspace::say);
     tabs->addTab(m_monitor, tr("Bus monitor"));
+    m_backup = new BackupPanel(m_hand);
+    connect(m_backup, &BackupPanel::message, this, &ControlWorkspace::say);
+    tabs->addTab(m_backup, tr("Backup"));
     layout->addWidget(tabs, 1);
     layout->addLayout(logRow);
     layout->addWidget(m_status);

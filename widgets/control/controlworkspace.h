@@ -22,6 +22,7 @@ class QTimer;
 
 namespace dextra {
 
+class BackupPanel;
 class BusMonitorPanel;
 class BusWorker;
 class HandConnection;
@@ -71,6 +72,7 @@ public:
     ControlTablePanel *controlTablePanel() const { return m_table; }
     CalibrationPanel *calibrationPanel() const { return m_calibration; }
     BusMonitorPanel *busMonitorPanel() const { return m_monitor; }
+    BackupPanel *backupPanel() const { return m_backup; }
     /// The open calibration wizard, or null.
     CalibrationWizard *calibrationWizard() const;
     /// The design's stroke, for the calibration's reference angle and "apply design".
@@ -157,6 +159,7 @@ private:
     ControlTablePanel *m_table;
     CalibrationPanel *m_calibration;
     BusMonitorPanel *m_monitor;
+    BackupPanel *m_backup;
     QPointer<CalibrationWizard> m_wizard;
     Stroke m_designStroke;
     int m_series[2] = {0, 0};

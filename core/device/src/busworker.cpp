@@ -87,6 +87,25 @@ Status BusWorker::transact(const std::function<Status(BusController &)> &transac
     return s;
 }
 
+RestoreReport BusWorker::restoreBackup(const ConfigBackup &backup, RestoreOptions options)
+{
+    if (!m_bus || m_bus->linkLost()) {
+        RestoreReport report;
+        report.error = tr("Not connected to the hand.");
+        return report;
+    }
+    options.linkBaud = m_baud;
+    RestoreReport report = restoreConfigBackup(*m_bus, backup, options);
+    publishCarried();
+    if (report.linkBaud != m_baud) {
+        m_baud = report.linkBaud;
+        Q_EMIT baudChanged(m_baud);
+    }
+    if (m_bus->linkLost())
+        linkFailed(report.summary());
+    return report;
+}
+
 void BusWorker::logEvent(const QString &event)
 {
     if (m_logger)

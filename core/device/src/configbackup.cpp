@@ -45,8 +45,11 @@ Error expected(const QString &field, const QString &want, const QString &got)
 
 QString shown(const QJsonValue &v)
 {
-    if (v.isString())
-        return QLatin1Char('"') + v.toString().left(40) + QLatin1Char('"');
+    if (v.isString()) {
+        // Quoted and escaped as JSON: a newline in the file must not break the one-line error.
+        const QByteArray quoted = QJsonDocument(QJsonArray{v.toString().left(40)}).toJson(QJsonDocument::Compact);
+        return QString::fromUtf8(quoted.mid(1, quoted.size() - 2));
+    }
     if (v.isDouble())
         return QString::number(v.toDouble(), 'g', 17);
     if (v.isBool())

@@ -34,6 +34,13 @@ bool ensureLocked(BusController &bus, int id)
     return v && *v == 1;
 }
 
+bool restoresServo(const RestoreOptions &o, int id)
+{
+    if (!o.selection.empty())
+        return o.selection.count(id) > 0;
+    return o.ids.empty() || std::find(o.ids.begin(), o.ids.end(), id) != o.ids.end();
+}
+
 struct ServoPlan
 {
     const ServoBackup *backup = nullptr;
@@ -84,7 +91,13 @@ Result<ConfigBackup> readConfigBackup(BusController &bus, const std::vector<int>
 
 Status checkRestoreOptions(const ConfigBackup &backup, const RestoreOptions &options)
 {
-    for (const QString &name : options.only) {
+    QStringList names = options.only;
+    for (const auto &[id, selected] : options.selection) {
+        if (!backup.servo(id))
+            return Error{tr("servo %1: not in the backup").arg(id)};
+        names += selected;
+    }
+    for (const QString &name : names) {
         const Register *reg = findRegister(name);
         if (!reg)
             return Error{tr("register \"%1\": not in the control table").arg(name)};
@@ -99,7 +112,7 @@ Status checkRestoreOptions(const ConfigBackup &backup, const RestoreOptions &opt
             return Error{tr("servo %1: not in the backup").arg(id)};
     std::set<int> targets;
     for (const ServoBackup &s : backup.servos) {
-        if (!options.ids.empty() && std::find(options.ids.begin(), options.ids.end(), s.id) == options.ids.end())
+        if (!restoresServo(options, s.id))
             continue;
         const auto it = options.liveIds.find(s.id);
         const int live = it == options.liveIds.end() ? s.id : it->second;
@@ -144,19 +157,23 @@ RestoreReport restoreConfigBackup(BusController &bus, const ConfigBackup &backup
         report.error = s.errorString();
         return report;
     }
-    const auto selected = [&](const Register &reg) {
-        return isRestorableRegister(reg) && (options.only.isEmpty() || options.only.contains(QLatin1String(reg.name)));
+    const auto selected = [&](int id, const Register &reg) {
+        if (!isRestorableRegister(reg))
+            return false;
+        if (!options.selection.empty())
+            return options.selection.count(id) && options.selection.at(id).contains(QLatin1String(reg.name));
+        return options.only.isEmpty() || options.only.contains(QLatin1String(reg.name));
     };
-    const int perServo = int(std::count_if(controlTable().begin(), controlTable().end(), selected));
 
     std::vector<ServoPlan> plans;
+    int total = 0;
     for (const ServoBackup &s : backup.servos) {
-        if (!options.ids.empty() && std::find(options.ids.begin(), options.ids.end(), s.id) == options.ids.end())
+        if (!restoresServo(options, s.id))
             continue;
         const auto it = options.liveIds.find(s.id);
         plans.push_back({&s, it == options.liveIds.end() ? s.id : it->second, {}});
+        total += int(std::count_if(controlTable().begin(), controlTable().end(), [&](const Register &r) { return selected(s.id, r); }));
     }
-    const int total = perServo * int(plans.size());
     int done = 0;
     const auto step = [&] {
         ++done;
@@ -186,7 +203,7 @@ RestoreReport restoreConfigBackup(BusController &bus, const ConfigBackup &backup
         plan.live = std::move(live).value();
         std::vector<const Register *> differing;
         for (const BackedUpRegister &r : want.registers) {
-            if (!selected(*r.reg) || r.reg->address == RegId || r.reg->address == RegBaudRate)
+            if (!selected(want.id, *r.reg) || r.reg->address == RegId || r.reg->address == RegBaudRate)
                 continue;
             if (plan.live.value(r.reg->address) != r.value)
                 differing.push_back(r.reg);
@@ -221,8 +238,8 @@ RestoreReport restoreConfigBackup(BusController &bus, const ConfigBackup &backup
     // ID changes: from now on the servo is addressed by its new ID.
     const Register &idReg = *findRegister(RegId);
     for (ServoPlan &plan : plans) {
-        if (!selected(idReg))
-            break;
+        if (!selected(plan.backup->id, idReg))
+            continue;
         const int want = plan.backup->id;
         if (plan.liveId != want) {
             if (Status s = bus.changeId(plan.liveId, want); !s) {
@@ -242,8 +259,8 @@ RestoreReport restoreConfigBackup(BusController &bus, const ConfigBackup &backup
     // Baud changes last, each from the rate every servo answered at; the link follows the last.
     const Register &baudReg = *findRegister(RegBaudRate);
     for (ServoPlan &plan : plans) {
-        if (!selected(baudReg))
-            break;
+        if (!selected(plan.backup->id, baudReg))
+            continue;
         const int want = *plan.backup->value(RegBaudRate);
         const int before = *plan.live.value(RegBaudRate);
         if (want == before) {

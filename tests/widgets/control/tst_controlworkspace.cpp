@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Control workspace against the simulated hand (real time, bus in its own thread).
+#include "control/backuppanel.h"
 #include "control/busmonitorpanel.h"
 #include "control/controlworkspace.h"
 #include "control/calibrationpanel.h"
@@ -10,6 +11,7 @@
 
 #include "dextra/device/busmonitor.h"
 #include "dextra/device/busworker.h"
+#include "dextra/device/handconnection.h"
 #include "dextra/device/simhand.h"
 #include "clickon.h"
 #include "waitfor.h"
@@ -20,6 +22,8 @@
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -28,6 +32,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 #include <gtest/gtest.h>
 
@@ -754,4 +759,106 @@ TEST(ControlWorkspace, TheBusMonitorShowsFilteredFramesCapturesAndSendsThroughTh
     EXPECT_TRUE(text.startsWith(BusMonitor::kCaptureHeader));
     EXPECT_TRUE(text.contains(" packet_builder FF FF 01 02 01 FB")) << text.left(400).toStdString();
     EXPECT_FALSE(text.contains("2A 88 13"));
+}
+
+namespace {
+
+/// A register of a servo on the workspace's bus, read or written there (blocking, for tests).
+std::optional<int> busRegister(ControlWorkspace &w, int id, const char *name, std::optional<int> write = std::nullopt)
+{
+    auto value = std::make_shared<std::optional<int>>();
+    const sts::Register *reg = sts::findRegister(QString::fromLatin1(name));
+    EXPECT_TRUE(reg) << name;
+    EXPECT_TRUE(w.handConnection()->call(BusPriority::Wizard, [=](BusWorker &worker) {
+        (void)worker.transact([&](BusController &bus) -> Status {
+            if (write)
+                if (Status s = bus.writeRegister(id, *reg, *write); !s)
+                    return s;
+            auto v = bus.readRegister(id, *reg);
+            if (v)
+                *value = *v;
+            return Ok{};
+        });
+    }, 10));
+    return *value;
+}
+
+/// Clicks a button of the modal dialog named `dialogName` as soon as it is open.
+void answerDialogLater(const char *dialogName, QMessageBox::StandardButton answer)
+{
+    QTimer::singleShot(0, [name = QString::fromLatin1(dialogName), answer] {
+        auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+        ASSERT_TRUE(box);
+        ASSERT_EQ(box->objectName(), name);
+        QTest::mouseClick(box->button(answer), Qt::LeftButton);
+    });
+}
+
+} // namespace
+
+TEST(ControlWorkspace, TheBackupTabBacksUpComparesWithTheServosAndRestoresTheTickedRows)
+{
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("servos.backup.json"));
+    ControlWorkspace w;
+    w.resize(1200, 800);
+    w.show();
+    ASSERT_TRUE(connectToSim(w));
+    BackupPanel *panel = w.backupPanel();
+    ASSERT_TRUE(panel);
+    w.findChild<QTabWidget *>()->setCurrentWidget(panel);
+    panel->setPathProviders([file] { return file; }, [file] { return file; });
+    auto *result = child<QLabel>(panel, "backupResult");
+    QTableWidget *table = panel->table();
+
+    click(child(panel, "backUp"));
+    ASSERT_TRUE(waitFor([&] { return result->text().startsWith(QStringLiteral("Backed up servos 1, 2")); }, 10000))
+        << result->text().toStdString();
+    ASSERT_TRUE(QFile::exists(file));
+    ASSERT_TRUE(panel->backup());
+
+    // Two registers change on the servos; the comparison lists both, ticked.
+    ASSERT_EQ(busRegister(w, 1, "max_temperature", 60), 60);
+    ASSERT_EQ(busRegister(w, 2, "return_delay", 9), 9);
+    click(child(panel, "compareLive"));
+    ASSERT_TRUE(waitFor([&] { return table->rowCount() == 2; }, 10000)) << result->text().toStdString();
+    EXPECT_EQ(table->item(0, BackupPanel::ColRegister)->text(), QStringLiteral("max_temperature"));
+    EXPECT_EQ(table->item(0, BackupPanel::ColBackup)->text(), QStringLiteral("70"));
+    EXPECT_EQ(table->item(0, BackupPanel::ColOther)->text(), QStringLiteral("60"));
+    EXPECT_EQ(table->item(1, BackupPanel::ColServo)->text(), QStringLiteral("2"));
+    EXPECT_EQ(table->item(0, BackupPanel::ColServo)->checkState(), Qt::Checked);
+
+    // Untick servo 2's row with the keyboard, then restore: a Cancel writes nothing, Yes the ticked row.
+    const QRect second = table->visualItemRect(table->item(1, BackupPanel::ColServo));
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, second.center() + QPoint(second.width() / 4, 0));
+    QTest::keyClick(table, Qt::Key_Space);
+    ASSERT_EQ(table->item(1, BackupPanel::ColServo)->checkState(), Qt::Unchecked);
+    answerDialogLater("restoreConfirm", QMessageBox::Cancel);
+    click(child(panel, "restoreSelected"));
+    QTest::qWait(200);
+    EXPECT_EQ(busRegister(w, 1, "max_temperature"), 60);
+    answerDialogLater("restoreConfirm", QMessageBox::Yes);
+    click(child(panel, "restoreSelected"));
+    ASSERT_TRUE(waitFor([&] { return result->text().startsWith(QStringLiteral("Restored 1 registers")); }, 10000))
+        << result->text().toStdString();
+    EXPECT_TRUE(result->text().contains(QStringLiteral("max_temperature 60→70 (servo 1)"))) << result->text().toStdString();
+    EXPECT_TRUE(result->text().contains(QStringLiteral("EEPROM locked")));
+    auto *progress = child<QProgressBar>(panel, "restoreProgress");
+    EXPECT_EQ(progress->value(), progress->maximum());
+    // The comparison after it: only the unticked row is left.
+    ASSERT_TRUE(waitFor([&] { return table->rowCount() == 1; }, 10000));
+    EXPECT_EQ(table->item(0, BackupPanel::ColRegister)->text(), QStringLiteral("return_delay"));
+    EXPECT_EQ(busRegister(w, 1, "max_temperature"), 70);
+    EXPECT_EQ(busRegister(w, 2, "return_delay"), 9);
+    EXPECT_EQ(busRegister(w, 1, "lock"), 1);
+
+    // A damaged file is refused with its field, and the loaded backup stays.
+    QFile damaged(dir.filePath(QStringLiteral("damaged.json")));
+    ASSERT_TRUE(damaged.open(QIODevice::WriteOnly));
+    damaged.write(R"({"format":"dextra-servo-backup","version":3})");
+    damaged.close();
+    panel->setPathProviders([file] { return file; }, [&damaged] { return damaged.fileName(); });
+    click(child(panel, "compareFile"));
+    EXPECT_TRUE(result->text().contains(QStringLiteral("version: 3"))) << result->text().toStdString();
+    EXPECT_EQ(table->rowCount(), 1);
 }

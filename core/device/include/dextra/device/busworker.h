@@ -3,6 +3,7 @@
 
 #include "dextra/device/busmonitor.h"
 #include "dextra/device/buscontroller.h"
+#include "dextra/device/configrestore.h"
 #include "dextra/device/datalogger.h"
 #include "dextra/device/speedtest.h"
 #include "dextra/device/stallhold.h"
@@ -81,6 +82,9 @@ public:
     /// read. While polling, the newest log row serves when it has every servo intact and is
     /// at most `maxAge` s old, so a reader adds no transaction to the logger's.
     Result<std::pair<double, std::vector<int>>> presentPositions(const std::vector<int> &ids, double maxAge);
+    /// Bus thread only: restoreConfigBackup() at the link's rate; like a control-table write,
+    /// a calibration carried along is published and the link's new rate kept for reconnects.
+    RestoreReport restoreBackup(const ConfigBackup &backup, RestoreOptions options);
     /// Bus thread only: `event` goes into the recording's next row, if one is being made.
     void logEvent(const QString &event);
     /// Bus thread only: the transport's clock (s); 0 when not connected.

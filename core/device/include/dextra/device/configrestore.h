@@ -34,6 +34,9 @@ struct RestoreOptions
     std::map<int, int> liveIds;
     /// Only these backed-up servos; empty: all.
     std::vector<int> ids;
+    /// Per backed-up servo, the register names to restore (a selection in a table); when not
+    /// empty it replaces `only` and `ids`.
+    std::map<int, QStringList> selection;
     /// The link's baud rate now: every servo is expected to answer at it.
     int linkBaud = 1000000;
     /// Called after each register written (or found equal), for progress bars.
