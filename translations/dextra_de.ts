@@ -1258,6 +1258,174 @@
         <source>%1 line %2: time_us %3 is %4 s after the first request, more than the %5 s a replay covers</source>
         <translation>%1 Zeile %2: time_us %3 liegt %4 s nach der ersten Anfrage, mehr als die %5 s, die eine Wiedergabe abdeckt</translation>
     </message>
+    <message>
+        <source>%1: missing</source>
+        <translation>%1: fehlt</translation>
+    </message>
+    <message>
+        <source>%1: %2 outside %3…%4</source>
+        <translation>%1: %2 außerhalb von %3…%4</translation>
+    </message>
+    <message>
+        <source>%1: expected %2, got %3</source>
+        <translation>%1: %2 erwartet, aber %3 erhalten</translation>
+    </message>
+    <message>
+        <source>an integer</source>
+        <translation>eine ganze Zahl</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>ein Objekt</translation>
+    </message>
+    <message>
+        <source>&quot;MAJOR.MINOR&quot; with each 0…255</source>
+        <translation>„MAJOR.MINOR“ mit je 0…255</translation>
+    </message>
+    <message>
+        <source>an array</source>
+        <translation>ein Array</translation>
+    </message>
+    <message>
+        <source>%1.address: %2 is no register of the control table</source>
+        <translation>%1.address: %2 ist kein Register der Steuertabelle</translation>
+    </message>
+    <message>
+        <source>%1: %2 (%3) appears twice</source>
+        <translation>%1: %2 (%3) kommt doppelt vor</translation>
+    </message>
+    <message>
+        <source>%1 (register id)</source>
+        <translation>%1 (Register id)</translation>
+    </message>
+    <message>
+        <source>%1 (registers model_low, model_high)</source>
+        <translation>%1 (Register model_low, model_high)</translation>
+    </message>
+    <message>
+        <source>%1 (registers firmware_major, firmware_minor)</source>
+        <translation>%1 (Register firmware_major, firmware_minor)</translation>
+    </message>
+    <message>
+        <source>%1 (%2): missing</source>
+        <translation>%1 (%2): fehlt</translation>
+    </message>
+    <message>
+        <source>not JSON: %1 at byte %2</source>
+        <translation>kein JSON: %1 bei Byte %2</translation>
+    </message>
+    <message>
+        <source>version: %1, this program reads version %2</source>
+        <translation>version: %1, dieses Programm liest Version %2</translation>
+    </message>
+    <message>
+        <source>a UTC date &quot;YYYY-MM-DDThh:mm:ssZ&quot;</source>
+        <translation>ein UTC-Datum „YYYY-MM-DDThh:mm:ssZ“</translation>
+    </message>
+    <message>
+        <source>a string</source>
+        <translation>eine Zeichenkette</translation>
+    </message>
+    <message>
+        <source>servos: empty, a backup holds at least one servo</source>
+        <translation>servos: leer, eine Sicherung enthält mindestens ein Servo</translation>
+    </message>
+    <message>
+        <source>%1.id: %2 appears twice</source>
+        <translation>%1.id: %2 kommt doppelt vor</translation>
+    </message>
+    <message>
+        <source>servo %1: reading registers %2…%3 failed: %4</source>
+        <translation>Servo %1: Lesen der Register %2…%3 fehlgeschlagen: %4</translation>
+    </message>
+    <message>
+        <source>servo %1: answers at ID %1 but its id register holds %2</source>
+        <translation>Servo %1: antwortet unter ID %1, aber sein id-Register enthält %2</translation>
+    </message>
+    <message>
+        <source>no servo to back up: none answered</source>
+        <translation>kein Servo zu sichern: keines hat geantwortet</translation>
+    </message>
+    <message>
+        <source>servo %1 does not answer: %2</source>
+        <translation>Servo %1 antwortet nicht: %2</translation>
+    </message>
+    <message>
+        <source>servo %1: not in the backup</source>
+        <translation>Servo %1: nicht in der Sicherung</translation>
+    </message>
+    <message>
+        <source>register &quot;%1&quot;: not in the control table</source>
+        <translation>Register „%1“: nicht in der Steuertabelle</translation>
+    </message>
+    <message>
+        <source>%1 (%2): read-only, it cannot be restored</source>
+        <translation>%1 (%2): nur lesbar, kann nicht wiederhergestellt werden</translation>
+    </message>
+    <message>
+        <source>%1 (%2): not restored; torque, goals and the EEPROM lock are the servo&apos;s state, not its configuration</source>
+        <translation>%1 (%2): wird nicht wiederhergestellt; Drehmoment, Ziele und die EEPROM-Sperre sind der Zustand des Servos, nicht seine Konfiguration</translation>
+    </message>
+    <message>
+        <source>servo %1: live ID %2 outside 0…%3</source>
+        <translation>Servo %1: aktuelle ID %2 außerhalb von 0…%3</translation>
+    </message>
+    <message>
+        <source>servo %1: live ID %2 is given to two servos of the backup</source>
+        <translation>Servo %1: aktuelle ID %2 ist zwei Servos der Sicherung zugeordnet</translation>
+    </message>
+    <message>
+        <source>link baud rate %1: not a Feetech rate</source>
+        <translation>Baudrate der Verbindung %1: keine Feetech-Rate</translation>
+    </message>
+    <message>
+        <source>EEPROM locked</source>
+        <translation>EEPROM gesperrt</translation>
+    </message>
+    <message>
+        <source>EEPROM lock NOT confirmed on servo %1</source>
+        <translation>EEPROM-Sperre an Servo %1 NICHT bestätigt</translation>
+    </message>
+    <message>
+        <source>nothing written</source>
+        <translation>nichts geschrieben</translation>
+    </message>
+    <message>
+        <source>written: %1</source>
+        <translation>geschrieben: %1</translation>
+    </message>
+    <message>
+        <source>Restored %1 registers (%2 already held their value); %3; link at %4 baud</source>
+        <translation>%1 Register wiederhergestellt (%2 hatten ihren Wert bereits); %3; Verbindung bei %4 Baud</translation>
+    </message>
+    <message>
+        <source>Restore stopped: %1; %2; link at %3 baud</source>
+        <translation>Wiederherstellung abgebrochen: %1; %2; Verbindung bei %3 Baud</translation>
+    </message>
+    <message>
+        <source>servo %1 (the backup&apos;s servo %2) at %3 baud: %4</source>
+        <translation>Servo %1 (Servo %2 der Sicherung) bei %3 Baud: %4</translation>
+    </message>
+    <message>
+        <source>servo %1 is model %2, the backup&apos;s servo %3 is model %4; not restored</source>
+        <translation>Servo %1 ist Modell %2, Servo %3 der Sicherung ist Modell %4; nicht wiederhergestellt</translation>
+    </message>
+    <message>
+        <source>servo %1: torque off before the restore failed: %2</source>
+        <translation>Servo %1: Abschalten des Drehmoments vor der Wiederherstellung fehlgeschlagen: %2</translation>
+    </message>
+    <message>
+        <source>servo %1: %2 (%3) = %4 not restored: %5</source>
+        <translation>Servo %1: %2 (%3) = %4 nicht wiederhergestellt: %5</translation>
+    </message>
+    <message>
+        <source>servo %1: id (5) = %2 not restored: %3</source>
+        <translation>Servo %1: id (5) = %2 nicht wiederhergestellt: %3</translation>
+    </message>
+    <message>
+        <source>servo %1: baud_rate (6) = %2 not restored: %3</source>
+        <translation>Servo %1: baud_rate (6) = %2 nicht wiederhergestellt: %3</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -1379,6 +1547,149 @@
     <message>
         <source>Nothing to plot. %1</source>
         <translation>Nichts darzustellen. %1</translation>
+    </message>
+</context>
+<context>
+    <name>dextra::BackupPanel</name>
+    <message>
+        <source>Back up…</source>
+        <translation>Sichern…</translation>
+    </message>
+    <message>
+        <source>Save every register of every servo found (IDs 0…%1) to a file</source>
+        <translation>Jedes Register jedes gefundenen Servos (IDs 0…%1) in eine Datei speichern</translation>
+    </message>
+    <message>
+        <source>Open…</source>
+        <translation>Öffnen…</translation>
+    </message>
+    <message>
+        <source>Compare with the servos</source>
+        <translation>Mit den Servos vergleichen</translation>
+    </message>
+    <message>
+        <source>Compare with a file…</source>
+        <translation>Mit einer Datei vergleichen…</translation>
+    </message>
+    <message>
+        <source>Restore selected…</source>
+        <translation>Auswahl wiederherstellen…</translation>
+    </message>
+    <message>
+        <source>Write the ticked registers of the backup to the servos: torque off, then per register unlock, write, lock and read back; ID and baud changes last</source>
+        <translation>Die angehakten Register der Sicherung auf die Servos schreiben: Drehmoment aus, dann je Register entsperren, schreiben, sperren und zurücklesen; ID- und Baudänderungen zuletzt</translation>
+    </message>
+    <message>
+        <source>No backup loaded.</source>
+        <translation>Keine Sicherung geladen.</translation>
+    </message>
+    <message>
+        <source>servo</source>
+        <translation>Servo</translation>
+    </message>
+    <message>
+        <source>register</source>
+        <translation>Register</translation>
+    </message>
+    <message>
+        <source>address</source>
+        <translation>Adresse</translation>
+    </message>
+    <message>
+        <source>area</source>
+        <translation>Bereich</translation>
+    </message>
+    <message>
+        <source>backup</source>
+        <translation>Sicherung</translation>
+    </message>
+    <message>
+        <source>compared</source>
+        <translation>verglichen</translation>
+    </message>
+    <message>
+        <source>Backup %1: %2, servos %3</source>
+        <translation>Sicherung %1: %2, Servos %3</translation>
+    </message>
+    <message>
+        <source>Back up the servos</source>
+        <translation>Servos sichern</translation>
+    </message>
+    <message>
+        <source>Servo backups (*.json)</source>
+        <translation>Servo-Sicherungen (*.json)</translation>
+    </message>
+    <message>
+        <source>Reading every register…</source>
+        <translation>Lese jedes Register…</translation>
+    </message>
+    <message>
+        <source>Backup failed: %1</source>
+        <translation>Sicherung fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Backed up servos %1 to %2.</source>
+        <translation>Servos %1 in %2 gesichert.</translation>
+    </message>
+    <message>
+        <source>Open a servo backup</source>
+        <translation>Servo-Sicherung öffnen</translation>
+    </message>
+    <message>
+        <source>Opened %1.</source>
+        <translation>%1 geöffnet.</translation>
+    </message>
+    <message>
+        <source>Compare with a servo backup</source>
+        <translation>Mit einer Servo-Sicherung vergleichen</translation>
+    </message>
+    <message>
+        <source>Comparing with the servos failed: %1</source>
+        <translation>Vergleich mit den Servos fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>the servos</source>
+        <translation>die Servos</translation>
+    </message>
+    <message>
+        <source>Not restored: read-only, the servo&apos;s state (torque, goal, lock) or absent on one side</source>
+        <translation>Nicht wiederhergestellt: nur lesbar, Zustand des Servos (Drehmoment, Ziel, Sperre) oder auf einer Seite nicht vorhanden</translation>
+    </message>
+    <message>
+        <source>EEPROM</source>
+        <translation>EEPROM</translation>
+    </message>
+    <message>
+        <source>RAM</source>
+        <translation>RAM</translation>
+    </message>
+    <message>
+        <source>The backup and %1 hold the same configuration.</source>
+        <translation>Die Sicherung und %1 haben dieselbe Konfiguration.</translation>
+    </message>
+    <message>
+        <source>%1 registers differ between the backup and %2.</source>
+        <translation>%1 Register unterscheiden sich zwischen der Sicherung und %2.</translation>
+    </message>
+    <message>
+        <source>Tick the registers to restore first.</source>
+        <translation>Zuerst die wiederherzustellenden Register anhaken.</translation>
+    </message>
+    <message>
+        <source>Restore registers</source>
+        <translation>Register wiederherstellen</translation>
+    </message>
+    <message>
+        <source>Write %1 registers of the backup to servo(s) %2?
+
+Each servo&apos;s torque is switched off first; EEPROM registers are unlocked, written, locked and read back; ID and baud changes come last.</source>
+        <translation>%1 Register der Sicherung auf Servo(s) %2 schreiben?
+
+Das Drehmoment jedes Servos wird zuerst abgeschaltet; EEPROM-Register werden entsperrt, geschrieben, gesperrt und zurückgelesen; ID- und Baudänderungen kommen zuletzt.</translation>
+    </message>
+    <message>
+        <source>Restoring…</source>
+        <translation>Stelle wieder her…</translation>
     </message>
 </context>
 <context>
@@ -2409,6 +2720,10 @@ Software-Grenzen: %5…%6
     <message>
         <source>Bus monitor</source>
         <translation>Busmonitor</translation>
+    </message>
+    <message>
+        <source>Backup</source>
+        <translation>Sicherung</translation>
     </message>
 </context>
 <context>

@@ -1257,6 +1257,174 @@
         <source>%1 line %2: time_us %3 is %4 s after the first request, more than the %5 s a replay covers</source>
         <translation>%1 第 %2 行：time_us %3 在第一个请求之后 %4 s，超过回放所覆盖的 %5 s</translation>
     </message>
+    <message>
+        <source>%1: missing</source>
+        <translation>%1：缺失</translation>
+    </message>
+    <message>
+        <source>%1: %2 outside %3…%4</source>
+        <translation>%1：%2 超出 %3…%4</translation>
+    </message>
+    <message>
+        <source>%1: expected %2, got %3</source>
+        <translation>%1：应为 %2，实际为 %3</translation>
+    </message>
+    <message>
+        <source>an integer</source>
+        <translation>整数</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>对象</translation>
+    </message>
+    <message>
+        <source>&quot;MAJOR.MINOR&quot; with each 0…255</source>
+        <translation>“主版本.次版本”，各为 0…255</translation>
+    </message>
+    <message>
+        <source>an array</source>
+        <translation>数组</translation>
+    </message>
+    <message>
+        <source>%1.address: %2 is no register of the control table</source>
+        <translation>%1.address：%2 不是控制表中的寄存器</translation>
+    </message>
+    <message>
+        <source>%1: %2 (%3) appears twice</source>
+        <translation>%1：%2 (%3) 出现了两次</translation>
+    </message>
+    <message>
+        <source>%1 (register id)</source>
+        <translation>%1（寄存器 id）</translation>
+    </message>
+    <message>
+        <source>%1 (registers model_low, model_high)</source>
+        <translation>%1（寄存器 model_low、model_high）</translation>
+    </message>
+    <message>
+        <source>%1 (registers firmware_major, firmware_minor)</source>
+        <translation>%1（寄存器 firmware_major、firmware_minor）</translation>
+    </message>
+    <message>
+        <source>%1 (%2): missing</source>
+        <translation>%1 (%2)：缺失</translation>
+    </message>
+    <message>
+        <source>not JSON: %1 at byte %2</source>
+        <translation>不是 JSON：%1，位于第 %2 字节</translation>
+    </message>
+    <message>
+        <source>version: %1, this program reads version %2</source>
+        <translation>version：%1，本程序读取版本 %2</translation>
+    </message>
+    <message>
+        <source>a UTC date &quot;YYYY-MM-DDThh:mm:ssZ&quot;</source>
+        <translation>UTC 日期 “YYYY-MM-DDThh:mm:ssZ”</translation>
+    </message>
+    <message>
+        <source>a string</source>
+        <translation>字符串</translation>
+    </message>
+    <message>
+        <source>servos: empty, a backup holds at least one servo</source>
+        <translation>servos：为空，备份至少包含一个舵机</translation>
+    </message>
+    <message>
+        <source>%1.id: %2 appears twice</source>
+        <translation>%1.id：%2 出现了两次</translation>
+    </message>
+    <message>
+        <source>servo %1: reading registers %2…%3 failed: %4</source>
+        <translation>舵机 %1：读取寄存器 %2…%3 失败：%4</translation>
+    </message>
+    <message>
+        <source>servo %1: answers at ID %1 but its id register holds %2</source>
+        <translation>舵机 %1：以 ID %1 应答，但其 id 寄存器为 %2</translation>
+    </message>
+    <message>
+        <source>no servo to back up: none answered</source>
+        <translation>没有可备份的舵机：无舵机应答</translation>
+    </message>
+    <message>
+        <source>servo %1 does not answer: %2</source>
+        <translation>舵机 %1 无应答：%2</translation>
+    </message>
+    <message>
+        <source>servo %1: not in the backup</source>
+        <translation>舵机 %1：不在备份中</translation>
+    </message>
+    <message>
+        <source>register &quot;%1&quot;: not in the control table</source>
+        <translation>寄存器 “%1”：不在控制表中</translation>
+    </message>
+    <message>
+        <source>%1 (%2): read-only, it cannot be restored</source>
+        <translation>%1 (%2)：只读，无法恢复</translation>
+    </message>
+    <message>
+        <source>%1 (%2): not restored; torque, goals and the EEPROM lock are the servo&apos;s state, not its configuration</source>
+        <translation>%1 (%2)：不恢复；扭矩、目标和 EEPROM 锁是舵机的状态，而非其配置</translation>
+    </message>
+    <message>
+        <source>servo %1: live ID %2 outside 0…%3</source>
+        <translation>舵机 %1：当前 ID %2 超出 0…%3</translation>
+    </message>
+    <message>
+        <source>servo %1: live ID %2 is given to two servos of the backup</source>
+        <translation>舵机 %1：当前 ID %2 被分配给了备份中的两个舵机</translation>
+    </message>
+    <message>
+        <source>link baud rate %1: not a Feetech rate</source>
+        <translation>链路波特率 %1：不是 Feetech 速率</translation>
+    </message>
+    <message>
+        <source>EEPROM locked</source>
+        <translation>EEPROM 已锁定</translation>
+    </message>
+    <message>
+        <source>EEPROM lock NOT confirmed on servo %1</source>
+        <translation>舵机 %1 的 EEPROM 锁定未得到确认</translation>
+    </message>
+    <message>
+        <source>nothing written</source>
+        <translation>未写入任何内容</translation>
+    </message>
+    <message>
+        <source>written: %1</source>
+        <translation>已写入：%1</translation>
+    </message>
+    <message>
+        <source>Restored %1 registers (%2 already held their value); %3; link at %4 baud</source>
+        <translation>已恢复 %1 个寄存器（%2 个已是该值）；%3；链路为 %4 波特</translation>
+    </message>
+    <message>
+        <source>Restore stopped: %1; %2; link at %3 baud</source>
+        <translation>恢复已停止：%1；%2；链路为 %3 波特</translation>
+    </message>
+    <message>
+        <source>servo %1 (the backup&apos;s servo %2) at %3 baud: %4</source>
+        <translation>舵机 %1（备份中的舵机 %2），%3 波特：%4</translation>
+    </message>
+    <message>
+        <source>servo %1 is model %2, the backup&apos;s servo %3 is model %4; not restored</source>
+        <translation>舵机 %1 为型号 %2，备份中的舵机 %3 为型号 %4；未恢复</translation>
+    </message>
+    <message>
+        <source>servo %1: torque off before the restore failed: %2</source>
+        <translation>舵机 %1：恢复前关闭扭矩失败：%2</translation>
+    </message>
+    <message>
+        <source>servo %1: %2 (%3) = %4 not restored: %5</source>
+        <translation>舵机 %1：%2 (%3) = %4 未恢复：%5</translation>
+    </message>
+    <message>
+        <source>servo %1: id (5) = %2 not restored: %3</source>
+        <translation>舵机 %1：id (5) = %2 未恢复：%3</translation>
+    </message>
+    <message>
+        <source>servo %1: baud_rate (6) = %2 not restored: %3</source>
+        <translation>舵机 %1：baud_rate (6) = %2 未恢复：%3</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -1378,6 +1546,149 @@
     <message>
         <source>Nothing to plot. %1</source>
         <translation>没有可绘制的内容。%1</translation>
+    </message>
+</context>
+<context>
+    <name>dextra::BackupPanel</name>
+    <message>
+        <source>Back up…</source>
+        <translation>备份…</translation>
+    </message>
+    <message>
+        <source>Save every register of every servo found (IDs 0…%1) to a file</source>
+        <translation>将找到的每个舵机（ID 0…%1）的所有寄存器保存到文件</translation>
+    </message>
+    <message>
+        <source>Open…</source>
+        <translation>打开…</translation>
+    </message>
+    <message>
+        <source>Compare with the servos</source>
+        <translation>与舵机比较</translation>
+    </message>
+    <message>
+        <source>Compare with a file…</source>
+        <translation>与文件比较…</translation>
+    </message>
+    <message>
+        <source>Restore selected…</source>
+        <translation>恢复所选…</translation>
+    </message>
+    <message>
+        <source>Write the ticked registers of the backup to the servos: torque off, then per register unlock, write, lock and read back; ID and baud changes last</source>
+        <translation>将备份中勾选的寄存器写入舵机：先关闭扭矩，然后逐个寄存器解锁、写入、锁定并回读；ID 和波特率的更改放在最后</translation>
+    </message>
+    <message>
+        <source>No backup loaded.</source>
+        <translation>未加载备份。</translation>
+    </message>
+    <message>
+        <source>servo</source>
+        <translation>舵机</translation>
+    </message>
+    <message>
+        <source>register</source>
+        <translation>寄存器</translation>
+    </message>
+    <message>
+        <source>address</source>
+        <translation>地址</translation>
+    </message>
+    <message>
+        <source>area</source>
+        <translation>区域</translation>
+    </message>
+    <message>
+        <source>backup</source>
+        <translation>备份</translation>
+    </message>
+    <message>
+        <source>compared</source>
+        <translation>对比</translation>
+    </message>
+    <message>
+        <source>Backup %1: %2, servos %3</source>
+        <translation>备份 %1：%2，舵机 %3</translation>
+    </message>
+    <message>
+        <source>Back up the servos</source>
+        <translation>备份舵机</translation>
+    </message>
+    <message>
+        <source>Servo backups (*.json)</source>
+        <translation>舵机备份 (*.json)</translation>
+    </message>
+    <message>
+        <source>Reading every register…</source>
+        <translation>正在读取所有寄存器…</translation>
+    </message>
+    <message>
+        <source>Backup failed: %1</source>
+        <translation>备份失败：%1</translation>
+    </message>
+    <message>
+        <source>Backed up servos %1 to %2.</source>
+        <translation>已将舵机 %1 备份到 %2。</translation>
+    </message>
+    <message>
+        <source>Open a servo backup</source>
+        <translation>打开舵机备份</translation>
+    </message>
+    <message>
+        <source>Opened %1.</source>
+        <translation>已打开 %1。</translation>
+    </message>
+    <message>
+        <source>Compare with a servo backup</source>
+        <translation>与舵机备份比较</translation>
+    </message>
+    <message>
+        <source>Comparing with the servos failed: %1</source>
+        <translation>与舵机比较失败：%1</translation>
+    </message>
+    <message>
+        <source>the servos</source>
+        <translation>舵机</translation>
+    </message>
+    <message>
+        <source>Not restored: read-only, the servo&apos;s state (torque, goal, lock) or absent on one side</source>
+        <translation>不恢复：只读、舵机状态（扭矩、目标、锁）或在一侧不存在</translation>
+    </message>
+    <message>
+        <source>EEPROM</source>
+        <translation>EEPROM</translation>
+    </message>
+    <message>
+        <source>RAM</source>
+        <translation>RAM</translation>
+    </message>
+    <message>
+        <source>The backup and %1 hold the same configuration.</source>
+        <translation>备份与%1的配置相同。</translation>
+    </message>
+    <message>
+        <source>%1 registers differ between the backup and %2.</source>
+        <translation>备份与%2之间有 %1 个寄存器不同。</translation>
+    </message>
+    <message>
+        <source>Tick the registers to restore first.</source>
+        <translation>请先勾选要恢复的寄存器。</translation>
+    </message>
+    <message>
+        <source>Restore registers</source>
+        <translation>恢复寄存器</translation>
+    </message>
+    <message>
+        <source>Write %1 registers of the backup to servo(s) %2?
+
+Each servo&apos;s torque is switched off first; EEPROM registers are unlocked, written, locked and read back; ID and baud changes come last.</source>
+        <translation>将备份中的 %1 个寄存器写入舵机 %2？
+
+每个舵机先关闭扭矩；EEPROM 寄存器依次解锁、写入、锁定并回读；ID 和波特率的更改放在最后。</translation>
+    </message>
+    <message>
+        <source>Restoring…</source>
+        <translation>正在恢复…</translation>
     </message>
 </context>
 <context>
@@ -2405,6 +2716,10 @@ Soft limits: %5…%6
     <message>
         <source>Bus monitor</source>
         <translation>总线监视器</translation>
+    </message>
+    <message>
+        <source>Backup</source>
+        <translation>备份</translation>
     </message>
 </context>
 <context>

@@ -23,24 +23,19 @@ using namespace dextra::sts;
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("dextra", text);
-}
-
 Error missing(const QString &field)
 {
-    return Error{tr("%1: missing").arg(field)};
+    return Error{QCoreApplication::translate("dextra", "%1: missing").arg(field)};
 }
 
 Error outside(const QString &field, const QString &value, qint64 lo, qint64 hi)
 {
-    return Error{tr("%1: %2 outside %3…%4").arg(field, value).arg(lo).arg(hi)};
+    return Error{QCoreApplication::translate("dextra", "%1: %2 outside %3…%4").arg(field, value).arg(lo).arg(hi)};
 }
 
 Error expected(const QString &field, const QString &want, const QString &got)
 {
-    return Error{tr("%1: expected %2, got %3").arg(field, want, got)};
+    return Error{QCoreApplication::translate("dextra", "%1: expected %2, got %3").arg(field, want, got)};
 }
 
 QString shown(const QJsonValue &v)
@@ -67,7 +62,7 @@ Result<int> integer(const QJsonObject &o, const char *key, const QString &field,
         return missing(field);
     const double d = v.toDouble(std::numeric_limits<double>::quiet_NaN());
     if (!v.isDouble() || !std::isfinite(d) || d != std::floor(d))
-        return expected(field, tr("an integer"), shown(v));
+        return expected(field, QCoreApplication::translate("dextra", "an integer"), shown(v));
     if (d < double(lo) || d > double(hi))
         return outside(field, shown(v), lo, hi);
     return int(d);
@@ -91,7 +86,7 @@ QString firmwareText(int major, int minor)
 Result<ServoBackup> parseServo(const QJsonValue &value, const QString &at)
 {
     if (!value.isObject())
-        return expected(at, tr("an object"), shown(value));
+        return expected(at, QCoreApplication::translate("dextra", "an object"), shown(value));
     const QJsonObject o = value.toObject();
     auto id = integer(o, "id", at + QStringLiteral(".id"), 0, kMaxId);
     if (!id)
@@ -108,26 +103,26 @@ Result<ServoBackup> parseServo(const QJsonValue &value, const QString &at)
     const int minor = parts.size() == 2 ? parts[1].toInt(&minorOk) : -1;
     if (!firmware.isString() || !majorOk || !minorOk || major < 0 || major > 255 || minor < 0 || minor > 255
         || firmware.toString() != firmwareText(major, minor))
-        return expected(at + QStringLiteral(".firmware"), tr("\"MAJOR.MINOR\" with each 0…255"), shown(firmware));
+        return expected(at + QStringLiteral(".firmware"), QCoreApplication::translate("dextra", "\"MAJOR.MINOR\" with each 0…255"), shown(firmware));
 
     const QJsonValue registers = o.value(QLatin1String("registers"));
     if (registers.isUndefined())
         return missing(at + QStringLiteral(".registers"));
     if (!registers.isArray())
-        return expected(at + QStringLiteral(".registers"), tr("an array"), shown(registers));
+        return expected(at + QStringLiteral(".registers"), QCoreApplication::translate("dextra", "an array"), shown(registers));
     std::map<int, int> values;
     const QJsonArray list = registers.toArray();
     for (qsizetype i = 0; i < list.size(); ++i) {
         const QString field = QStringLiteral("%1.registers[%2]").arg(at).arg(i);
         if (!list[i].isObject())
-            return expected(field, tr("an object"), shown(list[i]));
+            return expected(field, QCoreApplication::translate("dextra", "an object"), shown(list[i]));
         const QJsonObject r = list[i].toObject();
         auto address = integer(r, "address", field + QStringLiteral(".address"), 0, kTableSize - 1);
         if (!address)
             return address.error();
         const Register *reg = findRegister(*address);
         if (!reg)
-            return Error{tr("%1.address: %2 is no register of the control table").arg(field).arg(*address)};
+            return Error{QCoreApplication::translate("dextra", "%1.address: %2 is no register of the control table").arg(field).arg(*address)};
         const QJsonValue name = r.value(QLatin1String("name"));
         if (name.isUndefined())
             return missing(field + QStringLiteral(".name"));
@@ -138,7 +133,7 @@ Result<ServoBackup> parseServo(const QJsonValue &value, const QString &at)
         if (!v)
             return v.error();
         if (!values.emplace(*address, *v).second)
-            return Error{tr("%1: %2 (%3) appears twice").arg(field, QLatin1String(reg->name)).arg(*address)};
+            return Error{QCoreApplication::translate("dextra", "%1: %2 (%3) appears twice").arg(field, QLatin1String(reg->name)).arg(*address)};
     }
     std::vector<std::pair<int, int>> flat(values.begin(), values.end());
     auto servo = servoBackupFromRegisters(flat);
@@ -146,13 +141,13 @@ Result<ServoBackup> parseServo(const QJsonValue &value, const QString &at)
         return Error{at + QStringLiteral(".registers: ") + servo.errorString()};
     // The header fields repeat registers for people reading the file: they must agree.
     if (servo->id != *id)
-        return expected(at + QStringLiteral(".id"), tr("%1 (register id)").arg(servo->id), QString::number(*id));
+        return expected(at + QStringLiteral(".id"), QCoreApplication::translate("dextra", "%1 (register id)").arg(servo->id), QString::number(*id));
     if (servo->model != *model)
-        return expected(at + QStringLiteral(".model"), tr("%1 (registers model_low, model_high)").arg(servo->model),
+        return expected(at + QStringLiteral(".model"), QCoreApplication::translate("dextra", "%1 (registers model_low, model_high)").arg(servo->model),
                         QString::number(*model));
     if (servo->firmwareMajor != major || servo->firmwareMinor != minor)
         return expected(at + QStringLiteral(".firmware"),
-                        tr("%1 (registers firmware_major, firmware_minor)").arg(firmwareText(servo->firmwareMajor, servo->firmwareMinor)),
+                        QCoreApplication::translate("dextra", "%1 (registers firmware_major, firmware_minor)").arg(firmwareText(servo->firmwareMajor, servo->firmwareMinor)),
                         shown(firmware));
     return servo;
 }
@@ -180,7 +175,7 @@ Result<ServoBackup> servoBackupFromRegisters(const std::vector<std::pair<int, in
         const auto it = std::find_if(addressValues.begin(), addressValues.end(),
                                      [&](const auto &av) { return av.first == reg.address; });
         if (it == addressValues.end())
-            return Error{tr("%1 (%2): missing").arg(QLatin1String(reg.name)).arg(reg.address)};
+            return Error{QCoreApplication::translate("dextra", "%1 (%2): missing").arg(QLatin1String(reg.name)).arg(reg.address)};
         s.registers.push_back({&reg, it->second});
     }
     s.id = *s.value(RegId);
@@ -217,9 +212,9 @@ Result<ConfigBackup> parseConfigBackup(const QByteArray &json)
     QJsonParseError err;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &err);
     if (err.error != QJsonParseError::NoError)
-        return Error{tr("not JSON: %1 at byte %2").arg(err.errorString()).arg(err.offset)};
+        return Error{QCoreApplication::translate("dextra", "not JSON: %1 at byte %2").arg(err.errorString()).arg(err.offset)};
     if (!doc.isObject())
-        return expected(QStringLiteral("document"), tr("an object"), doc.isArray() ? QStringLiteral("an array") : QStringLiteral("a value"));
+        return expected(QStringLiteral("document"), QCoreApplication::translate("dextra", "an object"), doc.isArray() ? QStringLiteral("an array") : QStringLiteral("a value"));
     const QJsonObject root = doc.object();
     const QJsonValue format = root.value(QLatin1String("format"));
     if (format.isUndefined())
@@ -230,7 +225,7 @@ Result<ConfigBackup> parseConfigBackup(const QByteArray &json)
     if (!version)
         return version.error();
     if (*version != kConfigBackupFormatVersion)
-        return Error{tr("version: %1, this program reads version %2").arg(*version).arg(kConfigBackupFormatVersion)};
+        return Error{QCoreApplication::translate("dextra", "version: %1, this program reads version %2").arg(*version).arg(kConfigBackupFormatVersion)};
 
     ConfigBackup backup;
     const QJsonValue date = root.value(QLatin1String("date"));
@@ -238,21 +233,21 @@ Result<ConfigBackup> parseConfigBackup(const QByteArray &json)
         return missing(QStringLiteral("date"));
     const QDateTime when = QDateTime::fromString(date.toString(), Qt::ISODate);
     if (!date.isString() || !when.isValid() || when.timeSpec() != Qt::UTC || !date.toString().endsWith(QLatin1Char('Z')))
-        return expected(QStringLiteral("date"), tr("a UTC date \"YYYY-MM-DDThh:mm:ssZ\""), shown(date));
+        return expected(QStringLiteral("date"), QCoreApplication::translate("dextra", "a UTC date \"YYYY-MM-DDThh:mm:ssZ\""), shown(date));
     backup.date = date.toString();
     const QJsonValue port = root.value(QLatin1String("port"));
     if (!port.isUndefined() && !port.isString())
-        return expected(QStringLiteral("port"), tr("a string"), shown(port));
+        return expected(QStringLiteral("port"), QCoreApplication::translate("dextra", "a string"), shown(port));
     backup.port = port.toString();
 
     const QJsonValue servos = root.value(QLatin1String("servos"));
     if (servos.isUndefined())
         return missing(QStringLiteral("servos"));
     if (!servos.isArray())
-        return expected(QStringLiteral("servos"), tr("an array"), shown(servos));
+        return expected(QStringLiteral("servos"), QCoreApplication::translate("dextra", "an array"), shown(servos));
     const QJsonArray list = servos.toArray();
     if (list.isEmpty())
-        return Error{tr("servos: empty, a backup holds at least one servo")};
+        return Error{QCoreApplication::translate("dextra", "servos: empty, a backup holds at least one servo")};
     std::set<int> ids;
     for (qsizetype i = 0; i < list.size(); ++i) {
         const QString at = QStringLiteral("servos[%1]").arg(i);
@@ -260,7 +255,7 @@ Result<ConfigBackup> parseConfigBackup(const QByteArray &json)
         if (!servo)
             return servo.error();
         if (!ids.insert(servo->id).second)
-            return Error{tr("%1.id: %2 appears twice").arg(at).arg(servo->id)};
+            return Error{QCoreApplication::translate("dextra", "%1.id: %2 appears twice").arg(at).arg(servo->id)};
         backup.servos.push_back(std::move(servo).value());
     }
     return backup;

@@ -15,11 +15,6 @@ using namespace dextra::sts;
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("dextra", text);
-}
-
 /// The table read in blocks the servo answers in one reply each: EEPROM, then RAM.
 constexpr std::pair<int, int> kBlocks[] = {{0, kEepromEnd}, {kEepromEnd, RegPresentCurrent + 2 - kEepromEnd}};
 
@@ -56,7 +51,7 @@ Result<ServoBackup> readServoBackup(BusController &bus, int id)
     for (const auto &[start, length] : kBlocks) {
         auto block = bus.read(id, start, length);
         if (!block)
-            return Error{tr("servo %1: reading registers %2…%3 failed: %4").arg(id).arg(start).arg(start + length - 1).arg(block.errorString())};
+            return Error{QCoreApplication::translate("dextra", "servo %1: reading registers %2…%3 failed: %4").arg(id).arg(start).arg(start + length - 1).arg(block.errorString())};
         for (const Register &reg : controlTable()) {
             if (reg.address < start || reg.address + reg.size > start + length)
                 continue;
@@ -67,20 +62,20 @@ Result<ServoBackup> readServoBackup(BusController &bus, int id)
     }
     auto servo = servoBackupFromRegisters(values);
     if (servo && servo->id != id)
-        return Error{tr("servo %1: answers at ID %1 but its id register holds %2").arg(id).arg(servo->id)};
+        return Error{QCoreApplication::translate("dextra", "servo %1: answers at ID %1 but its id register holds %2").arg(id).arg(servo->id)};
     return servo;
 }
 
 Result<ConfigBackup> readConfigBackup(BusController &bus, const std::vector<int> &ids, const QString &port)
 {
     if (ids.empty())
-        return Error{tr("no servo to back up: none answered")};
+        return Error{QCoreApplication::translate("dextra", "no servo to back up: none answered")};
     ConfigBackup backup;
     backup.date = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
     backup.port = port;
     for (int id : ids) {
         if (Status s = bus.ping(id); !s)
-            return Error{tr("servo %1 does not answer: %2").arg(id).arg(s.errorString())};
+            return Error{QCoreApplication::translate("dextra", "servo %1 does not answer: %2").arg(id).arg(s.errorString())};
         auto servo = readServoBackup(bus, id);
         if (!servo)
             return servo.error();
@@ -94,22 +89,22 @@ Status checkRestoreOptions(const ConfigBackup &backup, const RestoreOptions &opt
     QStringList names = options.only;
     for (const auto &[id, selected] : options.selection) {
         if (!backup.servo(id))
-            return Error{tr("servo %1: not in the backup").arg(id)};
+            return Error{QCoreApplication::translate("dextra", "servo %1: not in the backup").arg(id)};
         names += selected;
     }
     for (const QString &name : names) {
         const Register *reg = findRegister(name);
         if (!reg)
-            return Error{tr("register \"%1\": not in the control table").arg(name)};
+            return Error{QCoreApplication::translate("dextra", "register \"%1\": not in the control table").arg(name)};
         if (!reg->writable())
-            return Error{tr("%1 (%2): read-only, it cannot be restored").arg(name).arg(reg->address)};
+            return Error{QCoreApplication::translate("dextra", "%1 (%2): read-only, it cannot be restored").arg(name).arg(reg->address)};
         if (!isRestorableRegister(*reg))
-            return Error{tr("%1 (%2): not restored; torque, goals and the EEPROM lock are the servo's state, not its configuration")
+            return Error{QCoreApplication::translate("dextra", "%1 (%2): not restored; torque, goals and the EEPROM lock are the servo's state, not its configuration")
                              .arg(name).arg(reg->address)};
     }
     for (int id : options.ids)
         if (!backup.servo(id))
-            return Error{tr("servo %1: not in the backup").arg(id)};
+            return Error{QCoreApplication::translate("dextra", "servo %1: not in the backup").arg(id)};
     std::set<int> targets;
     for (const ServoBackup &s : backup.servos) {
         if (!restoresServo(options, s.id))
@@ -117,15 +112,15 @@ Status checkRestoreOptions(const ConfigBackup &backup, const RestoreOptions &opt
         const auto it = options.liveIds.find(s.id);
         const int live = it == options.liveIds.end() ? s.id : it->second;
         if (live < 0 || live > kMaxId)
-            return Error{tr("servo %1: live ID %2 outside 0…%3").arg(s.id).arg(live).arg(kMaxId)};
+            return Error{QCoreApplication::translate("dextra", "servo %1: live ID %2 outside 0…%3").arg(s.id).arg(live).arg(kMaxId)};
         if (!targets.insert(live).second)
-            return Error{tr("servo %1: live ID %2 is given to two servos of the backup").arg(s.id).arg(live)};
+            return Error{QCoreApplication::translate("dextra", "servo %1: live ID %2 is given to two servos of the backup").arg(s.id).arg(live)};
     }
     for (const auto &[id, live] : options.liveIds)
         if (!backup.servo(id))
-            return Error{tr("servo %1: not in the backup").arg(id)};
+            return Error{QCoreApplication::translate("dextra", "servo %1: not in the backup").arg(id)};
     if (baudForIndex(indexForBaud(options.linkBaud)) <= 0)
-        return Error{tr("link baud rate %1: not a Feetech rate").arg(options.linkBaud)};
+        return Error{QCoreApplication::translate("dextra", "link baud rate %1: not a Feetech rate").arg(options.linkBaud)};
     return Ok{};
 }
 
@@ -138,15 +133,15 @@ QString RestoreReport::summary() const
     for (const auto &[id, locked] : eepromLocked)
         if (!locked)
             open << QString::number(id);
-    const QString lock = open.isEmpty() ? tr("EEPROM locked")
-                                        : tr("EEPROM lock NOT confirmed on servo %1").arg(open.join(QStringLiteral(", ")));
-    const QString list = done.isEmpty() ? tr("nothing written") : tr("written: %1").arg(done.join(QStringLiteral(", ")));
+    const QString lock = open.isEmpty() ? QCoreApplication::translate("dextra", "EEPROM locked")
+                                        : QCoreApplication::translate("dextra", "EEPROM lock NOT confirmed on servo %1").arg(open.join(QStringLiteral(", ")));
+    const QString list = done.isEmpty() ? QCoreApplication::translate("dextra", "nothing written") : QCoreApplication::translate("dextra", "written: %1").arg(done.join(QStringLiteral(", ")));
     // No servo touched, no lock to speak of.
     const QString state = eepromLocked.empty() ? list : list + QStringLiteral("; ") + lock;
     if (ok)
-        return tr("Restored %1 registers (%2 already held their value); %3; link at %4 baud")
+        return QCoreApplication::translate("dextra", "Restored %1 registers (%2 already held their value); %3; link at %4 baud")
             .arg(written.size()).arg(unchanged).arg(state).arg(linkBaud);
-    return tr("Restore stopped: %1; %2; link at %3 baud").arg(error, state).arg(linkBaud);
+    return QCoreApplication::translate("dextra", "Restore stopped: %1; %2; link at %3 baud").arg(error, state).arg(linkBaud);
 }
 
 RestoreReport restoreConfigBackup(BusController &bus, const ConfigBackup &backup, const RestoreOptions &options)
@@ -191,12 +186,12 @@ RestoreReport restoreConfigBackup(BusController &bus, const ConfigBackup &backup
         const ServoBackup &want = *plan.backup;
         auto live = readServoBackup(bus, plan.liveId);
         if (!live) {
-            report.error = tr("servo %1 (the backup's servo %2) at %3 baud: %4")
+            report.error = QCoreApplication::translate("dextra", "servo %1 (the backup's servo %2) at %3 baud: %4")
                                .arg(plan.liveId).arg(want.id).arg(report.linkBaud).arg(live.errorString());
             return report;
         }
         if (live->model != want.model) {
-            report.error = tr("servo %1 is model %2, the backup's servo %3 is model %4; not restored")
+            report.error = QCoreApplication::translate("dextra", "servo %1 is model %2, the backup's servo %3 is model %4; not restored")
                                .arg(plan.liveId).arg(live->model).arg(want.id).arg(want.model);
             return report;
         }
@@ -214,7 +209,7 @@ RestoreReport restoreConfigBackup(BusController &bus, const ConfigBackup &backup
         }
         if (!differing.empty()) {
             if (Status s = bus.setTorque(plan.liveId, false); !s)
-                return stop(plan.liveId, tr("servo %1: torque off before the restore failed: %2").arg(plan.liveId).arg(s.errorString()));
+                return stop(plan.liveId, QCoreApplication::translate("dextra", "servo %1: torque off before the restore failed: %2").arg(plan.liveId).arg(s.errorString()));
         }
         for (const Register *reg : differing) {
             const int value = *want.value(reg->address);
@@ -224,10 +219,10 @@ RestoreReport restoreConfigBackup(BusController &bus, const ConfigBackup &backup
                 if (!back)
                     s = back.error();
                 else if (*back != value)
-                    s = Error{tr("servo %1: %2 reads back %3 after writing %4").arg(plan.liveId).arg(QLatin1String(reg->name)).arg(*back).arg(value)};
+                    s = Error{QCoreApplication::translate("dextra", "servo %1: %2 reads back %3 after writing %4").arg(plan.liveId).arg(QLatin1String(reg->name)).arg(*back).arg(value)};
             }
             if (!s)
-                return stop(plan.liveId, tr("servo %1: %2 (%3) = %4 not restored: %5")
+                return stop(plan.liveId, QCoreApplication::translate("dextra", "servo %1: %2 (%3) = %4 not restored: %5")
                                              .arg(plan.liveId).arg(QLatin1String(reg->name)).arg(reg->address).arg(value).arg(s.errorString()));
             report.written.push_back({want.id, plan.liveId, reg, *plan.live.value(reg->address), value});
             step();
@@ -244,7 +239,7 @@ RestoreReport restoreConfigBackup(BusController &bus, const ConfigBackup &backup
         if (plan.liveId != want) {
             if (Status s = bus.changeId(plan.liveId, want); !s) {
                 const int at = bus.ping(want) ? want : plan.liveId;
-                return stop(at, tr("servo %1: id (5) = %2 not restored: %3").arg(plan.liveId).arg(want).arg(s.errorString()));
+                return stop(at, QCoreApplication::translate("dextra", "servo %1: id (5) = %2 not restored: %3").arg(plan.liveId).arg(want).arg(s.errorString()));
             }
             report.written.push_back({want, plan.liveId, &idReg, plan.liveId, want});
             report.eepromLocked.erase(plan.liveId);
@@ -275,7 +270,7 @@ RestoreReport restoreConfigBackup(BusController &bus, const ConfigBackup &backup
         }
         auto switched = bus.changeBaud(plan.liveId, want);
         if (!switched) {
-            report.error = tr("servo %1: baud_rate (6) = %2 not restored: %3").arg(plan.liveId).arg(want).arg(switched.errorString());
+            report.error = QCoreApplication::translate("dextra", "servo %1: baud_rate (6) = %2 not restored: %3").arg(plan.liveId).arg(want).arg(switched.errorString());
             // The servo may be at either rate now: close its lock at whichever it answers.
             for (const int rate : {baudForIndex(want), options.linkBaud}) {
                 if (rate <= 0 || !bus.transport().setBaud(rate))
