@@ -172,3 +172,35 @@ TEST(BackupCli, BadInputIsOneLineWithTheCliExitCodes)
                                dir.filePath(QStringLiteral("no/such/dir.json"))}),
                        1, {QStringLiteral("no/such/dir.json")});
 }
+
+TEST(BackupCli, AnOffsetRestoreMovesTheDesignFilesCalibrationWithIt)
+{
+    SimProcess sim;
+    ASSERT_FALSE(sim.path().isEmpty());
+    QTemporaryDir dir;
+    const QString design = dir.filePath(QStringLiteral("hand.json"));
+    ASSERT_TRUE(QFile::copy(QStringLiteral(DEXTRA_RESOURCES "/designs/table3.json"), design));
+    const QString original = dir.filePath(QStringLiteral("original.json"));
+    CliRun r = runCli({QStringLiteral("backup"), QStringLiteral("--port"), sim.path(), QStringLiteral("--ids"), QStringLiteral("1,2"),
+                       QStringLiteral("--out"), original});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QString offset = dextra::test::writeFile(dir, QStringLiteral("offset.json"),
+                                                   edited(readJson(original), 1, [](const QString &name, QJsonValue &v) {
+        if (name == QLatin1String("position_offset"))
+            v = 50;
+    }));
+    // Present = shaft − offset: with 50 more offset the same shaft reads 50 steps lower, so
+    // motor 1's soft limits 1800…2900 move to 1750…2850 in the design file.
+    r = runCli({QStringLiteral("restore"), QStringLiteral("--port"), sim.path(), offset, QStringLiteral("--design"), design});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_EQ(r.json().value(QStringLiteral("calibrations_carried")).toArray().size(), 1);
+    QJsonObject motor = readJson(design).value(QStringLiteral("motors")).toArray()[0].toObject();
+    EXPECT_EQ(motor.value(QStringLiteral("min_step")).toInt(), 1750);
+    EXPECT_EQ(motor.value(QStringLiteral("max_step")).toInt(), 2850);
+    EXPECT_EQ(motor.value(QStringLiteral("step_ref")).toInt(), 1998);
+    r = runCli({QStringLiteral("restore"), QStringLiteral("--port"), sim.path(), original, QStringLiteral("--design"), design});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    motor = readJson(design).value(QStringLiteral("motors")).toArray()[0].toObject();
+    EXPECT_EQ(motor.value(QStringLiteral("min_step")).toInt(), 1800);
+    EXPECT_EQ(motor.value(QStringLiteral("max_step")).toInt(), 2900);
+}

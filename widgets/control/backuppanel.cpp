@@ -174,31 +174,33 @@ void BackupPanel::backUp()
     }, kSource);
 }
 
+std::optional<std::pair<ConfigBackup, QString>> BackupPanel::chooseBackup(const QString &title)
+{
+    const QString path = m_openPath ? m_openPath() : QFileDialog::getOpenFileName(this, title, {}, tr("Servo backups (*.json)"));
+    if (path.isEmpty())
+        return std::nullopt;
+    auto loaded = loadConfigBackup(path);
+    if (!loaded) {
+        say(loaded.errorString(), true);
+        return std::nullopt;
+    }
+    return std::pair{std::move(loaded).value(), path};
+}
+
 void BackupPanel::open()
 {
-    const QString path = m_openPath ? m_openPath()
-                                    : QFileDialog::getOpenFileName(this, tr("Open a servo backup"), {}, tr("Servo backups (*.json)"));
-    if (path.isEmpty())
-        return;
-    auto loaded = loadConfigBackup(path);
-    if (!loaded)
-        return say(loaded.errorString(), true);
-    setBackup(*loaded, path);
-    say(tr("Opened %1.").arg(path));
+    if (auto chosen = chooseBackup(tr("Open a servo backup"))) {
+        setBackup(chosen->first, chosen->second);
+        say(tr("Opened %1.").arg(chosen->second));
+    }
 }
 
 void BackupPanel::compareWithFile()
 {
     if (!m_backup)
         return;
-    const QString path = m_openPath ? m_openPath()
-                                    : QFileDialog::getOpenFileName(this, tr("Compare with a servo backup"), {}, tr("Servo backups (*.json)"));
-    if (path.isEmpty())
-        return;
-    auto other = loadConfigBackup(path);
-    if (!other)
-        return say(other.errorString(), true);
-    showComparison(*other, QFileInfo(path).fileName(), false);
+    if (auto chosen = chooseBackup(tr("Compare with a servo backup")))
+        showComparison(chosen->first, QFileInfo(chosen->second).fileName(), false);
 }
 
 void BackupPanel::compareWithLive()

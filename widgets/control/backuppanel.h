@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <optional>
+#include <utility>
 
 class QLabel;
 class QProgressBar;
@@ -49,6 +50,8 @@ Q_SIGNALS:
 
 private:
     void backUp();
+    /// Asks for a backup file (m_openPath) and loads it; nullopt when cancelled or refused (said).
+    std::optional<std::pair<ConfigBackup, QString>> chooseBackup(const QString &title);
     void open();
     void compareWithLive();
     void compareWithFile();
