@@ -1395,10 +1395,6 @@
         <translation>geschrieben: %1</translation>
     </message>
     <message>
-        <source>Restored %1 registers (%2 already held their value); %3; link at %4 baud</source>
-        <translation>%1 Register wiederhergestellt (%2 hatten ihren Wert bereits); %3; Verbindung bei %4 Baud</translation>
-    </message>
-    <message>
         <source>Restore stopped: %1; %2; link at %3 baud</source>
         <translation>Wiederherstellung abgebrochen: %1; %2; Verbindung bei %3 Baud</translation>
     </message>
@@ -1425,6 +1421,10 @@
     <message>
         <source>servo %1: baud_rate (6) = %2 not restored: %3</source>
         <translation>Servo %1: baud_rate (6) = %2 nicht wiederhergestellt: %3</translation>
+    </message>
+    <message>
+        <source>Registers restored: %1 (%2 already held their value); %3; link at %4 baud</source>
+        <translation>Register wiederhergestellt: %1 (%2 hatten ihren Wert bereits); %3; Verbindung bei %4 Baud</translation>
     </message>
 </context>
 <context>
@@ -1668,10 +1668,6 @@
         <translation>Die Sicherung und %1 haben dieselbe Konfiguration.</translation>
     </message>
     <message>
-        <source>%1 registers differ between the backup and %2.</source>
-        <translation>%1 Register unterscheiden sich zwischen der Sicherung und %2.</translation>
-    </message>
-    <message>
         <source>Tick the registers to restore first.</source>
         <translation>Zuerst die wiederherzustellenden Register anhaken.</translation>
     </message>
@@ -1680,16 +1676,25 @@
         <translation>Register wiederherstellen</translation>
     </message>
     <message>
-        <source>Write %1 registers of the backup to servo(s) %2?
-
-Each servo&apos;s torque is switched off first; EEPROM registers are unlocked, written, locked and read back; ID and baud changes come last.</source>
-        <translation>%1 Register der Sicherung auf Servo(s) %2 schreiben?
-
-Das Drehmoment jedes Servos wird zuerst abgeschaltet; EEPROM-Register werden entsperrt, geschrieben, gesperrt und zurückgelesen; ID- und Baudänderungen kommen zuletzt.</translation>
-    </message>
-    <message>
         <source>Restoring…</source>
         <translation>Stelle wieder her…</translation>
+    </message>
+    <message>
+        <source>Registers that differ between the backup and %1: %2.</source>
+        <translation>Register, die sich zwischen der Sicherung und %1 unterscheiden: %2.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Write %n register(s) of the backup to the servos (IDs %1)?
+
+Each servo&apos;s torque is switched off first; EEPROM registers are unlocked, written, locked and read back; ID and baud changes come last.</source>
+        <translation>
+            <numerusform>%n Register der Sicherung auf die Servos (IDs %1) schreiben?
+
+Das Drehmoment jedes Servos wird zuerst abgeschaltet; EEPROM-Register werden entsperrt, geschrieben, gesperrt und zurückgelesen; ID- und Baudänderungen kommen zuletzt.</numerusform>
+            <numerusform>%n Register der Sicherung auf die Servos (IDs %1) schreiben?
+
+Das Drehmoment jedes Servos wird zuerst abgeschaltet; EEPROM-Register werden entsperrt, geschrieben, gesperrt und zurückgelesen; ID- und Baudänderungen kommen zuletzt.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

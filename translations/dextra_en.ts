@@ -12,6 +12,22 @@
     </message>
 </context>
 <context>
+    <name>dextra::BackupPanel</name>
+    <message numerus="yes">
+        <source>Write %n register(s) of the backup to the servos (IDs %1)?
+
+Each servo&apos;s torque is switched off first; EEPROM registers are unlocked, written, locked and read back; ID and baud changes come last.</source>
+        <translation>
+            <numerusform>Write %n register of the backup to the servos (IDs %1)?
+
+Each servo&apos;s torque is switched off first; EEPROM registers are unlocked, written, locked and read back; ID and baud changes come last.</numerusform>
+            <numerusform>Write %n registers of the backup to the servos (IDs %1)?
+
+Each servo&apos;s torque is switched off first; EEPROM registers are unlocked, written, locked and read back; ID and baud changes come last.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>dextra::ControlWorkspace</name>
     <message numerus="yes">
         <source>%n step(s)</source>

@@ -1394,10 +1394,6 @@
         <translation>已写入：%1</translation>
     </message>
     <message>
-        <source>Restored %1 registers (%2 already held their value); %3; link at %4 baud</source>
-        <translation>已恢复 %1 个寄存器（%2 个已是该值）；%3；链路为 %4 波特</translation>
-    </message>
-    <message>
         <source>Restore stopped: %1; %2; link at %3 baud</source>
         <translation>恢复已停止：%1；%2；链路为 %3 波特</translation>
     </message>
@@ -1424,6 +1420,10 @@
     <message>
         <source>servo %1: baud_rate (6) = %2 not restored: %3</source>
         <translation>舵机 %1：baud_rate (6) = %2 未恢复：%3</translation>
+    </message>
+    <message>
+        <source>Registers restored: %1 (%2 already held their value); %3; link at %4 baud</source>
+        <translation>已恢复寄存器：%1（%2 个已是该值）；%3；链路为 %4 波特</translation>
     </message>
 </context>
 <context>
@@ -1667,10 +1667,6 @@
         <translation>备份与%1的配置相同。</translation>
     </message>
     <message>
-        <source>%1 registers differ between the backup and %2.</source>
-        <translation>备份与%2之间有 %1 个寄存器不同。</translation>
-    </message>
-    <message>
         <source>Tick the registers to restore first.</source>
         <translation>请先勾选要恢复的寄存器。</translation>
     </message>
@@ -1679,16 +1675,22 @@
         <translation>恢复寄存器</translation>
     </message>
     <message>
-        <source>Write %1 registers of the backup to servo(s) %2?
-
-Each servo&apos;s torque is switched off first; EEPROM registers are unlocked, written, locked and read back; ID and baud changes come last.</source>
-        <translation>将备份中的 %1 个寄存器写入舵机 %2？
-
-每个舵机先关闭扭矩；EEPROM 寄存器依次解锁、写入、锁定并回读；ID 和波特率的更改放在最后。</translation>
-    </message>
-    <message>
         <source>Restoring…</source>
         <translation>正在恢复…</translation>
+    </message>
+    <message>
+        <source>Registers that differ between the backup and %1: %2.</source>
+        <translation>备份与%1之间不同的寄存器：%2。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Write %n register(s) of the backup to the servos (IDs %1)?
+
+Each servo&apos;s torque is switched off first; EEPROM registers are unlocked, written, locked and read back; ID and baud changes come last.</source>
+        <translation>
+            <numerusform>将备份中的 %n 个寄存器写入舵机（ID %1）？
+
+每个舵机先关闭扭矩；EEPROM 寄存器依次解锁、写入、锁定并回读；ID 和波特率的更改放在最后。</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -259,7 +259,7 @@ void BackupPanel::showComparison(const ConfigBackup &other, const QString &other
     m_table->resizeColumnsToContents();
     updateButtons();
     const QString verdict = diff.empty() ? tr("The backup and %1 hold the same configuration.").arg(otherName)
-                                         : tr("%1 registers differ between the backup and %2.").arg(diff.size()).arg(otherName);
+                                         : tr("Registers that differ between the backup and %1: %2.").arg(otherName).arg(diff.size());
     // After a restore its report stays first.
     const QString restored = std::exchange(m_restoreSummary, QString());
     say(restored.isEmpty() ? verdict : restored + QLatin1Char('\n') + verdict, m_restoreFailed);
@@ -286,9 +286,10 @@ void BackupPanel::restoreSelected()
     if (count == 0)
         return say(tr("Tick the registers to restore first."), true);
     QMessageBox confirm(QMessageBox::Warning, tr("Restore registers"),
-                        tr("Write %1 registers of the backup to servo(s) %2?\n\nEach servo's torque is switched off first; "
-                           "EEPROM registers are unlocked, written, locked and read back; ID and baud changes come last.")
-                            .arg(count).arg(servos.join(QStringLiteral(", "))),
+                        tr("Write %n register(s) of the backup to the servos (IDs %1)?\n\nEach servo's torque is switched off "
+                           "first; EEPROM registers are unlocked, written, locked and read back; ID and baud changes come last.",
+                           nullptr, count)
+                            .arg(servos.join(QStringLiteral(", "))),
                         QMessageBox::Yes | QMessageBox::Cancel, this);
     confirm.setObjectName(QStringLiteral("restoreConfirm"));
     confirm.setDefaultButton(QMessageBox::Cancel);

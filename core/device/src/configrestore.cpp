@@ -139,7 +139,7 @@ QString RestoreReport::summary() const
     // No servo touched, no lock to speak of.
     const QString state = eepromLocked.empty() ? list : list + QStringLiteral("; ") + lock;
     if (ok)
-        return QCoreApplication::translate("dextra", "Restored %1 registers (%2 already held their value); %3; link at %4 baud")
+        return QCoreApplication::translate("dextra", "Registers restored: %1 (%2 already held their value); %3; link at %4 baud")
             .arg(written.size()).arg(unchanged).arg(state).arg(linkBaud);
     return QCoreApplication::translate("dextra", "Restore stopped: %1; %2; link at %3 baud").arg(error, state).arg(linkBaud);
 }

@@ -839,7 +839,7 @@ TEST(ControlWorkspace, TheBackupTabBacksUpComparesWithTheServosAndRestoresTheTic
     EXPECT_EQ(busRegister(w, 1, "max_temperature"), 60);
     answerDialogLater("restoreConfirm", QMessageBox::Yes);
     click(child(panel, "restoreSelected"));
-    ASSERT_TRUE(waitFor([&] { return result->text().startsWith(QStringLiteral("Restored 1 registers")); }, 10000))
+    ASSERT_TRUE(waitFor([&] { return result->text().startsWith(QStringLiteral("Registers restored: 1 ")); }, 10000))
         << result->text().toStdString();
     EXPECT_TRUE(result->text().contains(QStringLiteral("max_temperature 60→70 (servo 1)"))) << result->text().toStdString();
     EXPECT_TRUE(result->text().contains(QStringLiteral("EEPROM locked")));
