@@ -234,22 +234,14 @@ Result<AlignedOverlay> alignAtEvent(const std::vector<const Recording *> &record
     return out;
 }
 
-Result<AsBuiltReport> compareWithDesign(const Recording &recording, const DesignDocument &design)
+std::vector<MeasuredTravel> measureTravel(const Recording &recording)
 {
-    Result<SweepResult> swept = sweep(design.design);
-    if (!swept)
-        return swept.error();
-    if (!swept->feasible())
-        return Error{QCoreApplication::translate("dextra", "the design has no feasible stroke: %1").arg(swept->reason)};
-    AsBuiltReport report;
-    report.designed = swept->best;
-    const double start = report.designed.thetaA0;
-    const double end = start + report.designed.deltaThetaA;
+    std::vector<MeasuredTravel> out;
     const ColumnValues &time = recording.time();
     for (const RecordedServo &servo : recording.servos) {
         const std::vector<double> theta = leverAngles(recording, servo);
         const ColumnValues &position = recording.columns[std::size_t(servo.position)].values;
-        AsBuiltMotor m;
+        MeasuredTravel m;
         m.id = servo.id;
         std::optional<std::size_t> lo, hi;
         for (std::size_t i = 0; i < recording.rows; ++i) {
@@ -267,11 +259,6 @@ Result<AsBuiltReport> compareWithDesign(const Recording &recording, const Design
         m.flexion = theta[*hi];
         m.extensionStep = int(position[*lo]);
         m.flexionStep = int(position[*hi]);
-        m.designedStart = start;
-        m.designedEnd = end;
-        m.startOffset = m.extension - start;
-        m.strokeShortfall = report.designed.deltaThetaA - (m.flexion - m.extension);
-        m.overFlexUsed = m.flexion - end;
         if (servo.load >= 0) {
             const ColumnValues &load = recording.columns[std::size_t(servo.load)].values;
             double stalled = 0;
@@ -283,8 +270,33 @@ Result<AsBuiltReport> compareWithDesign(const Recording &recording, const Design
             }
             m.stalledSeconds = stalled;
         }
+        out.push_back(m);
+    }
+    return out;
+}
+
+AsBuiltReport compareTravel(const std::vector<MeasuredTravel> &travel, const Stroke &designed)
+{
+    AsBuiltReport report;
+    report.designed = designed;
+    const double start = designed.thetaA0;
+    const double end = start + designed.deltaThetaA;
+    for (const MeasuredTravel &t : travel) {
+        AsBuiltMotor m;
+        m.id = t.id;
+        m.samples = t.samples;
+        m.extension = t.extension;
+        m.flexion = t.flexion;
+        m.extensionStep = t.extensionStep;
+        m.flexionStep = t.flexionStep;
+        m.designedStart = start;
+        m.designedEnd = end;
+        m.startOffset = m.extension - start;
+        m.strokeShortfall = designed.deltaThetaA - (m.flexion - m.extension);
+        m.overFlexUsed = m.flexion - end;
+        m.stalledSeconds = t.stalledSeconds;
         CalibrationRecord record;
-        record.id = servo.id;
+        record.id = t.id;
         record.extensionStep = m.extensionStep;
         record.flexionStep = m.flexionStep;
         record.referenceTheta = start;
@@ -295,8 +307,187 @@ Result<AsBuiltReport> compareWithDesign(const Recording &recording, const Design
             m.suggestionError = suggestion.errorString();
         report.motors.push_back(m);
     }
-    if (report.motors.empty())
+    return report;
+}
+
+std::vector<double> isotonicFit(const std::vector<double> &values, const std::vector<double> &weights)
+{
+    // Blocks of pooled neighbours, each with its weighted sum, weight and size; a block whose
+    // mean falls below its predecessor's merges into it until the means increase again.
+    struct Block
+    {
+        double sum;
+        double weight;
+        std::size_t size;
+        double mean() const { return sum / weight; }
+    };
+    std::vector<Block> blocks;
+    blocks.reserve(values.size());
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        const double w = weights.empty() ? 1.0 : weights[i];
+        blocks.push_back({w * values[i], w, 1});
+        while (blocks.size() > 1 && blocks[blocks.size() - 2].mean() > blocks.back().mean()) {
+            const Block last = blocks.back();
+            blocks.pop_back();
+            blocks.back().sum += last.sum;
+            blocks.back().weight += last.weight;
+            blocks.back().size += last.size;
+        }
+    }
+    std::vector<double> fit;
+    fit.reserve(values.size());
+    for (const Block &b : blocks)
+        fit.insert(fit.end(), b.size, b.mean());
+    return fit;
+}
+
+Result<FlexFit> fitFlexToPull(const Recording &recording, const MeasuredTravel &travel, const Geometry &geometry,
+                              double designedPull)
+{
+    FlexFit out;
+    out.channel = travel.id == 2 ? 1 : 0;
+    const int column = out.channel == 0 ? recording.flex1 : recording.flex2;
+    const QString columnName = out.channel == 0 ? QStringLiteral("flex1_mv") : QStringLiteral("flex2_mv");
+    if (column < 0)
+        return Error{QCoreApplication::translate("dextra", "%1: not in the log").arg(columnName)};
+    const auto servo = std::find_if(recording.servos.begin(), recording.servos.end(),
+                                    [&travel](const RecordedServo &s) { return s.id == travel.id; });
+    if (servo == recording.servos.end())
+        return Error{QCoreApplication::translate("dextra", "id: servo %1 is not in the log").arg(travel.id)};
+    const Pose extended = evaluatePose(geometry, travel.extension);
+    if (!extended.valid)
+        return Error{QCoreApplication::translate("dextra", "the measured extension θ_A %1 rad puts the lever tip inside "
+                                                           "the design's pulley")
+                         .arg(travel.extension)};
+    const std::vector<double> theta = leverAngles(recording, *servo);
+    const ColumnValues &mv = recording.columns[std::size_t(column)].values;
+    const ColumnValues *flexTime = recording.flexTime >= 0 ? &recording.columns[std::size_t(recording.flexTime)].values : nullptr;
+    // (θ_A, reading) of each distinct flex sample whose row has an intact servo sample.
+    std::vector<std::pair<double, double>> samples;
+    double held = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t i = 0; i < recording.rows; ++i) {
+        if (flexTime) {
+            const double t = (*flexTime)[i];
+            if (!std::isfinite(t) || t == held)
+                continue;
+            held = t;
+        }
+        if (std::isfinite(mv[i]) && intact(recording, *servo, i) && std::isfinite(theta[i]))
+            samples.emplace_back(theta[i], mv[i]);
+    }
+    // The pull of each distinct angle once (evaluatePose is the costly part), in order of θ_A.
+    std::sort(samples.begin(), samples.end());
+    std::vector<std::pair<double, double>> pulled; // (pulled length, reading)
+    pulled.reserve(samples.size());
+    double lastTheta = std::numeric_limits<double>::quiet_NaN(), lastPull = 0;
+    bool lastValid = false;
+    for (const auto &[t, reading] : samples) {
+        if (t != lastTheta) {
+            const Pose p = evaluatePose(geometry, t);
+            lastTheta = t;
+            lastValid = p.valid;
+            lastPull = p.length - extended.length;
+        }
+        if (lastValid) // no tendon length with the tip inside the pulley: not a sample to fit
+            pulled.emplace_back(lastPull, reading);
+    }
+    if (pulled.size() < kFlexFitMinSamples)
+        return Error{QCoreApplication::translate("dextra", "%1: %2 samples with an intact lever angle, at least %3 needed")
+                         .arg(columnName)
+                         .arg(pulled.size())
+                         .arg(kFlexFitMinSamples)};
+    std::sort(pulled.begin(), pulled.end());
+    const std::size_t sampleCount = pulled.size();
+    const double n = double(pulled.size());
+    double meanX = 0, meanY = 0;
+    for (const auto &[x, y] : pulled) {
+        meanX += x / n;
+        meanY += y / n;
+    }
+    double covariance = 0;
+    for (const auto &[x, y] : pulled)
+        covariance += (x - meanX) * (y - meanY);
+    if (!(pulled.back().first > pulled.front().first))
+        return Error{QCoreApplication::translate("dextra", "id %1: the lever never moved while %2 was logged").arg(travel.id).arg(columnName)};
+    out.increasing = covariance >= 0;
+    const double sign = out.increasing ? 1.0 : -1.0;
+    // Samples at the same pull are one point, their mean weighted by their number: the fit is
+    // a function of the pull.
+    std::vector<std::pair<double, double>> points; // (pull, mean reading)
+    std::vector<double> ys, weights;
+    for (std::size_t i = 0; i < pulled.size();) {
+        std::size_t j = i;
+        double sum = 0;
+        for (; j < pulled.size() && pulled[j].first == pulled[i].first; ++j)
+            sum += pulled[j].second;
+        points.emplace_back(pulled[i].first, sum / double(j - i));
+        ys.push_back(sign * sum / double(j - i));
+        weights.push_back(double(j - i));
+        i = j;
+    }
+    pulled = std::move(points);
+    std::vector<double> fit = isotonicFit(ys, weights);
+    for (double &v : fit)
+        v *= sign;
+    out.samples = sampleCount;
+    out.readingExtended = fit.front();
+    out.readingFlexed = fit.back();
+    out.designedPull = designedPull;
+    if (out.readingFlexed == out.readingExtended)
+        return Error{QCoreApplication::translate("dextra", "%1: the fitted reading stays at %2 mV over the whole pull")
+                         .arg(columnName)
+                         .arg(out.readingExtended)};
+    const auto flexionOf = [&out](double reading) {
+        return (reading - out.readingExtended) / (out.readingFlexed - out.readingExtended);
+    };
+    // The fit is a step function of the pull: at x, the value of the last sample with pull ≤ x.
+    const auto fitAt = [&](double x) {
+        const auto it = std::upper_bound(pulled.begin(), pulled.end(), x,
+                                         [](double v, const std::pair<double, double> &p) { return v < p.first; });
+        return fit[std::size_t(std::max<std::ptrdiff_t>(it - pulled.begin() - 1, 0))];
+    };
+    const auto firstReaching = [&](double flexion) {
+        for (std::size_t i = 0; i < fit.size(); ++i)
+            if (flexionOf(fit[i]) >= flexion)
+                return pulled[i].first;
+        return pulled.back().first;
+    };
+    out.onsetPull = firstReaching(0.05);
+    out.fullPull = firstReaching(0.95);
+    out.slack = out.onsetPull - 0.05 * designedPull;
+    out.stretch = (out.fullPull - out.onsetPull) - 0.9 * designedPull;
+    if (designedPull <= pulled.back().first)
+        out.flexionAtDesignedPull = flexionOf(fitAt(designedPull));
+    const double x0 = pulled.front().first, x1 = pulled.back().first;
+    for (int k = 0; k < kFlexFitPoints; ++k) {
+        const double x = k == kFlexFitPoints - 1 ? x1 : x0 + (x1 - x0) * k / (kFlexFitPoints - 1);
+        const double reading = fitAt(x);
+        out.points.push_back({x, reading, flexionOf(reading)});
+    }
+    return out;
+}
+
+Result<AsBuiltReport> compareWithDesign(const Recording &recording, const DesignDocument &design)
+{
+    Result<SweepResult> swept = sweep(design.design);
+    if (!swept)
+        return swept.error();
+    if (!swept->feasible())
+        return Error{QCoreApplication::translate("dextra", "the design has no feasible stroke: %1").arg(swept->reason)};
+    const std::vector<MeasuredTravel> travel = measureTravel(recording);
+    if (travel.empty())
         return Error{QCoreApplication::translate("dextra", "no servo of the recording has an intact sample")};
+    AsBuiltReport report = compareTravel(travel, swept->best);
+    for (std::size_t i = 0; i < travel.size(); ++i) {
+        const int column = travel[i].id == 2 ? recording.flex2 : recording.flex1;
+        if (column < 0)
+            continue;
+        Result<FlexFit> fit = fitFlexToPull(recording, travel[i], design.design.geometry, swept->best.pullLength);
+        if (fit)
+            report.motors[i].flexFit = fit.value();
+        else
+            report.motors[i].flexFitError = fit.errorString();
+    }
     return report;
 }
 

@@ -3,6 +3,7 @@
 
 #include "dextra/common/result.h"
 #include "dextra/design/designfile.h"
+#include "dextra/design/geometry.h"
 #include "dextra/design/stroke.h"
 #include "dextra/device/speedtest.h"
 #include "dextra/recording/recording.h"
@@ -41,6 +42,64 @@ RecordingSummary summarize(const Recording &recording);
 std::vector<double> leverAngles(const Recording &recording, const RecordedServo &servo);
 
 /**
+ * A flex sensor's reading fitted to the finger's flexion, against the tendon length the lever
+ * pulled. Each intact sample pairs a distinct flex sample with the lever angle of its row; the
+ * pulled length is the design's tendon length ℓ(θ_A) (evaluatePose) minus ℓ at the measured
+ * extension. The reading is fitted to the pulled length by isotonic regression
+ * (pool-adjacent-violators, least squares, non-decreasing or non-increasing as the reading's
+ * covariance with the pull says), so the fit is monotone whatever the noise. Flexion is the fit
+ * scaled so its value at the least pull is 0 (extended) and at the most pull 1 (flexed): the
+ * log must go from full extension to full flexion (a speed test, a gesture) for that to hold.
+ * The design expects flexion = pull / ΔL (ΔL its pull length). From the fit:
+ * - onset pull: the least pull at which the fitted flexion reaches 5 %;
+ * - full pull: the least pull at which it reaches 95 %;
+ * - slack = onset pull − 5 % of ΔL (positive: the finger starts late, a slack tendon);
+ * - stretch = (full pull − onset pull) − 90 % of ΔL (positive: more pull than designed for the
+ *   same flexion, a tendon that stretches or a finger that needs more travel);
+ * - flexion at the designed pull: the fit at ΔL (none when the log never pulled that far).
+ */
+struct FlexFit
+{
+    int channel = 0;            ///< 0: flex1_mv, 1: flex2_mv
+    std::size_t samples = 0;    ///< fitted samples
+    bool increasing = true;     ///< the reading grows with the pull
+    double readingExtended = 0; ///< mV, the fit at the least pull
+    double readingFlexed = 0;   ///< mV, the fit at the most pull
+    double designedPull = 0;    ///< ΔL, m
+    double onsetPull = 0, fullPull = 0; ///< m
+    double slack = 0, stretch = 0;      ///< m
+    std::optional<double> flexionAtDesignedPull;
+    struct Point
+    {
+        double pulledLength = 0; ///< m
+        double reading = 0;      ///< mV, the fit there
+        double flexion = 0;      ///< 0…1
+    };
+    /// The fit at kFlexFitPoints pulled lengths evenly over the measured pull.
+    std::vector<Point> points;
+};
+constexpr int kFlexFitPoints = 41;
+constexpr std::size_t kFlexFitMinSamples = 10;
+
+/**
+ * Least-squares isotonic regression by pool-adjacent-violators: the non-decreasing sequence
+ * closest to `values` (in their order) in the sum of weight × squared difference; no weights:
+ * all 1. O(n).
+ */
+std::vector<double> isotonicFit(const std::vector<double> &values, const std::vector<double> &weights = {});
+
+/// One motor's measured lever travel in a recording (intact samples only).
+struct MeasuredTravel
+{
+    int id = 0;
+    std::size_t samples = 0;
+    double extension = 0, flexion = 0;      ///< the smallest and largest measured θ_A, rad
+    int extensionStep = 0, flexionStep = 0; ///< their steps
+    /// Within kStallSteps of the flexion step with |load| ≥ kStallLoad (none: position-only log).
+    std::optional<double> stalledSeconds;
+};
+
+/**
  * As built vs as designed, per motor: the measured lever travel against the design's stroke
  * θ_A0 … θ_A0 + Δθ_A (+ the firmware's over-flex).
  * - extension / flexion: the smallest and largest measured θ_A;
@@ -52,7 +111,8 @@ std::vector<double> leverAngles(const Recording &recording, const RecordedServo 
  *   load magnitude at least kStallLoad (a motion or full log; none with a position-only log);
  * - suggested calibration: the one calibrationFromRecord() makes from the measured extension
  *   and flexion steps with θ_A0 as the reference angle, i.e. what maps the measured extension
- *   onto the design's start angle.
+ *   onto the design's start angle;
+ * - the flex fit where the motor's flex sensor was logged (FlexFit).
  */
 struct AsBuiltMotor
 {
@@ -67,6 +127,8 @@ struct AsBuiltMotor
     std::optional<double> stalledSeconds;
     std::optional<MotorCalibration> suggestedCalibration;
     QString suggestionError; ///< why there is no suggestion (e.g. too little travel)
+    std::optional<FlexFit> flexFit;
+    QString flexFitError; ///< why a logged flex sensor gave no fit (empty when none was logged)
 };
 
 struct AsBuiltReport
@@ -119,7 +181,21 @@ QString eventKey(const QString &eventText);
 Result<AlignedOverlay> alignAtEvent(const std::vector<const Recording *> &recordings, const QString &column,
                                     const QString &event, double before, double after, double grid);
 
-/// Errors: the design has no feasible stroke, or no servo of the log has an intact sample.
+/// Each servo's measured travel (servos without an intact sample are left out).
+std::vector<MeasuredTravel> measureTravel(const Recording &recording);
+/// The report of measured travel against a stroke (no flex fit: that needs the samples).
+AsBuiltReport compareTravel(const std::vector<MeasuredTravel> &travel, const Stroke &designed);
+/**
+ * The flex sensor of servo `travel.id` (flex1_mv for servo 1, flex2_mv for servo 2) fitted
+ * against the pull of `geometry` (FlexFit). Errors: no such column, fewer than
+ * kFlexFitMinSamples samples, a reading that never changes or a lever that never moves.
+ */
+Result<FlexFit> fitFlexToPull(const Recording &recording, const MeasuredTravel &travel, const Geometry &geometry,
+                              double designedPull);
+
+/// measureTravel() against the design's optimal stroke, with the flex fits where a flex
+/// sensor was logged. Errors: the design has no feasible stroke, or no servo of the log has an
+/// intact sample.
 Result<AsBuiltReport> compareWithDesign(const Recording &recording, const DesignDocument &design);
 
 } // namespace dextra
