@@ -18,6 +18,27 @@ QJsonValue optionalNumber(const std::optional<double> &v)
     return v ? number(*v) : QJsonValue(QJsonValue::Null);
 }
 
+QJsonObject flexFitJson(const FlexFit &f)
+{
+    QJsonArray points;
+    for (const FlexFit::Point &p : f.points)
+        points.append(QJsonObject{{QStringLiteral("pulled_length_m"), number(p.pulledLength)},
+                                  {QStringLiteral("flex_mv"), number(p.reading)},
+                                  {QStringLiteral("flexion"), number(p.flexion)}});
+    return {{QStringLiteral("column"), f.channel == 0 ? QStringLiteral("flex1_mv") : QStringLiteral("flex2_mv")},
+            {QStringLiteral("samples"), qint64(f.samples)},
+            {QStringLiteral("direction"), f.increasing ? QStringLiteral("increasing") : QStringLiteral("decreasing")},
+            {QStringLiteral("reading_extended_mv"), number(f.readingExtended)},
+            {QStringLiteral("reading_flexed_mv"), number(f.readingFlexed)},
+            {QStringLiteral("designed_pull_m"), number(f.designedPull)},
+            {QStringLiteral("onset_pull_m"), number(f.onsetPull)},
+            {QStringLiteral("full_pull_m"), number(f.fullPull)},
+            {QStringLiteral("slack_m"), number(f.slack)},
+            {QStringLiteral("stretch_m"), number(f.stretch)},
+            {QStringLiteral("flexion_at_designed_pull"), optionalNumber(f.flexionAtDesignedPull)},
+            {QStringLiteral("points"), points}};
+}
+
 /// Parses the command line and reads its first positional, a log; nullopt with *exitCode set.
 std::optional<Recording> parseAndRead(QCommandLineParser &p, const QStringList &args, const QString &syntax,
                                       qsizetype positionals, int *exitCode)
@@ -143,6 +164,9 @@ int runCompareLog(const QStringList &args)
         } else {
             o.insert(QStringLiteral("suggestion_error"), m.suggestionError);
         }
+        o.insert(QStringLiteral("flex_fit"), m.flexFit ? flexFitJson(*m.flexFit) : QJsonValue(QJsonValue::Null));
+        if (!m.flexFitError.isEmpty())
+            o.insert(QStringLiteral("flex_fit_error"), m.flexFitError);
         motors.append(o);
     }
     printJson({{QStringLiteral("design"), p.positionalArguments().at(1)},

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "clirun.h"
 
 using dextra::test::CliRun;
@@ -117,4 +119,35 @@ TEST(RecordingCli, AnalyzeSpeedtestGivesTheLiveSpeedTestsNumbers)
                                  QStringLiteral("2")});
     EXPECT_EQ(other.exitCode, 1);
     EXPECT_TRUE(other.err.contains("servo 2 is not in the log")) << other.err.toStdString();
+}
+
+TEST(RecordingCli, CompareLogFitsTheFlexSensorOfASpeedTestLog)
+{
+    QTemporaryDir dir;
+    const QString log = dir.filePath(QStringLiteral("speedtest.csv"));
+    const CliRun live = runCli({QStringLiteral("speedtest"), QStringLiteral("--port"), QStringLiteral("sim"), QStringLiteral("--trials"),
+                                QStringLiteral("3"), QStringLiteral("--log"), log});
+    ASSERT_EQ(live.exitCode, 0) << live.err.toStdString();
+    const CliRun r = runCli({QStringLiteral("compare-log"), log, kTable3});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonArray motors = r.json().value(QStringLiteral("motors")).toArray();
+    ASSERT_EQ(motors.size(), 1);
+    const QJsonObject m = motors[0].toObject();
+    EXPECT_TRUE(m.value(QStringLiteral("suggested_calibration")).isObject());
+    const QJsonObject fit = m.value(QStringLiteral("flex_fit")).toObject();
+    ASSERT_FALSE(fit.isEmpty()) << m.value(QStringLiteral("flex_fit_error")).toString().toStdString();
+    EXPECT_EQ(fit.value(QStringLiteral("column")).toString(), QStringLiteral("flex1_mv"));
+    for (const char *key : {"reading_extended_mv", "reading_flexed_mv", "designed_pull_m", "onset_pull_m", "full_pull_m",
+                            "slack_m", "stretch_m"})
+        EXPECT_TRUE(fit.value(QLatin1String(key)).isDouble()) << key;
+    EXPECT_GT(fit.value(QStringLiteral("samples")).toInt(), 100);
+    // The simulated finger follows the design's pull (flexion = pull / ΔL): no slack to speak of.
+    EXPECT_LT(std::abs(fit.value(QStringLiteral("slack_m")).toDouble()), 0.003) << r.out.toStdString();
+    const QJsonArray points = fit.value(QStringLiteral("points")).toArray();
+    ASSERT_EQ(points.size(), 41);
+    for (qsizetype i = 1; i < points.size(); ++i)
+        EXPECT_GE(points[i].toObject().value(QStringLiteral("flexion")).toDouble(),
+                  points[i - 1].toObject().value(QStringLiteral("flexion")).toDouble());
+    EXPECT_DOUBLE_EQ(points.last().toObject().value(QStringLiteral("flexion")).toDouble(), 1.0);
+    EXPECT_FALSE(r.out.contains("nan"));
 }

@@ -7,7 +7,7 @@
 #include "control/controltablepanel.h"
 #include "control/servopanel.h"
 #include "control/speedtestpanel.h"
-#include "common/plotwidget.h"
+#include "recording/recordingplot.h"
 
 #include "dextra/device/busworker.h"
 #include "dextra/device/controltable.h"
@@ -42,7 +42,6 @@ const QString kPortKey = QStringLiteral("control/port");
 const QString kBaudKey = QStringLiteral("control/baud");
 const QString kSim = QStringLiteral("sim");
 constexpr double kPlotWindow = 5.0;  ///< s of history shown
-constexpr int kPlotPoints = 250;     ///< at most this many points per series (decimated)
 constexpr double kKeep = 12.0;       ///< s of history kept
 
 } // namespace
@@ -221,14 +220,14 @@ void ControlWorkspace::buildUi()
         m_gestures << b;
     }
 
-    m_plot = new PlotWidget;
+    // The Recordings workspace's plot: wheel zoom, drag pan, Shift+drag box zoom, a hover
+    // read-out and cursors; it follows the newest 5 s until the user zooms or pans, and again
+    // after a double-click.
+    m_plot = new RecordingPlot;
     m_plot->setObjectName(QStringLiteral("livePlot"));
-    m_plot->setTitle(tr("Encoder positions"));
-    m_plot->setAxisTitles(tr("time (s, 0 = now)"), tr("position (steps)"));
-    m_plot->setXRange(-kPlotWindow, 0); // fixed: now at the right edge (see refreshPlot)
-    m_series[0] = m_plot->addSeries(tr("Motor 1"), QColor(0x1565c0), PlotWidget::Style::Bold);
-    m_series[1] = m_plot->addSeries(tr("Motor 2"), QColor(0xef6c00), PlotWidget::Style::Bold);
-    m_markerSeries = m_plot->addSeries(tr("Commands"), QColor(0x2e7d32), PlotWidget::Style::Thin);
+    m_plot->setAxisTitles(tr("time (seconds)"), tr("Encoder position (steps)"));
+    m_plot->setToolTip(tr("Wheel: zoom · drag: pan · Shift+drag: zoom to a box · double-click: follow the newest "
+                          "%1 s again · right-click: cursors").arg(kPlotWindow));
     m_plot->setMinimumHeight(220);
 
     m_rate = new QDoubleSpinBox;
@@ -340,7 +339,12 @@ ServoPanel *ControlWorkspace::servoPanel(int motor) const
 
 QList<QPointF> ControlWorkspace::plotData(int motor) const
 {
-    return m_trace[std::clamp(motor, 0, 1)];
+    const int i = std::clamp(motor, 0, 1);
+    QList<QPointF> points;
+    points.reserve(qsizetype(m_traceTime[i].size()));
+    for (std::size_t k = 0; k < m_traceTime[i].size(); ++k)
+        points.append(QPointF(m_traceTime[i][k], m_tracePosition[i][k]));
+    return points;
 }
 
 BusWorker *ControlWorkspace::busWorker() const
@@ -572,14 +576,17 @@ void ControlWorkspace::onSamples(const QList<LogRow> &rows)
             for (int i = 0; i < 2; ++i) {
                 if (m_panels[i]->id() != s.id || !s.ok)
                     continue;
-                m_trace[i].append(QPointF(t, s.position));
+                m_traceTime[i].push_back(t);
+                m_tracePosition[i].push_back(s.position);
                 m_calibration->setPresentPosition(i, s.position);
                 m_latestTheta[i] = s.theta;
                 m_haveTheta[i] = true;
             }
         }
-        if (!row.event.isEmpty() && !row.servos.empty() && row.servos.front().ok)
-            m_markers.append(QPointF(t, row.servos.front().position));
+        if (!row.event.isEmpty()) {
+            m_markerTimes.push_back(t);
+            m_markerTexts.append(row.event);
+        }
     }
     if (!rows.isEmpty()) {
         for (const ServoSample &s : rows.last().servos)
@@ -587,13 +594,33 @@ void ControlWorkspace::onSamples(const QList<LogRow> &rows)
                 if (p->id() == s.id)
                     p->showSample(s);
     }
-    const auto trim = [this](QList<QPointF> &list) {
-        const auto it = std::find_if(list.begin(), list.end(), [this](const QPointF &p) { return p.x() >= m_lastTime - kKeep; });
-        list.erase(list.begin(), it);
-    };
-    trim(m_trace[0]);
-    trim(m_trace[1]);
-    trim(m_markers);
+    // Only the last kKeep seconds are kept.
+    const double keepFrom = m_lastTime - kKeep;
+    for (int i = 0; i < 2; ++i) {
+        const auto first = std::lower_bound(m_traceTime[i].begin(), m_traceTime[i].end(), keepFrom);
+        const std::ptrdiff_t n = first - m_traceTime[i].begin();
+        m_traceTime[i].erase(m_traceTime[i].begin(), first);
+        m_tracePosition[i].erase(m_tracePosition[i].begin(), m_tracePosition[i].begin() + n);
+    }
+    const auto firstMarker = std::lower_bound(m_markerTimes.begin(), m_markerTimes.end(), keepFrom);
+    m_markerTexts.remove(0, firstMarker - m_markerTimes.begin());
+    m_markerTimes.erase(m_markerTimes.begin(), firstMarker);
+    // The plot points into the vectors just changed: give it them again (the frame is drawn
+    // by refreshPlot()).
+    showLiveData(false);
+}
+
+void ControlWorkspace::showLiveData(bool follow)
+{
+    const QColor colours[] = {QColor(0x1565c0), QColor(0xef6c00)};
+    std::vector<RecordingPlot::Series> series;
+    for (int i = 0; i < 2; ++i)
+        series.push_back({tr("Motor %1").arg(i + 1), colours[i], m_traceTime[i], m_tracePosition[i], Qt::SolidLine, 2.0});
+    std::vector<RecordingPlot::Marker> markers;
+    markers.reserve(m_markerTimes.size());
+    for (std::size_t k = 0; k < m_markerTimes.size(); ++k)
+        markers.push_back({m_markerTimes[k], m_markerTexts[qsizetype(k)]});
+    m_plot->setLiveData(std::move(series), std::move(markers), kPlotWindow, follow);
 }
 
 void ControlWorkspace::refreshPlot()
@@ -603,46 +630,8 @@ void ControlWorkspace::refreshPlot()
             Q_EMIT leverAngleMeasured(i, m_latestTheta[i]);
     if (m_pausePlot->isChecked() || !isVisible())
         return;
-    // The axes stay put and the data moves (x = time − now, −5 s … 0): a scrolling axis
-    // re-lays out its labels and grid on every refresh, ~5 ms a frame in Qt Charts, and a
-    // new y range the whole chart, so y moves in steps of 100.
-    const double from = m_lastTime - kPlotWindow;
-    const auto shifted = [this](const QPointF &p) { return QPointF(p.x() - m_lastTime, p.y()); };
-    double lo = 1e9, hi = -1e9;
-    for (int i = 0; i < 2; ++i) {
-        const QList<QPointF> &trace = m_trace[i];
-        const auto first = std::find_if(trace.begin(), trace.end(), [from](const QPointF &p) { return p.x() >= from; });
-        const qsizetype n = trace.end() - first;
-        const qsizetype stride = std::max<qsizetype>(1, (n + kPlotPoints - 1) / kPlotPoints);
-        QList<QPointF> shown;
-        shown.reserve(n / stride + 1);
-        for (auto it = first; it < trace.end(); it += stride) {
-            shown.append(shifted(*it));
-            lo = std::min(lo, it->y());
-            hi = std::max(hi, it->y());
-            if (trace.end() - it <= stride)
-                break;
-        }
-        if (n > 0 && shown.last() != shifted(trace.last()))
-            shown.append(shifted(trace.last()));
-        m_plot->setSeriesData(m_series[i], shown);
-    }
-    if (lo <= hi) {
-        m_yLo = std::floor((lo - 20) / 100) * 100;
-        m_yHi = std::ceil((hi + 20) / 100) * 100;
-        m_plot->setYRange(m_yLo, m_yHi);
-    }
-    // Commands as a comb: a full-height line at each, joined along the bottom axis. One line
-    // series costs next to nothing to move; a scatter series is one graphics item per point
-    // and cost ~6 ms a frame.
-    QList<QPointF> comb;
-    for (const QPointF &m : m_markers) {
-        if (m.x() < from)
-            continue;
-        const double x = m.x() - m_lastTime;
-        comb << QPointF(x, m_yLo) << QPointF(x, m_yHi) << QPointF(x, m_yLo);
-    }
-    m_plot->setSeriesData(m_markerSeries, comb);
+    showLiveData(true);
+    m_plot->update(); // new samples inside a view the user holds still
 }
 
 void ControlWorkspace::onCounters(const BusCounters &c)

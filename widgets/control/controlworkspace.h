@@ -8,9 +8,11 @@
 #include <QList>
 #include <QPointF>
 #include <QPointer>
+#include <QStringList>
 #include <QWidget>
 
 #include <functional>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
@@ -26,7 +28,7 @@ class BusMonitorPanel;
 class BusWorker;
 class HandConnection;
 enum class BusPriority;
-class PlotWidget;
+class RecordingPlot;
 class ServoPanel;
 class SpeedTestPanel;
 class ControlTablePanel;
@@ -126,6 +128,8 @@ private:
     void restartPolling(const QString &csvPath);
     void toggleRecording();
     void refreshPlot();
+    /// Hands the traces to the live plot; `follow`: let it move to the newest samples.
+    void showLiveData(bool follow);
     void selectMotor(int motor);
 
     /// Queues `job` on the bus at `priority`.
@@ -152,19 +156,18 @@ private:
     QLabel *m_status;
     QLabel *m_counters;
     QList<QPushButton *> m_gestures;
-    PlotWidget *m_plot;
+    RecordingPlot *m_plot;
     SpeedTestPanel *m_speedTest;
     ControlTablePanel *m_table;
     CalibrationPanel *m_calibration;
     BusMonitorPanel *m_monitor;
     QPointer<CalibrationWizard> m_wizard;
     Stroke m_designStroke;
-    int m_series[2] = {0, 0};
-    int m_markerSeries = 0;
     QTimer *m_plotTimer;
-    QList<QPointF> m_trace[2];
-    QList<QPointF> m_markers;
-    double m_yLo = 0, m_yHi = 4095; ///< the live plot's y range (steps)
+    std::vector<double> m_traceTime[2];     ///< plot time of each intact sample, s
+    std::vector<double> m_tracePosition[2]; ///< its position, steps
+    std::vector<double> m_markerTimes;      ///< commands sent
+    QStringList m_markerTexts;
     double m_latestTheta[2] = {0, 0};
     bool m_haveTheta[2] = {false, false};
     double m_timeOffset = 0;   ///< plot time of the present logger's 0

@@ -13,6 +13,7 @@ add_library(dextra_design_widgets STATIC
     comparepanel.h comparepanel.cpp
     designworkspace.h designworkspace.cpp
     partsexport.h partsexport.cpp
+    measuredstroke.h measuredstroke.cpp
 )
 add_library(dextra::design_widgets ALIAS dextra_design_widgets)
 target_link_libraries(dextra_design_widgets

@@ -71,6 +71,10 @@ AnalysisPlots::AnalysisPlots(DesignModel *model, QWidget *parent)
     m_familyThreshold = m_family->addSeries(tr("threshold"), kThreshold, PlotWidget::Style::Threshold);
     m_familyMeasured = m_family->addSeries(tr("measured"), QColor(0x8e, 0x44, 0xad), PlotWidget::Style::Marker);
     m_family->setSeriesVisible(m_familyMeasured, false);
+    for (int i = 0; i < kMaxMeasuredStrokes; ++i) {
+        m_familyMeasuredStroke[i] = m_family->addSeries(QString(), measuredStrokeColour(i), PlotWidget::Style::Solid);
+        m_family->setSeriesVisible(m_familyMeasuredStroke[i], false);
+    }
 
     m_cost->setObjectName(QStringLiteral("costPlot"));
     m_cost->setTitle(tr("Cost J over the start angle"));
@@ -233,6 +237,8 @@ void AnalysisPlots::refresh()
     m_range->setMessage(range.isEmpty() ? nothing : QString());
     if (usable.empty() && !why.isEmpty()) // only the threshold line: no axes around it
         m_family->setSeriesData(m_familyThreshold, {});
+    showMeasuredStrokes(*m_family, m_familyMeasuredStroke, m_measuredStrokes, a.valid ? &m_model->design().geometry : nullptr,
+                        a.thetaA0, m_unit);
     m_family->fitRanges(0.05, fit);
     m_cost->fitRanges(0.05, fit);
     m_range->fitRanges(0.05, fit);
@@ -252,6 +258,12 @@ void AnalysisPlots::setMeasuredAngle(std::optional<double> thetaA)
     }
     m_family->setSeriesData(m_familyMeasured, {QPointF(units::toAngle(*thetaA - a.thetaA0, m_unit), p.cosPhi)});
     m_family->setSeriesVisible(m_familyMeasured, true);
+}
+
+void AnalysisPlots::setMeasuredStrokes(const std::vector<MeasuredStroke> &strokes)
+{
+    m_measuredStrokes = strokes;
+    refresh();
 }
 
 } // namespace dextra

@@ -2,10 +2,12 @@
 #pragma once
 
 #include "common/units.h"
+#include "design/measuredstroke.h"
 
 #include <QWidget>
 
 #include <optional>
+#include <vector>
 
 class QDoubleSpinBox;
 
@@ -37,6 +39,12 @@ public:
     /// The live twin: marks the measured lever angle (rad) on the shown stroke's cos φ curve;
     /// nullopt hides the marker.
     void setMeasuredAngle(std::optional<double> thetaA);
+    /// A recording held against the design: each motor's measured lever range drawn as its
+    /// stretch of the design's cos φ curve (at most kMaxMeasuredStrokes); empty clears it.
+    void setMeasuredStrokes(const std::vector<MeasuredStroke> &strokes);
+    const std::vector<MeasuredStroke> &measuredStrokes() const { return m_measuredStrokes; }
+    /// The family plot's series of measured stroke `index`.
+    int measuredStrokeSeries(int index) const { return m_familyMeasuredStroke[index]; }
 
     /// Number of candidate curves drawn in the family plot.
     static constexpr int kSpread = 10;
@@ -58,6 +66,8 @@ private:
     int m_familyThreshold = 0;
     int m_familyMeasured = 0;
     std::optional<double> m_measuredAngle;
+    std::vector<MeasuredStroke> m_measuredStrokes;
+    int m_familyMeasuredStroke[kMaxMeasuredStrokes] = {};
     int m_costCurve = 0, m_costReference = 0, m_costOptimum = 0, m_costCurrent = 0;
     int m_rangeCurve = 0, m_rangeReference = 0, m_rangeOptimum = 0, m_rangeCurrent = 0;
 };

@@ -213,6 +213,10 @@ DesignCanvas::DesignCanvas(DesignModel *model, QWidget *parent)
     m_tendonMeasured->setZValue(8);
     m_leverMeasured->hide();
     m_tendonMeasured->hide();
+    for (int i = 0; i < kMaxMeasuredStrokes; ++i) {
+        m_measuredStroke[i] = m_scene->addPath({}, cosmeticPen(measuredStrokeColour(i), 3));
+        m_measuredStroke[i]->setZValue(8);
+    }
     m_phiMarks = m_scene->addPath({}, cosmeticPen(QColor(0x34, 0x3a, 0x40), 1.2));
     m_phiMarks->setZValue(8);
     m_motor = m_scene->addPath({}, cosmeticPen(kLeverColour, 1.5), QColor(0xf1, 0xf3, 0xf5));
@@ -322,6 +326,7 @@ void DesignCanvas::rebuild()
 
     setPreviewAngle(m_previewAngle);
     setMeasuredAngle(m_measuredAngle);
+    setMeasuredStrokes(m_measuredStrokes);
     // An edit that is not a drag (Optimise, undo, a typed value, Open) may move the mechanism
     // out of sight: frame it again then. A drag never reframes under the pointer.
     if (m_drag == Handle::None && !m_panning && !m_model->isContinuingEdit() && viewport()->width() >= 10
@@ -368,6 +373,17 @@ void DesignCanvas::setMeasuredAngle(std::optional<double> thetaA)
     m_tendonMeasured->setPath(tendonPath(g, p, std::max(2 * g.rB, 0.012)));
     m_leverMeasured->show();
     m_tendonMeasured->show();
+}
+
+void DesignCanvas::setMeasuredStrokes(const std::vector<MeasuredStroke> &strokes)
+{
+    m_measuredStrokes = strokes;
+    for (int i = 0; i < kMaxMeasuredStrokes; ++i) {
+        const bool shown = i < int(strokes.size());
+        m_measuredStroke[i]->setPath(shown ? measuredSweepPath(m_model->design().geometry, strokes[std::size_t(i)], i) : QPainterPath());
+        m_measuredStroke[i]->setToolTip(shown ? tr("Measured stroke: %1").arg(strokes[std::size_t(i)].label) : QString());
+        m_measuredStroke[i]->setVisible(shown);
+    }
 }
 
 /// The motor symbol and the φ marks have a fixed size on screen: rebuilt when zooming.

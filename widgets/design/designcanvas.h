@@ -2,6 +2,7 @@
 #pragma once
 
 #include "common/units.h"
+#include "design/measuredstroke.h"
 
 #include "dextra/design/geometry.h"
 
@@ -65,6 +66,11 @@ public:
     /// tendon in its own colour; nullopt hides it.
     void setMeasuredAngle(std::optional<double> thetaA);
     std::optional<double> measuredAngle() const { return m_measuredAngle; }
+    /// A recording held against the design: each motor's measured lever range as an arc
+    /// outside the tip's circle (measuredSweepPath()); empty clears it.
+    void setMeasuredStrokes(const std::vector<MeasuredStroke> &strokes);
+    const std::vector<MeasuredStroke> &measuredStrokes() const { return m_measuredStrokes; }
+    QGraphicsPathItem *measuredStrokeItem(int index) const { return m_measuredStroke[index]; }
 
     double pixelsPerMm() const;
     /// The warning shown for an infeasible pose (empty when feasible).
@@ -140,6 +146,8 @@ private:
     AngleUnit m_unit = AngleUnit::Degrees;
     std::optional<double> m_previewAngle;
     std::optional<double> m_measuredAngle;
+    std::vector<MeasuredStroke> m_measuredStrokes;
+    QGraphicsPathItem *m_measuredStroke[kMaxMeasuredStrokes] = {};
     QString m_warning;
     Handle m_hover = Handle::None;
     Handle m_drag = Handle::None;

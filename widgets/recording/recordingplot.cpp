@@ -64,6 +64,30 @@ void RecordingPlot::setData(std::vector<Series> series, std::vector<Marker> mark
     m_annotations.clear(); // cursors and notes are times of other data
     m_cursorA.reset();
     m_cursorB.reset();
+    m_liveSpan = 0;
+    takeDataRange();
+    resetView();
+}
+
+void RecordingPlot::setLiveData(std::vector<Series> series, std::vector<Marker> markers, double span, bool follow)
+{
+    m_series = std::move(series);
+    m_markers = std::move(markers);
+    const bool first = m_liveSpan <= 0;
+    m_liveSpan = std::max(span, kMinSpan);
+    takeDataRange();
+    if (first)
+        m_following = true;
+    if (follow && m_following)
+        setView(m_dataT1 - m_liveSpan, m_dataT1);
+    else if (first)
+        resetView();
+    else
+        setView(m_t0, m_t1); // kept inside the data that is left
+}
+
+void RecordingPlot::takeDataRange()
+{
     m_dataT0 = std::numeric_limits<double>::infinity();
     m_dataT1 = -std::numeric_limits<double>::infinity();
     for (const Series &s : m_series) {
@@ -76,7 +100,6 @@ void RecordingPlot::setData(std::vector<Series> series, std::vector<Marker> mark
         m_dataT0 = std::isfinite(m_dataT0) ? m_dataT0 : 0;
         m_dataT1 = m_dataT0 + 1;
     }
-    resetView();
 }
 
 void RecordingPlot::setAnnotations(std::vector<Marker> annotations)
@@ -101,6 +124,11 @@ std::optional<int> RecordingPlot::annotationNear(double x) const
 
 void RecordingPlot::resetView()
 {
+    if (m_liveSpan > 0) {
+        m_following = true;
+        setView(m_dataT1 - m_liveSpan, m_dataT1);
+        return;
+    }
     setView(m_dataT0, m_dataT1);
 }
 
@@ -144,12 +172,25 @@ double RecordingPlot::xAt(double t) const
     return a.left() + (t - m_t0) / (m_t1 - m_t0) * a.width();
 }
 
-std::pair<double, double> RecordingPlot::yRange() const
+std::vector<std::vector<MinMaxBucket>> RecordingPlot::decimateView() const
 {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    std::vector<std::vector<MinMaxBucket>> out;
     const int buckets = std::max(1, int(plotArea().width()));
     for (const Series &s : m_series)
-        for (const MinMaxBucket &b : decimateMinMax(s.time, s.values, m_t0, std::nextafter(m_t1, HUGE_VAL), buckets))
+        out.push_back(decimateMinMax(s.time, s.values, m_t0, std::nextafter(m_t1, HUGE_VAL), buckets));
+    return out;
+}
+
+std::pair<double, double> RecordingPlot::yRange() const
+{
+    return yRangeOf(decimateView());
+}
+
+std::pair<double, double> RecordingPlot::yRangeOf(const std::vector<std::vector<MinMaxBucket>> &decimated)
+{
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const std::vector<MinMaxBucket> &series : decimated)
+        for (const MinMaxBucket &b : series)
             if (b.count > 0) {
                 lo = std::min(lo, b.min);
                 hi = std::max(hi, b.max);
@@ -167,7 +208,9 @@ void RecordingPlot::paintEvent(QPaintEvent *)
     const QRectF area = plotArea();
     if (area.width() < 4 || area.height() < 4)
         return;
-    const auto [y0, y1] = yRange();
+    // One decimation per series and frame, for the y range and the lines alike.
+    const std::vector<std::vector<MinMaxBucket>> decimated = decimateView();
+    const auto [y0, y1] = yRangeOf(decimated);
     const auto yAt = [&, y0 = y0, y1 = y1](double v) { return area.bottom() - (v - y0) / (y1 - y0) * area.height(); };
     const QLocale locale;
     const QColor grid = palette().color(QPalette::Mid);
@@ -225,11 +268,11 @@ void RecordingPlot::paintEvent(QPaintEvent *)
     // Series: per pixel column the extremes, in the order they happened; gaps stay gaps.
     p.setClipRect(area);
     p.setRenderHint(QPainter::Antialiasing, false);
-    const int buckets = std::max(1, int(area.width()));
-    for (const Series &s : m_series) {
+    for (std::size_t k = 0; k < m_series.size(); ++k) {
+        const Series &s = m_series[k];
         QPainterPath path;
         bool open = false;
-        const std::vector<MinMaxBucket> bs = decimateMinMax(s.time, s.values, m_t0, std::nextafter(m_t1, HUGE_VAL), buckets);
+        const std::vector<MinMaxBucket> &bs = decimated[k];
         for (std::size_t i = 0; i < bs.size(); ++i) {
             const MinMaxBucket &b = bs[i];
             if (b.count == 0) {
@@ -363,6 +406,7 @@ void RecordingPlot::wheelEvent(QWheelEvent *event)
         return;
     const double about = timeAt(event->position().x());
     const double factor = std::pow(0.8, steps);
+    stopFollowing();
     setView(about - (about - m_t0) * factor, about + (m_t1 - about) * factor);
     event->accept();
 }
@@ -403,6 +447,7 @@ void RecordingPlot::mouseMoveEvent(QMouseEvent *event)
     if (m_press && (event->buttons() & Qt::LeftButton)) {
         m_dragX = event->position().x();
         if (!m_boxZoom) {
+            stopFollowing();
             const double dt = (event->position().x() - m_press->x()) / std::max(plotArea().width(), 1.0)
                               * (m_pressT1 - m_pressT0);
             setView(m_pressT0 - dt, m_pressT1 - dt);
@@ -414,8 +459,10 @@ void RecordingPlot::mouseMoveEvent(QMouseEvent *event)
 
 void RecordingPlot::mouseReleaseEvent(QMouseEvent *event)
 {
-    if (m_press && m_boxZoom && std::abs(event->position().x() - m_press->x()) >= 3)
+    if (m_press && m_boxZoom && std::abs(event->position().x() - m_press->x()) >= 3) {
+        stopFollowing();
         setView(timeAt(m_press->x()), timeAt(event->position().x()));
+    }
     m_press.reset();
     m_dragX.reset();
     m_boxZoom = false;

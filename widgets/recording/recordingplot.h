@@ -13,6 +13,8 @@ class QPainter;
 
 namespace dextra {
 
+struct MinMaxBucket;
+
 /**
  * A time plot for recordings of any length: every frame draws the min/max decimation of the
  * visible range at one bucket per pixel column, so 10⁷ samples draw as fast as 10³ and no spike
@@ -53,6 +55,15 @@ public:
     QString yTitle() const { return m_yTitle; }
     /// Replaces the series and markers and shows the whole time range.
     void setData(std::vector<Series> series, std::vector<Marker> markers = {});
+    /**
+     * Live data (the Control workspace's plot): replaces the series and markers but keeps the
+     * cursors, and the view unless it follows. The view follows the newest `span` seconds from
+     * the first call until the user zooms, pans or box-zooms, and again after a double-click
+     * (resetView()); with `follow` false it stays where it is this time (a paused plot, or
+     * data arriving between two frames: nothing is repainted then).
+     */
+    void setLiveData(std::vector<Series> series, std::vector<Marker> markers, double span, bool follow);
+    bool isFollowing() const { return m_liveSpan > 0 && m_following; }
     const std::vector<Series> &series() const { return m_series; }
     /// The user's notes, drawn apart from the log's own events (the markers).
     void setAnnotations(std::vector<Marker> annotations);
@@ -109,6 +120,12 @@ private:
     double timeAt(double x) const;
     double xAt(double t) const;
     void updateReadout(double x);
+    /// Each series' min/max buckets over the view, one per pixel column of the plot area.
+    std::vector<std::vector<MinMaxBucket>> decimateView() const;
+    static std::pair<double, double> yRangeOf(const std::vector<std::vector<MinMaxBucket>> &decimated);
+    void takeDataRange();
+    /// The user moved the view: live data stops moving it.
+    void stopFollowing() { m_following = false; }
 
     QString m_xTitle;
     QString m_yTitle;
@@ -124,6 +141,8 @@ private:
     std::optional<double> m_dragX;
     QString m_readout;
     std::optional<double> m_cursorA, m_cursorB;
+    double m_liveSpan = 0; ///< s shown while following live data; 0: a recording
+    bool m_following = true;
 };
 
 } // namespace dextra

@@ -43,12 +43,20 @@ QByteArray csvNumber(double v)
 
 } // namespace
 
+/// What the loading thread hands over: the recording and what is computed from all its rows.
+struct Loaded
+{
+    Result<Recording> recording;
+    std::vector<MeasuredTravel> travel;
+    Result<AsBuiltReport> asBuilt{Error{}};
+};
+
 struct RecordingsWorkspace::Loading
 {
     QString path;
     std::atomic<bool> cancel{false};
     std::atomic<double> fraction{0};
-    QFutureWatcher<std::shared_ptr<Result<Recording>>> watcher;
+    QFutureWatcher<std::shared_ptr<Loaded>> watcher;
 };
 
 RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
@@ -61,6 +69,9 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     , m_exportCursors(new QPushButton(tr("Export between cursors…"), this))
     , m_exportImage(new QPushButton(tr("Export plots as image…"), this))
     , m_close(new QPushButton(tr("Close recording"), this))
+    , m_showOnDesign(new QPushButton(tr("Show on design"), this))
+    , m_clearFromDesign(new QPushButton(tr("Clear from design"), this))
+    , m_suggest(new QPushButton(tr("Apply suggested calibration…"), this))
     , m_plotLayout(new QVBoxLayout)
     , m_overlayPlot(new RecordingPlot(this))
     , m_overlayEvent(new QComboBox(this))
@@ -83,6 +94,13 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     m_exportCursors->setToolTip(tr("Right-click a plot to place cursor A, again for cursor B; Escape removes them."));
     m_exportImage->setObjectName(QStringLiteral("recordingExportImage"));
     m_close->setObjectName(QStringLiteral("recordingClose"));
+    m_showOnDesign->setObjectName(QStringLiteral("recordingShowOnDesign"));
+    m_showOnDesign->setToolTip(tr("Draw each motor's measured lever range on the Design workspace's cos φ plot and "
+                                  "canvas, beside the designed stroke"));
+    m_clearFromDesign->setObjectName(QStringLiteral("recordingClearFromDesign"));
+    m_suggest->setObjectName(QStringLiteral("recordingSuggestCalibration"));
+    m_suggest->setToolTip(tr("The step_ref/θ_ref and soft limits that make this recording's measured motion match "
+                             "the open design, applied to the design as one undoable edit"));
     auto *open = new QPushButton(tr("Open recording…"), this);
     open->setObjectName(QStringLiteral("recordingOpen"));
 
@@ -98,6 +116,9 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     sideLayout->addWidget(m_exportCursors);
     sideLayout->addWidget(m_exportImage);
     sideLayout->addWidget(m_close);
+    sideLayout->addWidget(m_showOnDesign);
+    sideLayout->addWidget(m_clearFromDesign);
+    sideLayout->addWidget(m_suggest);
     m_overlayEvent->setObjectName(QStringLiteral("overlayEvent"));
     m_overlayColumn->setObjectName(QStringLiteral("overlayColumn"));
     m_overlay->setObjectName(QStringLiteral("overlayButton"));
@@ -143,6 +164,9 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     connect(m_exportCursors, &QPushButton::clicked, this, &RecordingsWorkspace::exportBetweenCursorsInteractive);
     connect(m_exportImage, &QPushButton::clicked, this, &RecordingsWorkspace::exportImageInteractive);
     connect(m_close, &QPushButton::clicked, this, &RecordingsWorkspace::closeCurrent);
+    connect(m_showOnDesign, &QPushButton::clicked, this, [this] { holdAgainstDesign(currentIndex()); });
+    connect(m_clearFromDesign, &QPushButton::clicked, this, [this] { holdAgainstDesign(-1); });
+    connect(m_suggest, &QPushButton::clicked, this, &RecordingsWorkspace::suggestCalibration);
     connect(m_overlay, &QPushButton::clicked, this,
             [this] { showOverlay(m_overlayColumn->currentText(), m_overlayEvent->currentText()); });
     connect(m_list, &QListWidget::currentRowChanged, this, &RecordingsWorkspace::showCurrent);
@@ -163,6 +187,10 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
         bool ok = false;
         const QString answer = QInputDialog::getText(this, title, label, QLineEdit::Normal, text, &ok);
         return ok ? std::optional<QString>(answer) : std::nullopt;
+    };
+    m_confirm = [this](const QString &title, const QString &text) {
+        return QMessageBox::question(this, title, text, QMessageBox::Apply | QMessageBox::Cancel, QMessageBox::Apply)
+               == QMessageBox::Apply;
     };
     showCurrent();
 }
@@ -194,7 +222,14 @@ bool RecordingsWorkspace::open(const QString &path)
         ReadOptions options;
         options.cancel = &loading->cancel;
         options.progress = [loading](double f) { loading->fraction = f; };
-        return std::make_shared<Result<Recording>>(readRecording(path, options));
+        auto loaded = std::make_shared<Loaded>(Loaded{readRecording(path, options), {}, Error{}});
+        if (!loaded->recording || loaded->recording->format != Recording::Format::Log)
+            return loaded;
+        const Recording &r = loaded->recording.value();
+        loaded->travel = measureTravel(r);
+        loaded->asBuilt = r.design ? compareWithDesign(r, *r.design)
+                                   : Result<AsBuiltReport>(Error{RecordingsWorkspace::tr("no design in the header")});
+        return loaded;
     }));
     m_progress->setValue(0);
     m_progress->show();
@@ -216,19 +251,21 @@ void RecordingsWorkspace::finishLoading()
     m_progressTimer->stop();
     m_progress->hide();
     m_cancel->hide();
-    const std::shared_ptr<Result<Recording>> result = loading->watcher.result();
-    if (!*result) {
-        showError(result->errorString());
-        Q_EMIT failed(result->errorString());
+    const std::shared_ptr<Loaded> loaded = loading->watcher.result();
+    const Result<Recording> &result = loaded->recording;
+    if (!result) {
+        showError(result.errorString());
+        Q_EMIT failed(result.errorString());
         return;
     }
-    auto recording = std::make_shared<const Recording>(std::move(result->value()));
+    auto recording = std::make_shared<const Recording>(std::move(loaded->recording.value()));
     Result<std::vector<Annotation>> notes = loadAnnotations(loading->path);
     m_recordings.push_back(recording);
     m_annotations.push_back(notes ? notes.value() : std::vector<Annotation>{});
     m_annotationErrors.push_back(notes.errorString());
-    m_asBuilt.push_back(recording->design ? compareWithDesign(*recording, *recording->design)
-                                          : Result<AsBuiltReport>(Error{tr("no design in the header")}));
+    m_asBuilt.push_back(recording->format == Recording::Format::Log ? std::move(loaded->asBuilt)
+                                                                    : Result<AsBuiltReport>(Error{tr("not a log")}));
+    m_travel.push_back(std::move(loaded->travel));
     if (!notes)
         showError(tr("%1 (the recording opens without them; the file is left as it is)").arg(notes.errorString()));
     QString label = QFileInfo(loading->path).fileName();
@@ -263,6 +300,11 @@ void RecordingsWorkspace::closeCurrent()
     m_annotations.erase(m_annotations.begin() + row);
     m_annotationErrors.erase(m_annotationErrors.begin() + row);
     m_asBuilt.erase(m_asBuilt.begin() + row);
+    m_travel.erase(m_travel.begin() + row);
+    if (m_held == row)
+        holdAgainstDesign(-1);
+    else if (m_held > row)
+        --m_held;
     showCurrent();
 }
 
@@ -274,6 +316,7 @@ void RecordingsWorkspace::showCurrent()
     m_exportCursors->setEnabled(row >= 0);
     m_exportImage->setEnabled(row >= 0);
     m_close->setEnabled(row >= 0);
+    updateDesignButtons();
     if (row < 0 || row >= count()) {
         for (RecordingPlot *plot : m_plots)
             plot->setData({});
@@ -317,7 +360,15 @@ void RecordingsWorkspace::showCurrent()
         m_plots[i]->setVisible(!seriesOf[i]->empty());
     }
     showAnnotations();
+    showLogDetails();
+}
 
+void RecordingsWorkspace::showLogDetails()
+{
+    const int row = m_list->currentRow();
+    if (row < 0 || row >= count() || m_recordings[std::size_t(row)]->format != Recording::Format::Log)
+        return;
+    const Recording &r = *m_recordings[std::size_t(row)];
     QStringList lines;
     lines << tr("%n row(s)", nullptr, int(r.rows));
     if (r.rows > 1)
@@ -360,9 +411,34 @@ void RecordingsWorkspace::showCurrent()
                                 .arg(m.suggestedCalibration->minStep)
                                 .arg(m.suggestedCalibration->maxStep)
                           : tr("  no suggested calibration: %1").arg(m.suggestionError));
+            if (m.flexFit)
+                lines << tr("  flex sensor (%1, monotone fit of %2 samples): %3 … %4 mV; finger moves from %5 mm of pull, "
+                            "fully flexed at %6 mm (designed ΔL %7 mm): slack %8 mm, stretch %9 mm")
+                             .arg(m.flexFit->channel == 0 ? QStringLiteral("flex1_mv") : QStringLiteral("flex2_mv"))
+                             .arg(m.flexFit->samples)
+                             .arg(m.flexFit->readingExtended, 0, 'f', 0)
+                             .arg(m.flexFit->readingFlexed, 0, 'f', 0)
+                             .arg(m.flexFit->onsetPull * 1e3, 0, 'f', 1)
+                             .arg(m.flexFit->fullPull * 1e3, 0, 'f', 1)
+                             .arg(m.flexFit->designedPull * 1e3, 0, 'f', 1)
+                             .arg(m.flexFit->slack * 1e3, 0, 'f', 1)
+                             .arg(m.flexFit->stretch * 1e3, 0, 'f', 1);
+            else if (!m.flexFitError.isEmpty())
+                lines << tr("  no flex fit: %1").arg(m.flexFitError);
         }
     } else if (r.design) {
         lines << tr("As built vs as designed: %1").arg(built.errorString());
+    }
+    if (const Result<AsBuiltReport> open = againstOpenDesign(row); open) {
+        lines << tr("Against the open design (θ_A0 %1 … %2 rad):")
+                     .arg(open->designed.thetaA0, 0, 'f', 3)
+                     .arg(open->designed.thetaA0 + open->designed.deltaThetaA, 0, 'f', 3);
+        for (const AsBuiltMotor &m : open->motors)
+            lines << tr("ID %1: start offset %2 rad, stroke shortfall %3 rad, over-flex used %4 rad")
+                         .arg(m.id)
+                         .arg(m.startOffset, 0, 'f', 3)
+                         .arg(m.strokeShortfall, 0, 'f', 3)
+                         .arg(m.overFlexUsed, 0, 'f', 3);
     }
     if (r.truncated)
         lines << tr("The file ends inside a row (an unplug or a crash): loaded up to the last complete row.");
@@ -661,6 +737,87 @@ void RecordingsWorkspace::showError(const QString &text)
 {
     if (m_messageSink)
         m_messageSink(tr("Recording"), text);
+}
+
+void RecordingsWorkspace::setDesignStroke(const std::optional<Stroke> &stroke)
+{
+    m_designStroke = stroke && stroke->feasible ? stroke : std::nullopt;
+    updateDesignButtons();
+    showLogDetails(); // not the plots: their zoom stays while the design is edited
+}
+
+Result<AsBuiltReport> RecordingsWorkspace::againstOpenDesign(int index) const
+{
+    if (index < 0 || index >= count())
+        return Error{tr("No recording is open.")};
+    if (!m_designStroke)
+        return Error{tr("The open design has no feasible stroke to compare with.")};
+    if (m_travel[std::size_t(index)].empty())
+        return Error{tr("%1: no servo has an intact sample (or it is not a log)").arg(QFileInfo(recording(index).path).fileName())};
+    return compareTravel(m_travel[std::size_t(index)], *m_designStroke);
+}
+
+void RecordingsWorkspace::holdAgainstDesign(int index)
+{
+    const int held = index >= 0 && index < count() && !m_travel[std::size_t(index)].empty() ? index : -1;
+    if (held == m_held && held < 0)
+        return;
+    m_held = held;
+    updateDesignButtons();
+    if (held < 0) {
+        Q_EMIT heldChanged(QString(), {});
+        return;
+    }
+    Q_EMIT heldChanged(QFileInfo(recording(held).path).fileName(), m_travel[std::size_t(held)]);
+    Q_EMIT statusMessage(tr("%1 is drawn on the design").arg(QFileInfo(recording(held).path).fileName()));
+}
+
+bool RecordingsWorkspace::suggestCalibration()
+{
+    const Result<AsBuiltReport> report = againstOpenDesign(currentIndex());
+    if (!report) {
+        showError(report.errorString());
+        return false;
+    }
+    QList<MotorCalibration> calibrations;
+    QStringList lines{tr("Calibration that maps %1's measured extension onto the design's θ_A0 = %2 rad:")
+                          .arg(QFileInfo(recording(currentIndex()).path).fileName())
+                          .arg(report->designed.thetaA0, 0, 'f', 4)};
+    for (const AsBuiltMotor &m : report->motors) {
+        if (!m.suggestedCalibration) { // e.g. a motor that did not move: its calibration stays
+            lines << tr("ID %1: left as it is: %2").arg(m.id).arg(m.suggestionError);
+            continue;
+        }
+        const MotorCalibration &c = *m.suggestedCalibration;
+        calibrations.append(c);
+        lines << tr("ID %1: step_ref %2, θ_ref %3 rad, direction %4, soft limits %5…%6 (measured steps %7 … %8)")
+                     .arg(c.id)
+                     .arg(c.stepRef)
+                     .arg(c.thetaRef, 0, 'f', 4)
+                     .arg(c.direction)
+                     .arg(c.minStep)
+                     .arg(c.maxStep)
+                     .arg(m.extensionStep)
+                     .arg(m.flexionStep);
+    }
+    if (calibrations.isEmpty()) {
+        showError(lines.mid(1).join(QLatin1Char('\n')));
+        return false;
+    }
+    lines << tr("Apply it to the design's motors (one step of Edit ▸ Undo)?");
+    if (m_confirm && !m_confirm(tr("Apply suggested calibration"), lines.join(QLatin1Char('\n'))))
+        return false;
+    Q_EMIT calibrationSuggested(calibrations);
+    return true;
+}
+
+void RecordingsWorkspace::updateDesignButtons()
+{
+    const int row = currentIndex();
+    const bool log = row >= 0 && row < count() && !m_travel[std::size_t(row)].empty();
+    m_showOnDesign->setEnabled(log && row != m_held);
+    m_clearFromDesign->setEnabled(m_held >= 0);
+    m_suggest->setEnabled(log && m_designStroke.has_value());
 }
 
 } // namespace dextra

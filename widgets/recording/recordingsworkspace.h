@@ -6,6 +6,7 @@
 #include "dextra/recording/recording.h"
 #include "recording/recordingplot.h"
 
+#include <QList>
 #include <QWidget>
 
 #include <atomic>
@@ -42,6 +43,8 @@ public:
     using PathQuestion = std::function<QString(const QString &title, const QString &filter)>;
     /// Asks for a text (initially `text`); nullopt when the user cancels.
     using TextQuestion = std::function<std::optional<QString>(const QString &title, const QString &label, const QString &text)>;
+    /// Asks to go ahead with what `text` describes; true to go ahead.
+    using Confirmation = std::function<bool(const QString &title, const QString &text)>;
 
     explicit RecordingsWorkspace(QWidget *parent = nullptr);
     ~RecordingsWorkspace() override;
@@ -82,7 +85,35 @@ public:
     /// (twice the screen's resolution). Written atomically.
     bool exportImage(const QString &path);
 
+    /// Each motor's measured lever travel in recording `index` (measureTravel(), on the loading thread).
+    const std::vector<MeasuredTravel> &travel(int index) const { return m_travel[std::size_t(index)]; }
+    /**
+     * The open design's shown stroke (the Design workspace's θ_A0 … θ_A0 + Δθ_A), which
+     * "Show on design" and "Apply suggested calibration" hold the recordings against; none
+     * while the design has no feasible stroke.
+     */
+    void setDesignStroke(const std::optional<Stroke> &stroke);
+    /// compare-log's report of recording `index` against that stroke (compareTravel()).
+    Result<AsBuiltReport> againstOpenDesign(int index) const;
+    /// The recording held against the open design (−1: none).
+    int heldIndex() const { return m_held; }
+    /// Holds recording `index` against the open design (heldChanged()), −1 lets it go.
+    void holdAgainstDesign(int index);
+    /**
+     * The calibration that makes the selected recording's measured motion match the open
+     * design (compareTravel()'s suggestion per motor: its measured extension step at θ_A0,
+     * soft limits around the measured travel), offered through the confirmation; on yes,
+     * calibrationSuggested() with the motors that have one (one that barely moved keeps its
+     * calibration, and the confirmation says why). False (after telling the sink) when no
+     * motor has one.
+     */
+    bool suggestCalibration();
+    QPushButton *showOnDesignButton() const { return m_showOnDesign; }
+    QPushButton *clearFromDesignButton() const { return m_clearFromDesign; }
+    QPushButton *suggestCalibrationButton() const { return m_suggest; }
+
     void setMessageSink(MessageSink sink) { m_messageSink = std::move(sink); }
+    void setConfirmation(Confirmation c) { m_confirm = std::move(c); }
     void setOpenPathQuestion(PathQuestion q) { m_openPath = std::move(q); }
     void setSavePathQuestion(PathQuestion q) { m_savePath = std::move(q); }
     void setTextQuestion(TextQuestion q) { m_textQuestion = std::move(q); }
@@ -102,6 +133,11 @@ Q_SIGNALS:
     void opened(int index);
     void failed(const QString &message);
     void statusMessage(const QString &text);
+    /// The recording held against the design changed: its name and measured travel, or an
+    /// empty name and no travel when none is held any more.
+    void heldChanged(const QString &name, const std::vector<MeasuredTravel> &travel);
+    /// The user accepted the suggested calibration: one entry per motor of the recording.
+    void calibrationSuggested(const QList<MotorCalibration> &calibrations);
 
 private:
     void finishLoading();
@@ -113,6 +149,9 @@ private:
     void editAnnotation(double time, int existing);
     void updateOverlayChoices();
     void showAnnotations();
+    void updateDesignButtons();
+    /// The selected log's header, as-built report and cut state in the details label.
+    void showLogDetails();
 
     QListWidget *m_list;
     QLabel *m_details;
@@ -122,6 +161,11 @@ private:
     QPushButton *m_exportCursors;
     QPushButton *m_exportImage;
     QPushButton *m_close;
+    QPushButton *m_showOnDesign;
+    QPushButton *m_clearFromDesign;
+    QPushButton *m_suggest;
+    std::optional<Stroke> m_designStroke;
+    int m_held = -1;
     QVBoxLayout *m_plotLayout;
     std::vector<RecordingPlot *> m_plots;
     RecordingPlot *m_overlayPlot;
@@ -133,6 +177,7 @@ private:
     std::vector<std::vector<Annotation>> m_annotations;     ///< per recording
     std::vector<QString> m_annotationErrors;                 ///< why its file could not be read
     std::vector<Result<AsBuiltReport>> m_asBuilt;            ///< per recording
+    std::vector<std::vector<MeasuredTravel>> m_travel;       ///< per recording
 
     struct Loading;
     std::unique_ptr<Loading> m_loading;
@@ -142,6 +187,7 @@ private:
     PathQuestion m_openPath;
     PathQuestion m_savePath;
     TextQuestion m_textQuestion;
+    Confirmation m_confirm;
 };
 
 } // namespace dextra

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "shell/recordingstab.h"
 
+#include "design/analysisplots.h"
+#include "design/designcanvas.h"
+#include "design/designmodel.h"
+#include "design/designworkspace.h"
 #include "recording/recordingsworkspace.h"
 #include "shell/mainwindow.h"
 
@@ -8,6 +12,10 @@
 #include <QMenu>
 #include <QStatusBar>
 #include <QTabWidget>
+
+#include <algorithm>
+#include <optional>
+#include <vector>
 
 namespace dextra {
 
@@ -37,6 +45,42 @@ RecordingsWorkspace *installRecordingsWorkspace(MainWindow &window)
     });
     QObject::connect(recordings, &RecordingsWorkspace::statusMessage, &window,
                      [&window](const QString &text) { window.statusBar()->showMessage(text, 8000); });
+
+    // As built vs as designed: the open design's shown stroke is what recordings are held
+    // against; the held one's measured ranges are drawn on its cos φ plot and canvas.
+    DesignWorkspace *design = window.design();
+    DesignModel *model = design->model();
+    const auto syncStroke = [model, recordings] {
+        const DesignAnalysis &a = model->analysis();
+        recordings->setDesignStroke(a.valid && a.stroke.feasible ? std::optional<Stroke>(a.stroke) : std::nullopt);
+    };
+    QObject::connect(model, &DesignModel::analysisChanged, recordings, syncStroke);
+    syncStroke();
+    QObject::connect(recordings, &RecordingsWorkspace::heldChanged, design,
+                     [design](const QString &name, const std::vector<MeasuredTravel> &travel) {
+                         std::vector<MeasuredStroke> strokes;
+                         for (const MeasuredTravel &t : travel)
+                             if (int(strokes.size()) < kMaxMeasuredStrokes)
+                                 strokes.push_back({MainWindow::tr("ID %1, %2").arg(t.id).arg(name), t.extension, t.flexion});
+                         design->canvas()->setMeasuredStrokes(strokes);
+                         design->plots()->setMeasuredStrokes(strokes);
+                     });
+    // The suggestion replaces the calibration of the motors with the recording's servo ids (and
+    // adds the ones the design has none for), as one undoable edit.
+    QObject::connect(recordings, &RecordingsWorkspace::calibrationSuggested, model,
+                     [model](const QList<MotorCalibration> &calibrations) {
+                         DesignState next = model->state();
+                         std::vector<MotorCalibration> &motors = next.document.motors;
+                         for (const MotorCalibration &c : calibrations) {
+                             const auto same = std::find_if(motors.begin(), motors.end(),
+                                                            [&c](const MotorCalibration &m) { return m.id == c.id; });
+                             if (same != motors.end())
+                                 *same = c;
+                             else
+                                 motors.push_back(c);
+                         }
+                         model->apply(next, MainWindow::tr("Apply suggested calibration"));
+                     });
     return recordings;
 }
 

@@ -6,7 +6,7 @@
 #include "control/controltablepanel.h"
 #include "control/servopanel.h"
 #include "control/speedtestpanel.h"
-#include "common/plotwidget.h"
+#include "recording/recordingplot.h"
 
 #include "dextra/device/busmonitor.h"
 #include "dextra/device/busworker.h"
@@ -28,9 +28,12 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QWheelEvent>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 using namespace dextra;
@@ -156,7 +159,7 @@ TEST(ControlWorkspace, RecordThenStopLeavesNoGhostTrace)
     ASSERT_TRUE(connectToSim(w));
     ASSERT_TRUE(waitFor([&] { return w.plotData(0).size() > 100; }));
     auto *record = w.findChild<QPushButton *>(QStringLiteral("record"));
-    auto *plot = w.findChild<PlotWidget *>(QStringLiteral("livePlot"));
+    auto *plot = w.findChild<RecordingPlot *>(QStringLiteral("livePlot"));
     ASSERT_TRUE(record && plot);
     for (int round = 0; round < 3; ++round) {
         QTest::mouseClick(record, Qt::LeftButton); // record
@@ -164,20 +167,82 @@ TEST(ControlWorkspace, RecordThenStopLeavesNoGhostTrace)
         QTest::mouseClick(record, Qt::LeftButton); // stop
         QTest::qWait(300);
     }
-    QTest::qWait(100); // a refresh of the plot after the last rows
+    // No more rows after this: the plot's next refresh shows the newest of them.
+    w.disconnectFromHand();
+    const auto newest = [&] {
+        double t = -HUGE_VAL;
+        for (int motor = 0; motor < 2; ++motor)
+            if (const QList<QPointF> trace = w.plotData(motor); !trace.isEmpty())
+                t = std::max(t, trace.last().x());
+        return t;
+    };
+    ASSERT_TRUE(waitFor([&] { return plot->viewEnd() == newest(); }));
+    EXPECT_TRUE(plot->isFollowing());
+    // The newest 5 s (all of it while there is less).
+    EXPECT_NEAR(plot->viewEnd() - plot->viewStart(), std::min(5.0, plot->dataEnd() - plot->dataStart()), 1e-9);
     for (int motor = 0; motor < 2; ++motor) {
         const QList<QPointF> trace = w.plotData(motor);
         ASSERT_GT(trace.size(), 100);
         for (qsizetype i = 1; i < trace.size(); ++i)
             ASSERT_GE(trace[i].x(), trace[i - 1].x()) << "motor " << motor + 1 << ", point " << i;
-        // Every plotted point lies in the shown window (−5 s … now).
-        const QList<QPointF> shown = plot->seriesData(motor);
-        ASSERT_FALSE(shown.isEmpty());
-        for (const QPointF &p : shown) {
-            EXPECT_GE(p.x(), -5.0 - 1e-9);
-            EXPECT_LE(p.x(), 1e-9);
-        }
+        // Every point the plot holds lies at or before the shown window's end (now).
+        const RecordingPlot::Series &shown = plot->series()[std::size_t(motor)];
+        ASSERT_FALSE(shown.time.empty());
+        for (double t : shown.time)
+            EXPECT_LE(t, plot->viewEnd());
     }
+}
+
+// The live plot is the Recordings workspace's plot: wheel, drag and box zoom stop it following
+// the newest samples, the pointer reads both motors, a double-click follows again.
+TEST(ControlWorkspace, LivePlotZoomsPansAndBoxZoomsThenFollowsAgain)
+{
+    ControlWorkspace w;
+    w.resize(1000, 700);
+    w.show();
+    ASSERT_TRUE(connectToSim(w));
+    auto *plot = w.findChild<RecordingPlot *>(QStringLiteral("livePlot"));
+    ASSERT_NE(plot, nullptr);
+    ASSERT_TRUE(plot->isVisible());
+    // More than the 5 s window, so the plot scrolls.
+    ASSERT_TRUE(waitFor([&] { return plot->isFollowing() && plot->viewStart() > plot->dataStart(); }, 30000));
+    EXPECT_NEAR(plot->viewEnd() - plot->viewStart(), 5.0, 1e-9);
+    const QPoint centre = plot->rect().center();
+
+    QWheelEvent in(QPointF(centre), QPointF(plot->mapToGlobal(centre)), QPoint(), QPoint(0, 240), Qt::NoButton,
+                   Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(plot, &in); // two notches in
+    EXPECT_FALSE(plot->isFollowing());
+    const double t0 = plot->viewStart(), t1 = plot->viewEnd();
+    EXPECT_NEAR(t1 - t0, 5.0 * 0.64, 0.01);
+    const double end = plot->dataEnd();
+    ASSERT_TRUE(waitFor([&] { return plot->dataEnd() > end + 0.2; })); // samples keep coming…
+    QTest::qWait(100);                                                  // …and frames are drawn
+    EXPECT_EQ(plot->viewStart(), t0); // but the view stays where the user put it
+    EXPECT_EQ(plot->viewEnd(), t1);
+
+    QTest::mousePress(plot, Qt::LeftButton, Qt::NoModifier, centre);
+    QTest::mouseMove(plot, centre + QPoint(100, 0));
+    QTest::mouseRelease(plot, Qt::LeftButton, Qt::NoModifier, centre + QPoint(100, 0));
+    EXPECT_LT(plot->viewStart(), t0); // dragging right shows earlier times
+    EXPECT_NEAR(plot->viewEnd() - plot->viewStart(), t1 - t0, 1e-9);
+
+    const double span = plot->viewEnd() - plot->viewStart();
+    QTest::mousePress(plot, Qt::LeftButton, Qt::ShiftModifier, centre - QPoint(50, 0));
+    QTest::mouseMove(plot, centre + QPoint(50, 0));
+    QTest::mouseRelease(plot, Qt::LeftButton, Qt::ShiftModifier, centre + QPoint(50, 0));
+    EXPECT_LT(plot->viewEnd() - plot->viewStart(), span / 3);
+    EXPECT_FALSE(plot->isFollowing());
+
+    QTest::mouseMove(plot, centre);
+    EXPECT_TRUE(plot->readout().contains(QStringLiteral("Motor 1"))) << plot->readout().toStdString();
+    EXPECT_TRUE(plot->readout().contains(QStringLiteral("Motor 2"))) << plot->readout().toStdString();
+
+    QTest::mouseDClick(plot, Qt::LeftButton, Qt::NoModifier, centre);
+    EXPECT_TRUE(plot->isFollowing());
+    const double followed = plot->dataEnd();
+    ASSERT_TRUE(waitFor([&] { return plot->viewEnd() > followed; })); // moving with the samples again
+    EXPECT_NEAR(plot->viewEnd() - plot->viewStart(), 5.0, 1e-9);
 }
 
 TEST(ControlWorkspace, SpeedTestTabRunsAndExports)

@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Recordings workspace with real mouse events: a log the logger wrote is opened on a worker
 // thread, zoomed, panned, read with the cursor, exported; damaged files are refused.
+#include "design/analysisplots.h"
+#include "design/designcanvas.h"
+#include "design/designmodel.h"
 #include "design/designworkspace.h"
+#include "common/plotwidget.h"
 #include "recording/recordingplot.h"
 #include "recording/recordingsworkspace.h"
 #include "shell/mainwindow.h"
@@ -18,6 +22,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QFile>
+#include <QGraphicsPathItem>
 #include <QImage>
 #include <QLabel>
 #include <QLocale>
@@ -29,11 +34,14 @@
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QUndoStack>
 #include <QWheelEvent>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <numbers>
 
 #include "waitfor.h"
 
@@ -552,6 +560,94 @@ TEST_F(Workspace, ALogWithItsDesignShowsAsBuiltVsAsDesigned)
     ASSERT_TRUE(openAndWait(recordLog(dir)));
     EXPECT_FALSE(w.asBuilt(1));
     EXPECT_FALSE(w.details()->text().contains(QStringLiteral("As built")));
+}
+
+// "Show on design" draws each motor's measured lever range on the Design workspace's cos φ
+// plot and canvas; "Apply suggested calibration" changes the design's motors as one step of
+// the undo stack.
+TEST(RecordingsTab, ShowOnDesignDrawsTheMeasuredStrokeAndTheSuggestionIsOneUndoableEdit)
+{
+    QTemporaryDir dir;
+    const QString log = recordLog(dir, QStringLiteral("flexion.csv"));
+    MainWindow window;
+    RecordingsWorkspace *recordings = installRecordingsWorkspace(window);
+    window.resize(1400, 900);
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    window.workspaces()->setCurrentWidget(recordings);
+    QSignalSpy opened(recordings, &RecordingsWorkspace::opened);
+    ASSERT_TRUE(recordings->open(log));
+    ASSERT_TRUE(opened.wait(20000));
+    const std::vector<MeasuredTravel> &travel = recordings->travel(0);
+    ASSERT_FALSE(travel.empty());
+    ASSERT_EQ(travel[0].id, 1);
+    ASSERT_GT(travel[0].flexionStep - travel[0].extensionStep, 100); // servo 1 moved to 2465
+
+    DesignModel *model = window.design()->model();
+    DesignCanvas *canvas = window.design()->canvas();
+    AnalysisPlots *plots = window.design()->plots();
+    EXPECT_FALSE(canvas->measuredStrokeItem(0)->isVisible());
+    EXPECT_FALSE(recordings->clearFromDesignButton()->isEnabled());
+    ASSERT_TRUE(recordings->showOnDesignButton()->isEnabled());
+    QTest::mouseClick(recordings->showOnDesignButton(), Qt::LeftButton);
+    EXPECT_EQ(recordings->heldIndex(), 0);
+    ASSERT_EQ(canvas->measuredStrokes().size(), std::min<std::size_t>(travel.size(), kMaxMeasuredStrokes));
+    EXPECT_EQ(canvas->measuredStrokes()[0].from, travel[0].extension);
+    EXPECT_EQ(canvas->measuredStrokes()[0].to, travel[0].flexion);
+    EXPECT_TRUE(canvas->measuredStrokeItem(0)->isVisible());
+    EXPECT_FALSE(canvas->measuredStrokeItem(0)->path().isEmpty());
+    // On the cos φ plot: the design's cos φ over the measured range, x from the shown start.
+    const DesignAnalysis &a = model->analysis();
+    const QList<QPointF> curve = plots->familyPlot()->seriesData(plots->measuredStrokeSeries(0));
+    ASSERT_GT(curve.size(), 10);
+    EXPECT_NEAR(curve.front().x(), (travel[0].extension - a.thetaA0) * 180 / std::numbers::pi, 1e-9);
+    EXPECT_NEAR(curve.back().x(), (travel[0].flexion - a.thetaA0) * 180 / std::numbers::pi, 1e-9);
+    EXPECT_NEAR(curve.back().y(), evaluatePose(model->design().geometry, travel[0].flexion).cosPhi, 1e-12);
+    EXPECT_TRUE(recordings->clearFromDesignButton()->isEnabled());
+    EXPECT_FALSE(recordings->showOnDesignButton()->isEnabled()); // it is the one shown
+
+    QTest::mouseClick(recordings->clearFromDesignButton(), Qt::LeftButton);
+    EXPECT_EQ(recordings->heldIndex(), -1);
+    EXPECT_TRUE(canvas->measuredStrokes().empty());
+    EXPECT_FALSE(canvas->measuredStrokeItem(0)->isVisible());
+    EXPECT_TRUE(plots->familyPlot()->seriesData(plots->measuredStrokeSeries(0)).isEmpty());
+    // Closing the held recording lets it go too.
+    QTest::mouseClick(recordings->showOnDesignButton(), Qt::LeftButton);
+    ASSERT_FALSE(canvas->measuredStrokes().empty());
+
+    // The suggestion: offered first (declined: nothing changes), then applied as one step.
+    const std::vector<MotorCalibration> before = model->state().document.motors;
+    const int steps = model->undoStack()->count();
+    QString offered;
+    bool accept = false;
+    recordings->setConfirmation([&](const QString &, const QString &text) {
+        offered = text;
+        return accept;
+    });
+    ASSERT_TRUE(recordings->suggestCalibrationButton()->isEnabled());
+    QTest::mouseClick(recordings->suggestCalibrationButton(), Qt::LeftButton);
+    EXPECT_TRUE(offered.contains(QStringLiteral("step_ref %1").arg(travel[0].extensionStep))) << offered.toStdString();
+    EXPECT_EQ(model->undoStack()->count(), steps);
+    EXPECT_EQ(model->state().document.motors, before);
+    accept = true;
+    QTest::mouseClick(recordings->suggestCalibrationButton(), Qt::LeftButton);
+    ASSERT_EQ(model->undoStack()->count(), steps + 1);
+    const std::vector<MotorCalibration> &motors = model->state().document.motors;
+    const auto motor1 = std::find_if(motors.begin(), motors.end(), [](const MotorCalibration &c) { return c.id == 1; });
+    ASSERT_NE(motor1, motors.end());
+    // Motor 1's measured extension now maps onto the open design's θ_A0; its soft limits hold
+    // the measured travel.
+    EXPECT_NEAR(motor1->stepToTheta(travel[0].extensionStep), a.stroke.thetaA0, 1e-12);
+    EXPECT_TRUE(motor1->withinLimits(travel[0].flexionStep));
+    const Result<AsBuiltReport> now = recordings->againstOpenDesign(0);
+    ASSERT_TRUE(now);
+    EXPECT_NEAR(now->motors[0].startOffset, travel[0].extension - a.stroke.thetaA0, 1e-12);
+    model->undoStack()->undo();
+    EXPECT_EQ(model->state().document.motors, before);
+
+    recordings->closeCurrent();
+    EXPECT_EQ(recordings->heldIndex(), -1);
+    EXPECT_TRUE(canvas->measuredStrokes().empty());
 }
 
 // The whole view of data from 0.1 s to 0.7 s starts at 0.1 s exactly: 0.7 − (0.7 − 0.1) rounds
