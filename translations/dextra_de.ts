@@ -1258,6 +1258,30 @@
         <source>%1 line %2: time_us %3 is %4 s after the first request, more than the %5 s a replay covers</source>
         <translation>%1 Zeile %2: time_us %3 liegt %4 s nach der ersten Anfrage, mehr als die %5 s, die eine Wiedergabe abdeckt</translation>
     </message>
+    <message>
+        <source>%1: not in the log</source>
+        <translation>%1: nicht im Log</translation>
+    </message>
+    <message>
+        <source>id: servo %1 is not in the log</source>
+        <translation>id: Servo %1 ist nicht im Log</translation>
+    </message>
+    <message>
+        <source>the measured extension θ_A %1 rad puts the lever tip inside the design&apos;s pulley</source>
+        <translation>die gemessene Streckung θ_A %1 rad legt die Hebelspitze in die Umlenkrolle des Entwurfs</translation>
+    </message>
+    <message>
+        <source>%1: %2 samples with an intact lever angle, at least %3 needed</source>
+        <translation>%1: %2 Messwerte mit intaktem Hebelwinkel, mindestens %3 nötig</translation>
+    </message>
+    <message>
+        <source>id %1: the lever never moved while %2 was logged</source>
+        <translation>id %1: der Hebel hat sich nie bewegt, während %2 aufgezeichnet wurde</translation>
+    </message>
+    <message>
+        <source>%1: the fitted reading stays at %2 mV over the whole pull</source>
+        <translation>%1: der angepasste Messwert bleibt über den ganzen Zug bei %2 mV</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -2241,30 +2265,6 @@ Software-Grenzen: %5…%6
         <translation>Schere</translation>
     </message>
     <message>
-        <source>Encoder positions</source>
-        <translation>Encoder-Positionen</translation>
-    </message>
-    <message>
-        <source>time (s, 0 = now)</source>
-        <translation>Zeit (s, 0 = jetzt)</translation>
-    </message>
-    <message>
-        <source>position (steps)</source>
-        <translation>Position (Schritte)</translation>
-    </message>
-    <message>
-        <source>Motor 1</source>
-        <translation>Motor 1</translation>
-    </message>
-    <message>
-        <source>Motor 2</source>
-        <translation>Motor 2</translation>
-    </message>
-    <message>
-        <source>Commands</source>
-        <translation>Befehle</translation>
-    </message>
-    <message>
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
@@ -2410,6 +2410,22 @@ Software-Grenzen: %5…%6
         <source>Bus monitor</source>
         <translation>Busmonitor</translation>
     </message>
+    <message>
+        <source>time (seconds)</source>
+        <translation>Zeit (Sekunden)</translation>
+    </message>
+    <message>
+        <source>Encoder position (steps)</source>
+        <translation>Encoder-Position (Schritte)</translation>
+    </message>
+    <message>
+        <source>Wheel: zoom · drag: pan · Shift+drag: zoom to a box · double-click: follow the newest %1 s again · right-click: cursors</source>
+        <translation>Mausrad: Zoom · Ziehen: Verschieben · Umschalt+Ziehen: auf ein Rechteck zoomen · Doppelklick: wieder den neuesten %1 s folgen · Rechtsklick: Cursor</translation>
+    </message>
+    <message>
+        <source>Motor %1</source>
+        <translation>Motor %1</translation>
+    </message>
 </context>
 <context>
     <name>dextra::DesignCanvas</name>
@@ -2522,6 +2538,10 @@ optimales θ_A0 = %3
     <message>
         <source>Millimetres, true scale; y up is drawn up.</source>
         <translation>Millimeter, maßstabsgetreu; y nach oben ist oben.</translation>
+    </message>
+    <message>
+        <source>Measured stroke: %1</source>
+        <translation>Gemessener Hub: %1</translation>
     </message>
 </context>
 <context>
@@ -2953,6 +2973,14 @@ optimales θ_A0 = %3
     <message>
         <source>Hand: not connected</source>
         <translation>Hand: nicht verbunden</translation>
+    </message>
+    <message>
+        <source>ID %1, %2</source>
+        <translation>ID %1, %2</translation>
+    </message>
+    <message>
+        <source>Apply suggested calibration</source>
+        <translation>Vorgeschlagene Kalibrierung anwenden</translation>
     </message>
 </context>
 <context>
@@ -3666,6 +3694,13 @@ min. Abstand %8 · Hubzeit %9</translation>
     </message>
 </context>
 <context>
+    <name>dextra::PlotWidget</name>
+    <message>
+        <source>measured %1</source>
+        <translation>gemessen %1</translation>
+    </message>
+</context>
+<context>
     <name>dextra::RecordingPlot</name>
     <message>
         <source>t %1 s</source>
@@ -4034,6 +4069,78 @@ min. Abstand %8 · Hubzeit %9</translation>
     <message>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg)</translation>
+    </message>
+    <message>
+        <source>Show on design</source>
+        <translation>Im Entwurf zeigen</translation>
+    </message>
+    <message>
+        <source>Clear from design</source>
+        <translation>Aus dem Entwurf entfernen</translation>
+    </message>
+    <message>
+        <source>Apply suggested calibration…</source>
+        <translation>Vorgeschlagene Kalibrierung anwenden…</translation>
+    </message>
+    <message>
+        <source>Draw each motor&apos;s measured lever range on the Design workspace&apos;s cos φ plot and canvas, beside the designed stroke</source>
+        <translation>Den gemessenen Hebelbereich jedes Motors im cos-φ-Diagramm und auf der Zeichenfläche des Entwurfs-Arbeitsbereichs neben dem entworfenen Hub zeichnen</translation>
+    </message>
+    <message>
+        <source>The step_ref/θ_ref and soft limits that make this recording&apos;s measured motion match the open design, applied to the design as one undoable edit</source>
+        <translation>step_ref/θ_ref und Software-Grenzen, mit denen die gemessene Bewegung dieser Aufzeichnung zum geöffneten Entwurf passt, als ein rückgängig machbarer Schritt auf den Entwurf angewendet</translation>
+    </message>
+    <message>
+        <source>not a log</source>
+        <translation>kein Log</translation>
+    </message>
+    <message>
+        <source>  flex sensor (%1, monotone fit of %2 samples): %3 … %4 mV; finger moves from %5 mm of pull, fully flexed at %6 mm (designed ΔL %7 mm): slack %8 mm, stretch %9 mm</source>
+        <translation>  Biegesensor (%1, monotone Anpassung an %2 Messwerte): %3 … %4 mV; der Finger bewegt sich ab %5 mm Zug, voll gebeugt bei %6 mm (entworfen ΔL %7 mm): Spiel %8 mm, Dehnung %9 mm</translation>
+    </message>
+    <message>
+        <source>  no flex fit: %1</source>
+        <translation>  keine Biegesensor-Anpassung: %1</translation>
+    </message>
+    <message>
+        <source>Against the open design (θ_A0 %1 … %2 rad):</source>
+        <translation>Gegenüber dem geöffneten Entwurf (θ_A0 %1 … %2 rad):</translation>
+    </message>
+    <message>
+        <source>ID %1: start offset %2 rad, stroke shortfall %3 rad, over-flex used %4 rad</source>
+        <translation>ID %1: Startversatz %2 rad, Hubfehlbetrag %3 rad, genutzte Überbeugung %4 rad</translation>
+    </message>
+    <message>
+        <source>The open design has no feasible stroke to compare with.</source>
+        <translation>Der geöffnete Entwurf hat keinen zulässigen Hub zum Vergleich.</translation>
+    </message>
+    <message>
+        <source>%1: no servo has an intact sample (or it is not a log)</source>
+        <translation>%1: kein Servo hat einen intakten Messwert (oder es ist kein Log)</translation>
+    </message>
+    <message>
+        <source>%1 is drawn on the design</source>
+        <translation>%1 ist im Entwurf eingezeichnet</translation>
+    </message>
+    <message>
+        <source>Calibration that maps %1&apos;s measured extension onto the design&apos;s θ_A0 = %2 rad:</source>
+        <translation>Kalibrierung, die die gemessene Streckung von %1 auf θ_A0 = %2 rad des Entwurfs abbildet:</translation>
+    </message>
+    <message>
+        <source>ID %1: left as it is: %2</source>
+        <translation>ID %1: bleibt unverändert: %2</translation>
+    </message>
+    <message>
+        <source>ID %1: step_ref %2, θ_ref %3 rad, direction %4, soft limits %5…%6 (measured steps %7 … %8)</source>
+        <translation>ID %1: step_ref %2, θ_ref %3 rad, Richtung %4, Software-Grenzen %5…%6 (gemessene Schritte %7 … %8)</translation>
+    </message>
+    <message>
+        <source>Apply it to the design&apos;s motors (one step of Edit ▸ Undo)?</source>
+        <translation>Auf die Motoren des Entwurfs anwenden (ein Schritt von Bearbeiten ▸ Rückgängig)?</translation>
+    </message>
+    <message>
+        <source>Apply suggested calibration</source>
+        <translation>Vorgeschlagene Kalibrierung anwenden</translation>
     </message>
 </context>
 <context>

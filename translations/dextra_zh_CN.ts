@@ -1257,6 +1257,30 @@
         <source>%1 line %2: time_us %3 is %4 s after the first request, more than the %5 s a replay covers</source>
         <translation>%1 第 %2 行：time_us %3 在第一个请求之后 %4 s，超过回放所覆盖的 %5 s</translation>
     </message>
+    <message>
+        <source>%1: not in the log</source>
+        <translation>%1：不在日志中</translation>
+    </message>
+    <message>
+        <source>id: servo %1 is not in the log</source>
+        <translation>id：舵机 %1 不在日志中</translation>
+    </message>
+    <message>
+        <source>the measured extension θ_A %1 rad puts the lever tip inside the design&apos;s pulley</source>
+        <translation>测得的伸展 θ_A %1 rad 使杠杆尖端位于设计的滑轮之内</translation>
+    </message>
+    <message>
+        <source>%1: %2 samples with an intact lever angle, at least %3 needed</source>
+        <translation>%1：有完整杠杆角的样本 %2 个，至少需要 %3 个</translation>
+    </message>
+    <message>
+        <source>id %1: the lever never moved while %2 was logged</source>
+        <translation>id %1：记录 %2 期间杠杆从未移动</translation>
+    </message>
+    <message>
+        <source>%1: the fitted reading stays at %2 mV over the whole pull</source>
+        <translation>%1：拟合读数在整个拉动过程中保持在 %2 mV</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -2239,30 +2263,6 @@ Soft limits: %5…%6
         <translation>剪刀</translation>
     </message>
     <message>
-        <source>Encoder positions</source>
-        <translation>编码器位置</translation>
-    </message>
-    <message>
-        <source>time (s, 0 = now)</source>
-        <translation>时间（s，0 = 现在）</translation>
-    </message>
-    <message>
-        <source>position (steps)</source>
-        <translation>位置（步）</translation>
-    </message>
-    <message>
-        <source>Motor 1</source>
-        <translation>电机 1</translation>
-    </message>
-    <message>
-        <source>Motor 2</source>
-        <translation>电机 2</translation>
-    </message>
-    <message>
-        <source>Commands</source>
-        <translation>指令</translation>
-    </message>
-    <message>
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
@@ -2406,6 +2406,22 @@ Soft limits: %5…%6
         <source>Bus monitor</source>
         <translation>总线监视器</translation>
     </message>
+    <message>
+        <source>time (seconds)</source>
+        <translation>时间（秒）</translation>
+    </message>
+    <message>
+        <source>Encoder position (steps)</source>
+        <translation>编码器位置（步）</translation>
+    </message>
+    <message>
+        <source>Wheel: zoom · drag: pan · Shift+drag: zoom to a box · double-click: follow the newest %1 s again · right-click: cursors</source>
+        <translation>滚轮：缩放 · 拖动：平移 · Shift+拖动：框选缩放 · 双击：重新跟随最新的 %1 秒 · 右键：光标</translation>
+    </message>
+    <message>
+        <source>Motor %1</source>
+        <translation>电机 %1</translation>
+    </message>
 </context>
 <context>
     <name>dextra::DesignCanvas</name>
@@ -2518,6 +2534,10 @@ H = %2
     <message>
         <source>Millimetres, true scale; y up is drawn up.</source>
         <translation>毫米，按真实比例；y 轴向上。</translation>
+    </message>
+    <message>
+        <source>Measured stroke: %1</source>
+        <translation>测得行程：%1</translation>
     </message>
 </context>
 <context>
@@ -2949,6 +2969,14 @@ H = %2
     <message>
         <source>Hand: not connected</source>
         <translation>机械手：未连接</translation>
+    </message>
+    <message>
+        <source>ID %1, %2</source>
+        <translation>ID %1，%2</translation>
+    </message>
+    <message>
+        <source>Apply suggested calibration</source>
+        <translation>应用建议的校准</translation>
     </message>
 </context>
 <context>
@@ -3660,6 +3688,13 @@ J %6 · 拉动 %7
     </message>
 </context>
 <context>
+    <name>dextra::PlotWidget</name>
+    <message>
+        <source>measured %1</source>
+        <translation>实测 %1</translation>
+    </message>
+</context>
+<context>
     <name>dextra::RecordingPlot</name>
     <message>
         <source>t %1 s</source>
@@ -4021,6 +4056,78 @@ J %6 · 拉动 %7
     <message>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>PNG 图片 (*.png);;SVG 图形 (*.svg)</translation>
+    </message>
+    <message>
+        <source>Show on design</source>
+        <translation>在设计中显示</translation>
+    </message>
+    <message>
+        <source>Clear from design</source>
+        <translation>从设计中清除</translation>
+    </message>
+    <message>
+        <source>Apply suggested calibration…</source>
+        <translation>应用建议的校准…</translation>
+    </message>
+    <message>
+        <source>Draw each motor&apos;s measured lever range on the Design workspace&apos;s cos φ plot and canvas, beside the designed stroke</source>
+        <translation>在设计工作区的 cos φ 图和画布上，于设计行程旁绘制每个电机实测的杠杆范围</translation>
+    </message>
+    <message>
+        <source>The step_ref/θ_ref and soft limits that make this recording&apos;s measured motion match the open design, applied to the design as one undoable edit</source>
+        <translation>使本记录的实测运动与打开的设计一致的 step_ref/θ_ref 和软限位，作为一次可撤销的编辑应用到设计</translation>
+    </message>
+    <message>
+        <source>not a log</source>
+        <translation>不是日志</translation>
+    </message>
+    <message>
+        <source>  flex sensor (%1, monotone fit of %2 samples): %3 … %4 mV; finger moves from %5 mm of pull, fully flexed at %6 mm (designed ΔL %7 mm): slack %8 mm, stretch %9 mm</source>
+        <translation>  弯曲传感器（%1，%2 个样本的单调拟合）：%3 … %4 mV；手指在拉动 %5 mm 时开始移动，在 %6 mm 时完全弯曲（设计 ΔL %7 mm）：松弛 %8 mm，拉伸 %9 mm</translation>
+    </message>
+    <message>
+        <source>  no flex fit: %1</source>
+        <translation>  无弯曲拟合：%1</translation>
+    </message>
+    <message>
+        <source>Against the open design (θ_A0 %1 … %2 rad):</source>
+        <translation>与打开的设计相比（θ_A0 %1 … %2 rad）：</translation>
+    </message>
+    <message>
+        <source>ID %1: start offset %2 rad, stroke shortfall %3 rad, over-flex used %4 rad</source>
+        <translation>ID %1：起始偏差 %2 rad，行程不足 %3 rad，已用过弯 %4 rad</translation>
+    </message>
+    <message>
+        <source>The open design has no feasible stroke to compare with.</source>
+        <translation>打开的设计没有可用于比较的可行行程。</translation>
+    </message>
+    <message>
+        <source>%1: no servo has an intact sample (or it is not a log)</source>
+        <translation>%1：没有舵机有完整样本（或不是日志）</translation>
+    </message>
+    <message>
+        <source>%1 is drawn on the design</source>
+        <translation>%1 已绘制在设计上</translation>
+    </message>
+    <message>
+        <source>Calibration that maps %1&apos;s measured extension onto the design&apos;s θ_A0 = %2 rad:</source>
+        <translation>将 %1 的实测伸展映射到设计的 θ_A0 = %2 rad 的校准：</translation>
+    </message>
+    <message>
+        <source>ID %1: left as it is: %2</source>
+        <translation>ID %1：保持不变：%2</translation>
+    </message>
+    <message>
+        <source>ID %1: step_ref %2, θ_ref %3 rad, direction %4, soft limits %5…%6 (measured steps %7 … %8)</source>
+        <translation>ID %1：step_ref %2，θ_ref %3 rad，方向 %4，软限位 %5…%6（实测步数 %7 … %8）</translation>
+    </message>
+    <message>
+        <source>Apply it to the design&apos;s motors (one step of Edit ▸ Undo)?</source>
+        <translation>应用到设计的电机吗（编辑 ▸ 撤销中的一步）？</translation>
+    </message>
+    <message>
+        <source>Apply suggested calibration</source>
+        <translation>应用建议的校准</translation>
     </message>
 </context>
 <context>
