@@ -4142,6 +4142,10 @@ min. Abstand %8 · Hubzeit %9</translation>
         <source>Apply suggested calibration</source>
         <translation>Vorgeschlagene Kalibrierung anwenden</translation>
     </message>
+    <message>
+        <source>still being computed</source>
+        <translation>wird noch berechnet</translation>
+    </message>
 </context>
 <context>
     <name>dextra::ServoPanel</name>

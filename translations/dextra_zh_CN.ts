@@ -4129,6 +4129,10 @@ J %6 · 拉动 %7
         <source>Apply suggested calibration</source>
         <translation>应用建议的校准</translation>
     </message>
+    <message>
+        <source>still being computed</source>
+        <translation>仍在计算中</translation>
+    </message>
 </context>
 <context>
     <name>dextra::ServoPanel</name>

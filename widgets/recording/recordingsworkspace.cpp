@@ -43,10 +43,9 @@ QByteArray csvNumber(double v)
 
 } // namespace
 
-/// What the loading thread hands over: the recording and what is computed from all its rows.
-struct Loaded
+/// What is computed from all the rows of a recording, after it is shown.
+struct Analysis
 {
-    Result<Recording> recording;
     std::vector<MeasuredTravel> travel;
     Result<AsBuiltReport> asBuilt{Error{}};
 };
@@ -56,7 +55,7 @@ struct RecordingsWorkspace::Loading
     QString path;
     std::atomic<bool> cancel{false};
     std::atomic<double> fraction{0};
-    QFutureWatcher<std::shared_ptr<Loaded>> watcher;
+    QFutureWatcher<std::shared_ptr<Result<Recording>>> watcher;
 };
 
 RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
@@ -197,6 +196,8 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
 
 RecordingsWorkspace::~RecordingsWorkspace()
 {
+    for (QFutureWatcherBase *analysis : findChildren<QFutureWatcherBase *>(Qt::FindDirectChildrenOnly))
+        analysis->waitForFinished();
     if (m_loading) {
         m_loading->cancel = true;
         m_loading->watcher.waitForFinished();
@@ -222,14 +223,7 @@ bool RecordingsWorkspace::open(const QString &path)
         ReadOptions options;
         options.cancel = &loading->cancel;
         options.progress = [loading](double f) { loading->fraction = f; };
-        auto loaded = std::make_shared<Loaded>(Loaded{readRecording(path, options), {}, Error{}});
-        if (!loaded->recording || loaded->recording->format != Recording::Format::Log)
-            return loaded;
-        const Recording &r = loaded->recording.value();
-        loaded->travel = measureTravel(r);
-        loaded->asBuilt = r.design ? compareWithDesign(r, *r.design)
-                                   : Result<AsBuiltReport>(Error{RecordingsWorkspace::tr("no design in the header")});
-        return loaded;
+        return std::make_shared<Result<Recording>>(readRecording(path, options));
     }));
     m_progress->setValue(0);
     m_progress->show();
@@ -251,21 +245,19 @@ void RecordingsWorkspace::finishLoading()
     m_progressTimer->stop();
     m_progress->hide();
     m_cancel->hide();
-    const std::shared_ptr<Loaded> loaded = loading->watcher.result();
-    const Result<Recording> &result = loaded->recording;
-    if (!result) {
-        showError(result.errorString());
-        Q_EMIT failed(result.errorString());
+    const std::shared_ptr<Result<Recording>> result = loading->watcher.result();
+    if (!*result) {
+        showError(result->errorString());
+        Q_EMIT failed(result->errorString());
         return;
     }
-    auto recording = std::make_shared<const Recording>(std::move(loaded->recording.value()));
+    auto recording = std::make_shared<const Recording>(std::move(result->value()));
     Result<std::vector<Annotation>> notes = loadAnnotations(loading->path);
     m_recordings.push_back(recording);
     m_annotations.push_back(notes ? notes.value() : std::vector<Annotation>{});
     m_annotationErrors.push_back(notes.errorString());
-    m_asBuilt.push_back(recording->format == Recording::Format::Log ? std::move(loaded->asBuilt)
-                                                                    : Result<AsBuiltReport>(Error{tr("not a log")}));
-    m_travel.push_back(std::move(loaded->travel));
+    m_asBuilt.push_back(Error{recording->format == Recording::Format::Log ? tr("still being computed") : tr("not a log")});
+    m_travel.emplace_back();
     if (!notes)
         showError(tr("%1 (the recording opens without them; the file is left as it is)").arg(notes.errorString()));
     QString label = QFileInfo(loading->path).fileName();
@@ -275,6 +267,39 @@ void RecordingsWorkspace::finishLoading()
     m_list->setCurrentRow(m_list->count() - 1);
     Q_EMIT statusMessage(tr("Opened %1: %n row(s)", nullptr, int(recording->rows)).arg(QFileInfo(loading->path).fileName()));
     Q_EMIT opened(m_list->count() - 1);
+    analyse(recording);
+}
+
+void RecordingsWorkspace::analyse(const std::shared_ptr<const Recording> &recording)
+{
+    // After the first picture: a flex fit sorts every sample, seconds for a 10⁷-row log.
+    auto *watcher = new QFutureWatcher<std::shared_ptr<Analysis>>(this);
+    connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, recording] {
+        const std::shared_ptr<Analysis> a = watcher->result();
+        watcher->deleteLater();
+        const auto it = std::find(m_recordings.begin(), m_recordings.end(), recording);
+        if (it == m_recordings.end())
+            return; // closed meanwhile
+        const std::size_t i = std::size_t(it - m_recordings.begin());
+        m_travel[i] = a->travel;
+        m_asBuilt[i] = a->asBuilt;
+        if (int(i) == currentIndex()) {
+            updateDesignButtons();
+            showLogDetails();
+        }
+        Q_EMIT analysed(int(i));
+    });
+    watcher->setFuture(QtConcurrent::run([recording] {
+        auto a = std::make_shared<Analysis>();
+        if (recording->format != Recording::Format::Log) {
+            a->asBuilt = Error{RecordingsWorkspace::tr("not a log")};
+            return a;
+        }
+        a->travel = measureTravel(*recording);
+        a->asBuilt = recording->design ? compareWithDesign(*recording, *recording->design)
+                                       : Result<AsBuiltReport>(Error{RecordingsWorkspace::tr("no design in the header")});
+        return a;
+    }));
 }
 
 int RecordingsWorkspace::currentIndex() const

@@ -85,7 +85,8 @@ public:
     /// (twice the screen's resolution). Written atomically.
     bool exportImage(const QString &path);
 
-    /// Each motor's measured lever travel in recording `index` (measureTravel(), on the loading thread).
+    /// Each motor's measured lever travel in recording `index` (measureTravel(), on a worker
+    /// thread after the recording is shown: empty until analysed()).
     const std::vector<MeasuredTravel> &travel(int index) const { return m_travel[std::size_t(index)]; }
     /**
      * The open design's shown stroke (the Design workspace's θ_A0 … θ_A0 + Δθ_A), which
@@ -131,6 +132,9 @@ public Q_SLOTS:
 
 Q_SIGNALS:
     void opened(int index);
+    /// The travel and as-built report of recording `index` are ready (they are computed on a
+    /// worker thread after it is shown).
+    void analysed(int index);
     void failed(const QString &message);
     void statusMessage(const QString &text);
     /// The recording held against the design changed: its name and measured travel, or an
@@ -150,6 +154,7 @@ private:
     void updateOverlayChoices();
     void showAnnotations();
     void updateDesignButtons();
+    void analyse(const std::shared_ptr<const Recording> &recording);
     /// The selected log's header, as-built report and cut state in the details label.
     void showLogDetails();
 

@@ -239,24 +239,34 @@ std::vector<MeasuredTravel> measureTravel(const Recording &recording)
     std::vector<MeasuredTravel> out;
     const ColumnValues &time = recording.time();
     for (const RecordedServo &servo : recording.servos) {
-        const std::vector<double> theta = leverAngles(recording, servo);
         const ColumnValues &position = recording.columns[std::size_t(servo.position)].values;
+        // leverAngles() without a copy of the column: this runs on every log opened.
+        const ColumnValues *thetaColumn = servo.theta >= 0 ? &recording.columns[std::size_t(servo.theta)].values : nullptr;
+        const auto thetaAt = [&](std::size_t i) {
+            return thetaColumn ? (*thetaColumn)[i] : servo.calibration.stepToTheta(position[i]);
+        };
         MeasuredTravel m;
         m.id = servo.id;
         std::optional<std::size_t> lo, hi;
+        double thetaLo = 0, thetaHi = 0;
         for (std::size_t i = 0; i < recording.rows; ++i) {
             if (!intact(recording, servo, i))
                 continue;
             ++m.samples;
-            if (!lo || theta[i] < theta[*lo])
+            const double theta = thetaAt(i);
+            if (!lo || theta < thetaLo) {
                 lo = i;
-            if (!hi || theta[i] > theta[*hi])
+                thetaLo = theta;
+            }
+            if (!hi || theta > thetaHi) {
                 hi = i;
+                thetaHi = theta;
+            }
         }
         if (!lo)
             continue;
-        m.extension = theta[*lo];
-        m.flexion = theta[*hi];
+        m.extension = thetaLo;
+        m.flexion = thetaHi;
         m.extensionStep = int(position[*lo]);
         m.flexionStep = int(position[*hi]);
         if (servo.load >= 0) {

@@ -100,10 +100,13 @@ struct Workspace : ::testing::Test
     {
         QSignalSpy opened(&w, &RecordingsWorkspace::opened);
         QSignalSpy failed(&w, &RecordingsWorkspace::failed);
+        QSignalSpy analysed(&w, &RecordingsWorkspace::analysed);
         if (!w.open(path))
             return false;
         waitFor([&] { return !opened.isEmpty() || !failed.isEmpty(); }, 20000);
-        return !opened.isEmpty();
+        if (!opened.isEmpty()) // and its as-built report, computed after it is shown
+            waitFor([&] { return !analysed.isEmpty(); }, 20000);
+        return !opened.isEmpty() && !analysed.isEmpty();
     }
 };
 
@@ -575,9 +578,9 @@ TEST(RecordingsTab, ShowOnDesignDrawsTheMeasuredStrokeAndTheSuggestionIsOneUndoa
     window.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
     window.workspaces()->setCurrentWidget(recordings);
-    QSignalSpy opened(recordings, &RecordingsWorkspace::opened);
+    QSignalSpy analysed(recordings, &RecordingsWorkspace::analysed);
     ASSERT_TRUE(recordings->open(log));
-    ASSERT_TRUE(opened.wait(20000));
+    ASSERT_TRUE(waitFor([&] { return !analysed.isEmpty(); }, 20000));
     const std::vector<MeasuredTravel> &travel = recordings->travel(0);
     ASSERT_FALSE(travel.empty());
     ASSERT_EQ(travel[0].id, 1);
