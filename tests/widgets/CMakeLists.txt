@@ -31,10 +31,13 @@ target_link_libraries(play_widgets_tests PRIVATE dextra::play_widgets dextra_tes
 gtest_discover_tests(play_widgets_tests DISCOVERY_MODE PRE_TEST PROPERTIES ${_dextra_offscreen})
 
 # Benchmarks, not ctests (see the README): parameter change → canvas and plots repainted and
-# event-loop stalls while the optimiser runs; GUI frame times while logging at 500 Hz.
+# event-loop stalls while the optimiser runs; GUI frame times while logging at 500 Hz; a large
+# log's first picture in the Recordings workspace.
 if(DEXTRA_BUILD_BENCHMARKS)
     add_executable(bench_workspace design/bench_workspace.cpp $<TARGET_OBJECTS:dextra_resources>)
     target_link_libraries(bench_workspace PRIVATE dextra::shell)
     add_executable(bench_controlframes control/bench_controlframes.cpp)
     target_link_libraries(bench_controlframes PRIVATE dextra::control_widgets)
+    add_executable(bench_firstpicture recording/bench_firstpicture.cpp)
+    target_link_libraries(bench_firstpicture PRIVATE dextra::recording_widgets Qt6::Test)
 endif()

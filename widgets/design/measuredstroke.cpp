@@ -34,6 +34,8 @@ void showMeasuredStrokes(PlotWidget &plot, const int *series, const std::vector<
 {
     for (int i = 0; i < kMaxMeasuredStrokes; ++i) {
         const bool shown = g && i < int(strokes.size());
+        if (!shown && plot.seriesData(series[i]).isEmpty())
+            continue; // nothing held: the Design workspace's refresh costs nothing more
         plot.setSeriesData(series[i], shown ? measuredCosPhiCurve(*g, thetaA0, strokes[std::size_t(i)], unit) : QList<QPointF>{});
         plot.setSeriesName(series[i], shown ? PlotWidget::tr("measured %1").arg(strokes[std::size_t(i)].label) : QString());
         plot.setSeriesVisible(series[i], shown);

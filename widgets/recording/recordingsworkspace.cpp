@@ -768,7 +768,10 @@ void RecordingsWorkspace::setDesignStroke(const std::optional<Stroke> &stroke)
 {
     m_designStroke = stroke && stroke->feasible ? stroke : std::nullopt;
     updateDesignButtons();
-    showLogDetails(); // not the plots: their zoom stays while the design is edited
+    // Not the plots (their zoom stays while the design is edited), and the text only when
+    // seen: a drag in the Design workspace changes the stroke on every move.
+    if (isVisible())
+        showLogDetails();
 }
 
 Result<AsBuiltReport> RecordingsWorkspace::againstOpenDesign(int index) const
@@ -843,6 +846,12 @@ void RecordingsWorkspace::updateDesignButtons()
     m_showOnDesign->setEnabled(log && row != m_held);
     m_clearFromDesign->setEnabled(m_held >= 0);
     m_suggest->setEnabled(log && m_designStroke.has_value());
+}
+
+void RecordingsWorkspace::showEvent(QShowEvent *event)
+{
+    QWidget::showEvent(event);
+    showLogDetails();
 }
 
 } // namespace dextra

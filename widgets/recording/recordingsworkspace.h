@@ -143,6 +143,9 @@ Q_SIGNALS:
     /// The user accepted the suggested calibration: one entry per motor of the recording.
     void calibrationSuggested(const QList<MotorCalibration> &calibrations);
 
+protected:
+    void showEvent(QShowEvent *event) override;
+
 private:
     void finishLoading();
     void showCurrent();
