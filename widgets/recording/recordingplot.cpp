@@ -242,17 +242,33 @@ void RecordingPlot::paintEvent(QPaintEvent *)
     p.drawText(QRectF(-area.height() / 2, -fm.height() / 2.0, area.height(), fm.height()), Qt::AlignHCenter, m_yTitle);
     p.restore();
 
-    // Markers: the log's events.
+    // Markers: the log's events, one line per pixel column and a text only where the one
+    // before it has ended (a log with a command every 0.3 s has 33 000 of them in 10⁷ rows).
     p.setClipRect(area.adjusted(0, -area.top(), 0, 0));
+    QVector<QLineF> markerLines;
+    std::vector<std::pair<double, QString>> markerTexts;
+    double lastColumn = -HUGE_VAL, textFree = -HUGE_VAL;
     for (const Marker &m : m_markers) {
         if (m.time < m_t0 || m.time > m_t1)
             continue;
         const double x = xAt(m.time);
-        p.setPen(QPen(QColor(150, 150, 150), 0, Qt::DashLine));
-        p.drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
-        p.setPen(palette().color(QPalette::Text));
-        p.drawText(QPointF(x + 2, area.top() - 4), fm.elidedText(m.text, Qt::ElideRight, 160));
+        if (std::floor(x) != lastColumn) {
+            lastColumn = std::floor(x);
+            markerLines.append(QLineF(QPointF(x, area.top()), QPointF(x, area.bottom())));
+        }
+        if (x + 2 >= textFree) {
+            QString text = fm.elidedText(m.text, Qt::ElideRight, 160);
+            textFree = x + 2 + fm.horizontalAdvance(text) + 6;
+            markerTexts.emplace_back(x + 2, std::move(text));
+        }
     }
+    p.setPen(QPen(QColor(150, 150, 150), 0, Qt::DashLine));
+    p.drawLines(markerLines);
+    p.setPen(palette().color(QPalette::Text));
+    for (const auto &[x, text] : markerTexts)
+        p.drawText(QPointF(x, area.top() - 4), text);
+    m_markersDrawn = int(markerLines.size());
+    m_markerTextsDrawn = int(markerTexts.size());
 
     // The user's annotations: solid, their text at the bottom (the events' is at the top).
     const QColor note(0, 140, 90);

@@ -88,6 +88,10 @@ public:
     /// A series' value at t: its newest sample at or before t; nullopt before its first
     /// sample, NaN when that sample was lost.
     static std::optional<double> valueAt(const Series &series, double t);
+    /// The event markers' lines and texts the last frame drew (at most one line per pixel
+    /// column, texts that do not overlap).
+    int markersDrawn() const { return m_markersDrawn; }
+    int markerTextsDrawn() const { return m_markerTextsDrawn; }
     /// Renders the plot as it is on screen into `painter` at `target` (image export).
     void renderTo(QPainter &painter, const QRect &target);
 
@@ -141,6 +145,7 @@ private:
     std::optional<double> m_dragX;
     QString m_readout;
     std::optional<double> m_cursorA, m_cursorB;
+    int m_markersDrawn = 0, m_markerTextsDrawn = 0;
     double m_liveSpan = 0; ///< s shown while following live data; 0: a recording
     bool m_following = true;
 };

@@ -10,6 +10,8 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEvent>
+#include <QEventLoop>
+#include <QTimer>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -18,15 +20,15 @@
 
 namespace {
 
-/// Notes the first paint of a plot after it was armed.
+/// Ends `loop` once the plot has been painted after the file opened.
 struct PaintWatch : QObject
 {
-    bool armed = false;
-    bool painted = false;
+    QEventLoop *loop = nullptr;
+    bool opened = false;
     bool eventFilter(QObject *, QEvent *e) override
     {
-        if (armed && e->type() == QEvent::Paint)
-            painted = true;
+        if (opened && e->type() == QEvent::Paint)
+            QTimer::singleShot(0, loop, &QEventLoop::quit); // after this paint is done
         return false;
     }
 };
@@ -48,28 +50,30 @@ int main(int argc, char **argv)
         w.resize(1400, 900);
         w.show();
         QTest::qWait(50);
+        QEventLoop loop;
         PaintWatch watch;
+        watch.loop = &loop;
         dextra::RecordingPlot *plot = w.plots().front();
         plot->installEventFilter(&watch);
-        QSignalSpy opened(&w, &dextra::RecordingsWorkspace::opened);
-        QSignalSpy analysed(&w, &dextra::RecordingsWorkspace::analysed);
+        bool refused = false;
+        QObject::connect(&w, &dextra::RecordingsWorkspace::opened, &loop, [&watch] { watch.opened = true; });
+        QObject::connect(&w, &dextra::RecordingsWorkspace::failed, &loop, [&] {
+            refused = true;
+            loop.quit();
+        });
         QElapsedTimer timer;
         const std::clock_t cpu0 = std::clock();
         timer.start();
-        watch.armed = true;
         if (!w.open(path))
             return 1;
-        while (opened.isEmpty() || !watch.painted) {
-            QApplication::processEvents(QEventLoop::AllEvents, 5);
-            if (!w.isLoading() && opened.isEmpty()) { // refused: the sink said why
-                std::fprintf(stderr, "the file did not open\n");
-                return 1;
-            }
-        }
+        loop.exec(); // idle while the worker reads: no polling
+        if (refused)
+            return 1;
         const double first = timer.nsecsElapsed() * 1e-9;
         const double firstCpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
-        while (analysed.isEmpty())
-            QApplication::processEvents(QEventLoop::AllEvents, 5);
+        QSignalSpy analysed(&w, &dextra::RecordingsWorkspace::analysed);
+        if (w.travel(0).empty() && !analysed.wait(120000))
+            return 1;
         const double report = timer.nsecsElapsed() * 1e-9;
         std::printf("run %d: %zu rows, first picture %.3f s (%.3f s of CPU), as-built report %.3f s\n", run + 1,
                     w.recording(0).rows, first, firstCpu, report);

@@ -666,3 +666,29 @@ TEST(RecordingPlot, TheWholeViewStartsAtTheDataEvenWhereTheSpanRounds)
     plot.setView(-5, 50);
     EXPECT_EQ(plot.viewStart(), 0.1);
 }
+
+// 50 000 events over 10 s: one marker line per pixel column at most, texts that never overlap,
+// and zoomed in each event has its own line again.
+TEST(RecordingPlot, ManyEventsDrawOneLinePerPixelColumnAndTextsThatDoNotOverlap)
+{
+    std::vector<double> time, values;
+    for (int i = 0; i <= 1000; ++i) {
+        time.push_back(i * 0.01);
+        values.push_back(std::sin(i * 0.01));
+    }
+    std::vector<RecordingPlot::Marker> markers;
+    for (int i = 0; i < 50000; ++i)
+        markers.push_back({i * 0.0002, QStringLiteral("goal 1 2465")});
+    RecordingPlot plot;
+    plot.resize(800, 300);
+    plot.setData({{QStringLiteral("s"), Qt::black, time, values}}, markers);
+    (void)plot.grab();
+    EXPECT_GT(plot.markersDrawn(), 600);
+    EXPECT_LE(plot.markersDrawn(), 800);
+    const int textWidth = QFontMetrics(plot.font()).horizontalAdvance(QStringLiteral("goal 1 2465"));
+    EXPECT_GE(plot.markerTextsDrawn(), 1);
+    EXPECT_LE(plot.markerTextsDrawn(), 800 / textWidth + 1);
+    plot.setView(1.0, 1.01); // 50 events 0.2 ms apart on 720 pixels
+    (void)plot.grab();
+    EXPECT_EQ(plot.markersDrawn(), 51);
+}
