@@ -12,9 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <cstring>
 
 using namespace dextra;
 
@@ -316,39 +314,6 @@ TEST(LogReader, TheFirstErrorInFileOrderWinsHoweverTheRowsAreSplit)
             ASSERT_FALSE(r.ok()) << threads << " threads";
             EXPECT_EQ(r.errorString(), QStringLiteral("split.csv: ") + QLatin1String(c.error)) << threads << " threads";
         }
-}
-
-// The fast path for plain decimals reads every field exactly as from_chars does, and longer or
-// other forms still go through from_chars.
-TEST(LogReader, PlainDecimalsReadExactlyAsFromChars)
-{
-    QByteArray log = "# dextra-log 1\ntime_s,value,event\n";
-    std::vector<QByteArray> fields;
-    QRandomGenerator random(11);
-    for (int i = 0; i < 4000; ++i) {
-        const double x = (random.generateDouble() - 0.5) * std::pow(10.0, random.bounded(-6, 10));
-        const int decimals = random.bounded(0, 12);
-        fields.push_back(QByteArray::number(x, 'f', decimals));
-    }
-    for (const char *odd : {"0.1", "-0.000001", "123456789.012345", "1234567890.123456", "99999999999999.9", "1e-3",
-                            "-0", "0.30000000000000004", "4095", "-2047.5", "+12.25", "007.50"})
-        fields.push_back(odd);
-    for (std::size_t i = 0; i < fields.size(); ++i)
-        log += QByteArray::number(double(i) * 0.001, 'f', 3) + "," + fields[i] + ",\n";
-    Result<Recording> r = parseRecording(log, QStringLiteral("numbers.csv"));
-    ASSERT_TRUE(r.ok()) << r.errorString().toStdString();
-    ASSERT_EQ(r->rows, fields.size());
-    for (std::size_t i = 0; i < fields.size(); ++i) {
-        const QByteArray &f = fields[i];
-        const char *b = f.constData() + (f.startsWith('+') ? 1 : 0);
-        double expected = 0;
-        const auto [ptr, ec] = std::from_chars(b, f.constData() + f.size(), expected);
-        ASSERT_EQ(ec, std::errc()) << f.toStdString();
-        if (f == "-0")
-            expected = 0; // an integer field: read as an integer
-        const double got = r->columns[1].values[i];
-        EXPECT_EQ(std::memcmp(&got, &expected, sizeof got), 0) << f.toStdString() << " read as " << got;
-    }
 }
 
 // A NUL makes a file binary wherever it is, also deep in the rows a second thread reads, and

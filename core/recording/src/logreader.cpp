@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstdint>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -76,52 +75,19 @@ QMap<QString, QString> keyValues(QByteArrayView text)
     return map;
 }
 
-/**
- * A plain decimal ("-12", "0.123456", "1200.5": digits with at most one point inside, at most
- * 15 digits in all) exactly as from_chars would read it, several times faster: the digits
- * make an integer m < 10¹⁵ and the value is m / 10^k, both exact doubles, and one IEEE
- * division rounds their exact quotient correctly, as from_chars does. Anything else
- * (exponents, longer mantissas, a leading or trailing point) is left to from_chars.
- */
-std::optional<double> parsePlainDecimal(const char *b, const char *e)
-{
-    static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
-    const bool negative = b != e && *b == '-';
-    if (negative)
-        ++b;
-    if (b == e || e - b > 16 || *b < '0' || *b > '9')
-        return std::nullopt;
-    std::uint64_t m = 0;
-    int digits = 0, decimals = 0;
-    bool point = false;
-    for (const char *c = b; c != e; ++c) {
-        if (*c >= '0' && *c <= '9') {
-            m = m * 10 + std::uint64_t(*c - '0');
-            ++digits;
-            decimals += point ? 1 : 0;
-        } else if (*c == '.' && !point) {
-            point = true;
-        } else {
-            return std::nullopt;
-        }
-    }
-    if (digits > 15 || (point && decimals == 0))
-        return std::nullopt;
-    if (!point) // an integer, as an integer parse gives it ("-0" is 0)
-        return double(negative ? -static_cast<long long>(m) : static_cast<long long>(m));
-    const double v = double(m) / kPow10[decimals];
-    return negative ? -v : v;
-}
-
 std::optional<double> parseNumber(QByteArrayView field)
 {
     const char *b = field.data();
     const char *e = b + field.size();
     if (b != e && *b == '+')
         ++b;
-    // Most fields are steps, loads, flags and fixed-point times and angles.
-    if (const std::optional<double> plain = parsePlainDecimal(b, e))
-        return plain;
+    // Most fields are steps, loads and flags: integers, which parse several times faster.
+    if (field.size() < 16) {
+        long long i = 0;
+        const auto [ptr, ec] = std::from_chars(b, e, i);
+        if (ec == std::errc() && ptr == e)
+            return double(i);
+    }
     double v = 0;
     const auto [ptr, ec] = std::from_chars(b, e, v);
     if (ec != std::errc() || ptr != e || !std::isfinite(v))
@@ -159,7 +125,6 @@ struct Chunk
     std::size_t summaryLine = 0;
     QString stopped;
     bool truncated = false;
-    bool binary = false; ///< it holds a NUL
     std::optional<Error> error;
 };
 
@@ -250,10 +215,13 @@ int Recording::columnIndex(const QString &name) const
     return -1;
 }
 
-namespace {
-
-Result<Recording> parseLog(QByteArrayView bytes, const QString &name, const ReadOptions &options, bool *binary)
+Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, const ReadOptions &options)
 {
+    if (bytes.isEmpty())
+        return Error{tr("%1: the file is empty").arg(name)};
+    if (std::memchr(bytes.data(), '\0', std::size_t(bytes.size())))
+        return Error{tr("%1: not a Dextra log: it holds binary data").arg(name)};
+
     Recording rec;
     rec.path = name;
     LineCursor cursor{bytes.data(), bytes.data() + bytes.size()};
@@ -389,15 +357,12 @@ Result<Recording> parseLog(QByteArrayView bytes, const QString &name, const Read
     // comment lines leave are closed afterwards by moving rows down within the same columns.
     const char *const data = cursor.p;
     const std::size_t dataBytes = std::size_t(cursor.end - data);
-    if (std::memchr(bytes.data(), '\0', std::size_t(data - bytes.data()))) {
-        *binary = true;
-        return Error{};
-    }
     const unsigned threads = options.threads > 0            ? options.threads
                              : dataBytes < (std::size_t(8) << 20) ? 1u
                                                                   : std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
     std::vector<Chunk> chunks(threads);
     const char *from = data;
+    std::size_t linesBefore = 0;
     for (unsigned k = 0; k < threads; ++k) {
         const char *to = k + 1 == threads ? cursor.end : data + dataBytes * (k + 1) / threads;
         if (k + 1 < threads) {
@@ -405,36 +370,17 @@ Result<Recording> parseLog(QByteArrayView bytes, const QString &name, const Read
             to = eol ? eol + 1 : cursor.end;
         }
         to = std::max(to, from);
-        chunks[k].begin = from;
-        chunks[k].end = to;
-        from = to;
-    }
-    // Two passes over the rows, each in parallel: count each chunk's lines (and look for a NUL)
-    // to know where its rows go, then parse them there.
-    const auto inParallel = [&chunks](const auto &work) {
-        std::vector<std::thread> workers;
-        for (std::size_t k = 1; k < chunks.size(); ++k)
-            workers.emplace_back([&work, &chunks, k] { work(chunks[k], false); });
-        work(chunks[0], true);
-        for (std::thread &w : workers)
-            w.join();
-    };
-    inParallel([end = cursor.end](Chunk &c, bool) {
-        c.binary = std::memchr(c.begin, '\0', std::size_t(c.end - c.begin)) != nullptr;
-        c.lines = std::size_t(std::count(c.begin, c.end, '\n')) + (c.end == end && c.end > c.begin && c.end[-1] != '\n' ? 1 : 0);
-    });
-    std::size_t linesBefore = 0;
-    for (Chunk &c : chunks) {
-        if (c.binary) {
-            *binary = true;
-            return Error{};
-        }
+        Chunk &c = chunks[k];
+        c.begin = from;
+        c.end = to;
         c.firstLine = cursor.number + 1 + linesBefore;
         c.offset = linesBefore;
+        c.lines = std::size_t(std::count(from, to, '\n')) + (to == cursor.end && to > from && to[-1] != '\n' ? 1 : 0);
         linesBefore += c.lines;
+        from = to;
     }
     for (RecordingColumn &c : rec.columns)
-        c.values.resize(linesBefore); // unset: every row kept is written by its parser
+        c.values.resize(linesBefore);
     std::vector<double *> out(numeric);
     for (std::size_t c = 0; c < numeric; ++c)
         out[c] = rec.columns[c].values.data();
@@ -493,7 +439,14 @@ Result<Recording> parseLog(QByteArrayView bytes, const QString &name, const Read
             ++chunk.rows;
         }
     };
-    inParallel(parseChunk);
+    {
+        std::vector<std::thread> workers;
+        for (unsigned k = 1; k < threads; ++k)
+            workers.emplace_back(parseChunk, std::ref(chunks[k]), false);
+        parseChunk(chunks[0], true);
+        for (std::thread &w : workers)
+            w.join();
+    }
 
     // The first error in file order wins, as if one thread had read every line: within a
     // chunk, the checks against earlier chunks (a summary before it, its first row's time)
@@ -530,22 +483,6 @@ Result<Recording> parseLog(QByteArrayView bytes, const QString &name, const Read
     if (options.progress)
         options.progress(1.0);
     return rec;
-}
-
-} // namespace
-
-Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, const ReadOptions &options)
-{
-    if (bytes.isEmpty())
-        return Error{tr("%1: the file is empty").arg(name)};
-    // A NUL anywhere makes the file binary, whatever else is wrong with it: parseLog() looks
-    // for one in the header, and in the rows from the threads that parse them; an error it
-    // finds first has the whole file looked at here.
-    bool binary = false;
-    Result<Recording> r = parseLog(bytes, name, options, &binary);
-    if (binary || (!r && std::memchr(bytes.data(), '\0', std::size_t(bytes.size()))))
-        return Error{tr("%1: not a Dextra log: it holds binary data").arg(name)};
-    return r;
 }
 
 Result<Recording> readRecording(const QString &path, const ReadOptions &options)

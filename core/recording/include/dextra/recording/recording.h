@@ -12,9 +12,7 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
-#include <new>
 #include <optional>
-#include <utility>
 #include <vector>
 
 namespace dextra {
@@ -23,9 +21,6 @@ namespace dextra {
  * Storage for the columns of large recordings: blocks of 2 MiB and more are aligned for and
  * advised to use transparent huge pages, so filling 10⁷ rows faults in a few hundred pages
  * instead of hundreds of thousands (a page fault is the dominant cost of loading otherwise).
- * resize() leaves the new values unset (default-initialised, not zeroed): the reader writes
- * every row it keeps, from its parsing threads, so the pages are first touched (and zeroed by
- * the kernel) there in parallel instead of by one thread writing zeros that are overwritten.
  */
 template<class T>
 struct LargeBlockAllocator
@@ -36,16 +31,6 @@ struct LargeBlockAllocator
     LargeBlockAllocator(const LargeBlockAllocator<U> &) noexcept {}
     T *allocate(std::size_t n);
     void deallocate(T *p, std::size_t n) noexcept;
-    template<class U>
-    void construct(U *p) noexcept
-    {
-        ::new (static_cast<void *>(p)) U;
-    }
-    template<class U, class... Args>
-    void construct(U *p, Args &&...args)
-    {
-        ::new (static_cast<void *>(p)) U(std::forward<Args>(args)...);
-    }
     template<class U>
     bool operator==(const LargeBlockAllocator<U> &) const noexcept { return true; }
 };
