@@ -315,3 +315,28 @@ TEST(LogReader, TheFirstErrorInFileOrderWinsHoweverTheRowsAreSplit)
             EXPECT_EQ(r.errorString(), QStringLiteral("split.csv: ") + QLatin1String(c.error)) << threads << " threads";
         }
 }
+
+// A NUL makes a file binary wherever it is, also deep in the rows a second thread reads, and
+// also when the header is wrong too.
+TEST(LogReader, ANulAnywhereIsBinaryDataHoweverTheRowsAreSplit)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("log.csv"));
+    writeLog(path, 300, LogBlock::Motion);
+    const QByteArray good = readAll(path);
+    ASSERT_GT(good.size(), 8 << 20);
+    for (unsigned threads : {1u, 2u, 4u}) {
+        ReadOptions o;
+        o.threads = threads;
+        for (qsizetype at : {good.size() / 3, good.size() - 10}) {
+            QByteArray bad = good;
+            bad[at] = '\0';
+            Result<Recording> r = parseRecording(bad, QStringLiteral("nul.csv"), o);
+            ASSERT_FALSE(r.ok());
+            EXPECT_EQ(r.errorString(), QStringLiteral("nul.csv: not a Dextra log: it holds binary data")) << threads;
+            bad[0] = 'X'; // and a first line that is not a log's
+            EXPECT_EQ(parseRecording(bad, QStringLiteral("nul.csv"), o).errorString(),
+                      QStringLiteral("nul.csv: not a Dextra log: it holds binary data"));
+        }
+    }
+}
