@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # dextra::device: the hand on its servo bus. The Feetech STS protocol and stream parser, the
 # ST3025 control table, transports (serial port, in-process wire), the bus controller and its
-# worker thread, the simulated hand, the data logger, the speed test, calibration, the flex
+# worker thread, the simulated hand, the data logger, servo health and protection, the speed test, calibration, the flex
 # sensor input and real-time scheduling.
 add_library(dextra_device STATIC
     include/dextra/device/stsprotocol.h src/stsprotocol.cpp
@@ -16,7 +16,7 @@ add_library(dextra_device STATIC
     include/dextra/device/busworker.h src/busworker.cpp
     include/dextra/device/handconnection.h src/handconnection.cpp
     include/dextra/device/busmonitor.h src/busmonitor.cpp
-    include/dextra/device/stallhold.h src/stallhold.cpp
+    include/dextra/device/servohealth.h src/servohealth.cpp
     include/dextra/device/calibration.h src/calibration.cpp
     include/dextra/device/flexinput.h src/flexinput.cpp
     include/dextra/device/realtime.h src/realtime.cpp

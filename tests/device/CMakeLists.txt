@@ -17,6 +17,7 @@ add_executable(device_tests
     tst_flexinput.cpp
     tst_safety.cpp
     tst_softlimits.cpp
+    tst_servohealth.cpp
 )
 target_link_libraries(device_tests PRIVATE dextra::device dextra_test_main_core Qt6::Test)
 target_compile_definitions(device_tests PRIVATE DEXTRA_SIM_PATH="$<TARGET_FILE:dextra-sim>")

@@ -4,7 +4,7 @@
 #include "dextra/device/buscontroller.h"
 #include "dextra/device/controltable.h"
 #include "dextra/device/simhand.h"
-#include "dextra/device/stallhold.h"
+#include "dextra/device/servohealth.h"
 #include "dextra/device/stsprotocol.h"
 
 #include <gtest/gtest.h>
@@ -196,9 +196,16 @@ TEST(SimProtection, AVoltageOutsideItsLimitsIsReported)
     EXPECT_FALSE(h.bus->feedback(2)->status & StatusVoltage);
 }
 
-TEST(StallHold, HoldsAServoThatPushesAtStallWithoutMovingForTheHoldTime)
+TEST(ServoGuard, ThePalmHoldBacksOffAServoThatPushesAtStallWithoutMovingForTheHoldTime)
 {
-    StallHold hold; // 75 % load, under 20 steps/s, for 0.3 s: 5 steps back
+    ServoGuard guard; // the palm hold: 75 % load, under 20 steps/s, for 0.3 s: 5 steps back
+    const auto hold = [&guard](const LogRow &r) {
+        std::vector<GuardAction> backOffs;
+        for (const GuardAction &a : guard.update(r).actions)
+            if (a.kind == GuardAction::Kind::BackOff)
+                backOffs.push_back(a);
+        return backOffs;
+    };
     const auto row = [](double t, int load, int speed, int position) {
         LogRow r;
         r.time = t;
@@ -211,23 +218,23 @@ TEST(StallHold, HoldsAServoThatPushesAtStallWithoutMovingForTheHoldTime)
         r.servos.push_back(s);
         return r;
     };
-    EXPECT_TRUE(hold.update(row(0.0, -1000, 0, 1700)).empty());
-    EXPECT_TRUE(hold.update(row(0.2, -1000, 0, 1700)).empty());
-    EXPECT_TRUE(hold.update(row(0.25, -600, 0, 1700)).empty()); // the load eased: start again
-    EXPECT_TRUE(hold.update(row(0.3, -1000, 5, 1700)).empty());
-    EXPECT_TRUE(hold.update(row(0.5, -1000, 300, 1690)).empty()); // moving
-    EXPECT_TRUE(hold.update(row(0.6, -1000, 0, 1699)).empty());
+    EXPECT_TRUE(hold(row(0.0, -1000, 0, 1700)).empty());
+    EXPECT_TRUE(hold(row(0.2, -1000, 0, 1700)).empty());
+    EXPECT_TRUE(hold(row(0.25, -600, 0, 1700)).empty()); // the load eased: start again
+    EXPECT_TRUE(hold(row(0.3, -1000, 5, 1700)).empty());
+    EXPECT_TRUE(hold(row(0.5, -1000, 300, 1690)).empty()); // moving
+    EXPECT_TRUE(hold(row(0.6, -1000, 0, 1699)).empty());
     LogRow lost = row(0.8, 0, 0, 0);
     lost.servos[0].ok = false;
-    EXPECT_TRUE(hold.update(lost).empty()); // a lost sample neither starts nor ends it
-    const auto goals = hold.update(row(0.9, -995, 0, 1699));
+    EXPECT_TRUE(hold(lost).empty()); // a lost sample neither starts nor ends it
+    const auto goals = hold(row(0.9, -995, 0, 1699));
     ASSERT_EQ(goals.size(), 1u);
     EXPECT_EQ(goals[0].id, 2);
-    EXPECT_EQ(goals[0].step, 1704); // back against the load (it drives towards lower steps)
-    EXPECT_TRUE(hold.update(row(0.95, -995, 0, 1699)).empty());
+    EXPECT_EQ(goals[0].value, 1704); // back against the load (it drives towards lower steps)
+    EXPECT_TRUE(hold(row(0.95, -995, 0, 1699)).empty());
     // Still pressing after the next hold time: back off again; a positive load the other way.
-    hold.update(row(1.0, 800, 0, 1200));
-    const auto again = hold.update(row(1.3, 800, 0, 1200));
+    hold(row(1.0, 800, 0, 1200));
+    const auto again = hold(row(1.3, 800, 0, 1200));
     ASSERT_EQ(again.size(), 1u);
-    EXPECT_EQ(again[0].step, 1195);
+    EXPECT_EQ(again[0].value, 1195);
 }

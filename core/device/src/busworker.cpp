@@ -21,6 +21,8 @@ BusWorker::BusWorker(QObject *parent)
     qRegisterMetaType<dextra::BusCounters>();
     qRegisterMetaType<dextra::MotorCalibration>();
     qRegisterMetaType<dextra::SpeedTestResult>();
+    qRegisterMetaType<dextra::Alarm>();
+    qRegisterMetaType<QList<dextra::Alarm>>();
     qRegisterMetaType<QList<dextra::ServoInfo>>();
     qRegisterMetaType<QList<dextra::LogRow>>();
     qRegisterMetaType<QList<dextra::MotorCalibration>>();
@@ -160,6 +162,8 @@ void BusWorker::connectBus(const QString &port, int baud)
         return;
     }
     m_baud = baud;
+    m_guard.linkReset();
+    m_lastHealthRead = -1e9;
     m_bus = std::make_unique<BusController>(*m_transport);
     m_bus->setCalibrations(std::vector<MotorCalibration>(m_calibrations.begin(), m_calibrations.end()));
     if (m_stopLatched)
@@ -191,11 +195,92 @@ void BusWorker::setDesign(const DesignDocument &design)
     m_design = design;
 }
 
-void BusWorker::setStallHold(bool enabled)
+void BusWorker::setGuard(const HealthThresholds &thresholds, const ProtectionOptions &protection)
 {
-    StallHoldOptions o = m_stallHold.options();
-    o.enabled = enabled;
-    m_stallHold = StallHold(o);
+    m_guard.setThresholds(thresholds);
+    m_guard.setProtection(protection);
+}
+
+void BusWorker::publishAlarms()
+{
+    const std::vector<Alarm> alarms = m_guard.alarms();
+    Q_EMIT alarmsChanged(QList<Alarm>(alarms.begin(), alarms.end()));
+}
+
+void BusWorker::acknowledgeAlarm(int id, AlarmKind kind)
+{
+    std::vector<GuardAction> restore;
+    if (!m_guard.acknowledge(id, kind, &restore))
+        return;
+    logEvent(QStringLiteral("acknowledged %1 %2").arg(id).arg(alarmKindName(kind)));
+    if (m_bus && !m_bus->linkLost() && !restore.empty()) {
+        auto done = m_guard.apply(*m_bus, restore);
+        if (!done)
+            return linkFailed(done.errorString());
+        for (const GuardReport &r : *done) {
+            logEvent(r.event);
+            Q_EMIT guardActed(r.event, r.message);
+            Q_EMIT info(r.message);
+        }
+    }
+    publishAlarms();
+}
+
+void BusWorker::acknowledgeAllAlarms()
+{
+    for (const Alarm &a : m_guard.alarms())
+        acknowledgeAlarm(a.id, a.kind);
+}
+
+void BusWorker::watchHealth(const QList<int> &ids, double interval)
+{
+    m_healthIds.assign(ids.begin(), ids.end());
+    m_healthInterval = std::clamp(interval, 0.01, 10.0);
+    if (!m_healthTimer) {
+        m_healthTimer = new QTimer(this);
+        connect(m_healthTimer, &QTimer::timeout, this, &BusWorker::healthTick);
+    }
+    if (m_healthIds.empty())
+        m_healthTimer->stop();
+    else
+        m_healthTimer->start(int(m_healthInterval * 1000));
+}
+
+void BusWorker::healthTick()
+{
+    if (m_logger || !m_bus || m_bus->linkLost() || m_healthIds.empty())
+        return; // the logger feeds the guard itself while it runs
+    if (m_monitor)
+        m_monitor->setSource(QStringLiteral("health"));
+    auto row = readHealthRow(*m_bus, m_healthIds, m_transport->now());
+    if (!row)
+        return linkFailed(tr("The link failed while reading the servos' health: %1").arg(row.errorString()));
+    m_lastHealthRead = m_transport->now();
+    guardRow(*row);
+}
+
+bool BusWorker::guardRow(const LogRow &row)
+{
+    const HealthUpdate u = m_guard.update(row);
+    for (const Alarm &a : u.raised) {
+        logEvent(alarmEvent(a));
+        Q_EMIT alarmRaised(a);
+    }
+    if (!u.actions.empty()) {
+        auto done = m_guard.apply(*m_bus, u.actions);
+        if (!done) {
+            linkFailed(done.errorString());
+            return false;
+        }
+        for (const GuardReport &r : *done) {
+            logEvent(r.event);
+            Q_EMIT guardActed(r.event, r.message);
+            Q_EMIT info(r.message);
+        }
+    }
+    if (u.changed)
+        publishAlarms();
+    return true;
 }
 
 void BusWorker::scan(int first, int last)
@@ -270,7 +355,7 @@ void BusWorker::setGoal(int id, int step, int speed, int acceleration)
 {
     if (!ready())
         return;
-    m_stallHold.reset(id);
+    m_guard.goalSent(id);
     if (Status s = m_bus->setGoal(id, step, speed, acceleration); !s) {
         Q_EMIT commandFailed(s.errorString());
         if (m_bus->linkLost())
@@ -300,7 +385,7 @@ void BusWorker::jog(int id, int delta, int speed, int acceleration)
 {
     if (!ready())
         return;
-    m_stallHold.reset(id);
+    m_guard.goalSent(id);
     auto r = m_bus->jog(id, delta, speed, acceleration);
     if (!r) {
         Q_EMIT commandFailed(r.errorString());
@@ -321,7 +406,7 @@ void BusWorker::setGoals(const QList<int> &ids, const QList<int> &steps, int spe
     std::vector<GoalCommand> goals;
     QStringList event;
     for (qsizetype i = 0; i < ids.size(); ++i) {
-        m_stallHold.reset(ids[i]);
+        m_guard.goalSent(ids[i]);
         goals.push_back({ids[i], steps[i]});
         event << QStringLiteral("goal %1 %2").arg(ids[i]).arg(steps[i]);
     }
@@ -420,17 +505,21 @@ void BusWorker::pollOnce()
     m_batch.append(*row);
     m_latestRow = *row;
     m_latestRowAt = m_transport->now();
-    for (const GoalCommand &hold : m_stallHold.update(*row)) {
-        if (Status s = m_bus->setGoal(hold.id, hold.step); !s) {
-            if (m_bus->linkLost())
-                return linkFailed(s.errorString());
-            continue; // e.g. outside the soft limits: the servo's own protection remains
-        }
-        m_logger->addEvent(QStringLiteral("hold %1 %2").arg(hold.id).arg(hold.step));
-        Q_EMIT info(tr("Servo %1 pushed at stall without moving: it now holds step %2, a little back from where it "
-                       "lies, with the torque that takes instead of pressing on and heating up.")
-                        .arg(hold.id)
-                        .arg(hold.step));
+    // The guard runs on the transport's clock (the health watch's too), not the log's.
+    LogRow guarded = *row;
+    guarded.time = m_transport->now();
+    if (!guardRow(guarded))
+        return;
+    // The logger's block may lack temperature and voltage: the guard reads them itself,
+    // one sync read every health interval (a tick the logger then takes back to back).
+    if (!row->servos.empty() && !row->servos.front().full && m_guard.protection().enabled
+        && m_transport->now() - m_lastHealthRead >= m_healthInterval) {
+        m_lastHealthRead = m_transport->now();
+        auto health = readHealthRow(*m_bus, m_logger->options().ids, m_transport->now());
+        if (!health)
+            return linkFailed(tr("The link failed while reading the servos' health: %1").arg(health.errorString()));
+        if (!guardRow(*health))
+            return;
     }
     if (m_transport->now() - m_lastEmit >= 0.02)
         flushBatch();

@@ -34,6 +34,36 @@ QByteArray num(double v, int decimals)
 
 } // namespace
 
+ServoSample sampleFromSyncRead(const SyncReadItem &item, int length, const BusController &bus)
+{
+    ServoSample s;
+    s.id = item.id;
+    s.ok = item.ok && item.data.size() == length;
+    if (!s.ok)
+        return s;
+    s.status = item.status;
+    if (length >= kFeedbackLength) {
+        const auto f = sts::decodeFeedback(item.data.left(kFeedbackLength));
+        s.position = f->position;
+        s.speed = f->speed;
+        s.load = f->load;
+        s.voltage = f->voltage;
+        s.temperature = f->temperature;
+        s.status = f->status;
+        s.current = f->current * kCurrentAmpsPerCount;
+        s.full = true;
+    } else {
+        s.position = decodeSignMagnitude(wordAt(item.data, 0), kPositionSignBit);
+        if (length >= 6) {
+            s.speed = decodeSignMagnitude(wordAt(item.data, 2), kSpeedSignBit);
+            s.load = decodeSignMagnitude(wordAt(item.data, 4), kLoadSignBit);
+        }
+    }
+    const auto c = bus.calibration(item.id);
+    s.theta = (c ? *c : MotorCalibration{}).stepToTheta(s.position);
+    return s;
+}
+
 DataLogger::DataLogger(BusController &bus, LogOptions options)
     : m_bus(bus)
     , m_options(std::move(options))
@@ -177,26 +207,8 @@ Result<LogRow> DataLogger::step()
     }
     LogRow row;
     row.time = sampled;
-    for (const SyncReadItem &item : *items) {
-        ServoSample s;
-        s.id = item.id;
-        s.ok = item.ok && item.data.size() == length;
-        if (s.ok) {
-            s.position = decodeSignMagnitude(wordAt(item.data, 0), kPositionSignBit);
-            if (length >= 6) {
-                s.speed = decodeSignMagnitude(wordAt(item.data, 2), kSpeedSignBit);
-                s.load = decodeSignMagnitude(wordAt(item.data, 4), kLoadSignBit);
-            }
-            if (length >= kFeedbackLength) {
-                s.voltage = std::uint8_t(item.data[6]) / 10.0;
-                s.temperature = std::uint8_t(item.data[7]);
-                s.status = std::uint8_t(item.data[9]);
-            }
-            const auto c = m_bus.calibration(item.id);
-            s.theta = (c ? *c : MotorCalibration{}).stepToTheta(s.position);
-        }
-        row.servos.push_back(s);
-    }
+    for (const SyncReadItem &item : *items)
+        row.servos.push_back(sampleFromSyncRead(item, length, m_bus));
     for (const sim::FlexSample &f : m_flexSource ? m_flexSource() : t.takeFlexSamples()) {
         m_lastFlex = f;
         m_hasLastFlex = true;

@@ -320,7 +320,7 @@ void SimServo::protect(double dt)
             m_overloadTripped = m_overcurrentTripped = false;
         const bool overloaded = std::abs(m_loadFraction) * 100.0 >= m_ram[RegOverloadTorque];
         m_overloadFor = overloaded ? m_overloadFor + dt : 0.0;
-        const bool overcurrent = m_current > regWord(RegProtectionCurrent) * 0.0065;
+        const bool overcurrent = m_current > regWord(RegProtectionCurrent) * kCurrentAmpsPerCount;
         m_overcurrentFor = overcurrent ? m_overcurrentFor + dt : 0.0;
         if ((enabled & StatusOverload) && m_overloadFor >= m_ram[RegProtectionTime] * 0.01)
             m_overloadTripped = true;
@@ -362,7 +362,7 @@ void SimServo::refreshFeedback(double torqueRaw, double dt)
     m_ram[RegPresentTemperature] = std::uint8_t(std::clamp(std::lround(m_temperature), 0L, 255L));
     const bool moving = std::abs(m_omega) > 1.0 || !m_pending.empty();
     m_ram[RegMoving] = moving ? 1 : 0;
-    const int currentCounts = int(std::lround(m_current / 0.0065));
+    const int currentCounts = int(std::lround(m_current / kCurrentAmpsPerCount));
     setWord(RegPresentCurrent, encodeSignMagnitude(std::min(currentCounts, 32767), kCurrentSignBit).value_or(0));
 }
 

@@ -5,7 +5,7 @@
 #include "dextra/device/buscontroller.h"
 #include "dextra/device/datalogger.h"
 #include "dextra/device/speedtest.h"
-#include "dextra/device/stallhold.h"
+#include "dextra/device/servohealth.h"
 #include "dextra/design/servo.h"
 
 #include <QList>
@@ -86,6 +86,18 @@ public:
     /// Bus thread only: the transport's clock (s); 0 when not connected.
     double busTime() const;
 
+    /// Bus thread only: the health alarms' thresholds and the protection guard's settings
+    /// (ServoGuard), for every sample the logger or the health watch reads from now on.
+    void setGuard(const HealthThresholds &thresholds, const ProtectionOptions &protection);
+    const ServoGuard &guard() const { return m_guard; }
+    /// Bus thread only: acknowledges one alarm (a protection's held torque is restored).
+    void acknowledgeAlarm(int id, dextra::AlarmKind kind);
+    void acknowledgeAllAlarms();
+    /// Bus thread only: reads the health block (temperature, voltage, status, current) of
+    /// `ids` every `interval` s for the guard while the logger does not read it itself (the
+    /// kiosk, which throws without logging; a log of the motion block). Empty ids: off.
+    void watchHealth(const QList<int> &ids, double interval = 0.2);
+
 public Q_SLOTS:
     /// "sim" = the simulated hand in real time; anything else a serial port.
     void connectBus(const QString &port, int baud = 1000000);
@@ -93,8 +105,6 @@ public Q_SLOTS:
     void setCalibrations(const QList<dextra::MotorCalibration> &calibrations);
     /// The open design: every CSV recorded from now on carries it in its header.
     void setDesign(const dextra::DesignDocument &design);
-    /// While polling, a servo pushing at stall without moving holds where it is (StallHold).
-    void setStallHold(bool enabled);
     void scan(int first = 0, int last = 20);
     /// Scans at every Feetech baud rate (1 M … 38400), then stays at the rate where most
     /// servos answered (the fastest of a tie; the old rate if none). An e-stop cancels it.
@@ -140,6 +150,13 @@ Q_SIGNALS:
     /// The bus carried a calibration along with an ID or offset change: the calibrations now
     /// in force, in the order setCalibrations() gave them (for the design file's `motors`).
     void calibrationsCarried(const QList<dextra::MotorCalibration> &calibrations);
+    /// An alarm began (also in the recording's events and the alarm list).
+    void alarmRaised(const dextra::Alarm &alarm);
+    /// The guard acted (held, limited the torque, switched it off, restored it): the log's
+    /// event and the text for the user (also sent as info()).
+    void guardActed(const QString &event, const QString &message);
+    /// The alarms listed now: raised, cleared or acknowledged.
+    void alarmsChanged(const QList<dextra::Alarm> &alarms);
 
 private:
     void runNextJob();
@@ -151,6 +168,10 @@ private:
     void linkFailed(const QString &why);
     /// After a goal was written: says so (info) for every servo whose torque is off.
     void reportTorqueOff(const QList<int> &ids, const QList<int> &steps);
+    /// Runs the guard on one row and carries out what it asks; false when the link failed.
+    bool guardRow(const LogRow &row);
+    void healthTick();
+    void publishAlarms();
 
     std::unique_ptr<Transport> m_transport;
     int m_baud = 0;
@@ -162,7 +183,11 @@ private:
     QList<LogRow> m_batch;
     double m_lastEmit = 0;
     std::atomic<bool> m_abort{false};
-    StallHold m_stallHold;
+    ServoGuard m_guard;
+    QTimer *m_healthTimer = nullptr;
+    std::vector<int> m_healthIds;
+    double m_healthInterval = 0.2;
+    double m_lastHealthRead = -1e9; ///< transport time of the last health block read
     std::optional<LogRow> m_latestRow;
     double m_latestRowAt = 0; ///< transport time of m_latestRow
     mutable std::mutex m_jobsMutex;
@@ -201,3 +226,4 @@ Q_DECLARE_METATYPE(dextra::LogRow)
 Q_DECLARE_METATYPE(dextra::BusCounters)
 Q_DECLARE_METATYPE(dextra::MotorCalibration)
 Q_DECLARE_METATYPE(dextra::SpeedTestResult)
+Q_DECLARE_METATYPE(dextra::Alarm)

@@ -45,9 +45,15 @@ struct ServoSample
     int load = 0;
     double voltage = 0;
     int temperature = 0;
-    int status = 0;
+    int status = 0;    ///< register 65 with the Full block, else the reply's status byte (the same bits)
+    double current = 0; ///< A (Full block only)
+    bool full = false; ///< voltage, temperature and current were read (the Full block)
     double theta = 0;  ///< lever angle from the calibration (rad); valid with ok
 };
+
+/// One servo's part of a sync read of `length` bytes at the feedback address, decoded (θ_A
+/// from the bus's calibration); `ok` false unless its frame arrived intact and whole.
+ServoSample sampleFromSyncRead(const SyncReadItem &item, int length, const BusController &bus);
 
 struct LogRow
 {
@@ -112,11 +118,16 @@ public:
     /// gives the same numbers, not nearly the same.
     static double asLogged(double value, int decimals);
 
-    /// Marks the next row with an event (command markers in the plots and the CSV).
-    void addEvent(const QString &text) { m_pendingEvent = text; }
+    /// Marks the next row with an event (command markers in the plots and the CSV); several
+    /// before one row are joined with "; ".
+    void addEvent(const QString &text)
+    {
+        m_pendingEvent = m_pendingEvent.isEmpty() ? text : m_pendingEvent + QStringLiteral("; ") + text;
+    }
     /// Ends the CSV with a '# stopped: reason' line and closes it (idempotent).
     void finish(const QString &reason = {});
     const LogSummary &summary() const { return m_summary; }
+    const LogOptions &options() const { return m_options; }
     static QByteArray columnHeader(const LogOptions &options);
 
 private:

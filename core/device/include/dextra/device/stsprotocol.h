@@ -94,6 +94,7 @@ constexpr int kSpeedSignBit = 15;
 constexpr int kLoadSignBit = 10;
 constexpr int kOffsetSignBit = 11;
 constexpr int kCurrentSignBit = 15;
+constexpr double kCurrentAmpsPerCount = 0.0065; ///< present current (69) and protection current (28): 6.5 mA a count
 constexpr int kPwmSignBit = 10; ///< goal time (44) in PWM mode; UNCERTAIN in the sources, bit 10 as in S5
 
 /// The 7-byte WritePosEx record at address 41: ACC, goal (bit 15), time 0, speed.
