@@ -3,6 +3,7 @@
 add_executable(dextra-cli
     main.cpp
     cli.h cli.cpp
+    guardoptions.h guardoptions.cpp
     designcommands.cpp
     handcommands.cpp
     playcommands.cpp

@@ -2,6 +2,7 @@
 // The hand-control subcommands of dextra-cli: ports, scan, jog, log, speedtest.
 // `--port sim` is the built-in simulated hand on a virtual clock (fast, deterministic).
 #include "cli.h"
+#include "guardoptions.h"
 
 #include "dextra/device/buscontroller.h"
 #include "dextra/device/controltable.h"
@@ -331,7 +332,11 @@ int runJog(const QStringList &args)
     p.addOption({QStringLiteral("acc"), QStringLiteral("Acceleration register (100 steps/s² per count, 0 = maximum)."), QStringLiteral("A")});
     p.addOption({QStringLiteral("wait"), QStringLiteral("Seconds to wait for the servo to arrive (default 2)."), QStringLiteral("S")});
     p.addOption({QStringLiteral("release"), QStringLiteral("Switch torque off after the move.")});
+    addGuardOptions(p);
     if (auto exit = parseOrExit(p, args, {}))
+        return *exit;
+    ServoGuard guard;
+    if (auto exit = guardFromOptions(p, guard))
         return *exit;
     const bool relative = p.isSet(QStringLiteral("by"));
     if (!p.isSet(QStringLiteral("id")) || p.isSet(QStringLiteral("to")) == relative)
@@ -394,14 +399,23 @@ int runJog(const QStringList &args)
     int position = from;
     bool reached = false;
     double lastChange = t.now();
+    CliGuard guarding(guard, bus);
     while (t.now() - start < wait) {
         t.waitUntil(t.now() + 0.01);
-        auto pos = bus.read(*id, sts::RegPresentPosition, 2);
-        if (!pos) {
+        // The whole feedback block: the guard watches temperature, voltage and status too.
+        auto block = bus.read(*id, sts::kFeedbackAddress, sts::kFeedbackLength);
+        if (!block) {
             bus.emergencyStop();
-            return fail(ExitInvalid, pos.errorString());
+            return fail(ExitInvalid, block.errorString());
         }
-        const int now = sts::wordAt(*pos, 0);
+        LogRow row;
+        row.time = t.now() - start;
+        row.servos.push_back(sampleFromSyncRead(SyncReadItem{*id, true, 0, *block}, sts::kFeedbackLength, bus));
+        if (!guarding.feed(row))
+            return fail(ExitInvalid, guarding.linkError());
+        if (guard.tripped(*id))
+            break; // protection acted: the move is over
+        const int now = row.servos.front().position;
         if (now != position)
             lastChange = t.now();
         position = now;
@@ -423,7 +437,10 @@ int runJog(const QStringList &args)
                     {QStringLiteral("position"), position},
                     {QStringLiteral("reached"), reached},
                     {QStringLiteral("time_s"), number(elapsed)},
-                    {QStringLiteral("torque"), !p.isSet(QStringLiteral("release"))}};
+                    {QStringLiteral("torque"), !p.isSet(QStringLiteral("release"))
+                                                   && !(guard.tripped(*id) && guard.protection().action == ProtectionAction::TorqueOff)},
+                    {QStringLiteral("alarms"), guarding.alarms()},
+                    {QStringLiteral("protection"), guarding.actions()}};
     if (cal)
         out.insert(QStringLiteral("theta_a"), number(cal->stepToTheta(position)));
     printJson(out);
@@ -445,7 +462,11 @@ int runLog(const QStringList &args)
     p.addOption({QStringLiteral("ids"), QStringLiteral("Servo IDs (default 1,2)."), QStringLiteral("LIST")});
     p.addOption({QStringLiteral("block"), QStringLiteral("position, motion (default: + speed, load) or full."), QStringLiteral("WHAT")});
     addFlexOptions(p);
+    addGuardOptions(p);
     if (auto exit = parseOrExit(p, args, {}))
+        return *exit;
+    ServoGuard guard;
+    if (auto exit = guardFromOptions(p, guard))
         return *exit;
     if (!p.isSet(QStringLiteral("duration")) || !p.isSet(QStringLiteral("out")))
         return fail(ExitUsage, QStringLiteral("log needs --duration S and --out FILE.csv"));
@@ -489,7 +510,24 @@ int runLog(const QStringList &args)
     const Status realtime = RealtimeScheduling::request();
     if (Status st = logger.openCsv(p.value(QStringLiteral("out"))); !st)
         return fail(ExitInvalid, st.errorString());
-    const LogSummary sum = logger.run();
+    CliGuard guarding(guard, *s.bus, &logger);
+    double lastHealthRead = -1e9;
+    const LogSummary sum = logger.run([&](const LogRow &row) {
+        if (!guarding.feed(row)) {
+            logger.finish(guarding.linkError());
+            return false;
+        }
+        // A block without temperature and voltage: the guard reads them every 0.2 s itself.
+        if (o.block != LogBlock::Full && row.time - lastHealthRead >= 0.2) {
+            lastHealthRead = row.time;
+            auto health = readHealthRow(*s.bus, o.ids, row.time);
+            if (!health || !guarding.feed(*health)) {
+                logger.finish(health ? guarding.linkError() : health.errorString());
+                return false;
+            }
+        }
+        return true;
+    });
     const QJsonObject out{{QStringLiteral("port"), s.port},
                           {QStringLiteral("out"), p.value(QStringLiteral("out"))},
                           {QStringLiteral("rate_hz"), number(o.rate)},
@@ -504,7 +542,9 @@ int runLog(const QStringList &args)
                           {QStringLiteral("scheduling"), realtime ? RealtimeScheduling::describe() : realtime.errorString()},
                           {QStringLiteral("bus"), countersJson(sum.bus)},
                           {QStringLiteral("flex_lines"), number(flex.input ? double(flex.input->lines()) : 0.0)},
-                          {QStringLiteral("flex_bad_lines"), number(flex.input ? double(flex.input->badLines()) : 0.0)}};
+                          {QStringLiteral("flex_bad_lines"), number(flex.input ? double(flex.input->badLines()) : 0.0)},
+                          {QStringLiteral("alarms"), guarding.alarms()},
+                          {QStringLiteral("protection"), guarding.actions()}};
     if (!sum.stopReason.isEmpty()) {
         printJson(out);
         return fail(ExitInvalid, QStringLiteral("log stopped early: %1 (the CSV is complete up to there)").arg(sum.stopReason));

@@ -3,6 +3,7 @@
 // Predictions from UDP, the keyboard (stdin) or a replayed log drive the hand (the servo bus,
 // the simulated hand, or the published gesture firmware); a JSON summary goes to stdout.
 #include "cli.h"
+#include "guardoptions.h"
 
 #include "dextra/device/handconnection.h"
 #include "dextra/device/transport.h"
@@ -91,10 +92,14 @@ int runPlay(const QStringList &args)
     p.addOption({QStringLiteral("bind"), QStringLiteral("UDP address to listen on (default 0.0.0.0)."), QStringLiteral("ADDR")});
     p.addOption({QStringLiteral("replay-speed"), QStringLiteral("Replay speed factor (default 1; 0 = as fast as possible)."), QStringLiteral("X")});
     p.addOption({QStringLiteral("baud"), QStringLiteral("Servo-bus baud rate (default 1000000)."), QStringLiteral("BAUD")});
+    addGuardOptions(p);
     if (auto exit = parseOrExit(p, args, {}))
         return *exit;
     if (!p.isSet(QStringLiteral("input")) || !p.isSet(QStringLiteral("output")))
         return fail(ExitUsage, QStringLiteral("play needs --input udp:PORT|keys|replay:FILE and --output sim|PORT|gesture:PORT"));
+    ServoGuard guard; // the settings; the bus thread runs its own copy
+    if (auto exit = guardFromOptions(p, guard))
+        return *exit;
 
     // ---- game options --------------------------------------------------------------------
     GameOptions game;
@@ -191,6 +196,7 @@ int runPlay(const QStringList &args)
 
     // ---- output ----------------------------------------------------------------------------
     const QString output = p.value(QStringLiteral("output"));
+    QJsonArray alarms, actions; // what the guard raised and did (filled in the main thread)
     std::unique_ptr<HandConnection> connection; // outlives the session and its output (declared first)
     std::unique_ptr<HandOutput> out;
     std::optional<HandPositions> positions;
@@ -236,6 +242,28 @@ int runPlay(const QStringList &args)
         }, 10.0);
         if (!answered || !silent->isEmpty())
             return fail(ExitInvalid, answered ? *silent : QStringLiteral("%1: the bus did not answer").arg(where));
+        // Unattended for hours: the same guard as the GUI's, on a health read every 0.2 s (the
+        // kiosk does not log), its alarms and actions on stderr and in the summary.
+        const HealthThresholds thresholds = guard.thresholds();
+        const ProtectionOptions protection = guard.protection();
+        const QList<int> watched(ids.begin(), ids.end());
+        connection->submit(BusPriority::Safety, [thresholds, protection, watched](BusWorker &w) {
+            w.setGuard(thresholds, protection);
+            w.watchHealth(watched, 0.2);
+        }, QStringLiteral("play"));
+        QObject::connect(connection->worker(), &BusWorker::alarmRaised, connection.get(), [&alarms](const Alarm &a) {
+            if (a.kind != AlarmKind::Protection) // printed as the protection's action, below
+                std::fprintf(stderr, "dextra-cli: alarm: %s\n", a.text.toLocal8Bit().constData());
+            alarms.append(QJsonObject{{QStringLiteral("id"), a.id},
+                                      {QStringLiteral("kind"), alarmKindName(a.kind)},
+                                      {QStringLiteral("value"), number(a.value)},
+                                      {QStringLiteral("text"), a.text}});
+        });
+        QObject::connect(connection->worker(), &BusWorker::guardActed, connection.get(), [&actions](const QString &event, const QString &text) {
+            const char *what = event.startsWith(QLatin1String("hold")) ? "hold" : "protection";
+            std::fprintf(stderr, "dextra-cli: %s: %s\n", what, text.toLocal8Bit().constData());
+            actions.append(QJsonObject{{QStringLiteral("event"), event}, {QStringLiteral("text"), text}});
+        });
         out = std::make_unique<ConnectionHandOutput>(*connection, *positions, BusOutputOptions{}, /*reconnect=*/true);
     }
 
@@ -378,6 +406,10 @@ int runPlay(const QStringList &args)
         {QStringLiteral("output_errors"), number(double(session.outputErrors()))},
         {QStringLiteral("reconnects"), number(double(session.reconnects()))},
         {QStringLiteral("history"), history}};
+    if (connection) {
+        summary.insert(QStringLiteral("alarms"), alarms);
+        summary.insert(QStringLiteral("protection"), actions);
+    }
     if (positions) {
         QJsonArray motors;
         for (const MotorTargets &m : positions->motors)

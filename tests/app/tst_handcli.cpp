@@ -101,6 +101,95 @@ TEST(HandCli, LogWritesTheCsvAndASummary)
     EXPECT_EQ(bad.exitCode, 2);
 }
 
+/// The CSV's event column, one entry per row that has one.
+QStringList eventsOf(const QString &csvPath)
+{
+    QFile f(csvPath);
+    EXPECT_TRUE(f.open(QIODevice::ReadOnly));
+    QStringList events;
+    for (const QByteArray &line : f.readAll().split('\n')) {
+        if (line.isEmpty() || line.startsWith('#') || line.startsWith("time_s"))
+            continue;
+        const QByteArray event = line.split(',').last();
+        if (!event.isEmpty())
+            events << QString::fromUtf8(event);
+    }
+    return events;
+}
+
+// The simulated servos sit at 27 °C and 12.3 V: thresholds set past them must raise the
+// alarms and the protection, on stderr, in the JSON and as events in the log (read by the
+// guard itself, every 0.2 s: the default motion block has no temperature).
+TEST(HandCli, LogReportsAlarmsAndProtectionOnStderrInTheJsonAndAsEvents)
+{
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("log.csv"));
+    const CliRun r = cli({QStringLiteral("log"), QStringLiteral("--port"), QStringLiteral("sim"), QStringLiteral("--duration"),
+                          QStringLiteral("1"), QStringLiteral("--out"), out, QStringLiteral("--alarm-temperature"),
+                          QStringLiteral("20"), QStringLiteral("--min-voltage"), QStringLiteral("12.5"),
+                          QStringLiteral("--max-temperature"), QStringLiteral("25"), QStringLiteral("--protection-action"),
+                          QStringLiteral("torque-off")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("dextra-cli: alarm: servo 1: temperature 27 °C, at or above the alarm threshold 20 °C"))
+        << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("dextra-cli: alarm: servo 2: supply 12.3 V, outside 12.5…13.0 V")) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("dextra-cli: protection: servo 2: temperature 27 °C reached the protection limit 25 °C; "
+                               "protection switched its torque off"))
+        << r.err.toStdString();
+    int temperatureAlarms = 0;
+    for (const QJsonValue &a : r.json().value(QStringLiteral("alarms")).toArray())
+        temperatureAlarms += a.toObject().value(QStringLiteral("kind")).toString() == QLatin1String("temperature") ? 1 : 0;
+    EXPECT_EQ(temperatureAlarms, 2) << "one per servo, raised once";
+    EXPECT_EQ(r.json().value(QStringLiteral("protection")).toArray().size(), 2);
+    const QString events = eventsOf(out).join(QLatin1Char('|'));
+    for (const char *e : {"alarm 1 temperature 27", "alarm 2 voltage 12.3", "protect 1 torque-off", "protect 2 torque-off"})
+        EXPECT_TRUE(events.contains(QLatin1String(e))) << e << " in " << events.toStdString();
+    EXPECT_EQ(r.json().value(QStringLiteral("lost")).toInt(), 0);
+
+    // Off: the alarms remain, nothing acts.
+    const CliRun off = cli({QStringLiteral("log"), QStringLiteral("--port"), QStringLiteral("sim"), QStringLiteral("--duration"),
+                            QStringLiteral("0.5"), QStringLiteral("--out"), out, QStringLiteral("--block"), QStringLiteral("full"),
+                            QStringLiteral("--max-temperature"), QStringLiteral("25"), QStringLiteral("--alarm-temperature"),
+                            QStringLiteral("20"), QStringLiteral("--no-protection")});
+    ASSERT_EQ(off.exitCode, 0) << off.err.toStdString();
+    EXPECT_TRUE(off.json().value(QStringLiteral("protection")).toArray().isEmpty());
+    EXPECT_EQ(off.json().value(QStringLiteral("alarms")).toArray().size(), 2);
+    EXPECT_FALSE(eventsOf(out).join(QLatin1Char('|')).contains(QLatin1String("protect")));
+}
+
+TEST(HandCli, BadGuardSettingsAreRefusedWithOneLineNamingTheFieldValueAndLimit)
+{
+    CliRun r = cli({QStringLiteral("log"), QStringLiteral("--port"), QStringLiteral("sim"), QStringLiteral("--duration"),
+                    QStringLiteral("1"), QStringLiteral("--out"), QStringLiteral("/tmp/never.csv"), QStringLiteral("--max-temperature"),
+                    QStringLiteral("150")});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.err.trimmed(), QByteArray("dextra-cli: --max-temperature: 150 °C is outside 20…100 °C"));
+    EXPECT_TRUE(r.out.isEmpty());
+    r = cli({QStringLiteral("jog"), QStringLiteral("--port"), QStringLiteral("sim"), QStringLiteral("--id"), QStringLiteral("1"),
+             QStringLiteral("--to"), QStringLiteral("2200"), QStringLiteral("--protection-action"), QStringLiteral("sideways")});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains("--protection-action: expected hold or torque-off, got 'sideways'")) << r.err.toStdString();
+    r = cli({QStringLiteral("jog"), QStringLiteral("--port"), QStringLiteral("sim"), QStringLiteral("--id"), QStringLiteral("1"),
+             QStringLiteral("--to"), QStringLiteral("2200"), QStringLiteral("--holding-torque"), QStringLiteral("120")});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains("--holding-torque: 120 % is outside 0…100 %")) << r.err.toStdString();
+}
+
+TEST(HandCli, JogStopsAtTheGuardAndSaysWhy)
+{
+    const CliRun r = cli({QStringLiteral("jog"), QStringLiteral("--port"), QStringLiteral("sim"), QStringLiteral("--id"),
+                          QStringLiteral("1"), QStringLiteral("--to"), QStringLiteral("2400"), QStringLiteral("--max-temperature"),
+                          QStringLiteral("20"), QStringLiteral("--protection-action"), QStringLiteral("torque-off")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonObject o = r.json();
+    EXPECT_FALSE(o.value(QStringLiteral("reached")).toBool());
+    EXPECT_FALSE(o.value(QStringLiteral("torque")).toBool()) << "the guard switched it off";
+    const QJsonArray acted = o.value(QStringLiteral("protection")).toArray();
+    ASSERT_EQ(acted.size(), 1);
+    EXPECT_EQ(acted[0].toObject().value(QStringLiteral("event")).toString(), QStringLiteral("protect 1 torque-off"));
+    EXPECT_TRUE(r.err.contains("dextra-cli: protection: servo 1: temperature 27 °C reached the protection limit 20 °C"));
+}
+
 TEST(HandCli, SpeedTestPrintsPerTrialAndMeanStd)
 {
     const CliRun r = cli({QStringLiteral("speedtest"), QStringLiteral("--port"), QStringLiteral("sim"), QStringLiteral("--trials"),

@@ -43,6 +43,33 @@ QByteArray threeThrowLog()
 
 } // namespace
 
+// The kiosk runs the GUI's guard on its own health reads: a protection limit below the
+// simulated servos' 27 °C acts at once and is reported on stderr and in the summary.
+TEST(PlayCli, TheKioskRunsTheProtectionGuardAndReportsWhatItDid)
+{
+    QTemporaryDir dir;
+    const QString log = writeFile(dir, QStringLiteral("run.log"), threeThrowLog());
+    const CliRun r = runCli({QStringLiteral("--input"), QStringLiteral("replay:") + log, QStringLiteral("--output"),
+                             QStringLiteral("sim"), QStringLiteral("--max-temperature"), QStringLiteral("20")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonObject o = r.json();
+    QStringList events;
+    for (const QJsonValue &a : o.value(QStringLiteral("protection")).toArray())
+        events << a.toObject().value(QStringLiteral("event")).toString();
+    EXPECT_TRUE(events.contains(QStringLiteral("protect 1 torque-limit 300"))) << events.join(QLatin1Char('|')).toStdString();
+    EXPECT_TRUE(events.contains(QStringLiteral("protect 2 torque-limit 300"))) << events.join(QLatin1Char('|')).toStdString();
+    EXPECT_TRUE(r.err.contains("dextra-cli: protection: servo 1: temperature 27 °C reached the protection limit 20 °C"))
+        << r.err.toStdString();
+    // Without the option nothing is wrong with the simulated hand: no alarm at all.
+    const CliRun calm = runCli({QStringLiteral("--input"), QStringLiteral("replay:") + log, QStringLiteral("--output"),
+                                QStringLiteral("sim")});
+    ASSERT_EQ(calm.exitCode, 0) << calm.err.toStdString();
+    EXPECT_TRUE(calm.json().value(QStringLiteral("alarms")).toArray().isEmpty()) << calm.out.toStdString();
+    for (const QJsonValue &a : calm.json().value(QStringLiteral("protection")).toArray())
+        EXPECT_TRUE(a.toObject().value(QStringLiteral("event")).toString().startsWith(QLatin1String("hold ")))
+            << "only the palm hold of a flexed finger";
+}
+
 TEST(PlayCli, ReplayOnTheSimulatorReportsScoreAndLatency)
 {
     QTemporaryDir dir;
