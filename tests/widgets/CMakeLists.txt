@@ -21,6 +21,7 @@ gtest_discover_tests(widgets_tests DISCOVERY_MODE PRE_TEST PROPERTIES ${_dextra_
 add_executable(control_tests
     control/tst_controlworkspace.cpp
     control/tst_calibrationwizard.cpp
+    control/tst_healthpanel.cpp
     $<TARGET_OBJECTS:dextra_resources>
 )
 target_link_libraries(control_tests PRIVATE dextra::shell dextra_test_main_gui Qt6::Test)

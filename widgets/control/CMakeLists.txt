@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # dextra::control_widgets: the Control workspace. Servo panels, live plots, the control table,
-# calibration and its wizard, the speed test, the bus monitor.
+# calibration and its wizard, the speed test, the bus monitor, servo health.
 add_library(dextra_control_widgets STATIC
     controlworkspace.h controlworkspace.cpp
     servopanel.h servopanel.cpp
@@ -11,6 +11,7 @@ add_library(dextra_control_widgets STATIC
     overflexbox.h
     calibrationwizard.h calibrationwizard.cpp
     busmonitorpanel.h busmonitorpanel.cpp
+    healthpanel.h healthpanel.cpp
 )
 add_library(dextra::control_widgets ALIAS dextra_control_widgets)
 target_link_libraries(dextra_control_widgets

@@ -5,6 +5,7 @@
 #include "control/calibrationpanel.h"
 #include "control/calibrationwizard.h"
 #include "control/controltablepanel.h"
+#include "control/healthpanel.h"
 #include "control/servopanel.h"
 #include "control/speedtestpanel.h"
 #include "common/plotwidget.h"
@@ -71,6 +72,37 @@ ControlWorkspace::ControlWorkspace(HandConnection *hand, QWidget *parent)
     connect(w, &BusWorker::countersChanged, this, &ControlWorkspace::onCounters);
     connect(w, &BusWorker::commandFailed, this, &ControlWorkspace::say);
     connect(w, &BusWorker::info, this, &ControlWorkspace::say);
+    connect(w, &BusWorker::alarmRaised, this, [this](const Alarm &a) {
+        if (a.kind != AlarmKind::Protection) // what the protection did comes as info()
+            say(tr("Alarm: %1").arg(a.text));
+    });
+    connect(w, &BusWorker::alarmsChanged, this, [this](const QList<Alarm> &alarms) {
+        m_health->showAlarms(alarms);
+        for (ServoPanel *p : m_panels) {
+            QList<Alarm> mine;
+            for (const Alarm &a : alarms)
+                if (a.id == p->id())
+                    mine << a;
+            p->showAlarms(mine);
+        }
+    });
+    connect(m_health, &HealthPanel::acknowledgeRequested, this, [this](int id, AlarmKind kind) {
+        onBus(BusPriority::Safety, [id, kind](BusWorker &bw) { bw.acknowledgeAlarm(id, kind); });
+    });
+    connect(m_health, &HealthPanel::acknowledgeAllRequested, this, [this] {
+        onBus(BusPriority::Safety, [](BusWorker &bw) { bw.acknowledgeAllAlarms(); });
+    });
+    connect(m_health, &HealthPanel::guardChanged, this, [this](const HealthThresholds &h, const ProtectionOptions &p) {
+        onBus(BusPriority::Safety, [h, p](BusWorker &bw) { bw.setGuard(h, p); });
+    });
+    for (ServoPanel *p : m_panels)
+        connect(p, &ServoPanel::acknowledgeRequested, this, [this](int id) {
+            onBus(BusPriority::Safety, [id](BusWorker &bw) {
+                for (const Alarm &a : bw.guard().alarms())
+                    if (a.id == id)
+                        bw.acknowledgeAlarm(a.id, a.kind);
+            });
+        });
     connect(w, &BusWorker::emergencyStopDone, this, [this](bool confirmed, const QString &text) {
         say(text);
         refreshMotionControls();
@@ -303,6 +335,8 @@ void ControlWorkspace::buildUi()
     m_monitor = new BusMonitorPanel(m_hand);
     connect(m_monitor, &BusMonitorPanel::message, this, &ControlWorkspace::say);
     tabs->addTab(m_monitor, tr("Bus monitor"));
+    m_health = new HealthPanel;
+    tabs->addTab(m_health, tr("Health"));
     layout->addWidget(tabs, 1);
     layout->addLayout(logRow);
     layout->addWidget(m_status);
@@ -568,6 +602,7 @@ void ControlWorkspace::onSamples(const QList<LogRow> &rows)
         m_lastRowTime = row.time;
         const double t = row.time + m_timeOffset;
         m_lastTime = t;
+        m_health->addRow(row, t);
         for (const ServoSample &s : row.servos) {
             for (int i = 0; i < 2; ++i) {
                 if (m_panels[i]->id() != s.id || !s.ok)

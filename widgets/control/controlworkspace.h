@@ -23,6 +23,7 @@ class QTimer;
 namespace dextra {
 
 class BusMonitorPanel;
+class HealthPanel;
 class BusWorker;
 class HandConnection;
 enum class BusPriority;
@@ -71,6 +72,7 @@ public:
     ControlTablePanel *controlTablePanel() const { return m_table; }
     CalibrationPanel *calibrationPanel() const { return m_calibration; }
     BusMonitorPanel *busMonitorPanel() const { return m_monitor; }
+    HealthPanel *healthPanel() const { return m_health; }
     /// The open calibration wizard, or null.
     CalibrationWizard *calibrationWizard() const;
     /// The design's stroke, for the calibration's reference angle and "apply design".
@@ -157,6 +159,7 @@ private:
     ControlTablePanel *m_table;
     CalibrationPanel *m_calibration;
     BusMonitorPanel *m_monitor;
+    HealthPanel *m_health;
     QPointer<CalibrationWizard> m_wizard;
     Stroke m_designStroke;
     int m_series[2] = {0, 0};

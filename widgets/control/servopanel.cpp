@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "control/servopanel.h"
 
+#include "control/healthpanel.h"
+
 #include "dextra/device/controltable.h"
 #include "dextra/device/stsprotocol.h"
 
@@ -10,6 +12,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSlider>
+#include <QStringList>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -33,6 +36,8 @@ ServoPanel::ServoPanel(int motorIndex, QWidget *parent)
     , m_temperatureLabel(new QLabel)
     , m_statusLabel(new QLabel)
     , m_limitsLabel(new QLabel)
+    , m_alarmsLabel(new QLabel)
+    , m_acknowledge(new QPushButton(tr("Acknowledge")))
     , m_torque(new QCheckBox(tr("Torque")))
     , m_slider(new QSlider(Qt::Horizontal))
     , m_extend(new QPushButton(tr("Extension")))
@@ -85,13 +90,40 @@ ServoPanel::ServoPanel(int motorIndex, QWidget *parent)
     goRow->addWidget(m_extend);
     goRow->addWidget(m_flex);
 
+    m_alarmsLabel->setObjectName(QStringLiteral("alarms"));
+    m_alarmsLabel->setWordWrap(true);
+    m_acknowledge->setObjectName(QStringLiteral("acknowledgeAlarms"));
+    m_acknowledge->setFocusPolicy(Qt::NoFocus);
+    m_acknowledge->setToolTip(tr("Acknowledge this servo's alarms (a protection that acted is re-armed)"));
+    connect(m_acknowledge, &QPushButton::clicked, this, [this] { Q_EMIT acknowledgeRequested(id()); });
+    auto *alarmRow = new QHBoxLayout;
+    alarmRow->addWidget(m_alarmsLabel, 1);
+    alarmRow->addWidget(m_acknowledge, 0, Qt::AlignTop);
+
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(form);
+    layout->addLayout(alarmRow);
     layout->addLayout(jogRow);
     layout->addWidget(m_slider);
     layout->addLayout(goRow);
     setCalibration(m_calibration);
     setLinkUp(false);
+    showAlarms({});
+}
+
+void ServoPanel::showAlarms(const QList<Alarm> &alarms)
+{
+    QStringList lines;
+    bool unacknowledged = false;
+    for (const Alarm &a : alarms) {
+        lines << alarmLine(a);
+        unacknowledged = unacknowledged || !a.acknowledged;
+    }
+    m_alarmsLabel->setText(lines.join(QLatin1Char('\n')));
+    m_alarmsLabel->setStyleSheet(unacknowledged ? QStringLiteral("color: #c62828; font-weight: bold;")
+                                                : QStringLiteral("color: #e65100;"));
+    m_alarmsLabel->setVisible(!alarms.isEmpty());
+    m_acknowledge->setVisible(!alarms.isEmpty());
 }
 
 void ServoPanel::setCalibration(const MotorCalibration &c)

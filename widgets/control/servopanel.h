@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dextra/device/datalogger.h"
+#include "dextra/device/servohealth.h"
 #include "dextra/design/servo.h"
 
 #include <QGroupBox>
@@ -34,6 +35,8 @@ public:
     /// Shows the values, and colours and names a temperature, load or voltage outside its
     /// range and every status bit the servo reports (register 65).
     void showSample(const ServoSample &s);
+    /// This servo's alarms (from the guard); hidden when there are none.
+    void showAlarms(const QList<Alarm> &alarms);
     void setLinkUp(bool up);
     /// False while the emergency stop is latched: every control that moves is disabled.
     void setMotionAllowed(bool allowed);
@@ -46,6 +49,8 @@ Q_SIGNALS:
     void goalRequested(int id, int step);
     void jogRequested(int id, int delta);
     void torqueRequested(int id, bool on);
+    /// Acknowledge every alarm of this servo.
+    void acknowledgeRequested(int id);
 
 private:
     void requestGoal(int step);
@@ -66,6 +71,8 @@ private:
     QLabel *m_temperatureLabel;
     QLabel *m_statusLabel;
     QLabel *m_limitsLabel;
+    QLabel *m_alarmsLabel;
+    QPushButton *m_acknowledge;
     QCheckBox *m_torque;
     QSlider *m_slider;
     QPushButton *m_extend;

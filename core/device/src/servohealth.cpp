@@ -399,13 +399,13 @@ void HealthTrend::add(double time, double value)
         m_points.pop_front();
 }
 
-void HealthTrends::add(const LogRow &row)
+void HealthTrends::add(const LogRow &row, double time)
 {
     const auto put = [&](int id, HealthQuantity q, double value) {
         auto it = m_trends.find({id, q});
         if (it == m_trends.end())
             it = m_trends.emplace(std::pair{id, q}, HealthTrend(m_span, m_buckets)).first;
-        it->second.add(row.time, value);
+        it->second.add(time, value);
     };
     for (const ServoSample &s : row.servos) {
         if (!s.ok)

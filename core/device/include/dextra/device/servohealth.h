@@ -221,7 +221,10 @@ class HealthTrends
 {
 public:
     explicit HealthTrends(double span = 600, int buckets = 600) : m_span(span), m_buckets(buckets) {}
-    void add(const LogRow &row);
+    void add(const LogRow &row) { add(row, row.time); }
+    /// The row as if taken at `time` (a caller whose clock runs on across loggers).
+    void add(const LogRow &row, double time);
+    double span() const { return m_span; }
     /// Null when no sample of that servo has come yet.
     const HealthTrend *trend(int id, HealthQuantity q) const;
     std::vector<int> ids() const;

@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Servo health in the Control workspace against the real-time simulated hand: alarms in the
+// Health tab, the servo panel and the status line, acknowledged with the mouse; protection
+// settings changed with the mouse and the keyboard reach the one guard in the bus thread.
+#include "control/controlworkspace.h"
+#include "control/healthpanel.h"
+#include "control/servopanel.h"
+#include "common/plotwidget.h"
+
+#include "dextra/device/busworker.h"
+#include "dextra/device/controltable.h"
+#include "dextra/device/simhand.h"
+#include "clickon.h"
+#include "waitfor.h"
+
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTabBar>
+#include <QTabWidget>
+#include <QTest>
+#include <QTreeWidget>
+
+#include <gtest/gtest.h>
+
+using namespace dextra;
+
+namespace {
+
+bool connectToSim(ControlWorkspace &w)
+{
+    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
+    w.connectToHand(QStringLiteral("sim"));
+    return connection.wait(3000);
+}
+
+/// Clicks the Health tab's label, as a user opens it.
+void openHealthTab(ControlWorkspace &w)
+{
+    auto *tabs = w.healthPanel()->parentWidget()->parentWidget();
+    auto *tabWidget = qobject_cast<QTabWidget *>(tabs);
+    ASSERT_TRUE(tabWidget);
+    QTabBar *bar = tabWidget->tabBar();
+    const int index = tabWidget->indexOf(w.healthPanel());
+    QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(index).center());
+    ASSERT_EQ(tabWidget->currentWidget(), w.healthPanel());
+}
+
+void setSimTemperature(ControlWorkspace &w, int motor, double celsius)
+{
+    BusWorker *worker = w.busWorker();
+    QMetaObject::invokeMethod(worker, [worker, motor, celsius] { worker->simulatedHand()->servo(motor).setTemperature(celsius); },
+                              Qt::BlockingQueuedConnection);
+}
+
+template<typename T>
+T onBusThread(ControlWorkspace &w, std::function<T(BusWorker &)> f)
+{
+    T value{};
+    BusWorker *worker = w.busWorker();
+    QMetaObject::invokeMethod(worker, [&] { value = f(*worker); }, Qt::BlockingQueuedConnection);
+    return value;
+}
+
+QTreeWidgetItem *alarmRow(QTreeWidget *list, int id, AlarmKind kind)
+{
+    for (int i = 0; i < list->topLevelItemCount(); ++i) {
+        QTreeWidgetItem *item = list->topLevelItem(i);
+        if (item->data(0, Qt::UserRole).toInt() == id && item->data(1, Qt::UserRole).toInt() == int(kind))
+            return item;
+    }
+    return nullptr;
+}
+
+/// Types `text` into a spin box with the keyboard (select all, the digits, Enter).
+void typeInto(QDoubleSpinBox *box, const QString &text)
+{
+    click(box);
+    QTest::keyClick(box, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(box, text);
+    QTest::keyClick(box, Qt::Key_Return);
+}
+
+} // namespace
+
+TEST(HealthPanel, AnAlarmShowsInTheListThePanelAndTheStatusAndIsAcknowledgedWithTheMouse)
+{
+    ControlWorkspace w;
+    w.resize(1100, 800);
+    w.show();
+    QSignalSpy messages(&w, &ControlWorkspace::statusMessage);
+    ASSERT_TRUE(connectToSim(w));
+    openHealthTab(w);
+    HealthPanel *h = w.healthPanel();
+    auto *list = child<QTreeWidget>(h, "alarmList");
+    ASSERT_TRUE(list);
+    ASSERT_TRUE(waitFor([&] { return !h->trends().ids().empty(); })) << "the trends fill from the samples";
+    EXPECT_EQ(list->topLevelItemCount(), 0);
+
+    setSimTemperature(w, 1, 62); // servo ID 2: over the 60 °C alarm, under the 65 °C protection
+    ASSERT_TRUE(waitFor([&] { return alarmRow(list, 2, AlarmKind::Temperature) != nullptr; }));
+    EXPECT_EQ(alarmRow(list, 2, AlarmKind::Temperature)->text(2), QStringLiteral("active"));
+    auto *panelAlarms = child<QLabel>(w.servoPanel(1), "alarms");
+    ASSERT_TRUE(panelAlarms);
+    EXPECT_TRUE(panelAlarms->isVisible());
+    EXPECT_TRUE(panelAlarms->text().contains(QStringLiteral("62 °C"))) << panelAlarms->text().toStdString();
+    EXPECT_TRUE(panelAlarms->styleSheet().contains(QStringLiteral("#c62828")));
+    EXPECT_FALSE(child<QLabel>(w.servoPanel(0), "alarms")->isVisible()) << "motor 1 is fine";
+    bool said = false;
+    for (const auto &m : messages)
+        said = said || m.at(0).toString().startsWith(QStringLiteral("Alarm: servo 2: temperature"));
+    EXPECT_TRUE(said);
+
+    // Select it with the mouse and acknowledge: it stays listed while it lasts.
+    QTreeWidgetItem *row = alarmRow(list, 2, AlarmKind::Temperature);
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(row).center());
+    click(child<QPushButton>(h, "acknowledge"));
+    ASSERT_TRUE(waitFor([&] {
+        QTreeWidgetItem *r = alarmRow(list, 2, AlarmKind::Temperature);
+        return r && r->text(2) == QStringLiteral("acknowledged");
+    }));
+    EXPECT_TRUE(panelAlarms->text().contains(QStringLiteral("acknowledged")));
+    // Cooler: acknowledged and over, it goes from the list and the panel.
+    setSimTemperature(w, 1, 40);
+    ASSERT_TRUE(waitFor([&] { return list->topLevelItemCount() == 0; }));
+    EXPECT_FALSE(panelAlarms->isVisible());
+    h->refreshPlots();
+    EXPECT_FALSE(h->plot(HealthQuantity::Temperature)->seriesData(1).isEmpty()) << "servo 2's temperature trend";
+}
+
+TEST(HealthPanel, ProtectionSettingsChangedWithMouseAndKeysReachTheGuardAndActOnTheSimulatedHand)
+{
+    ControlWorkspace w;
+    w.resize(1100, 800);
+    w.show();
+    ASSERT_TRUE(connectToSim(w));
+    openHealthTab(w);
+    HealthPanel *h = w.healthPanel();
+    auto *enabled = child<QCheckBox>(h, "protection");
+    ASSERT_TRUE(enabled && enabled->isChecked()) << "on by default";
+    ASSERT_TRUE(onBusThread<bool>(w, [](BusWorker &bw) { return bw.guard().protection().enabled; }));
+    click(enabled);
+    ASSERT_TRUE(waitFor([&] { return !onBusThread<bool>(w, [](BusWorker &bw) { return bw.guard().protection().enabled; }); }));
+    click(enabled);
+    ASSERT_TRUE(waitFor([&] { return onBusThread<bool>(w, [](BusWorker &bw) { return bw.guard().protection().enabled; }); }));
+
+    // The temperature limit typed in: 50 °C.
+    typeInto(child<QDoubleSpinBox>(h, "maxTemperature"), QStringLiteral("50"));
+    ASSERT_TRUE(waitFor([&] { return onBusThread<double>(w, [](BusWorker &bw) { return bw.guard().protection().maxTemperature; }) == 50; }));
+    const auto torqueLimit = [&] {
+        return onBusThread<int>(w, [](BusWorker &bw) { return bw.simulatedHand()->servo(0).regWord(sts::RegTorqueLimit); });
+    };
+    EXPECT_EQ(torqueLimit(), 1000);
+    setSimTemperature(w, 0, 55); // over the new limit: servo 1 drops to the holding torque
+    ASSERT_TRUE(waitFor([&] { return torqueLimit() == 300; })) << torqueLimit();
+    auto *list = child<QTreeWidget>(h, "alarmList");
+    ASSERT_TRUE(waitFor([&] { return alarmRow(list, 1, AlarmKind::Protection) != nullptr; }));
+    auto *panelAlarms = child<QLabel>(w.servoPanel(0), "alarms");
+    EXPECT_TRUE(panelAlarms->text().contains(QStringLiteral("protection limited its torque to 30 %")))
+        << panelAlarms->text().toStdString();
+
+    // Cooled down, the servo panel's Acknowledge re-arms it and gives the torque back.
+    setSimTemperature(w, 0, 30);
+    ASSERT_TRUE(waitFor([&] { return child<QLabel>(w.servoPanel(0), "temperature")->text().contains(QStringLiteral("30")); }));
+    click(child<QPushButton>(w.servoPanel(0), "acknowledgeAlarms"));
+    ASSERT_TRUE(waitFor([&] { return torqueLimit() == 1000; })) << torqueLimit();
+    ASSERT_TRUE(waitFor([&] { return alarmRow(list, 1, AlarmKind::Protection) == nullptr; }));
+    EXPECT_FALSE(onBusThread<bool>(w, [](BusWorker &bw) { return bw.guard().tripped(1); }));
+}
