@@ -1258,6 +1258,66 @@
         <source>%1 line %2: time_us %3 is %4 s after the first request, more than the %5 s a replay covers</source>
         <translation>%1 Zeile %2: time_us %3 liegt %4 s nach der ersten Anfrage, mehr als die %5 s, die eine Wiedergabe abdeckt</translation>
     </message>
+    <message>
+        <source>%1: %2 %3 is outside %4…%5 %3</source>
+        <translation>%1: %2 %3 liegt außerhalb von %4…%5 %3</translation>
+    </message>
+    <message>
+        <source>min-voltage: %1 V must be below max-voltage %2 V</source>
+        <translation>min-voltage: %1 V muss unter max-voltage %2 V liegen</translation>
+    </message>
+    <message>
+        <source>servo %1: %2; protection switched its torque off (acknowledge the alarm, then switch torque on)</source>
+        <translation>Servo %1: %2; der Schutz hat sein Drehmoment abgeschaltet (Alarm quittieren, dann Drehmoment einschalten)</translation>
+    </message>
+    <message>
+        <source>servo %1: %2; protection limited its torque to %3 % (acknowledge the alarm to restore it)</source>
+        <translation>Servo %1: %2; der Schutz hat sein Drehmoment auf %3 % begrenzt (Alarm quittieren, um es wiederherzustellen)</translation>
+    </message>
+    <message>
+        <source>servo %1: no intact reply for %2 s (gone from the bus? check its cable and power)</source>
+        <translation>Servo %1: seit %2 s keine intakte Antwort (nicht mehr am Bus? Kabel und Stromversorgung prüfen)</translation>
+    </message>
+    <message>
+        <source>no intact reply for %1 s</source>
+        <translation>seit %1 s keine intakte Antwort</translation>
+    </message>
+    <message>
+        <source>servo %1 reports status 0x%2: %3</source>
+        <translation>Servo %1 meldet Status 0x%2: %3</translation>
+    </message>
+    <message>
+        <source>servo %1: temperature %2 °C, at or above the alarm threshold %3 °C</source>
+        <translation>Servo %1: Temperatur %2 °C, auf oder über der Alarmschwelle %3 °C</translation>
+    </message>
+    <message>
+        <source>servo %1: supply %2 V, outside %3…%4 V</source>
+        <translation>Servo %1: Versorgung %2 V, außerhalb von %3…%4 V</translation>
+    </message>
+    <message>
+        <source>temperature %1 °C reached the protection limit %2 °C</source>
+        <translation>Temperatur %1 °C hat die Schutzgrenze %2 °C erreicht</translation>
+    </message>
+    <message>
+        <source>servo %1: pushing at stall (load %2 %) for %3 s</source>
+        <translation>Servo %1: drückt seit %3 s blockiert (Last %2 %)</translation>
+    </message>
+    <message>
+        <source>stalled for %1 s (limit %2 s)</source>
+        <translation>seit %1 s blockiert (Grenze %2 s)</translation>
+    </message>
+    <message>
+        <source>Servo %1 pushed at stall without moving: it now holds step %2, a little back from where it lies, with the torque that takes instead of pressing on and heating up.</source>
+        <translation>Servo %1 drückte blockiert, ohne sich zu bewegen: Er hält jetzt Schritt %2, ein wenig zurück von seiner Lage, mit dem dafür nötigen Drehmoment, statt weiter zu drücken und heiß zu werden.</translation>
+    </message>
+    <message>
+        <source>servo %1: protection acknowledged; torque limit back to %2 %</source>
+        <translation>Servo %1: Schutz quittiert; Drehmomentgrenze wieder %2 %</translation>
+    </message>
+    <message>
+        <source>%1 — but it could not be sent: %2</source>
+        <translation>%1 — konnte aber nicht gesendet werden: %2</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -1587,12 +1647,12 @@
         <translation>Das Drehmoment von Servo %1 ist aus: Ziel %2 wurde geschrieben, aber nichts bewegt sich, und das Einschalten des Drehmoments hält die aktuelle Position. Drehmoment einschalten, dann das Ziel erneut senden.</translation>
     </message>
     <message>
-        <source>Servo %1 pushed at stall without moving: it now holds step %2, a little back from where it lies, with the torque that takes instead of pressing on and heating up.</source>
-        <translation>Servo %1 drückte blockiert, ohne sich zu bewegen: Er hält jetzt Schritt %2, ein wenig zurück von seiner Lage, mit dem dafür nötigen Drehmoment, statt weiter zu drücken und heiß zu werden.</translation>
-    </message>
-    <message>
         <source>Servo %1: no intact position in the reply.</source>
         <translation>Servo %1: keine unversehrte Position in der Antwort.</translation>
+    </message>
+    <message>
+        <source>The link failed while reading the servos&apos; health: %1</source>
+        <translation>Die Verbindung ist beim Lesen des Servozustands ausgefallen: %1</translation>
     </message>
 </context>
 <context>
@@ -2410,6 +2470,14 @@ Software-Grenzen: %5…%6
         <source>Bus monitor</source>
         <translation>Busmonitor</translation>
     </message>
+    <message>
+        <source>Alarm: %1</source>
+        <translation>Alarm: %1</translation>
+    </message>
+    <message>
+        <source>Health</source>
+        <translation>Zustand</translation>
+    </message>
 </context>
 <context>
     <name>dextra::DesignCanvas</name>
@@ -2848,6 +2916,212 @@ optimales θ_A0 = %3
     <message>
         <source>%1: no answer from the bus thread</source>
         <translation>%1: keine Antwort vom Bus-Thread</translation>
+    </message>
+</context>
+<context>
+    <name>dextra::HealthPanel</name>
+    <message>
+        <source>temperature</source>
+        <translation>Temperatur</translation>
+    </message>
+    <message>
+        <source>voltage</source>
+        <translation>Spannung</translation>
+    </message>
+    <message>
+        <source>stall</source>
+        <translation>Blockierung</translation>
+    </message>
+    <message>
+        <source>status bits</source>
+        <translation>Statusbits</translation>
+    </message>
+    <message>
+        <source>no reply</source>
+        <translation>keine Antwort</translation>
+    </message>
+    <message>
+        <source>protection acted</source>
+        <translation>Schutz hat eingegriffen</translation>
+    </message>
+    <message>
+        <source>%1 (acknowledged)</source>
+        <translation>%1 (quittiert)</translation>
+    </message>
+    <message>
+        <source>%1 (over, not acknowledged)</source>
+        <translation>%1 (vorbei, nicht quittiert)</translation>
+    </message>
+    <message>
+        <source>Temperature</source>
+        <translation>Temperatur</translation>
+    </message>
+    <message>
+        <source>°C</source>
+        <translation>°C</translation>
+    </message>
+    <message>
+        <source>Supply voltage</source>
+        <translation>Versorgungsspannung</translation>
+    </message>
+    <message>
+        <source>V</source>
+        <translation>V</translation>
+    </message>
+    <message>
+        <source>Load</source>
+        <translation>Last</translation>
+    </message>
+    <message>
+        <source>% of stall</source>
+        <translation>% des Blockiermoments</translation>
+    </message>
+    <message>
+        <source>Current</source>
+        <translation>Strom</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>min (0 = now)</source>
+        <translation>min (0 = jetzt)</translation>
+    </message>
+    <message>
+        <source>servo</source>
+        <translation>Servo</translation>
+    </message>
+    <message>
+        <source>No samples yet: connect to the hand.</source>
+        <translation>Noch keine Messwerte: mit der Hand verbinden.</translation>
+    </message>
+    <message>
+        <source>alarm</source>
+        <translation>Alarm</translation>
+    </message>
+    <message>
+        <source>protection</source>
+        <translation>Schutz</translation>
+    </message>
+    <message>
+        <source>Servo</source>
+        <translation>Servo</translation>
+    </message>
+    <message>
+        <source>Alarm</source>
+        <translation>Alarm</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>Zustand</translation>
+    </message>
+    <message>
+        <source>What</source>
+        <translation>Was</translation>
+    </message>
+    <message>
+        <source>Acknowledge</source>
+        <translation>Quittieren</translation>
+    </message>
+    <message>
+        <source>Acknowledge all</source>
+        <translation>Alle quittieren</translation>
+    </message>
+    <message>
+        <source>No alarms.</source>
+        <translation>Keine Alarme.</translation>
+    </message>
+    <message>
+        <source>Protection on</source>
+        <translation>Schutz ein</translation>
+    </message>
+    <message>
+        <source>After a sustained stall or over the temperature limit, drop the servo to the holding torque or switch its torque off, and say why. Also holds a finger pushing on the palm.</source>
+        <translation>Nach anhaltender Blockierung oder über der Temperaturgrenze den Servo auf das Haltemoment zurücknehmen oder sein Drehmoment abschalten und den Grund nennen. Hält auch einen Finger, der auf die Handfläche drückt.</translation>
+    </message>
+    <message>
+        <source>hold at the holding torque</source>
+        <translation>mit dem Haltemoment halten</translation>
+    </message>
+    <message>
+        <source>switch torque off</source>
+        <translation>Drehmoment abschalten</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source> °C</source>
+        <translation> °C</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source> V</source>
+        <translation> V</translation>
+    </message>
+    <message>
+        <source>Protection and alarms</source>
+        <translation>Schutz und Alarme</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>Aktion</translation>
+    </message>
+    <message>
+        <source>Stall longer than</source>
+        <translation>Blockierung länger als</translation>
+    </message>
+    <message>
+        <source>Temperature limit</source>
+        <translation>Temperaturgrenze</translation>
+    </message>
+    <message>
+        <source>Holding torque</source>
+        <translation>Haltemoment</translation>
+    </message>
+    <message>
+        <source>Alarm from</source>
+        <translation>Alarm ab</translation>
+    </message>
+    <message>
+        <source>Voltage alarm below</source>
+        <translation>Spannungsalarm unter</translation>
+    </message>
+    <message>
+        <source>Voltage alarm above</source>
+        <translation>Spannungsalarm über</translation>
+    </message>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>Nicht übernommen: %1</translation>
+    </message>
+    <message>
+        <source>ID %1</source>
+        <translation>ID %1</translation>
+    </message>
+    <message>
+        <source>acknowledged</source>
+        <translation>quittiert</translation>
+    </message>
+    <message>
+        <source>active</source>
+        <translation>aktiv</translation>
+    </message>
+    <message>
+        <source>over</source>
+        <translation>vorbei</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n alarm(s), %1 not acknowledged.</source>
+        <translation>
+            <numerusform>%n Alarm, %1 nicht quittiert.</numerusform>
+            <numerusform>%n Alarme, %1 nicht quittiert.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -4148,6 +4422,14 @@ min. Abstand %8 · Hubzeit %9</translation>
     <message>
         <source>OK</source>
         <translation>OK</translation>
+    </message>
+    <message>
+        <source>Acknowledge</source>
+        <translation>Quittieren</translation>
+    </message>
+    <message>
+        <source>Acknowledge this servo&apos;s alarms (a protection that acted is re-armed)</source>
+        <translation>Die Alarme dieses Servos quittieren (ein ausgelöster Schutz wird wieder scharf geschaltet)</translation>
     </message>
 </context>
 <context>

@@ -36,6 +36,16 @@
     </message>
 </context>
 <context>
+    <name>dextra::HealthPanel</name>
+    <message numerus="yes">
+        <source>%n alarm(s), %1 not acknowledged.</source>
+        <translation>
+            <numerusform>%n alarm, %1 not acknowledged.</numerusform>
+            <numerusform>%n alarms, %1 not acknowledged.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>dextra::PlayWorkspace</name>
     <message numerus="yes">
         <source>Prediction → command: mean %1, max %2 (%n throw(s))</source>

@@ -1257,6 +1257,66 @@
         <source>%1 line %2: time_us %3 is %4 s after the first request, more than the %5 s a replay covers</source>
         <translation>%1 第 %2 行：time_us %3 在第一个请求之后 %4 s，超过回放所覆盖的 %5 s</translation>
     </message>
+    <message>
+        <source>%1: %2 %3 is outside %4…%5 %3</source>
+        <translation>%1：%2 %3 超出 %4…%5 %3</translation>
+    </message>
+    <message>
+        <source>min-voltage: %1 V must be below max-voltage %2 V</source>
+        <translation>min-voltage：%1 V 必须低于 max-voltage %2 V</translation>
+    </message>
+    <message>
+        <source>servo %1: %2; protection switched its torque off (acknowledge the alarm, then switch torque on)</source>
+        <translation>舵机 %1：%2；保护已关闭其扭矩（请确认报警，然后再打开扭矩）</translation>
+    </message>
+    <message>
+        <source>servo %1: %2; protection limited its torque to %3 % (acknowledge the alarm to restore it)</source>
+        <translation>舵机 %1：%2；保护已将其扭矩限制为 %3 %（确认报警即可恢复）</translation>
+    </message>
+    <message>
+        <source>servo %1: no intact reply for %2 s (gone from the bus? check its cable and power)</source>
+        <translation>舵机 %1：已有 %2 s 没有完整的应答（已从总线上消失？请检查其电缆和电源）</translation>
+    </message>
+    <message>
+        <source>no intact reply for %1 s</source>
+        <translation>已有 %1 s 没有完整的应答</translation>
+    </message>
+    <message>
+        <source>servo %1 reports status 0x%2: %3</source>
+        <translation>舵机 %1 报告状态 0x%2：%3</translation>
+    </message>
+    <message>
+        <source>servo %1: temperature %2 °C, at or above the alarm threshold %3 °C</source>
+        <translation>舵机 %1：温度 %2 °C，达到或超过报警阈值 %3 °C</translation>
+    </message>
+    <message>
+        <source>servo %1: supply %2 V, outside %3…%4 V</source>
+        <translation>舵机 %1：供电 %2 V，超出 %3…%4 V</translation>
+    </message>
+    <message>
+        <source>temperature %1 °C reached the protection limit %2 °C</source>
+        <translation>温度 %1 °C 已达到保护上限 %2 °C</translation>
+    </message>
+    <message>
+        <source>servo %1: pushing at stall (load %2 %) for %3 s</source>
+        <translation>舵机 %1：堵转发力（负载 %2 %）已持续 %3 s</translation>
+    </message>
+    <message>
+        <source>stalled for %1 s (limit %2 s)</source>
+        <translation>堵转已持续 %1 s（上限 %2 s）</translation>
+    </message>
+    <message>
+        <source>Servo %1 pushed at stall without moving: it now holds step %2, a little back from where it lies, with the torque that takes instead of pressing on and heating up.</source>
+        <translation>舵机 %1 在堵转中持续发力却不动：它现在保持在步数 %2（比当前位置略微后退），只用所需的扭矩，而不是继续压紧并发热。</translation>
+    </message>
+    <message>
+        <source>servo %1: protection acknowledged; torque limit back to %2 %</source>
+        <translation>舵机 %1：保护已确认；扭矩上限恢复为 %2 %</translation>
+    </message>
+    <message>
+        <source>%1 — but it could not be sent: %2</source>
+        <translation>%1 —— 但无法发送：%2</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>
@@ -1586,12 +1646,12 @@
         <translation>舵机 %1 的扭矩已关闭：目标 %2 已写入，但不会运动；打开扭矩时会保持当前位置。请先打开扭矩，再重新发送目标。</translation>
     </message>
     <message>
-        <source>Servo %1 pushed at stall without moving: it now holds step %2, a little back from where it lies, with the torque that takes instead of pressing on and heating up.</source>
-        <translation>舵机 %1 在堵转中持续发力却不动：它现在保持在步数 %2（比当前位置略微后退），只用所需的扭矩，而不是继续压紧并发热。</translation>
-    </message>
-    <message>
         <source>Servo %1: no intact position in the reply.</source>
         <translation>舵机 %1：应答中没有完整的位置。</translation>
+    </message>
+    <message>
+        <source>The link failed while reading the servos&apos; health: %1</source>
+        <translation>读取舵机健康状态时连接失败：%1</translation>
     </message>
 </context>
 <context>
@@ -2406,6 +2466,14 @@ Soft limits: %5…%6
         <source>Bus monitor</source>
         <translation>总线监视器</translation>
     </message>
+    <message>
+        <source>Alarm: %1</source>
+        <translation>报警：%1</translation>
+    </message>
+    <message>
+        <source>Health</source>
+        <translation>健康</translation>
+    </message>
 </context>
 <context>
     <name>dextra::DesignCanvas</name>
@@ -2844,6 +2912,211 @@ H = %2
     <message>
         <source>%1: no answer from the bus thread</source>
         <translation>%1：总线线程没有应答</translation>
+    </message>
+</context>
+<context>
+    <name>dextra::HealthPanel</name>
+    <message>
+        <source>temperature</source>
+        <translation>温度</translation>
+    </message>
+    <message>
+        <source>voltage</source>
+        <translation>电压</translation>
+    </message>
+    <message>
+        <source>stall</source>
+        <translation>堵转</translation>
+    </message>
+    <message>
+        <source>status bits</source>
+        <translation>状态位</translation>
+    </message>
+    <message>
+        <source>no reply</source>
+        <translation>无应答</translation>
+    </message>
+    <message>
+        <source>protection acted</source>
+        <translation>保护已动作</translation>
+    </message>
+    <message>
+        <source>%1 (acknowledged)</source>
+        <translation>%1（已确认）</translation>
+    </message>
+    <message>
+        <source>%1 (over, not acknowledged)</source>
+        <translation>%1（已结束，未确认）</translation>
+    </message>
+    <message>
+        <source>Temperature</source>
+        <translation>温度</translation>
+    </message>
+    <message>
+        <source>°C</source>
+        <translation>°C</translation>
+    </message>
+    <message>
+        <source>Supply voltage</source>
+        <translation>供电电压</translation>
+    </message>
+    <message>
+        <source>V</source>
+        <translation>V</translation>
+    </message>
+    <message>
+        <source>Load</source>
+        <translation>负载</translation>
+    </message>
+    <message>
+        <source>% of stall</source>
+        <translation>堵转扭矩的 %</translation>
+    </message>
+    <message>
+        <source>Current</source>
+        <translation>电流</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>min (0 = now)</source>
+        <translation>分钟（0 = 现在）</translation>
+    </message>
+    <message>
+        <source>servo</source>
+        <translation>舵机</translation>
+    </message>
+    <message>
+        <source>No samples yet: connect to the hand.</source>
+        <translation>尚无采样：请连接机械手。</translation>
+    </message>
+    <message>
+        <source>alarm</source>
+        <translation>报警</translation>
+    </message>
+    <message>
+        <source>protection</source>
+        <translation>保护</translation>
+    </message>
+    <message>
+        <source>Servo</source>
+        <translation>舵机</translation>
+    </message>
+    <message>
+        <source>Alarm</source>
+        <translation>报警</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>What</source>
+        <translation>内容</translation>
+    </message>
+    <message>
+        <source>Acknowledge</source>
+        <translation>确认</translation>
+    </message>
+    <message>
+        <source>Acknowledge all</source>
+        <translation>全部确认</translation>
+    </message>
+    <message>
+        <source>No alarms.</source>
+        <translation>无报警。</translation>
+    </message>
+    <message>
+        <source>Protection on</source>
+        <translation>保护开启</translation>
+    </message>
+    <message>
+        <source>After a sustained stall or over the temperature limit, drop the servo to the holding torque or switch its torque off, and say why. Also holds a finger pushing on the palm.</source>
+        <translation>持续堵转或超过温度上限后，将舵机降到保持扭矩或关闭其扭矩，并说明原因。也会保持压在手掌上的手指。</translation>
+    </message>
+    <message>
+        <source>hold at the holding torque</source>
+        <translation>以保持扭矩保持</translation>
+    </message>
+    <message>
+        <source>switch torque off</source>
+        <translation>关闭扭矩</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source> °C</source>
+        <translation> °C</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source> V</source>
+        <translation> V</translation>
+    </message>
+    <message>
+        <source>Protection and alarms</source>
+        <translation>保护与报警</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>动作</translation>
+    </message>
+    <message>
+        <source>Stall longer than</source>
+        <translation>堵转超过</translation>
+    </message>
+    <message>
+        <source>Temperature limit</source>
+        <translation>温度上限</translation>
+    </message>
+    <message>
+        <source>Holding torque</source>
+        <translation>保持扭矩</translation>
+    </message>
+    <message>
+        <source>Alarm from</source>
+        <translation>报警起始</translation>
+    </message>
+    <message>
+        <source>Voltage alarm below</source>
+        <translation>电压报警低于</translation>
+    </message>
+    <message>
+        <source>Voltage alarm above</source>
+        <translation>电压报警高于</translation>
+    </message>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>未应用：%1</translation>
+    </message>
+    <message>
+        <source>ID %1</source>
+        <translation>ID %1</translation>
+    </message>
+    <message>
+        <source>acknowledged</source>
+        <translation>已确认</translation>
+    </message>
+    <message>
+        <source>active</source>
+        <translation>活动</translation>
+    </message>
+    <message>
+        <source>over</source>
+        <translation>已结束</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n alarm(s), %1 not acknowledged.</source>
+        <translation>
+            <numerusform>%n 个报警，%1 个未确认。</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -4134,6 +4407,14 @@ J %6 · 拉动 %7
     <message>
         <source>OK</source>
         <translation>正常</translation>
+    </message>
+    <message>
+        <source>Acknowledge</source>
+        <translation>确认</translation>
+    </message>
+    <message>
+        <source>Acknowledge this servo&apos;s alarms (a protection that acted is re-armed)</source>
+        <translation>确认此舵机的报警（已动作的保护将重新启用）</translation>
     </message>
 </context>
 <context>

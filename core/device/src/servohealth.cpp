@@ -14,17 +14,12 @@ namespace dextra {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("dextra", text);
-}
-
 /// "name: value unit is outside lo…hi unit" when it is, for the validators.
 std::optional<QString> outside(const char *name, double value, double lo, double hi, const QString &unit)
 {
     if (std::isfinite(value) && value >= lo && value <= hi)
         return std::nullopt;
-    return tr("%1: %2 %3 is outside %4…%5 %3").arg(QLatin1String(name)).arg(value).arg(unit).arg(lo).arg(hi);
+    return QCoreApplication::translate("dextra", "%1: %2 %3 is outside %4…%5 %3").arg(QLatin1String(name)).arg(value).arg(unit).arg(lo).arg(hi);
 }
 
 std::optional<QString> firstOf(std::initializer_list<std::optional<QString>> checks)
@@ -81,7 +76,7 @@ Status HealthThresholds::validate() const
                             outside("silent-time", silentTime, 0.01, 60, s)}))
         return Error{*why};
     if (minVoltage >= maxVoltage)
-        return Error{tr("min-voltage: %1 V must be below max-voltage %2 V").arg(minVoltage).arg(maxVoltage)};
+        return Error{QCoreApplication::translate("dextra", "min-voltage: %1 V must be below max-voltage %2 V").arg(minVoltage).arg(maxVoltage)};
     return Ok{};
 }
 
@@ -158,12 +153,12 @@ void ServoGuard::trip(HealthUpdate &u, int id, double t, double value, const QSt
     a.id = id;
     if (action == ProtectionAction::TorqueOff) {
         a.kind = GuardAction::Kind::TorqueOff;
-        a.reason = tr("servo %1: %2; protection switched its torque off (acknowledge the alarm, then switch torque on)")
+        a.reason = QCoreApplication::translate("dextra", "servo %1: %2; protection switched its torque off (acknowledge the alarm, then switch torque on)")
                        .arg(id).arg(why);
     } else {
         a.kind = GuardAction::Kind::LimitTorque;
         a.value = m_protection.holdingTorque;
-        a.reason = tr("servo %1: %2; protection limited its torque to %3 % (acknowledge the alarm to restore it)")
+        a.reason = QCoreApplication::translate("dextra", "servo %1: %2; protection limited its torque to %3 % (acknowledge the alarm to restore it)")
                        .arg(id).arg(why).arg(m_protection.holdingTorque / 10.0);
     }
     u.actions.push_back(a);
@@ -181,11 +176,11 @@ HealthUpdate ServoGuard::update(const LogRow &row)
             // and has been silent for silentTime has gone (a cable, its power).
             const auto last = m_lastIntact.find(id);
             if (last != m_lastIntact.end() && t - last->second >= m_thresholds.silentTime) {
-                const QString text = tr("servo %1: no intact reply for %2 s (gone from the bus? check its cable and power)")
+                const QString text = QCoreApplication::translate("dextra", "servo %1: no intact reply for %2 s (gone from the bus? check its cable and power)")
                                          .arg(id).arg(t - last->second, 0, 'f', 1);
                 raise(u, id, AlarmKind::Silent, t, t - last->second, text);
                 // Torque off, not a holding torque: nothing can be read back from it.
-                trip(u, id, t, t - last->second, tr("no intact reply for %1 s").arg(t - last->second, 0, 'f', 1), true);
+                trip(u, id, t, t - last->second, QCoreApplication::translate("dextra", "no intact reply for %1 s").arg(t - last->second, 0, 'f', 1), true);
             }
             continue;
         }
@@ -195,7 +190,7 @@ HealthUpdate ServoGuard::update(const LogRow &row)
         const int bits = s.status & kStatusBitsMask;
         if (bits)
             raise(u, id, AlarmKind::StatusBits, t, bits,
-                  tr("servo %1 reports status 0x%2: %3").arg(id).arg(bits, 2, 16, QLatin1Char('0')).arg(sts::statusBitsText(std::uint8_t(bits))));
+                  QCoreApplication::translate("dextra", "servo %1 reports status 0x%2: %3").arg(id).arg(bits, 2, 16, QLatin1Char('0')).arg(sts::statusBitsText(std::uint8_t(bits))));
         else
             clear(u, id, AlarmKind::StatusBits);
 
@@ -203,19 +198,19 @@ HealthUpdate ServoGuard::update(const LogRow &row)
             const HealthThresholds &h = m_thresholds;
             if (s.temperature >= h.temperature)
                 raise(u, id, AlarmKind::Temperature, t, s.temperature,
-                      tr("servo %1: temperature %2 °C, at or above the alarm threshold %3 °C")
+                      QCoreApplication::translate("dextra", "servo %1: temperature %2 °C, at or above the alarm threshold %3 °C")
                           .arg(id).arg(s.temperature).arg(h.temperature));
             else if (s.temperature < h.temperature - h.temperatureHysteresis)
                 clear(u, id, AlarmKind::Temperature);
             if (s.voltage < h.minVoltage || s.voltage > h.maxVoltage)
                 raise(u, id, AlarmKind::Voltage, t, s.voltage,
-                      tr("servo %1: supply %2 V, outside %3…%4 V")
+                      QCoreApplication::translate("dextra", "servo %1: supply %2 V, outside %3…%4 V")
                           .arg(id).arg(s.voltage, 0, 'f', 1).arg(h.minVoltage, 0, 'f', 1).arg(h.maxVoltage, 0, 'f', 1));
             else if (s.voltage >= h.minVoltage + h.voltageHysteresis && s.voltage <= h.maxVoltage - h.voltageHysteresis)
                 clear(u, id, AlarmKind::Voltage);
             if (s.temperature >= m_protection.maxTemperature)
                 trip(u, id, t, s.temperature,
-                     tr("temperature %1 °C reached the protection limit %2 °C").arg(s.temperature).arg(m_protection.maxTemperature));
+                     QCoreApplication::translate("dextra", "temperature %1 °C reached the protection limit %2 °C").arg(s.temperature).arg(m_protection.maxTemperature));
         }
 
         // Sustained stall: pushing at stall load; ends only when the load eases (the palm
@@ -231,9 +226,9 @@ HealthUpdate ServoGuard::update(const LogRow &row)
             const double lasted = t - since;
             if (lasted >= m_thresholds.stallTime)
                 raise(u, id, AlarmKind::Stall, t, lasted,
-                      tr("servo %1: pushing at stall (load %2 %) for %3 s").arg(id).arg(std::abs(s.load) / 10.0).arg(lasted, 0, 'f', 1));
+                      QCoreApplication::translate("dextra", "servo %1: pushing at stall (load %2 %) for %3 s").arg(id).arg(std::abs(s.load) / 10.0).arg(lasted, 0, 'f', 1));
             if (lasted >= m_protection.stallTime)
-                trip(u, id, t, lasted, tr("stalled for %1 s (limit %2 s)").arg(lasted, 0, 'f', 1).arg(m_protection.stallTime));
+                trip(u, id, t, lasted, QCoreApplication::translate("dextra", "stalled for %1 s (limit %2 s)").arg(lasted, 0, 'f', 1).arg(m_protection.stallTime));
         }
 
         // The palm hold (only while protection is on and has not acted on this servo).
@@ -250,7 +245,7 @@ HealthUpdate ServoGuard::update(const LogRow &row)
             a.id = id;
             a.kind = GuardAction::Kind::BackOff;
             a.value = s.position - (s.load > 0 ? m_protection.backoff : -m_protection.backoff);
-            a.reason = tr("Servo %1 pushed at stall without moving: it now holds step %2, a little back from where it "
+            a.reason = QCoreApplication::translate("dextra", "Servo %1 pushed at stall without moving: it now holds step %2, a little back from where it "
                           "lies, with the torque that takes instead of pressing on and heating up.")
                            .arg(id).arg(a.value);
             u.actions.push_back(a);
@@ -290,7 +285,7 @@ bool ServoGuard::acknowledge(int id, AlarmKind kind, std::vector<GuardAction> *r
             a.kind = GuardAction::Kind::RestoreTorque;
             const auto before = m_torqueBefore.find(id);
             a.value = before != m_torqueBefore.end() ? before->second : 1000;
-            a.reason = tr("servo %1: protection acknowledged; torque limit back to %2 %").arg(id).arg(a.value / 10.0);
+            a.reason = QCoreApplication::translate("dextra", "servo %1: protection acknowledged; torque limit back to %2 %").arg(id).arg(a.value / 10.0);
             restore->push_back(a);
         }
         m_tripped.erase(id);
@@ -363,7 +358,7 @@ Result<std::vector<GuardReport>> ServoGuard::apply(BusController &bus, const std
         if (!s && bus.linkLost())
             return s.error();
         r.sent = bool(s);
-        r.message = s ? a.reason : tr("%1 — but it could not be sent: %2").arg(a.reason, s.errorString());
+        r.message = s ? a.reason : QCoreApplication::translate("dextra", "%1 — but it could not be sent: %2").arg(a.reason, s.errorString());
         if (!s)
             r.event += QStringLiteral(" unsent");
         done.push_back(r);
