@@ -5,7 +5,9 @@
 // --phase shared: the GUI's path instead, one HandConnection (the bus thread) logging at the
 // rate, first alone, then while Play throws rock / paper every 300 ms through the same link
 // (ConnectionHandOutput in a PlaySession-like loop: show, then encoder polls until arrival),
-// then the same with the bus monitor recording every frame.
+// then the same with the bus monitor recording every frame. The protection guard runs as in
+// the GUI (with a block that lacks temperature, it adds a health read every 0.2 s);
+// --no-protection turns it off, to measure what it costs.
 #include "dextra/device/buscontroller.h"
 #include "dextra/device/datalogger.h"
 #include "dextra/device/handconnection.h"
@@ -37,9 +39,16 @@ double percentile(std::vector<double> v, double q)
 }
 
 /// The logger on the shared connection for `seconds`, with Play throwing every 300 ms if `throws`.
+bool g_protection = true;
+
 int sharedRun(const QString &pty, double rate, double seconds, LogBlock block, bool throws, bool monitored)
 {
     HandConnection hand;
+    if (!g_protection) {
+        ProtectionOptions off;
+        off.enabled = false;
+        hand.submit(BusPriority::Safety, [off](BusWorker &w) { w.setGuard({}, off); });
+    }
     std::shared_ptr<BusMonitor> monitor;
     if (monitored)
         monitor = hand.startMonitor();
@@ -148,7 +157,9 @@ int main(int argc, char **argv)
     p.addOption({QStringLiteral("rate"), QStringLiteral("Fixed logger rate (default 1000)."), QStringLiteral("HZ"), QStringLiteral("1000")});
     p.addOption({QStringLiteral("phase"), QStringLiteral("burst, logger, both (default) or shared."), QStringLiteral("WHICH"), QStringLiteral("both")});
     p.addOption({QStringLiteral("block"), QStringLiteral("position (default), motion or full."), QStringLiteral("WHAT"), QStringLiteral("position")});
+    p.addOption({QStringLiteral("no-protection"), QStringLiteral("--phase shared: the protection guard off (no health reads).")});
     p.process(app);
+    g_protection = !p.isSet(QStringLiteral("no-protection"));
     const double seconds = p.value(QStringLiteral("seconds")).toDouble();
     const double rate = p.value(QStringLiteral("rate")).toDouble();
     const QString blockName = p.value(QStringLiteral("block"));

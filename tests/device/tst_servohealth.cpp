@@ -376,3 +376,32 @@ TEST(ServoGuardOnTheSimulator, AFingerHeldOnThePalmHeatsUntilProtectionSwitchesI
     EXPECT_LT(motor1(hand.rows.back()).temperature, tripped - 3);
     EXPECT_LT(hand.servo(0).temperature(), 70);
 }
+
+TEST(ServoGuardOnTheSimulator, AServoThatVanishesWhileInUseIsNamedAndTheOtherIsLeftAlone)
+{
+    GuardedHand hand;
+    ServoGuard guard;
+    ASSERT_TRUE(hand.bus.setTorque(1, true));
+    ASSERT_TRUE(hand.bus.setTorque(2, true));
+    hand.run(guard, 0.3);
+    EXPECT_TRUE(guard.alarms().empty());
+    // Servo 2 leaves the line's rate (as a servo whose cable or power goes): it stops answering.
+    (void)hand.servo(1).write(sts::RegBaudRate, QByteArray(1, 4), hand.sim.now());
+    hand.run(guard, 1.0);
+    ASSERT_TRUE(guard.alarm(2, AlarmKind::Silent));
+    EXPECT_TRUE(guard.alarm(2, AlarmKind::Silent)->text.contains(QStringLiteral("servo 2: no intact reply")));
+    EXPECT_FALSE(guard.alarm(1, AlarmKind::Silent));
+    double offAt = -1;
+    const GuardReport *off = hand.firstReport(GuardAction::Kind::TorqueOff, &offAt);
+    ASSERT_TRUE(off);
+    EXPECT_EQ(off->action.id, 2);
+    EXPECT_FALSE(off->sent) << "it does not answer";
+    EXPECT_TRUE(off->message.contains(QStringLiteral("could not be sent"))) << off->message.toStdString();
+    EXPECT_EQ(off->event, QStringLiteral("protect 2 torque-off unsent"));
+    EXPECT_TRUE(hand.servo(0).torqueOn()) << "servo 1 still answers and keeps its torque";
+    EXPECT_EQ(hand.reports.size(), 1u) << "acted once, not at every lost sample";
+    // The samples of servo 2 are lost, never made up.
+    for (const LogRow &r : hand.rows)
+        if (r.time > offAt)
+            EXPECT_FALSE(r.servos[1].ok);
+}
