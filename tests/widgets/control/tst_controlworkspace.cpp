@@ -425,7 +425,7 @@ void clickOn(QWidget *w)
 }
 
 /// Waits until the motor's shown position has not changed for 400 ms, longer than a stall
-/// takes to back off (StallHold: 0.3 s), at most 4 s.
+/// takes to back off (the guard's palm hold: 0.3 s), at most 4 s.
 int settled(ControlWorkspace &w, int motor)
 {
     int previous = -2;
