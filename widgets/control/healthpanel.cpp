@@ -164,7 +164,10 @@ HealthPanel::HealthPanel(QWidget *parent)
     refreshButtons();
 
     m_timer->setInterval(500);
-    connect(m_timer, &QTimer::timeout, this, &HealthPanel::refreshPlots);
+    connect(m_timer, &QTimer::timeout, this, [this] {
+        if (isVisible()) // four charts laid out again cost the GUI thread: only when shown
+            refreshPlots();
+    });
     m_timer->start();
 }
 
@@ -215,6 +218,12 @@ void HealthPanel::addRow(const LogRow &row, double time)
             for (PlotWidget *p : m_plots)
                 p->setSeriesName(series, tr("ID %1").arg(s.id));
         }
+}
+
+void HealthPanel::showEvent(QShowEvent *event)
+{
+    QWidget::showEvent(event);
+    refreshPlots();
 }
 
 void HealthPanel::refreshPlots()

@@ -51,6 +51,9 @@ Q_SIGNALS:
     /// A setting was changed: the guard's new thresholds and protection.
     void guardChanged(const dextra::HealthThresholds &thresholds, const dextra::ProtectionOptions &protection);
 
+protected:
+    void showEvent(QShowEvent *event) override;
+
 private:
     void emitGuard();
     void refreshButtons();
