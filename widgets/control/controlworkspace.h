@@ -26,6 +26,7 @@ namespace dextra {
 
 class BackupPanel;
 class BusMonitorPanel;
+class HealthPanel;
 class BusWorker;
 class HandConnection;
 enum class BusPriority;
@@ -75,6 +76,7 @@ public:
     CalibrationPanel *calibrationPanel() const { return m_calibration; }
     BusMonitorPanel *busMonitorPanel() const { return m_monitor; }
     BackupPanel *backupPanel() const { return m_backup; }
+    HealthPanel *healthPanel() const { return m_health; }
     /// The open calibration wizard, or null.
     CalibrationWizard *calibrationWizard() const;
     /// The design's stroke, for the calibration's reference angle and "apply design".
@@ -164,6 +166,7 @@ private:
     CalibrationPanel *m_calibration;
     BusMonitorPanel *m_monitor;
     BackupPanel *m_backup;
+    HealthPanel *m_health;
     QPointer<CalibrationWizard> m_wizard;
     Stroke m_designStroke;
     QTimer *m_plotTimer;
