@@ -404,7 +404,11 @@ TEST(ControlWorkspace, ScanAcrossBaudRatesFindsAServoSetToAnotherRate)
     ASSERT_TRUE(connectToSim(w));
     BusWorker *worker = w.busWorker();
     QSignalSpy found(worker, &BusWorker::servosFound);
-    ASSERT_TRUE(found.wait(3000)); // the scan after connecting
+    // The scan after connecting: it may be over before the spy exists (a spy counts only what
+    // comes after it), and the servos it found enable recording.
+    auto *record = w.findChild<QPushButton *>(QStringLiteral("record"));
+    ASSERT_TRUE(record);
+    ASSERT_TRUE(waitFor([&] { return record->isEnabled(); }, 30000));
     // Both servos go to 115200 baud (register 6 = 4), as a servo fresh from another tool may be.
     QMetaObject::invokeMethod(
         worker,
