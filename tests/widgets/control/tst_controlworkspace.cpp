@@ -14,6 +14,7 @@
 #include "dextra/device/handconnection.h"
 #include "dextra/device/simhand.h"
 #include "clickon.h"
+#include "connecttosim.h"
 #include "waitfor.h"
 
 #include <QApplication>
@@ -44,14 +45,6 @@
 using namespace dextra;
 
 namespace {
-
-/// Connects the workspace to the simulated hand and waits for the connection.
-bool connectToSim(ControlWorkspace &w)
-{
-    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
-    w.connectToHand(QStringLiteral("sim"));
-    return connection.wait(3000);
-}
 
 int shownPosition(ControlWorkspace &w, int motor)
 {

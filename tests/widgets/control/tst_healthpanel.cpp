@@ -11,6 +11,7 @@
 #include "dextra/device/controltable.h"
 #include "dextra/device/simhand.h"
 #include "clickon.h"
+#include "connecttosim.h"
 #include "waitfor.h"
 
 #include <QCheckBox>
@@ -28,13 +29,6 @@
 using namespace dextra;
 
 namespace {
-
-bool connectToSim(ControlWorkspace &w)
-{
-    QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
-    w.connectToHand(QStringLiteral("sim"));
-    return connection.wait(3000);
-}
 
 /// Clicks the Health tab's label, as a user opens it.
 void openHealthTab(ControlWorkspace &w)
