@@ -71,6 +71,7 @@ add_library(dextra_fuzz_core STATIC
     ${DEXTRA_SOURCE_DIR}/core/play/src/message.cpp
     ${DEXTRA_SOURCE_DIR}/core/play/src/symbol.cpp
     ${DEXTRA_SOURCE_DIR}/core/recording/src/logreader.cpp
+    ${DEXTRA_SOURCE_DIR}/core/recording/src/decimation.cpp
     ${DEXTRA_SOURCE_DIR}/core/recording/src/resulttable.cpp
     ${DEXTRA_SOURCE_DIR}/core/interop/src/lerobot.cpp
     ${DEXTRA_SOURCE_DIR}/core/interop/src/motors.cpp)

@@ -83,6 +83,13 @@ int main(int argc, char **argv)
         buckets += dextra::decimateMinMax(time, r->columns[c].values, time.front(), time.back(), 1920).size();
     const double drawS = timer.nsecsElapsed() * 1e-9;
     timer.restart();
+    // The same with the block summaries the reader keeps, which the workspace's plots use.
+    std::size_t blockBuckets = 0;
+    for (std::size_t c = 1; c < r->columns.size(); ++c)
+        blockBuckets += dextra::decimateMinMax(time, r->columns[c].values, time.front(), time.back(), 1920,
+                                               &r->columns[c].blocks).size();
+    const double drawBlocksS = timer.nsecsElapsed() * 1e-9;
+    timer.restart();
     // A zoom to a tenth of the recording (what a frame costs while zooming): one column.
     const double mid = time[time.size() / 2];
     const double span = (time.back() - time.front()) / 10;
@@ -93,6 +100,7 @@ int main(int argc, char **argv)
     std::printf("read: %.3f s of CPU (this process's own time, whatever else the machine runs)\n", readCpuS);
     std::printf("read %.3f s, first picture (%zu buckets over %zu columns) %.3f s, total %.3f s\n", readS, buckets,
                 r->columns.size() - 1, drawS, readS + drawS);
+    std::printf("the same from the reader's block summaries (%zu buckets) %.1f ms\n", blockBuckets, drawBlocksS * 1e3);
     std::printf("zoomed frame (one column, a tenth of the time, %zu buckets) %.2f ms\n", zoomed.size(), zoomS * 1e3);
     std::printf("peak RSS %.0f MiB (%.0f MiB before reading) = %.2f x the numeric data\n", peakRssKiB() / 1024.0,
                 baseline / 1024.0, (peakRssKiB() - baseline) / 1024.0 / numericMiB);

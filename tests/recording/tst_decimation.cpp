@@ -20,9 +20,14 @@ std::vector<MinMaxBucket> bruteForce(const std::vector<double> &t, const std::ve
     std::vector<MinMaxBucket> out = spans;
     for (MinMaxBucket &b : out) {
         b.count = 0;
+        b.lost = 0;
         for (std::size_t i = 0; i < t.size(); ++i) {
-            if (t[i] < b.t0 || t[i] >= b.t1 || !std::isfinite(v[i]))
+            if (t[i] < b.t0 || t[i] >= b.t1)
                 continue;
+            if (!std::isfinite(v[i])) {
+                ++b.lost;
+                continue;
+            }
             if (b.count == 0 || v[i] < b.min) {
                 b.min = v[i];
                 b.tMin = t[i];
@@ -35,6 +40,22 @@ std::vector<MinMaxBucket> bruteForce(const std::vector<double> &t, const std::ve
         }
     }
     return out;
+}
+
+void expectSameBuckets(const std::vector<MinMaxBucket> &got, const std::vector<MinMaxBucket> &want, int trial)
+{
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t b = 0; b < got.size(); ++b) {
+        const MinMaxBucket &g = got[b], &w = want[b];
+        ASSERT_EQ(g.count, w.count) << "trial " << trial << " bucket " << b;
+        ASSERT_EQ(g.lost, w.lost) << "trial " << trial << " bucket " << b;
+        if (w.count == 0)
+            continue;
+        EXPECT_EQ(g.min, w.min) << "trial " << trial << " bucket " << b;
+        EXPECT_EQ(g.max, w.max) << "trial " << trial << " bucket " << b;
+        EXPECT_EQ(g.tMin, w.tMin) << "trial " << trial << " bucket " << b;
+        EXPECT_EQ(g.tMax, w.tMax) << "trial " << trial << " bucket " << b;
+    }
 }
 
 } // namespace
@@ -60,18 +81,61 @@ TEST(Decimation, MatchesBruteForceAtEveryZoomWithGapsAndSpikes)
         ASSERT_EQ(got.size(), std::size_t(buckets));
         EXPECT_EQ(got.front().t0, from);
         EXPECT_EQ(got.back().t1, to);
-        const std::vector<MinMaxBucket> want = bruteForce(t, v, got);
-        for (int b = 0; b < buckets; ++b) {
-            const MinMaxBucket &g = got[std::size_t(b)], &w = want[std::size_t(b)];
-            ASSERT_EQ(g.count, w.count) << "trial " << trial << " bucket " << b;
-            if (w.count == 0)
-                continue;
-            EXPECT_EQ(g.min, w.min);
-            EXPECT_EQ(g.max, w.max);
-            EXPECT_EQ(g.tMin, w.tMin);
-            EXPECT_EQ(g.tMax, w.tMax);
-        }
+        expectSameBuckets(got, bruteForce(t, v, got), trial);
     }
+}
+
+TEST(Decimation, BlockSummariesGiveTheBruteForceBucketsWithTiesGapsAndPartialBlocks)
+{
+    // Few distinct values, so that equal extremes in one bucket are common and the earliest
+    // must be the one reported; whole blocks of NaN; lengths that leave a partial last block.
+    QRandomGenerator rng(11);
+    for (int trial = 0; trial < 300; ++trial) {
+        // Two are long enough for whole blocks of the coarsest level.
+        const std::size_t coarsest = MinMaxBlocks::rowsPerBlock(MinMaxBlocks::kLevels - 1);
+        const bool huge = trial % 150 == 0;
+        const std::size_t n = huge ? 2 * coarsest + rng.bounded(100000u) : 1 + rng.bounded(20000u);
+        std::vector<double> t(n), v(n);
+        double now = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            now += 0.0005 + 0.001 * rng.generateDouble();
+            t[i] = now;
+            v[i] = double(rng.bounded(7)) - 3;
+        }
+        for (int gap = 0; gap < 5; ++gap) {
+            const std::size_t at = rng.bounded(quint32(n)), len = rng.bounded(huge ? 10000u : 300u);
+            for (std::size_t i = at; i < std::min(n, at + len); ++i)
+                v[i] = std::numeric_limits<double>::quiet_NaN();
+        }
+        const MinMaxBlocks blocks = summariseMinMax(v);
+        ASSERT_EQ(blocks.rows, n);
+        for (int level = 0; level < MinMaxBlocks::kLevels; ++level)
+            ASSERT_EQ(blocks.levels[level].size(), n / MinMaxBlocks::rowsPerBlock(level));
+        const bool whole = rng.bounded(3) == 0;
+        const double from = whole ? t.front() : t.front() + (t.back() - t.front()) * rng.generateDouble() * 0.5 - 0.01;
+        const double to = whole ? std::nextafter(t.back(), HUGE_VAL) : from + (t.back() - from) * (0.1 + rng.generateDouble());
+        const int buckets = 1 + int(rng.bounded(huge ? 20u : whole ? 50u : 2000u)); // few: many blocks each
+        const std::vector<MinMaxBucket> got = decimateMinMax(t, v, from, to, buckets, &blocks);
+        ASSERT_EQ(got.size(), std::size_t(buckets));
+        expectSameBuckets(got, bruteForce(t, v, got), trial);
+        // And the same as the scan without summaries, field by field.
+        expectSameBuckets(got, decimateMinMax(t, v, from, to, buckets), trial);
+    }
+}
+
+TEST(Decimation, BlockSummariesOfAnotherLengthAreIgnored)
+{
+    std::vector<double> t(1000), v(1000, 0.0);
+    for (std::size_t i = 0; i < t.size(); ++i)
+        t[i] = double(i);
+    const MinMaxBlocks stale = summariseMinMax(v); // summarised before a spike was written
+    v[500] = 9;
+    v.push_back(0);
+    t.push_back(1000);
+    const auto b = decimateMinMax(t, v, 0, 1001, 1, &stale);
+    ASSERT_EQ(b.size(), 1u);
+    EXPECT_EQ(b[0].max, 9);
+    EXPECT_EQ(b[0].count, 1001u);
 }
 
 TEST(Decimation, ASingleSpikeSurvivesTheWidestView)

@@ -177,7 +177,7 @@ std::vector<std::vector<MinMaxBucket>> RecordingPlot::decimateView() const
     std::vector<std::vector<MinMaxBucket>> out;
     const int buckets = std::max(1, int(plotArea().width()));
     for (const Series &s : m_series)
-        out.push_back(decimateMinMax(s.time, s.values, m_t0, std::nextafter(m_t1, HUGE_VAL), buckets));
+        out.push_back(decimateMinMax(s.time, s.values, m_t0, std::nextafter(m_t1, HUGE_VAL), buckets, s.blocks));
     return out;
 }
 
@@ -281,7 +281,7 @@ void RecordingPlot::paintEvent(QPaintEvent *)
         p.drawText(QPointF(x + 3, area.bottom() - fm.height() - 6), fm.elidedText(m.text, Qt::ElideRight, 200));
     }
 
-    // Series: per pixel column the extremes, in the order they happened; gaps stay gaps.
+    // Series: per pixel column the extremes, in the order they happened; a lost sample is a gap.
     p.setClipRect(area);
     p.setRenderHint(QPainter::Antialiasing, false);
     for (std::size_t k = 0; k < m_series.size(); ++k) {
@@ -292,7 +292,9 @@ void RecordingPlot::paintEvent(QPaintEvent *)
         for (std::size_t i = 0; i < bs.size(); ++i) {
             const MinMaxBucket &b = bs[i];
             if (b.count == 0) {
-                open = false;
+                // A column without samples (zoomed in past the sample spacing) is bridged;
+                // only a lost sample breaks the line.
+                open = open && b.lost == 0;
                 continue;
             }
             const double x = area.left() + double(i) + 0.5;
@@ -305,7 +307,11 @@ void RecordingPlot::paintEvent(QPaintEvent *)
             path.lineTo(x, yAt(second));
             open = true;
         }
-        p.setPen(QPen(s.colour, s.width, s.style));
+        // Cosmetic: a pen of at most one pixel takes the raster engine's line path; a wider
+        // one is stroked into polygons, which for a 10⁷-row log seen whole took 0.5 s a frame.
+        QPen pen(s.colour, s.width, s.style);
+        pen.setCosmetic(true);
+        p.setPen(pen);
         p.drawPath(path);
     }
 

@@ -14,6 +14,7 @@ class QPainter;
 namespace dextra {
 
 struct MinMaxBucket;
+struct MinMaxBlocks;
 
 /**
  * A time plot for recordings of any length: every frame draws the min/max decimation of the
@@ -40,7 +41,8 @@ public:
         std::span<const double> time;
         std::span<const double> values;
         Qt::PenStyle style = Qt::SolidLine;
-        double width = 1.5;
+        double width = 1.0;
+        const MinMaxBlocks *blocks = nullptr; ///< summariseMinMax(values), if kept: faster, same picture
     };
     struct Marker
     {

@@ -37,6 +37,15 @@ namespace {
 
 const QColor kColours[] = {QColor(31, 119, 180), QColor(214, 39, 40), QColor(44, 160, 44), QColor(148, 103, 189)};
 
+/// A recording's column as a plot series, with the reader's block summary for drawing it whole.
+RecordingPlot::Series columnSeries(const QString &name, const QColor &colour, std::span<const double> time,
+                                   const RecordingColumn &column)
+{
+    RecordingPlot::Series out{name, colour, time, std::span<const double>(column.values)};
+    out.blocks = &column.blocks;
+    return out;
+}
+
 QByteArray csvNumber(double v)
 {
     return std::isfinite(v) ? QByteArray::number(v, 'g', 12) : QByteArray();
@@ -367,9 +376,7 @@ void RecordingsWorkspace::showCurrent()
         const RecordedServo &s = r.servos[i];
         const QColor colour = kColours[i % std::size(kColours)];
         const QString name = tr("ID %1").arg(s.id);
-        const auto series = [&](int column) {
-            return RecordingPlot::Series{name, colour, time, std::span<const double>(r.columns[std::size_t(column)].values)};
-        };
+        const auto series = [&](int column) { return columnSeries(name, colour, time, r.columns[std::size_t(column)]); };
         position.push_back(series(s.position));
         if (s.theta >= 0)
             theta.push_back(series(s.theta));
@@ -377,9 +384,9 @@ void RecordingsWorkspace::showCurrent()
             load.push_back(series(s.load));
     }
     if (r.flex1 >= 0)
-        flex.push_back({tr("flex 1"), kColours[2], time, std::span<const double>(r.columns[std::size_t(r.flex1)].values)});
+        flex.push_back(columnSeries(tr("flex 1"), kColours[2], time, r.columns[std::size_t(r.flex1)]));
     if (r.flex2 >= 0)
-        flex.push_back({tr("flex 2"), kColours[3], time, std::span<const double>(r.columns[std::size_t(r.flex2)].values)});
+        flex.push_back(columnSeries(tr("flex 2"), kColours[3], time, r.columns[std::size_t(r.flex2)]));
     const std::vector<RecordingPlot::Series> *seriesOf[] = {&position, &theta, &load, &flex};
     for (std::size_t i = 0; i < m_plots.size(); ++i) {
         m_plots[i]->setData(*seriesOf[i], markers);
@@ -478,7 +485,7 @@ void RecordingsWorkspace::showResultTable(const Recording &r, const std::vector<
     const std::span<const double> time(r.time());
     const auto series = [&](const char *column, const QString &name, int colour) {
         const int c = r.columnIndex(QLatin1String(column));
-        return RecordingPlot::Series{name, kColours[colour], time, std::span<const double>(r.columns[std::size_t(c)].values)};
+        return columnSeries(name, kColours[colour], time, r.columns[std::size_t(c)]);
     };
     std::vector<RecordingPlot::Series> first, second;
     QStringList lines;
@@ -662,18 +669,18 @@ bool RecordingsWorkspace::showOverlay(const QString &column, const QString &even
         showError(aligned.errorString());
         return false;
     }
-    auto data = std::make_shared<const AlignedOverlay>(std::move(aligned.value()));
-    const std::span<const double> time(data->time);
+    auto overlay = std::make_shared<const AlignedOverlay>(std::move(aligned.value()));
+    const std::span<const double> time(overlay->time);
     std::vector<RecordingPlot::Series> series;
-    for (const AlignedOverlay::Trace &trace : data->traces)
+    for (const AlignedOverlay::Trace &trace : overlay->traces)
         series.push_back({trace.label, QColor(160, 160, 160), time, std::span<const double>(trace.values), Qt::SolidLine, 1});
-    series.push_back({tr("mean"), QColor(0, 0, 0), time, std::span<const double>(data->mean), Qt::SolidLine, 2.5});
-    series.push_back({tr("mean − std"), kColours[0], time, std::span<const double>(data->lower), Qt::DashLine, 1.5});
-    series.push_back({tr("mean + std"), kColours[0], time, std::span<const double>(data->upper), Qt::DashLine, 1.5});
+    series.push_back({tr("mean"), QColor(0, 0, 0), time, std::span<const double>(overlay->mean), Qt::SolidLine, 2.5});
+    series.push_back({tr("mean − std"), kColours[0], time, std::span<const double>(overlay->lower), Qt::DashLine, 1.5});
+    series.push_back({tr("mean + std"), kColours[0], time, std::span<const double>(overlay->upper), Qt::DashLine, 1.5});
     m_overlayPlot->setData(std::move(series), {{0.0, event}});
     m_overlayPlot->setAxisTitles(tr("time since the event (seconds)"),
-                                 tr("%1: %n trace(s), mean ± std", nullptr, int(data->traces.size())).arg(column));
-    m_overlayData = std::move(data);
+                                 tr("%1: %n trace(s), mean ± std", nullptr, int(overlay->traces.size())).arg(column));
+    m_overlayData = std::move(overlay);
     m_overlayPlot->show();
     Q_EMIT statusMessage(tr("Overlaid %n occurrence(s) of %1", nullptr, int(m_overlayData->traces.size())).arg(event));
     return true;

@@ -95,6 +95,39 @@ std::optional<double> parseNumber(QByteArrayView field)
     return v;
 }
 
+/// Runs work(k) for every k in [0, threads), k = 0 on the calling thread.
+template<class Work>
+void onThreads(unsigned threads, const Work &work)
+{
+    std::vector<std::thread> workers;
+    for (unsigned k = 1; k < threads; ++k)
+        workers.emplace_back([&work, k] { work(k); });
+    work(0);
+    for (std::thread &w : workers)
+        w.join();
+}
+
+/// Threads for reading `bytes`: one for a small file, where starting threads costs more.
+unsigned readerThreads(const ReadOptions &options, std::size_t bytes)
+{
+    if (options.threads > 0)
+        return unsigned(options.threads);
+    return bytes < (std::size_t(8) << 20) ? 1u : std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
+}
+
+/// Whether `bytes` holds a NUL, scanned in `threads` parts.
+bool holdsNul(QByteArrayView bytes, unsigned threads)
+{
+    const std::size_t size = std::size_t(bytes.size());
+    std::atomic_bool found = false;
+    onThreads(threads, [&](unsigned k) {
+        const std::size_t from = size * k / threads, to = size * (k + 1) / threads;
+        if (std::memchr(bytes.data() + from, '\0', to - from))
+            found = true;
+    });
+    return found;
+}
+
 Error lineError(const QString &name, std::size_t line, const QString &what)
 {
     return Error{tr("%1: line %2: %3").arg(name).arg(line).arg(what)};
@@ -219,7 +252,7 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
 {
     if (bytes.isEmpty())
         return Error{tr("%1: the file is empty").arg(name)};
-    if (std::memchr(bytes.data(), '\0', std::size_t(bytes.size())))
+    if (holdsNul(bytes, readerThreads(options, std::size_t(bytes.size()))))
         return Error{tr("%1: not a Dextra log: it holds binary data").arg(name)};
 
     Recording rec;
@@ -357,12 +390,9 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
     // comment lines leave are closed afterwards by moving rows down within the same columns.
     const char *const data = cursor.p;
     const std::size_t dataBytes = std::size_t(cursor.end - data);
-    const unsigned threads = options.threads > 0            ? options.threads
-                             : dataBytes < (std::size_t(8) << 20) ? 1u
-                                                                  : std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
+    const unsigned threads = readerThreads(options, dataBytes);
     std::vector<Chunk> chunks(threads);
     const char *from = data;
-    std::size_t linesBefore = 0;
     for (unsigned k = 0; k < threads; ++k) {
         const char *to = k + 1 == threads ? cursor.end : data + dataBytes * (k + 1) / threads;
         if (k + 1 < threads) {
@@ -370,17 +400,23 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
             to = eol ? eol + 1 : cursor.end;
         }
         to = std::max(to, from);
-        Chunk &c = chunks[k];
-        c.begin = from;
-        c.end = to;
-        c.firstLine = cursor.number + 1 + linesBefore;
-        c.offset = linesBefore;
-        c.lines = std::size_t(std::count(from, to, '\n')) + (to == cursor.end && to > from && to[-1] != '\n' ? 1 : 0);
-        linesBefore += c.lines;
+        chunks[k].begin = from;
+        chunks[k].end = to;
         from = to;
     }
+    onThreads(threads, [&](unsigned k) {
+        Chunk &c = chunks[k];
+        c.lines = std::size_t(std::count(c.begin, c.end, '\n'))
+                  + (c.end == cursor.end && c.end > c.begin && c.end[-1] != '\n' ? 1 : 0);
+    });
+    std::size_t linesBefore = 0;
+    for (Chunk &c : chunks) {
+        c.firstLine = cursor.number + 1 + linesBefore;
+        c.offset = linesBefore;
+        linesBefore += c.lines;
+    }
     for (RecordingColumn &c : rec.columns)
-        c.values.resize(linesBefore);
+        c.values.resize(linesBefore); // uninitialised: each worker writes, and faults in, its own rows
     std::vector<double *> out(numeric);
     for (std::size_t c = 0; c < numeric; ++c)
         out[c] = rec.columns[c].values.data();
@@ -390,8 +426,8 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
         std::vector<QByteArrayView> fields(fieldCount);
         std::vector<double> values(numeric);
         std::vector<char> lost(format.okColumns.size());
-        for (bool first = true; !lines.atEnd(); first = false) {
-            if (first || (lines.number & 0xFFFF) == 0) {
+        for (bool firstLine = true; !lines.atEnd(); firstLine = false) {
+            if (firstLine || (lines.number & 0xFFFF) == 0) {
                 if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
                     chunk.error = Error{tr("%1: reading was cancelled").arg(name)};
                     return;
@@ -439,14 +475,7 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
             ++chunk.rows;
         }
     };
-    {
-        std::vector<std::thread> workers;
-        for (unsigned k = 1; k < threads; ++k)
-            workers.emplace_back(parseChunk, std::ref(chunks[k]), false);
-        parseChunk(chunks[0], true);
-        for (std::thread &w : workers)
-            w.join();
-    }
+    onThreads(threads, [&](unsigned k) { parseChunk(chunks[k], k == 0); });
 
     // The first error in file order wins, as if one thread had read every line: within a
     // chunk, the checks against earlier chunks (a summary before it, its first row's time)
@@ -480,6 +509,11 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
     }
     for (RecordingColumn &c : rec.columns)
         c.values.resize(rec.rows); // shrinking keeps the allocation: no copy
+    const unsigned summarisers = std::min<unsigned>(threads, unsigned(numeric));
+    onThreads(summarisers, [&](unsigned k) {
+        for (std::size_t c = k; c < numeric; c += summarisers)
+            rec.columns[c].blocks = summariseMinMax(rec.columns[c].values);
+    });
     if (options.progress)
         options.progress(1.0);
     return rec;

@@ -139,9 +139,9 @@ Result<Recording> speedTestTable(const QStringList &lines, const QString &name)
     Result<Table> band = readTable(lines, at, bandColumns, name);
     if (!band)
         return band.error();
-    rec.columns.push_back({QStringLiteral("time_s"), {}});
+    rec.columns.push_back({QStringLiteral("time_s"), {}, {}});
     for (qsizetype c = 1; c < bandColumns.size(); ++c)
-        rec.columns.push_back({bandColumns[c], {}});
+        rec.columns.push_back({bandColumns[c], {}, {}});
     for (qsizetype r = 0; r < band->rows.size(); ++r) {
         for (qsizetype c = 0; c < bandColumns.size(); ++c) {
             const QString &field = band->rows[r][band->header.indexOf(bandColumns[c])];
@@ -183,9 +183,9 @@ Result<Recording> latencyTable(const QStringList &lines, const QString &name)
         return table.error();
     if (at < lines.size())
         return lineError(name, at + 1, tr("an empty line inside the latency log"));
-    rec.columns.push_back({QStringLiteral("time_s"), {}});
+    rec.columns.push_back({QStringLiteral("time_s"), {}, {}});
     for (const QString &c : numeric)
-        rec.columns.push_back({c, {}});
+        rec.columns.push_back({c, {}, {}});
     const auto col = [&table](const char *n) { return table->header.indexOf(QLatin1String(n)); };
     for (qsizetype r = 0; r < table->rows.size(); ++r) {
         const QStringList &row = table->rows[r];

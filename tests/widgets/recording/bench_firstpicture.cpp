@@ -3,7 +3,9 @@
 // have been painted once (offscreen). Not a test; run by hand:
 //   QT_QPA_PLATFORM=offscreen build/dev/tests/widgets/bench_firstpicture FILE [runs (default 3)]
 // (bench_recording writes a 10⁷-row FILE: bench_recording 10000000 FILE). Prints each run's
-// wall and process CPU time to the first picture, and when the as-built report arrived.
+// wall and process CPU time to the first picture, when the file was read and how long the
+// first paint took, when the as-built report arrived, then pan and zoom frames (wheel and drag
+// on the first plot, the linked plots following; each a synchronous repaint of the workspace).
 #include "recording/recordingplot.h"
 #include "recording/recordingsworkspace.h"
 
@@ -15,8 +17,12 @@
 #include <QSignalSpy>
 #include <QTest>
 
+#include <QWheelEvent>
+
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
+#include <vector>
 
 namespace {
 
@@ -24,14 +30,62 @@ namespace {
 struct PaintWatch : QObject
 {
     QEventLoop *loop = nullptr;
+    QElapsedTimer *clock = nullptr;
     bool opened = false;
+    qint64 openedAt = 0;     ///< ns since open(): the file was read
+    qint64 paintStarted = 0; ///< ns since open(): the first paint began
     bool eventFilter(QObject *, QEvent *e) override
     {
-        if (opened && e->type() == QEvent::Paint)
+        if (opened && e->type() == QEvent::Paint && paintStarted == 0) {
+            paintStarted = clock->nsecsElapsed();
             QTimer::singleShot(0, loop, &QEventLoop::quit); // after this paint is done
+        }
         return false;
     }
 };
+
+/// One repaint of the whole workspace after `step` changed the linked plots' view, in ms.
+template<class Step>
+double frame(QWidget &workspace, const Step &step)
+{
+    step();
+    QElapsedTimer t;
+    t.start();
+    workspace.repaint(); // synchronous: every plot decimates and draws
+    return t.nsecsElapsed() * 1e-6;
+}
+
+/// Zooms in 20 wheel steps about the middle, pans 20 drags of 40 px, zooms out 20 steps: the
+/// frames' median and longest, in ms.
+std::pair<double, double> panAndZoom(QWidget &workspace, dextra::RecordingPlot *plot)
+{
+    std::vector<double> ms;
+    const QPointF middle(plot->width() / 2.0, plot->height() / 2.0);
+    const auto wheel = [&](int delta) {
+        return [&, delta] {
+            QWheelEvent e(middle, plot->mapToGlobal(middle), QPoint(), QPoint(0, delta), Qt::NoButton, Qt::NoModifier,
+                          Qt::NoScrollPhase, false);
+            QApplication::sendEvent(plot, &e);
+        };
+    };
+    for (int i = 0; i < 20; ++i)
+        ms.push_back(frame(workspace, wheel(120)));
+    QPoint at = middle.toPoint();
+    QTest::mousePress(plot, Qt::LeftButton, Qt::NoModifier, at);
+    for (int i = 0; i < 20; ++i)
+        ms.push_back(frame(workspace, [&] {
+            at.rx() += (i < 10 ? 40 : -40);
+            QTest::mouseMove(plot, at);
+        }));
+    QTest::mouseRelease(plot, Qt::LeftButton, Qt::NoModifier, at);
+    for (int i = 0; i < 20; ++i)
+        ms.push_back(frame(workspace, wheel(-120)));
+    if (qEnvironmentVariableIsSet("DEXTRA_BENCH_FRAMES"))
+        for (double f : ms)
+            std::fprintf(stderr, "%.1f ", f);
+    std::sort(ms.begin(), ms.end());
+    return {ms[ms.size() / 2], ms.back()};
+}
 
 } // namespace
 
@@ -51,17 +105,21 @@ int main(int argc, char **argv)
         w.show();
         QTest::qWait(50);
         QEventLoop loop;
+        QElapsedTimer timer;
         PaintWatch watch;
         watch.loop = &loop;
+        watch.clock = &timer;
         dextra::RecordingPlot *plot = w.plots().front();
         plot->installEventFilter(&watch);
         bool refused = false;
-        QObject::connect(&w, &dextra::RecordingsWorkspace::opened, &loop, [&watch] { watch.opened = true; });
+        QObject::connect(&w, &dextra::RecordingsWorkspace::opened, &loop, [&watch, &timer] {
+            watch.opened = true;
+            watch.openedAt = timer.nsecsElapsed();
+        });
         QObject::connect(&w, &dextra::RecordingsWorkspace::failed, &loop, [&] {
             refused = true;
             loop.quit();
         });
-        QElapsedTimer timer;
         const std::clock_t cpu0 = std::clock();
         timer.start();
         if (!w.open(path))
@@ -75,8 +133,12 @@ int main(int argc, char **argv)
         if (w.travel(0).empty() && !analysed.wait(120000))
             return 1;
         const double report = timer.nsecsElapsed() * 1e-9;
-        std::printf("run %d: %zu rows, first picture %.3f s (%.3f s of CPU), as-built report %.3f s\n", run + 1,
-                    w.recording(0).rows, first, firstCpu, report);
+        const auto [frameMedian, frameMax] = panAndZoom(w, plot);
+        std::printf("run %d: %zu rows, first picture %.3f s (%.3f s of CPU; read %.3f s, first paint %.0f ms), "
+                    "as-built report %.3f s; pan and zoom (60 frames of the whole workspace) median %.1f ms, "
+                    "longest %.1f ms\n",
+                    run + 1, w.recording(0).rows, first, firstCpu, watch.openedAt * 1e-9,
+                    (first * 1e9 - watch.paintStarted) * 1e-6, report, frameMedian, frameMax);
     }
     return 0;
 }

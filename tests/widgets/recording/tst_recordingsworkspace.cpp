@@ -40,7 +40,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "waitfor.h"
@@ -665,6 +667,37 @@ TEST(RecordingPlot, TheWholeViewStartsAtTheDataEvenWhereTheSpanRounds)
     EXPECT_GE(plot.viewEnd(), 0.7 - 1e-12);
     plot.setView(-5, 50);
     EXPECT_EQ(plot.viewStart(), 0.1);
+}
+
+// Zoomed in past the sample spacing most pixel columns hold no sample: the line joins the
+// samples across them, and only a lost sample (NaN) leaves a gap.
+TEST(RecordingPlot, SparseSamplesAreJoinedAcrossEmptyColumnsAndALostSampleBreaksTheLine)
+{
+    std::vector<double> time, values;
+    for (int i = 0; i <= 10; ++i) {
+        time.push_back(i * 0.1);
+        values.push_back(i == 5 ? std::numeric_limits<double>::quiet_NaN() : 1.0);
+    }
+    RecordingPlot plot;
+    plot.resize(800, 300);
+    const QColor red(255, 0, 0);
+    plot.setData({{QStringLiteral("s"), red, time, values}});
+    const QImage image = plot.grab().toImage();
+    std::vector<int> columns; // the pixel columns the line is drawn in
+    for (int x = 0; x < image.width(); ++x)
+        for (int y = 0; y < image.height(); ++y)
+            if (image.pixelColor(x, y) == red) {
+                columns.push_back(x);
+                break;
+            }
+    ASSERT_GE(columns.size(), 2u);
+    const int left = columns.front(), right = columns.back();
+    // 11 samples on ~700 columns: joined, the line covers all of it but the lost sample's two
+    // tenths (0.4 … 0.6 s).
+    EXPECT_GT(double(columns.size()), 0.7 * (right - left)) << columns.size() << " columns of " << right - left;
+    const int middle = (left + right) / 2;
+    EXPECT_TRUE(std::none_of(columns.begin(), columns.end(), [middle](int x) { return std::abs(x - middle) <= 5; }))
+        << "the lost sample at 0.5 s is a gap";
 }
 
 // 50 000 events over 10 s: one marker line per pixel column at most, texts that never overlap,

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dextra/common/result.h"
+#include "dextra/recording/decimation.h"
 #include "dextra/design/designfile.h"
 #include "dextra/design/servo.h"
 
@@ -12,7 +13,9 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <new>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace dextra {
@@ -21,6 +24,9 @@ namespace dextra {
  * Storage for the columns of large recordings: blocks of 2 MiB and more are aligned for and
  * advised to use transparent huge pages, so filling 10⁷ rows faults in a few hundred pages
  * instead of hundreds of thousands (a page fault is the dominant cost of loading otherwise).
+ * Growing a vector leaves the new elements uninitialised: the reader writes every row it
+ * keeps, so the pages are first touched, and zeroed by the kernel, in its parallel workers
+ * rather than all at once in one thread's resize().
  */
 template<class T>
 struct LargeBlockAllocator
@@ -31,6 +37,14 @@ struct LargeBlockAllocator
     LargeBlockAllocator(const LargeBlockAllocator<U> &) noexcept {}
     T *allocate(std::size_t n);
     void deallocate(T *p, std::size_t n) noexcept;
+    template<class U, class... Args>
+    void construct(U *p, Args &&...args)
+    {
+        if constexpr (sizeof...(Args) == 0)
+            ::new (static_cast<void *>(p)) U; // default-initialised: no write
+        else
+            ::new (static_cast<void *>(p)) U(std::forward<Args>(args)...);
+    }
     template<class U>
     bool operator==(const LargeBlockAllocator<U> &) const noexcept { return true; }
 };
@@ -42,6 +56,7 @@ struct RecordingColumn
 {
     QString name;
     ColumnValues values;
+    MinMaxBlocks blocks; ///< the values' extremes per block, for drawing a long log whole
 };
 
 /// A command written into the log just before a row (e.g. "goal 1 2465").
