@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Renders the README's screenshots from a build: each workspace under Xvfb in a fresh settings
 # folder, the Control workspace connected to the simulated hand, and the Design workspace in
-# German, and the Recordings workspace with a speed test's log. Needs xvfb-run (xvfb) and import (imagemagick).
+# German, and the Recordings workspace with a speed test's log, then that log's measured strokes
+# drawn on the Design workspace. Needs xvfb-run (xvfb) and import (imagemagick).
 # usage: bash packaging/screenshots.sh [build-dir] [out-dir]
 set -euo pipefail
 build=${1:-build/dev}
@@ -32,5 +33,6 @@ ARGS=(--workspace play); shot play-workspace 4 LC_ALL=C.UTF-8
 log=$(mktemp -d)/speedtest.csv
 "$build/app/cli/dextra-cli" speedtest --port sim --trials 5 --log "$log" >/dev/null
 ARGS=(--workspace recordings "$log"); shot recordings-workspace 6 LC_ALL=C.UTF-8
+ARGS=(--show-on-design "$log"); shot as-built-on-design 6 LC_ALL=C.UTF-8
 rm -rf "$(dirname "$log")"
 ARGS=(--workspace design); shot design-workspace-de 4 LC_ALL=de_DE.UTF-8 LANG=de_DE.UTF-8

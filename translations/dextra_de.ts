@@ -5952,6 +5952,10 @@ Vorhergesagte Hubzeit %6 (Beugung %7, Kraftreserve %8, %9 bei %10 V)</translatio
         <source>Start on this workspace: design, control, play or recordings.</source>
         <translation>Mit diesem Arbeitsbereich starten: design, control, play oder recordings.</translation>
     </message>
+    <message>
+        <source>With a recording: draw its measured lever range on the Design workspace, as the Recordings workspace&apos;s &quot;Show on design&quot; does, and start there.</source>
+        <translation>Mit einer Aufzeichnung: ihren gemessenen Hebelbereich im Arbeitsbereich Entwurf einzeichnen, wie es „Im Entwurf zeigen“ im Arbeitsbereich Aufzeichnungen tut, und dort beginnen.</translation>
+    </message>
 </context>
 <context>
     <name>units</name>

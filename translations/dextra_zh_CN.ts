@@ -5930,6 +5930,10 @@ Predicted stroke time %6 (flexion %7, force margin %8, %9 at %10 V)</source>
         <source>Start on this workspace: design, control, play or recordings.</source>
         <translation>启动时进入此工作区：design、control、play 或 recordings。</translation>
     </message>
+    <message>
+        <source>With a recording: draw its measured lever range on the Design workspace, as the Recordings workspace&apos;s &quot;Show on design&quot; does, and start there.</source>
+        <translation>打开记录时：像“记录”工作区的“在设计中显示”一样，在设计工作区中绘制其测得的杠杆范围，并从该工作区开始。</translation>
+    </message>
 </context>
 <context>
     <name>units</name>

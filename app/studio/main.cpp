@@ -44,7 +44,11 @@ int main(int argc, char **argv)
         QStringLiteral("port"));
     const QCommandLineOption exhibitionOption(
         QStringLiteral("exhibition"), QApplication::translate("main", "Start the Play workspace in exhibition mode (a kiosk)."));
-    parser.addOptions({workspaceOption, connectOption, exhibitionOption});
+    const QCommandLineOption showOnDesignOption(
+        QStringLiteral("show-on-design"),
+        QApplication::translate("main", "With a recording: draw its measured lever range on the Design workspace, as the "
+                                        "Recordings workspace's \"Show on design\" does, and start there."));
+    parser.addOptions({workspaceOption, connectOption, exhibitionOption, showOnDesignOption});
     parser.process(app);
     const QStringList workspaceNames{QStringLiteral("design"), QStringLiteral("control"), QStringLiteral("play"),
                                      QStringLiteral("recordings")};
@@ -52,6 +56,15 @@ int main(int argc, char **argv)
     if (workspace < 0) {
         std::fprintf(stderr, "dextra-studio: --workspace: expected design, control, play or recordings, got '%s'\n",
                      qPrintable(parser.value(workspaceOption)));
+        return 2;
+    }
+
+    const bool recordingGiven = !parser.positionalArguments().isEmpty()
+                                && parser.positionalArguments().constFirst().endsWith(QLatin1String(".csv"), Qt::CaseInsensitive);
+    if (parser.isSet(showOnDesignOption) && !recordingGiven) {
+        std::fprintf(stderr, "dextra-studio: --show-on-design: expected a recording (.csv) to open, got %s\n",
+                     parser.positionalArguments().isEmpty() ? "none"
+                                                            : qPrintable(QLatin1Char('\'') + parser.positionalArguments().constFirst() + QLatin1Char('\'')));
         return 2;
     }
 
@@ -63,8 +76,13 @@ int main(int argc, char **argv)
     window.workspaces()->setCurrentIndex(parser.isSet(exhibitionOption) ? 2 : workspace);
     if (!parser.positionalArguments().isEmpty()) {
         const QString file = parser.positionalArguments().constFirst();
-        if (file.endsWith(QLatin1String(".csv"), Qt::CaseInsensitive)) { // a recording
+        if (recordingGiven) {
             window.workspaces()->setCurrentWidget(recordings);
+            if (parser.isSet(showOnDesignOption))
+                QObject::connect(recordings, &dextra::RecordingsWorkspace::analysed, &window, [&window, recordings](int index) {
+                    recordings->holdAgainstDesign(index);
+                    window.workspaces()->setCurrentIndex(0); // the Design workspace
+                });
             recordings->open(file);
         } else {
             window.design()->openFile(file); // on error: a message, Table III stays

@@ -193,9 +193,10 @@ void DesignWorkspace::createDocks()
     // workspace) shows the first tab in front.
     m_window->tabifyDockWidget(plots, map);
     plots->raise();
-    // The window shows a workspace's docks in this order, and of tabbed docks the last shown is
-    // in front: the plots before the map, Compare before the tolerances.
-    m_docks = {parameters, map, plots, preview, tension, tolerance, history, compare};
+    // The window shows a workspace's docks in this order; of tabbed docks that were never shown
+    // (the window opened on another workspace) the first shown is in front: the plots before the
+    // map, Compare before the others below the canvas. MainWindow keeps what a user raised.
+    m_docks = {parameters, plots, map, preview, compare, tension, tolerance, history};
     connect(m_tolerance, &TolerancePanel::bandChanged, this, [this] {
         const auto &band = m_tolerance->band();
         m_plots->setToleranceBand(band ? std::optional<CosPhiBand>(band->band) : std::nullopt);
@@ -208,7 +209,7 @@ void DesignWorkspace::fitDocks(int windowWidth)
 {
     // Parameters at the width its fields need, the canvas at least a third, the plots the rest.
     QDockWidget *parameters = m_docks.at(0);
-    QDockWidget *plots = m_docks.at(2); // after the map, see createDocks()
+    QDockWidget *plots = m_docks.at(1); // see createDocks()
     const int parametersWidth = parameters->widget()->minimumWidth();
     const int plotsWidth = std::max(300, std::min(520, (windowWidth - parametersWidth) / 2));
     m_window->resizeDocks({parameters, plots}, {parametersWidth, plotsWidth}, Qt::Horizontal);
