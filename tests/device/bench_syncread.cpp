@@ -8,6 +8,7 @@
 // then the same with the bus monitor recording every frame. The protection guard runs as in
 // the GUI (with a block that lacks temperature, it adds a health read every 0.2 s);
 // --no-protection turns it off, to measure what it costs.
+#include "percentile.h"
 #include "dextra/device/buscontroller.h"
 #include "dextra/device/datalogger.h"
 #include "dextra/device/handconnection.h"
@@ -29,14 +30,6 @@
 using namespace dextra;
 
 namespace {
-
-double percentile(std::vector<double> v, double q)
-{
-    if (v.empty())
-        return 0;
-    std::sort(v.begin(), v.end());
-    return v[std::size_t(q * double(v.size() - 1))];
-}
 
 /// The logger on the shared connection for `seconds`, with Play throwing every 300 ms if `throws`.
 bool g_protection = true;

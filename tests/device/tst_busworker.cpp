@@ -271,6 +271,49 @@ TEST(BusWorker, WaitingRequestsRunHighestPriorityFirstAndTheEmergencyStopBeforeA
     EXPECT_EQ(w->pendingJobs(), 0);
 }
 
+TEST(BusWorker, ALoggerHeldUpByAnotherJobTakesTheRowsItMissedAndCatchesUp)
+{
+    HandConnection hand;
+    QSignalSpy state(&hand, &HandConnection::stateChanged);
+    hand.connectTo(QStringLiteral("sim"));
+    ASSERT_TRUE(state.wait(kSignalBoundMs));
+    ASSERT_TRUE(hand.isConnected());
+    std::mutex mutex;
+    std::vector<double> times; // every row's time, in order
+    QObject::connect(hand.worker(), &BusWorker::samples, hand.worker(), [&](const QList<LogRow> &rows) {
+        const std::lock_guard lock(mutex);
+        for (const LogRow &r : rows)
+            times.push_back(r.time);
+    }, Qt::DirectConnection);
+    constexpr double rate = 1000;
+    hand.submit(BusPriority::Logging, [](BusWorker &w) { w.startPolling(rate, {1, 2}, {}, 0); });
+    const auto rows = [&] {
+        const std::lock_guard lock(mutex);
+        return times.size();
+    };
+    QElapsedTimer waited;
+    waited.start();
+    while (rows() < 200 && waited.elapsed() < kSignalBoundMs)
+        QTest::qWait(10);
+    ASSERT_GE(rows(), 200u);
+    // A job holds the bus thread for 50 ms: 50 ticks pass without a row.
+    hand.submit(BusPriority::Safety, [](BusWorker &) { QThread::msleep(50); });
+    QTest::qWait(500);
+    hand.call(BusPriority::Logging, [](BusWorker &w) { w.stopPolling(); }, 10);
+
+    const std::lock_guard lock(mutex);
+    ASSERT_GT(times.size(), 300u);
+    double longestGap = 0;
+    for (std::size_t i = 1; i < times.size(); ++i)
+        longestGap = std::max(longestGap, times[i] - times[i - 1]);
+    EXPECT_GE(longestGap, 0.045) << "the job did hold the logger up";
+    // Row i was due at i / rate: the missed rows were taken back to back afterwards, so the
+    // last row is on time again. Taking one row per timer event, the log stayed the 50 ms of
+    // the stall (and more, the timer's lateness) behind.
+    const double lag = times.back() - times.front() - double(times.size() - 1) / rate;
+    EXPECT_LT(lag, 0.02) << times.size() << " rows";
+}
+
 TEST(HandConnection, OneLinkForEveryUserThatOnlyItOpensAndCloses)
 {
     HandConnection hand;

@@ -226,16 +226,29 @@ TEST(PlaySession, RecoversAfterASimulatedDisconnect)
     EXPECT_GE(states.count(), 3);
 }
 
-TEST(PlaySession, GestureOutputThroughTheSession)
+namespace {
+
+/// A session that ties every throw, writing the firmware's gesture bytes into `buffer`.
+::testing::AssertionResult startTieSession(PlaySession &session, QBuffer &buffer)
 {
-    QBuffer buffer;
-    PlaySession session;
     session.setOutput(std::make_unique<GestureOutput>(&buffer, QStringLiteral("buffer")));
     GameOptions o;
     o.policy = Policy::Tie;
     o.holdOff = 0;
-    ASSERT_TRUE(session.setGameOptions(o));
-    ASSERT_TRUE(session.start());
+    if (Status s = session.setGameOptions(o); !s)
+        return ::testing::AssertionFailure() << s.errorString().toStdString();
+    if (Status s = session.start(); !s)
+        return ::testing::AssertionFailure() << s.errorString().toStdString();
+    return ::testing::AssertionSuccess();
+}
+
+} // namespace
+
+TEST(PlaySession, GestureOutputThroughTheSession)
+{
+    QBuffer buffer;
+    PlaySession session;
+    ASSERT_TRUE(startTieSession(session, buffer));
     for (Symbol sym : {Symbol::Rock, Symbol::Scissors, Symbol::Paper})
         for (int i = 0; i < 5; ++i)
             session.feed(now(sym));
@@ -243,6 +256,25 @@ TEST(PlaySession, GestureOutputThroughTheSession)
     ASSERT_EQ(session.latencies().size(), 3u);
     EXPECT_FALSE(session.latencies().front().toArrival); // the firmware reports nothing back
     EXPECT_TRUE(session.latencies().front().sent);
+}
+
+TEST(PlaySession, TheCommandGoesOutBeforeTheGuiHearsOfThePredictionOrTheThrow)
+{
+    // Whatever the GUI does with a prediction or a throw (the vote, the animation, the
+    // latency table) runs after the hand's command, not between the prediction and it.
+    QBuffer buffer;
+    PlaySession session;
+    ASSERT_TRUE(startTieSession(session, buffer));
+    QByteArray atPrediction, atThrow, atVote;
+    QObject::connect(&session, &PlaySession::predictionAccepted, [&] { atPrediction = buffer.data(); });
+    QObject::connect(&session, &PlaySession::voteChanged, [&] { atVote = buffer.data(); });
+    QObject::connect(&session, &PlaySession::throwMade, [&] { atThrow = buffer.data(); });
+    for (int i = 0; i < 5; ++i)
+        session.feed(now(Symbol::Scissors));
+    ASSERT_EQ(buffer.data(), QByteArray("12")); // safe '1', then scissors (a tie)
+    EXPECT_EQ(atThrow, QByteArray("12"));
+    EXPECT_EQ(atPrediction, QByteArray("12"));
+    EXPECT_EQ(atVote, QByteArray("12"));
 }
 
 TEST(PlaySession, HoldOffTimerDeliversTheDeferredThrow)

@@ -10,6 +10,7 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <chrono>
 
 namespace dextra {
 
@@ -46,6 +47,7 @@ void BusWorker::submit(BusPriority priority, Job job, const QString &source)
         const std::lock_guard lock(m_jobsMutex);
         m_jobs.emplace(std::pair{int(priority), m_jobsSubmitted++}, QueuedJob{std::move(job), source});
     }
+    m_jobQueued.notify_all();
     // One queued call per job; each runs whichever job is first at that moment.
     QMetaObject::invokeMethod(this, &BusWorker::runNextJob, Qt::QueuedConnection);
 }
@@ -503,6 +505,11 @@ void BusWorker::stopPolling()
     if (m_pollTimer)
         m_pollTimer->stop();
     if (m_logger) {
+        // The last command (an emergency stop, a goal) waits for a row that would come after
+        // it: take that row now, so the log ends with it.
+        if (m_logger->hasPendingEvent() && m_bus && !m_bus->linkLost())
+            if (auto row = m_logger->step())
+                m_batch.append(*row);
         flushBatch();
         m_logger->finish(QStringLiteral("stopped"));
         m_logger.reset();
@@ -514,13 +521,50 @@ void BusWorker::stopPolling()
 
 void BusWorker::pollOnce()
 {
+    // One timer event takes every row that is due, not just one: a 1 ms timer fires a little
+    // late each time and queued commands (Play's throws, jogs) take turns of the thread, so one
+    // row per event fell behind by 5 % at 1 kHz until the logger skipped ticks. A job queued
+    // meanwhile (a throw, a jog, an emergency stop) ends the turn, also while the logger waits
+    // for a row not yet due: the job waits for at most the row being read, and the rows it
+    // delayed are taken in the next turn, each with its true time. A row already due is taken,
+    // so that a stream of jobs cannot hold the log up.
+    constexpr int kMaxRowsPerTurn = 20;
+    for (int n = 0; n < kMaxRowsPerTurn; ++n) {
+        if (!awaitRow())
+            break;
+        if (!pollRow())
+            return;
+        if (!m_logger || m_logger->nextDue() > m_transport->now() || pendingJobs() > 0)
+            break;
+    }
+    if (m_transport->now() - m_lastEmit >= 0.02)
+        flushBatch();
+}
+
+bool BusWorker::awaitRow()
+{
+    if (!m_logger || !m_transport)
+        return false;
+    // The worker's transports run on the wall clock (connectBus), so a real wait is right;
+    // the last 300 µs are the logger's own yield-spin, which a sleep would overshoot.
+    constexpr double kSpin = 300e-6;
+    std::unique_lock lock(m_jobsMutex);
+    const auto jobQueued = [this] { return !m_jobs.empty(); }; // an emergency stop is a job too
+    const double wait = m_logger->nextDue() - m_transport->now() - kSpin;
+    return wait <= 0 || !m_jobQueued.wait_for(lock, std::chrono::duration<double>(wait), jobQueued);
+}
+
+bool BusWorker::pollRow()
+{
     if (!m_logger || !m_bus)
-        return;
+        return false;
     if (m_monitor)
         m_monitor->setSource(QStringLiteral("logger"));
     auto row = m_logger->step();
-    if (!row)
-        return linkFailed(tr("The link failed while logging: %1").arg(row.errorString()));
+    if (!row) {
+        linkFailed(tr("The link failed while logging: %1").arg(row.errorString()));
+        return false;
+    }
     m_batch.append(*row);
     m_latestRow = *row;
     m_latestRowAt = m_transport->now();
@@ -528,20 +572,21 @@ void BusWorker::pollOnce()
     LogRow guarded = *row;
     guarded.time = m_transport->now();
     if (!guardRow(guarded))
-        return;
+        return false;
     // The logger's block may lack temperature and voltage: the guard reads them itself,
     // one sync read every health interval (a tick the logger then takes back to back).
     if (!row->servos.empty() && !row->servos.front().full && m_guard.protection().enabled
         && m_transport->now() - m_lastHealthRead >= m_healthInterval) {
         m_lastHealthRead = m_transport->now();
         auto health = readHealthRow(*m_bus, m_logger->options().ids, m_transport->now());
-        if (!health)
-            return linkFailed(tr("The link failed while reading the servos' health: %1").arg(health.errorString()));
+        if (!health) {
+            linkFailed(tr("The link failed while reading the servos' health: %1").arg(health.errorString()));
+            return false;
+        }
         if (!guardRow(*health))
-            return;
+            return false;
     }
-    if (m_transport->now() - m_lastEmit >= 0.02)
-        flushBatch();
+    return true;
 }
 
 void BusWorker::flushBatch()

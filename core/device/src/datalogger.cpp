@@ -224,6 +224,13 @@ Result<LogRow> DataLogger::step()
     return row;
 }
 
+double DataLogger::nextDue() const
+{
+    if (m_start < 0)
+        return m_bus.transport().now();
+    return m_start + double(m_tick + 1) / m_options.rate;
+}
+
 void DataLogger::record(const LogRow &row)
 {
     if (m_start < 0) {

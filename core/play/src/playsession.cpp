@@ -166,11 +166,13 @@ void PlaySession::onPrediction(const Prediction &p)
 {
     const bool mayThrow = m_state == OutputState::Connected;
     const std::optional<Throw> t = m_engine.feed(p, mayThrow);
-    Q_EMIT predictionAccepted(p);
-    Q_EMIT voteChanged();
+    // A throw's command goes out before anyone hears of the prediction: the GUI's reaction to
+    // it (the vote, the animation) is not on the prediction → command path.
     if (t)
         handleThrow(*t);
-    else
+    Q_EMIT predictionAccepted(p);
+    Q_EMIT voteChanged();
+    if (!t)
         armHoldOff();
 }
 
@@ -185,12 +187,6 @@ void PlaySession::armHoldOff()
 void PlaySession::handleThrow(const Throw &t)
 {
     m_holdOffTimer->stop();
-    Q_EMIT throwMade(t);
-    if (m_inFlight) {
-        m_inFlight->superseded = true;
-        record(*m_inFlight);
-        m_inFlight.reset();
-    }
     ThrowLatency l;
     l.throwIndex = t.index;
     l.human = t.human;
@@ -199,14 +195,21 @@ void PlaySession::handleThrow(const Throw &t)
     l.confidence = t.trigger.confidence;
     l.senderTime = t.trigger.senderTime;
     l.received = t.trigger.receivedAt;
+    // The command first; the throw and the one it supersedes are announced after it.
+    const Status s = m_output ? m_output->show(t.hand) : Status(Error{tr("no output")});
+    const double sent = monotonicSeconds();
+    Q_EMIT throwMade(t);
+    if (m_inFlight) {
+        m_inFlight->superseded = true;
+        record(*m_inFlight);
+        m_inFlight.reset();
+    }
     if (!m_output) {
-        l.error = tr("no output");
+        l.error = s.errorString();
         record(l);
         return;
     }
     l.output = m_output->kind();
-    const Status s = m_output->show(t.hand);
-    const double sent = monotonicSeconds();
     if (!s) {
         ++m_outputErrors;
         l.error = s.errorString();

@@ -15,6 +15,7 @@
 #include <QThread>
 
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -165,6 +166,8 @@ Q_SIGNALS:
 private:
     void runNextJob();
     void pollOnce();
+    bool awaitRow(); ///< waits for the logger's next row; false: a job was queued and goes first
+    bool pollRow();  ///< one row and its guard; false: stop this turn (the link failed, the guard acted)
     /// Takes what the bus carried along, keeps it for reconnects, tells the user.
     void publishCarried();
     void flushBatch();
@@ -195,6 +198,7 @@ private:
     std::optional<LogRow> m_latestRow;
     double m_latestRowAt = 0; ///< transport time of m_latestRow
     mutable std::mutex m_jobsMutex;
+    std::condition_variable m_jobQueued; ///< notified by submit(): wakes a logger waiting for its next row
     struct QueuedJob
     {
         Job job;

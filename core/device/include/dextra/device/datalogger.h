@@ -105,6 +105,10 @@ public:
     /// Waits for the next tick, sync-reads, merges flex samples, writes the row.
     /// Error when the link is lost (the CSV then ends with a '# stopped' line).
     Result<LogRow> step();
+    /// When the next row is due, on the transport's clock (before the first row: now). A caller
+    /// that steps from its own timer steps again while this is not in the future, so the log
+    /// keeps its rate when the timer fires late or another job had the thread.
+    double nextDue() const;
     /// Loops until the duration is reached, `keepGoing` returns false, or the link fails.
     LogSummary run(const std::function<bool(const LogRow &)> &keepGoing = {});
     /// The duration is over: no tick of it is left to take (false without a duration).
@@ -124,6 +128,8 @@ public:
     {
         m_pendingEvent = m_pendingEvent.isEmpty() ? text : m_pendingEvent + QStringLiteral("; ") + text;
     }
+    /// An event waits for the next row.
+    bool hasPendingEvent() const { return !m_pendingEvent.isEmpty(); }
     /// Ends the CSV with a '# stopped: reason' line and closes it (idempotent).
     void finish(const QString &reason = {});
     const LogSummary &summary() const { return m_summary; }
