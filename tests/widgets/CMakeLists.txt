@@ -35,12 +35,19 @@ gtest_discover_tests(play_widgets_tests DISCOVERY_MODE PRE_TEST PROPERTIES ${_de
 
 # Benchmarks, not ctests (see the README): parameter change → canvas and plots repainted and
 # event-loop stalls while the optimiser runs; GUI frame times while logging at 500 Hz; a large
-# log's first picture in the Recordings workspace.
+# log's first picture in the Recordings workspace; the whole window on one link to dextra-sim.
 if(DEXTRA_BUILD_BENCHMARKS)
     add_executable(bench_workspace design/bench_workspace.cpp $<TARGET_OBJECTS:dextra_resources>)
     target_link_libraries(bench_workspace PRIVATE dextra::shell)
     add_executable(bench_controlframes control/bench_controlframes.cpp)
     target_link_libraries(bench_controlframes PRIVATE dextra::control_widgets)
+    target_include_directories(bench_controlframes PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
     add_executable(bench_firstpicture recording/bench_firstpicture.cpp)
     target_link_libraries(bench_firstpicture PRIVATE dextra::recording_widgets Qt6::Test)
+    # The whole window on one link to dextra-sim: logging at 1 kHz, Play throwing, the monitor.
+    add_executable(bench_handworkspaces shell/bench_handworkspaces.cpp)
+    target_link_libraries(bench_handworkspaces PRIVATE dextra::shell)
+    target_include_directories(bench_handworkspaces PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+    target_compile_definitions(bench_handworkspaces PRIVATE DEXTRA_SIM_PATH="$<TARGET_FILE:dextra-sim>")
+    add_dependencies(bench_handworkspaces dextra-sim)
 endif()

@@ -6,6 +6,7 @@
 #include "dextra/device/stsprotocol.h"
 
 #include <QCheckBox>
+#include <QColor>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QFileDialog>
@@ -17,7 +18,7 @@
 #include <QPointer>
 #include <QPushButton>
 #include <QSpinBox>
-#include <QTableWidget>
+#include <QTableView>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -35,6 +36,74 @@ constexpr sts::Instruction kInstructions[] = {sts::Instruction::Ping,     sts::I
                                               sts::Instruction::SyncWrite};
 
 } // namespace
+
+BusFrameModel::BusFrameModel(int maxRows, QObject *parent)
+    : QAbstractTableModel(parent)
+    , m_maxRows(maxRows)
+{
+}
+
+void BusFrameModel::append(std::vector<BusFrame> frames)
+{
+    if (frames.size() > std::size_t(m_maxRows)) // only the ones that stay
+        frames.erase(frames.begin(), frames.end() - m_maxRows);
+    if (frames.empty())
+        return;
+    const int first = int(m_frames.size());
+    beginInsertRows({}, first, first + int(frames.size()) - 1);
+    for (BusFrame &f : frames)
+        m_frames.push_back(std::move(f));
+    endInsertRows();
+    if (const int extra = int(m_frames.size()) - m_maxRows; extra > 0) {
+        beginRemoveRows({}, 0, extra - 1);
+        m_frames.erase(m_frames.begin(), m_frames.begin() + extra);
+        endRemoveRows();
+    }
+}
+
+int BusFrameModel::rowCount(const QModelIndex &parent) const
+{
+    return parent.isValid() ? 0 : int(m_frames.size());
+}
+
+int BusFrameModel::columnCount(const QModelIndex &parent) const
+{
+    return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant BusFrameModel::data(const QModelIndex &index, int role) const
+{
+    if (!index.isValid() || index.row() >= int(m_frames.size()))
+        return {};
+    const BusFrame &f = m_frames[std::size_t(index.row())];
+    const bool request = f.direction == BusFrame::Direction::Request;
+    if (role == Qt::ForegroundRole)
+        return f.verdict != BusFrame::Verdict::Ok || (!request && f.code > 0) ? QVariant(QColor(0xc6, 0x28, 0x28)) : QVariant();
+    if (role != Qt::DisplayRole)
+        return {};
+    switch (index.column()) {
+    case Time: return QString::number(std::llround(f.time * 1e6));
+    case Direction: return request ? QStringLiteral("→") : QStringLiteral("←");
+    case Id: return f.id >= 0 ? QString::number(f.id) : QStringLiteral("–");
+    case Instruction: return request ? instructionName(f.code) : BusMonitorPanel::tr("reply");
+    case Decoded: return f.decoded;
+    case Bytes: return QString::fromLatin1(f.raw.toHex(' ').toUpper());
+    case Checksum: return f.verdict == BusFrame::Verdict::Ok ? BusMonitorPanel::tr("ok") : BusMonitorPanel::tr("rejected: %1").arg(f.reason);
+    case RoundTrip: return f.roundTrip >= 0 ? QString::number(std::llround(f.roundTrip * 1e6)) : QString();
+    case Source: return f.source;
+    default: return {};
+    }
+}
+
+QVariant BusFrameModel::headerData(int section, Qt::Orientation orientation, int role) const
+{
+    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+        return {};
+    const QString titles[ColumnCount] = {BusMonitorPanel::tr("time (µs)"), BusMonitorPanel::tr("dir"), BusMonitorPanel::tr("ID"),
+                                         BusMonitorPanel::tr("instruction"), BusMonitorPanel::tr("decoded"), BusMonitorPanel::tr("bytes"),
+                                         BusMonitorPanel::tr("checksum"), BusMonitorPanel::tr("round trip (µs)"), BusMonitorPanel::tr("sent by")};
+    return section >= 0 && section < ColumnCount ? QVariant(titles[section]) : QVariant();
+}
 
 BusMonitorPanel::BusMonitorPanel(HandConnection *hand, QWidget *parent)
     : QWidget(parent)
@@ -78,12 +147,15 @@ BusMonitorPanel::BusMonitorPanel(HandConnection *hand, QWidget *parent)
     top->addStretch();
     top->addWidget(m_counts);
 
-    m_table = new QTableWidget(0, 9);
+    m_frames = new BusFrameModel(kMaxRows, this);
+    m_table = new QTableView;
     m_table->setObjectName(QStringLiteral("frames"));
-    m_table->setHorizontalHeaderLabels({tr("time (µs)"), tr("dir"), tr("ID"), tr("instruction"), tr("decoded"),
-                                        tr("bytes"), tr("checksum"), tr("round trip (µs)"), tr("sent by")});
+    m_table->setModel(m_frames);
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->verticalHeader()->hide();
+    // Rows of one height: the view need not measure thousands of rows.
+    m_table->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    m_table->verticalHeader()->setDefaultSectionSize(m_table->fontMetrics().height() + 4);
     m_table->horizontalHeader()->setStretchLastSection(true);
     m_table->setMinimumHeight(160);
 
@@ -159,45 +231,23 @@ bool BusMonitorPanel::shown(const BusFrame &f)
     return m_filter.accepts(f);
 }
 
-void BusMonitorPanel::addRow(const BusFrame &f)
-{
-    const int row = m_table->rowCount();
-    m_table->insertRow(row);
-    const bool request = f.direction == BusFrame::Direction::Request;
-    const QStringList cells{
-        QString::number(std::llround(f.time * 1e6)),
-        request ? QStringLiteral("→") : QStringLiteral("←"),
-        f.id >= 0 ? QString::number(f.id) : QStringLiteral("–"),
-        request ? instructionName(f.code) : tr("reply"),
-        f.decoded,
-        QString::fromLatin1(f.raw.toHex(' ').toUpper()),
-        f.verdict == BusFrame::Verdict::Ok ? tr("ok") : tr("rejected: %1").arg(f.reason),
-        f.roundTrip >= 0 ? QString::number(std::llround(f.roundTrip * 1e6)) : QString(),
-        f.source};
-    for (int c = 0; c < cells.size(); ++c) {
-        auto *item = new QTableWidgetItem(cells[c]);
-        if (f.verdict != BusFrame::Verdict::Ok || (!request && f.code > 0))
-            item->setForeground(QColor(0xc6, 0x28, 0x28));
-        m_table->setItem(row, c, item);
-    }
-}
-
 void BusMonitorPanel::refresh()
 {
-    if (!m_monitor || m_pause->isChecked())
+    // Hidden (another tab or workspace in front) or paused, the panel does nothing: the
+    // monitor's ring keeps the frames and the panel catches up when it is shown again. Its
+    // table was the GUI thread's largest cost while Play threw at 1 kHz of logging, and that
+    // time came off the simulated hand's and the bus thread's share of the cores.
+    if (!m_monitor || m_pause->isChecked() || !isVisible())
         return;
     const std::vector<BusFrame> frames = m_monitor->framesAfter(m_last);
     if (frames.empty())
         return;
     m_last = frames.back().sequence;
-    m_table->setUpdatesEnabled(false);
+    std::vector<BusFrame> rows;
     for (const BusFrame &f : frames)
-        if (shown(f))
-            addRow(f);
-    const int extra = m_table->rowCount() - kMaxRows;
-    for (int i = 0; i < extra; ++i)
-        m_table->removeRow(0);
-    m_table->setUpdatesEnabled(true);
+        if (shown(f)) // every frame, in order: the filter follows requests to their replies
+            rows.push_back(f);
+    m_frames->append(std::move(rows));
     m_table->scrollToBottom();
     m_counts->setText(tr("%1 frames seen, %2 dropped from the ring").arg(m_monitor->seen()).arg(m_monitor->dropped()));
 }

@@ -3,12 +3,15 @@
 
 #include "dextra/device/busmonitor.h"
 
+#include <QAbstractTableModel>
 #include <QPointer>
 #include <QWidget>
 
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
@@ -16,12 +19,37 @@ class QLabel;
 class QLineEdit;
 class QPushButton;
 class QSpinBox;
-class QTableWidget;
+class QTableView;
 class QTimer;
 
 namespace dextra {
 
 class HandConnection;
+
+/**
+ * The frames a BusMonitorPanel shows, as a table model: the cells are formatted when the view
+ * draws them (a few dozen rows), not for every frame that arrives (thousands a second).
+ */
+class BusFrameModel : public QAbstractTableModel
+{
+    Q_OBJECT
+
+public:
+    enum Column { Time, Direction, Id, Instruction, Decoded, Bytes, Checksum, RoundTrip, Source, ColumnCount };
+    explicit BusFrameModel(int maxRows, QObject *parent = nullptr);
+
+    /// Adds frames at the end and drops the oldest beyond maxRows.
+    void append(std::vector<BusFrame> frames);
+
+    int rowCount(const QModelIndex &parent = {}) const override;
+    int columnCount(const QModelIndex &parent = {}) const override;
+    QVariant data(const QModelIndex &index, int role) const override;
+    QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
+
+private:
+    int m_maxRows;
+    std::deque<BusFrame> m_frames;
+};
 
 /**
  * The bus monitor: every frame on the hand's one connection as it happens (time in µs,
@@ -52,7 +80,6 @@ private:
     void setMonitoring(bool on);
     void refresh();
     bool shown(const BusFrame &frame);
-    void addRow(const BusFrame &frame);
     void toggleCapture();
     void sendPacket();
 
@@ -66,7 +93,8 @@ private:
     QCheckBox *m_errorsOnly;
     QPushButton *m_capture;
     QLabel *m_counts;
-    QTableWidget *m_table;
+    BusFrameModel *m_frames;
+    QTableView *m_table;
     QComboBox *m_builderInstruction;
     QSpinBox *m_builderId;
     QSpinBox *m_builderAddress;

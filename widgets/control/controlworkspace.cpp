@@ -264,6 +264,7 @@ void ControlWorkspace::buildUi()
     m_plot->setMinimumHeight(220);
 
     m_rate = new QDoubleSpinBox;
+    m_rate->setObjectName(QStringLiteral("logRate"));
     m_rate->setRange(1, 1000);
     m_rate->setValue(500);
     m_rate->setDecimals(0);

@@ -250,12 +250,14 @@ void BusMonitor::received(double time, const QByteArray &bytes)
 
 std::vector<BusFrame> BusMonitor::framesAfter(std::uint64_t sequence) const
 {
+    // The ring's sequences are consecutive: the new frames start at a known index, so the bus
+    // thread, which adds every frame under this lock, waits for the copy of the new ones only.
     const std::lock_guard lock(m_mutex);
-    std::vector<BusFrame> out;
-    for (const BusFrame &f : m_ring)
-        if (f.sequence > sequence)
-            out.push_back(f);
-    return out;
+    if (m_ring.empty() || m_ring.back().sequence <= sequence)
+        return {};
+    const std::uint64_t first = m_ring.front().sequence;
+    const std::size_t from = sequence < first ? 0 : std::size_t(sequence - first + 1);
+    return std::vector<BusFrame>(m_ring.begin() + std::ptrdiff_t(from), m_ring.end());
 }
 
 std::uint64_t BusMonitor::seen() const

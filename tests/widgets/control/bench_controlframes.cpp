@@ -3,6 +3,7 @@
 // at most 16 ms for smooth frames) while the Control workspace logs the simulated hand at its
 // default 500 Hz and plots it live, the hand moving (Rock / Paper every 300 ms). Not a test:
 //   build/dev/tests/widgets/bench_controlframes [seconds]   (NO_MOTION=1: the hand stays still)
+#include "percentile.h"
 #include "control/controlworkspace.h"
 #include "control/servopanel.h"
 
@@ -42,14 +43,6 @@ qint64 threadCpuNs()
     timespec ts{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return qint64(ts.tv_sec) * 1000000000 + ts.tv_nsec;
-}
-
-double percentile(std::vector<double> v, double p)
-{
-    if (v.empty())
-        return 0;
-    std::sort(v.begin(), v.end());
-    return v[std::min(v.size() - 1, size_t(p * double(v.size() - 1) + 0.5))];
 }
 
 /// Times every event delivered on the GUI thread and keeps the ones over 8 ms: what the

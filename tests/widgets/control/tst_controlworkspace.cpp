@@ -30,6 +30,7 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTabWidget>
+#include <QTableView>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -756,18 +757,20 @@ TEST(ControlWorkspace, TheBusMonitorShowsFilteredFramesCapturesAndSendsThroughTh
     ASSERT_TRUE(panel);
     w.findChild<QTabWidget *>()->setCurrentWidget(panel);
     panel->setCapturePathProvider([capture] { return capture; });
-    auto *table = panel->findChild<QTableWidget *>(QStringLiteral("frames"));
-    ASSERT_TRUE(table);
+    auto *view = panel->findChild<QTableView *>(QStringLiteral("frames"));
+    ASSERT_TRUE(view && view->model());
+    const QAbstractItemModel *table = view->model();
+    const auto cell = [table](int row, int column) { return table->index(row, column).data().toString(); };
     EXPECT_EQ(table->rowCount(), 0);
     click(child(panel, "monitorOn"));
     ASSERT_TRUE(waitFor([&] { return table->rowCount() > 20; }, 5000));
     // The logger's sync reads and the servos' replies, each named with its sender.
-    EXPECT_EQ(table->item(0, 8)->text(), QStringLiteral("logger"));
+    EXPECT_EQ(cell(0, 8), QStringLiteral("logger"));
     bool syncRead = false, reply = false;
     for (int r = 0; r < table->rowCount(); ++r) {
-        syncRead = syncRead || table->item(r, 3)->text() == QStringLiteral("SYNC_READ");
-        reply = reply || (table->item(r, 1)->text() == QStringLiteral("←") && table->item(r, 6)->text() == QStringLiteral("ok")
-                          && !table->item(r, 7)->text().isEmpty());
+        syncRead = syncRead || cell(r, 3) == QStringLiteral("SYNC_READ");
+        reply = reply || (cell(r, 1) == QStringLiteral("←") && cell(r, 6) == QStringLiteral("ok")
+                          && !cell(r, 7).isEmpty());
     }
     EXPECT_TRUE(syncRead && reply);
 
@@ -785,7 +788,7 @@ TEST(ControlWorkspace, TheBusMonitorShowsFilteredFramesCapturesAndSendsThroughTh
     const int before = table->rowCount();
     ASSERT_TRUE(waitFor([&] { return table->rowCount() > before + 5; }, 5000));
     for (int r = before; r < table->rowCount(); ++r)
-        EXPECT_EQ(table->item(r, 2)->text(), QStringLiteral("2"));
+        EXPECT_EQ(cell(r, 2), QStringLiteral("2"));
     id->setValue(-1);
 
     // Capture, then the packet builder: a PING goes out and is named; a goal past the soft
@@ -797,7 +800,7 @@ TEST(ControlWorkspace, TheBusMonitorShowsFilteredFramesCapturesAndSendsThroughTh
     click(child(panel, "builderSend"));
     ASSERT_TRUE(waitFor([&] {
         for (int r = 0; r < table->rowCount(); ++r)
-            if (table->item(r, 3)->text() == QStringLiteral("PING") && table->item(r, 8)->text() == QStringLiteral("packet builder"))
+            if (cell(r, 3) == QStringLiteral("PING") && cell(r, 8) == QStringLiteral("packet builder"))
                 return true;
         return false;
     }, 5000));
@@ -813,7 +816,7 @@ TEST(ControlWorkspace, TheBusMonitorShowsFilteredFramesCapturesAndSendsThroughTh
     }, 5000));
     QTest::qWait(200);
     for (int r = 0; r < table->rowCount(); ++r)
-        EXPECT_FALSE(table->item(r, 5)->text().contains(QStringLiteral("2A 88 13"))) << r;
+        EXPECT_FALSE(cell(r, 5).contains(QStringLiteral("2A 88 13"))) << r;
     click(child(panel, "capture")); // stop
     QFile f(capture);
     ASSERT_TRUE(f.open(QIODevice::ReadOnly));
