@@ -6,6 +6,7 @@
 #include "dextra/device/simhand.h"
 #include "dextra/device/stsprotocol.h"
 #include "dextra/device/transport.h"
+#include "waitfor.h"
 
 #include <QTest>
 
@@ -44,9 +45,9 @@ TEST(BusWorker, RunsOffTheCallingThreadAndEmergencyStopTurnsTorqueOff)
     QSignalSpy disconnected(w, &BusWorker::disconnected);
 
     QMetaObject::invokeMethod(w, "connectBus", Q_ARG(QString, QStringLiteral("sim")), Q_ARG(int, 1000000));
-    ASSERT_TRUE(connected.wait(kSignalBoundMs));
+    ASSERT_TRUE(waitForSignals(connected, 1, kSignalBoundMs));
     QMetaObject::invokeMethod(w, "scan", Q_ARG(int, 0), Q_ARG(int, 3));
-    ASSERT_TRUE(found.wait(kSignalBoundMs));
+    ASSERT_TRUE(waitForSignals(found, 1, kSignalBoundMs));
     EXPECT_EQ(found.at(0).at(0).value<QList<ServoInfo>>().size(), 2);
 
     QTemporaryDir dir;
@@ -57,9 +58,9 @@ TEST(BusWorker, RunsOffTheCallingThreadAndEmergencyStopTurnsTorqueOff)
     QMetaObject::invokeMethod(w, "setGoal", Q_ARG(int, 1), Q_ARG(int, 2300), Q_ARG(int, 0), Q_ARG(int, 0));
     // A goal outside the limits is refused with a message, the polling goes on.
     QMetaObject::invokeMethod(w, "setGoal", Q_ARG(int, 1), Q_ARG(int, 9000), Q_ARG(int, 0), Q_ARG(int, 0));
-    ASSERT_TRUE(failed.wait(kSignalBoundMs));
+    ASSERT_TRUE(waitForSignals(failed, 1, kSignalBoundMs));
     EXPECT_TRUE(failed.at(0).at(0).toString().contains(QStringLiteral("soft limits")));
-    ASSERT_TRUE(samples.wait(kSignalBoundMs));
+    ASSERT_TRUE(waitForSignals(samples, 1, kSignalBoundMs));
     // Wait for the move to show up in the samples.
     int position = 0;
     QElapsedTimer waited;
@@ -76,16 +77,16 @@ TEST(BusWorker, RunsOffTheCallingThreadAndEmergencyStopTurnsTorqueOff)
     EXPECT_NEAR(position, 2300, 2);
 
     w->requestEmergencyStop(); // thread-safe, from this thread
-    ASSERT_TRUE(stopped.wait(kSignalBoundMs));
+    ASSERT_TRUE(waitForSignals(stopped, 1, kSignalBoundMs));
     EXPECT_TRUE(stopped.at(0).at(0).toBool()) << stopped.at(0).at(1).toString().toStdString();
     // After the stop, torque-on is refused.
     failed.clear();
     QMetaObject::invokeMethod(w, "setTorque", Q_ARG(int, 1), Q_ARG(bool, true));
-    ASSERT_TRUE(failed.wait(kSignalBoundMs));
+    ASSERT_TRUE(waitForSignals(failed, 1, kSignalBoundMs));
     EXPECT_TRUE(failed.at(0).at(0).toString().contains(QStringLiteral("emergency stop")));
 
     QMetaObject::invokeMethod(w, "disconnectBus");
-    ASSERT_TRUE(disconnected.wait(kSignalBoundMs));
+    ASSERT_TRUE(waitForSignals(disconnected, 1, kSignalBoundMs));
     QFile f(csv);
     ASSERT_TRUE(f.open(QIODevice::ReadOnly));
     const QByteArray all = f.readAll();
@@ -100,7 +101,7 @@ TEST(BusWorker, ConnectFailureSaysWhy)
     QSignalSpy disconnected(thread.worker(), &BusWorker::disconnected);
     QMetaObject::invokeMethod(thread.worker(), "connectBus", Q_ARG(QString, QStringLiteral("/dev/no-such-port")),
                               Q_ARG(int, 1000000));
-    ASSERT_TRUE(disconnected.wait(kSignalBoundMs));
+    ASSERT_TRUE(waitForSignals(disconnected, 1, kSignalBoundMs));
     EXPECT_TRUE(disconnected.at(0).at(0).toString().contains(QStringLiteral("/dev/no-such-port")));
 }
 
@@ -152,10 +153,10 @@ bool connectAndPoll(BusWorker *w)
     QSignalSpy connected(w, &BusWorker::connected);
     QSignalSpy found(w, &BusWorker::servosFound);
     QMetaObject::invokeMethod(w, "connectBus", Q_ARG(QString, QStringLiteral("sim")), Q_ARG(int, 1000000));
-    if (!connected.wait(2000))
+    if (!waitForSignals(connected, 1, kSignalBoundMs))
         return false;
     QMetaObject::invokeMethod(w, "scan", Q_ARG(int, 0), Q_ARG(int, 3));
-    if (!found.wait(2000))
+    if (!waitForSignals(found, 1, kSignalBoundMs))
         return false;
     QMetaObject::invokeMethod(w, "startPolling", Q_ARG(double, 500.0), Q_ARG(QList<int>, (QList<int>{1, 2})),
                               Q_ARG(QString, QString()), Q_ARG(int, int(LogBlock::Full)));
@@ -213,7 +214,7 @@ TEST(BusWorker, AGoalSentWithTorqueOffSaysSo)
     ASSERT_TRUE(connectAndPoll(w));
     QSignalSpy info(w, &BusWorker::info);
     QMetaObject::invokeMethod(w, "setGoal", Q_ARG(int, 1), Q_ARG(int, 2300), Q_ARG(int, 0), Q_ARG(int, 0));
-    ASSERT_TRUE(info.wait(2000));
+    ASSERT_TRUE(waitForSignals(info, 1, kSignalBoundMs));
     EXPECT_TRUE(info.at(0).at(0).toString().contains(QStringLiteral("Torque is off on servo 1")));
     // With torque on, nothing is said.
     info.clear();
@@ -276,7 +277,7 @@ TEST(BusWorker, ALoggerHeldUpByAnotherJobTakesTheRowsItMissedAndCatchesUp)
     HandConnection hand;
     QSignalSpy state(&hand, &HandConnection::stateChanged);
     hand.connectTo(QStringLiteral("sim"));
-    ASSERT_TRUE(state.wait(kSignalBoundMs));
+    ASSERT_TRUE(waitForSignals(state, 1, kSignalBoundMs));
     ASSERT_TRUE(hand.isConnected());
     std::mutex mutex;
     std::vector<double> times; // every row's time, in order
@@ -321,7 +322,7 @@ TEST(HandConnection, OneLinkForEveryUserThatOnlyItOpensAndCloses)
     EXPECT_FALSE(hand.isConnected());
     hand.connectTo(QStringLiteral("sim"));
     EXPECT_TRUE(hand.isConnecting());
-    ASSERT_TRUE(state.wait(kSignalBoundMs));
+    ASSERT_TRUE(waitForSignals(state, 1, kSignalBoundMs));
     EXPECT_TRUE(state.at(0).at(0).toBool());
     EXPECT_TRUE(hand.isConnected());
     EXPECT_EQ(hand.port(), QStringLiteral("sim"));
@@ -330,7 +331,7 @@ TEST(HandConnection, OneLinkForEveryUserThatOnlyItOpensAndCloses)
     // Two users on the one link: a jog and a reading, each through submit().
     QSignalSpy found(hand.worker(), &BusWorker::servosFound);
     hand.submit(BusPriority::Scan, [](BusWorker &w) { w.scan(0, 3); });
-    ASSERT_TRUE(found.wait(kSignalBoundMs));
+    ASSERT_TRUE(waitForSignals(found, 1, kSignalBoundMs));
     std::atomic<int> position{-1};
     hand.submit(BusPriority::Motion, [](BusWorker &w) {
         (void)w.transact([](BusController &bus) { return bus.setTorque(1, true); });
@@ -358,13 +359,13 @@ TEST(HandConnection, OneLinkForEveryUserThatOnlyItOpensAndCloses)
 
     state.clear();
     hand.disconnectFrom();
-    ASSERT_TRUE(state.wait(kSignalBoundMs));
+    ASSERT_TRUE(waitForSignals(state, 1, kSignalBoundMs));
     EXPECT_FALSE(state.at(0).at(0).toBool());
     EXPECT_FALSE(hand.isConnected());
     // Reconnect goes back to the same port.
     state.clear();
     hand.reconnect();
-    ASSERT_TRUE(state.wait(kSignalBoundMs));
+    ASSERT_TRUE(waitForSignals(state, 1, kSignalBoundMs));
     EXPECT_TRUE(hand.isConnected());
     EXPECT_EQ(hand.connectCount(), 2);
 }
@@ -375,7 +376,7 @@ TEST(BusMonitor, ShowsEveryFrameWithItsSenderVerdictRoundTripAndValues)
     const std::shared_ptr<BusMonitor> monitor = hand.startMonitor(60);
     QSignalSpy state(&hand, &HandConnection::stateChanged);
     hand.connectTo(QStringLiteral("sim"));
-    ASSERT_TRUE(state.wait(kSignalBoundMs));
+    ASSERT_TRUE(waitForSignals(state, 1, kSignalBoundMs));
     QTemporaryDir dir;
     const QString capture = dir.filePath(QStringLiteral("bus.capture"));
     ASSERT_TRUE(monitor->startCapture(capture));
@@ -430,8 +431,7 @@ TEST(BusMonitor, ShowsEveryFrameWithItsSenderVerdictRoundTripAndValues)
     const std::uint64_t before = monitor->seen();
     QSignalSpy samples(hand.worker(), &BusWorker::samples);
     hand.submit(BusPriority::Logging, [](BusWorker &w) { w.startPolling(500, {1, 2}); });
-    ASSERT_TRUE(samples.wait(kSignalBoundMs));
-    ASSERT_TRUE(samples.wait(kSignalBoundMs));
+    ASSERT_TRUE(waitForSignals(samples, 2, kSignalBoundMs));
     hand.call(BusPriority::Logging, [](BusWorker &w) { w.stopPolling(); }, 30);
     frames = monitor->framesAfter(before);
     ASSERT_FALSE(frames.empty());

@@ -2,6 +2,7 @@
 // For widget tests that drive a workspace against the real-time simulated hand.
 #pragma once
 
+#include <QSignalSpy>
 #include <QTest>
 
 /// Processes events until `done` holds or `ms` of 10 ms waits have passed.
@@ -14,4 +15,13 @@ bool waitFor(F done, int ms = 3000)
         QTest::qWait(10);
     }
     return done();
+}
+
+/// Processes events until `spy` holds `count` signals or `ms` of 10 ms waits have passed.
+/// A spy records a signal from another thread (the bus thread) the moment it is emitted, so one
+/// that came before the wait began is already counted: QSignalSpy::wait() would wait for the
+/// next one and time out.
+inline bool waitForSignals(QSignalSpy &spy, qsizetype count = 1, int ms = 30000)
+{
+    return waitFor([&] { return spy.count() >= count; }, ms);
 }
