@@ -98,6 +98,7 @@ struct PlotWidgetPrivate
     bool hasData = true;
     double yCeiling = std::numeric_limits<double>::infinity();
     bool exporting = false; ///< draws without the item pixmaps (cacheStaticItems())
+    bool itemPixmaps = true; ///< setItemPixmaps()
 
     /**
      * Text and straight lines (tick labels, titles, legend entries, grid lines) keep a pixmap of
@@ -172,7 +173,7 @@ PlotWidget::PlotWidget(QWidget *parent)
     d->view->setMinimumSize(260, 180);
     d->view->viewport()->installEventFilter(new detail::BeforePaint(
         [p = d.get()] {
-            if (!p->exporting)
+            if (!p->exporting && p->itemPixmaps)
                 p->cacheStaticItems(true);
         },
         this));
@@ -429,6 +430,20 @@ void setNiceTicks(QValueAxis *axis, double lo, double hi, double *step)
     axis->setTickType(QValueAxis::TicksDynamic);
 }
 
+/// Sets the range and its nice ticks (with `niceTicks`). Qt Charts lays out a label for every
+/// tick of the range and interval it holds, even for a moment: a range grown from 0.015 to 10
+/// before its interval follows made 2000 labels, thousands of item pixmaps, and the pixmaps
+/// failed. So a coarser interval goes in before the wider range, a finer one after the narrower.
+void setRangeWithTicks(QValueAxis *axis, double lo, double hi, double *step, bool niceTicks)
+{
+    const bool coarser = niceTicks && niceStep(hi - lo, 5) > *step;
+    if (coarser)
+        setNiceTicks(axis, lo, hi, step);
+    axis->setRange(lo, hi);
+    if (niceTicks && !coarser)
+        setNiceTicks(axis, lo, hi, step);
+}
+
 } // namespace
 
 void PlotWidget::setXRange(double lo, double hi)
@@ -439,8 +454,7 @@ void PlotWidget::setXRange(double lo, double hi)
         return;
     d->xLo = lo;
     d->xHi = hi;
-    d->x->setRange(lo, hi);
-    setNiceTicks(d->x, lo, hi, &d->xStep);
+    setRangeWithTicks(d->x, lo, hi, &d->xStep, true);
 }
 
 void PlotWidget::setYRange(double lo, double hi)
@@ -451,9 +465,7 @@ void PlotWidget::setYRange(double lo, double hi)
         return;
     d->yLo = lo;
     d->yHi = hi;
-    d->y->setRange(lo, hi);
-    if (!d->customYTicks)
-        setNiceTicks(d->y, lo, hi, &d->yStep);
+    setRangeWithTicks(d->y, lo, hi, &d->yStep, !d->customYTicks);
 }
 
 std::pair<double, double> PlotWidget::xRange() const
@@ -534,6 +546,13 @@ bool PlotWidget::axesVisible() const
 void PlotWidget::setYCeiling(double ceiling)
 {
     d->yCeiling = ceiling;
+}
+
+void PlotWidget::setItemPixmaps(bool on)
+{
+    d->itemPixmaps = on;
+    if (!on)
+        d->cacheStaticItems(false);
 }
 
 void PlotWidget::setYTicks(double anchor, double interval)

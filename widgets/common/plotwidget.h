@@ -89,6 +89,14 @@ public:
     void fitRanges(double yMargin = 0.05, Fit fit = Fit::Stable);
     /// fitRanges() never shows y above this (cos φ plots: 1).
     void setYCeiling(double ceiling);
+    /**
+     * Text and grid lines keep pixmaps of themselves (on by default), which makes a chart that
+     * repaints often (a drag, the live plot) cheap to repaint while its curves change. The
+     * Health trends repaint twice a second and gain little from them, and there Qt 6.4 failed
+     * to paint into them, for a reason not found: hundreds of "QPainter::begin: Paint device
+     * returned engine == 0" a refresh, and under Xvfb once a window that stayed black.
+     */
+    void setItemPixmaps(bool on);
     /// y ticks at anchor + k·interval whatever the range (e.g. 0, 0.25, … on a 0–1 scale);
     /// interval ≤ 0 goes back to ticks on nice steps of the range.
     void setYTicks(double anchor, double interval);

@@ -79,6 +79,7 @@ HealthPanel::HealthPanel(QWidget *parent)
             p->addSeries(tr("servo"), kServoColours[std::size_t(i)], PlotWidget::Style::Solid);
         p->setMessage(tr("No samples yet: connect to the hand."));
         p->setMinimumHeight(140);
+        p->setItemPixmaps(false); // see there: Qt failed to paint into them in these charts
         m_plots[q] = p;
         plots->addWidget(p, int(q / 2), int(q % 2));
     }
@@ -247,8 +248,12 @@ void HealthPanel::refreshPlots()
             p->setSeriesVisible(m_protectionLimitSeries, m_enabled->isChecked());
         }
         p->setMessage(any ? QString() : tr("No samples yet: connect to the hand."));
-        if (any)
+        if (any) {
             p->fitRanges();
+            // Every trend over the same window the trends keep, ending now: the four read
+            // side by side, and a servo that went quiet shows as a line that stops short.
+            p->setXRange(-m_trends.span() / 60.0, 0);
+        }
     }
 }
 

@@ -22,6 +22,7 @@
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTest>
+#include <QScopeGuard>
 #include <QTreeWidget>
 
 #include <gtest/gtest.h>
@@ -162,4 +163,43 @@ TEST(HealthPanel, ProtectionSettingsChangedWithMouseAndKeysReachTheGuardAndActOn
     ASSERT_TRUE(waitFor([&] { return torqueLimit() == 1000; })) << torqueLimit();
     ASSERT_TRUE(waitFor([&] { return alarmRow(list, 1, AlarmKind::Protection) == nullptr; }));
     EXPECT_FALSE(onBusThread<bool>(w, [](BusWorker &bw) { return bw.guard().tripped(1); }));
+}
+namespace {
+QStringList g_painterWarnings; ///< what Qt said about painting while a test listened
+void collectPainterWarnings(QtMsgType, const QMessageLogContext &, const QString &message)
+{
+    if (message.startsWith(QLatin1String("QPainter")))
+        g_painterWarnings << message;
+}
+} // namespace
+
+TEST(HealthPanel, TheFourTrendsShowTheSameLastMinutesAndPaintWithoutAWarning)
+{
+    g_painterWarnings.clear();
+    const QtMessageHandler previous = qInstallMessageHandler(collectPainterWarnings);
+    const auto restore = qScopeGuard([previous] { qInstallMessageHandler(previous); });
+    ControlWorkspace w;
+    w.resize(1400, 900);
+    w.show();
+    ASSERT_TRUE(connectToSim(w));
+    openHealthTab(w);
+    HealthPanel *h = w.healthPanel();
+    const HealthQuantity quantities[] = {HealthQuantity::Temperature, HealthQuantity::Voltage, HealthQuantity::Load,
+                                         HealthQuantity::Current};
+    // Two refreshes with samples: the first fits the ranges, the second finds them in place.
+    ASSERT_TRUE(waitFor([&] { return !h->plot(HealthQuantity::Current)->seriesData(0).isEmpty(); }, 30000));
+    for (int refresh = 0; refresh < 2; ++refresh) {
+        h->refreshPlots();
+        for (HealthQuantity q : quantities)
+            h->plot(q)->repaint();
+    }
+    for (HealthQuantity q : quantities) {
+        // The samples span a second or two; the axis spans the ten minutes the trends keep.
+        const auto [lo, hi] = h->plot(q)->xRange();
+        EXPECT_DOUBLE_EQ(lo, -h->trends().span() / 60.0) << int(q);
+        EXPECT_DOUBLE_EQ(hi, 0.0) << int(q);
+    }
+    (void)w.grab();
+    EXPECT_TRUE(g_painterWarnings.isEmpty()) << g_painterWarnings.size() << " warnings, the first: "
+                                             << g_painterWarnings.value(0).toStdString();
 }
