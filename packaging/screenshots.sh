@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Renders the README's screenshots from a build: each workspace under Xvfb in a fresh settings
-# folder, the Control workspace connected to the simulated hand, and the Design workspace in
-# German, and the Recordings workspace with a speed test's log, then that log's measured strokes
-# drawn on the Design workspace. Needs xvfb-run (xvfb) and import (imagemagick).
+# folder, the Control workspace connected to the simulated hand (its Live, Bus monitor and
+# Health tabs), the Design workspace in German, and the Recordings workspace with a speed
+# test's log, then that log's measured strokes drawn on the Design workspace. Needs xvfb-run (xvfb) and import (imagemagick).
 # usage: bash packaging/screenshots.sh [build-dir] [out-dir]
 set -euo pipefail
 build=${1:-build/dev}
@@ -17,6 +17,10 @@ shot() { # name, seconds to settle, environment and arguments…
     shift 2
     local config
     config=$(mktemp -d)
+    if [ -n "${TAB:-}" ]; then # the Control tab to open, as the app remembers the last one
+        mkdir -p "$config/Dextra"
+        printf '[control]\ntab=%s\nmonitorOn=true\n' "$TAB" >"$config/Dextra/Dextra Studio.conf"
+    fi
     XDG_CONFIG_HOME="$config" xvfb-run -a -s "-screen 0 1600x1000x24" env "$@" sh -c '
         "$0" "$@" & pid=$!
         sleep '"$settle"'
@@ -28,6 +32,8 @@ shot() { # name, seconds to settle, environment and arguments…
 
 ARGS=(--workspace design); shot design-workspace 4 LC_ALL=C.UTF-8
 ARGS=(--workspace control --connect sim); shot control-workspace 6 LC_ALL=C.UTF-8
+TAB=monitor shot control-bus-monitor 6 LC_ALL=C.UTF-8
+TAB=health shot control-health 12 LC_ALL=C.UTF-8
 ARGS=(--workspace play); shot play-workspace 4 LC_ALL=C.UTF-8
 # A recording to reopen: the Fig. 9 speed test on the simulated hand, logged.
 log=$(mktemp -d)/speedtest.csv

@@ -17,18 +17,21 @@
 #include <QLineEdit>
 #include <QPointer>
 #include <QPushButton>
+#include <QSettings>
 #include <QSpinBox>
 #include <QTableView>
 #include <QTimer>
 #include <QVBoxLayout>
 
 #include <cmath>
+#include <utility>
 
 namespace dextra {
 
 namespace {
 
 const QString kBuilderSource = QStringLiteral("packet builder");
+const QString kOnKey = QStringLiteral("control/monitorOn");
 
 constexpr sts::Instruction kInstructions[] = {sts::Instruction::Ping,     sts::Instruction::Read,
                                               sts::Instruction::Write,    sts::Instruction::RegWrite,
@@ -156,7 +159,17 @@ BusMonitorPanel::BusMonitorPanel(HandConnection *hand, QWidget *parent)
     // Rows of one height: the view need not measure thousands of rows.
     m_table->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
     m_table->verticalHeader()->setDefaultSectionSize(m_table->fontMetrics().height() + 4);
-    m_table->horizontalHeader()->setStretchLastSection(true);
+    // The decoded values are what a user reads: they take the width the others leave. Widths
+    // from the font, not from the rows (measuring thousands of rows would cost every refresh).
+    QHeaderView *header = m_table->horizontalHeader();
+    const int digit = m_table->fontMetrics().horizontalAdvance(QLatin1Char('0'));
+    const std::pair<int, int> widths[] = {{BusFrameModel::Time, 11}, {BusFrameModel::Direction, 4},
+                                          {BusFrameModel::Id, 5}, {BusFrameModel::Instruction, 12},
+                                          {BusFrameModel::Bytes, 30}, {BusFrameModel::Checksum, 9},
+                                          {BusFrameModel::RoundTrip, 13}, {BusFrameModel::Source, 14}};
+    for (const auto &[column, digits] : widths)
+        header->resizeSection(column, digits * digit + 16);
+    header->setSectionResizeMode(BusFrameModel::Decoded, QHeaderView::Stretch);
     m_table->setMinimumHeight(160);
 
     m_builderInstruction = new QComboBox;
@@ -195,6 +208,9 @@ BusMonitorPanel::BusMonitorPanel(HandConnection *hand, QWidget *parent)
 
     m_timer->setInterval(100);
     connect(m_timer, &QTimer::timeout, this, &BusMonitorPanel::refresh);
+    // A user who debugs the bus across restarts finds the monitor as they left it.
+    m_on->setChecked(QSettings().value(kOnKey, false).toBool());
+    connect(m_on, &QCheckBox::toggled, this, [](bool on) { QSettings().setValue(kOnKey, on); });
 }
 
 BusMonitorPanel::~BusMonitorPanel()

@@ -35,6 +35,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace dextra {
 
@@ -42,6 +43,7 @@ namespace {
 
 const QString kPortKey = QStringLiteral("control/port");
 const QString kBaudKey = QStringLiteral("control/baud");
+const QString kTabKey = QStringLiteral("control/tab");
 const QString kSim = QStringLiteral("sim");
 constexpr double kPlotWindow = 5.0;  ///< s of history shown
 constexpr double kKeep = 12.0;       ///< s of history kept
@@ -341,6 +343,19 @@ void ControlWorkspace::buildUi()
     m_backup = new BackupPanel(m_hand);
     connect(m_backup, &BackupPanel::message, this, &ControlWorkspace::say);
     tabs->addTab(m_backup, tr("Backup"));
+    // The tab a user last worked in opens again, by a name that survives new tabs.
+    const QString tabNames[] = {QStringLiteral("live"), QStringLiteral("speedtest"), QStringLiteral("table"),
+                                QStringLiteral("calibration"), QStringLiteral("monitor"), QStringLiteral("health"),
+                                QStringLiteral("backup")};
+    Q_ASSERT(std::size(tabNames) == std::size_t(tabs->count()));
+    const QString rememberedTab = QSettings().value(kTabKey).toString();
+    for (std::size_t i = 0; i < std::size(tabNames); ++i)
+        if (tabNames[i] == rememberedTab)
+            tabs->setCurrentIndex(int(i));
+    connect(tabs, &QTabWidget::currentChanged, this, [tabNames](int i) {
+        if (i >= 0 && std::size_t(i) < std::size(tabNames))
+            QSettings().setValue(kTabKey, tabNames[i]);
+    });
     layout->addWidget(tabs, 1);
     layout->addLayout(logRow);
     layout->addWidget(m_status);

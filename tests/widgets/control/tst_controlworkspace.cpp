@@ -4,6 +4,7 @@
 #include "control/busmonitorpanel.h"
 #include "control/controlworkspace.h"
 #include "control/calibrationpanel.h"
+#include "control/healthpanel.h"
 #include "control/controltablepanel.h"
 #include "control/servopanel.h"
 #include "control/speedtestpanel.h"
@@ -26,9 +27,11 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScopeGuard>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QTabBar>
 #include <QTabWidget>
 #include <QTableView>
 #include <QTableWidget>
@@ -445,6 +448,39 @@ TEST(ControlWorkspace, FitsAnOrdinaryWindowWithoutScrollingSideways)
     ControlWorkspace w;
     w.show();
     EXPECT_LE(w.minimumSizeHint().width(), 1200);
+}
+
+TEST(ControlWorkspace, TheTabAndTheBusMonitorLastSetWithTheMouseComeBack)
+{
+    // The other tests of this process start from the defaults again.
+    const auto forget = qScopeGuard([] {
+        QSettings().remove(QStringLiteral("control/tab"));
+        QSettings().remove(QStringLiteral("control/monitorOn"));
+    });
+    {
+        ControlWorkspace w;
+        w.show();
+        auto *tabs = w.findChild<QTabWidget *>();
+        ASSERT_TRUE(tabs);
+        EXPECT_EQ(tabs->currentIndex(), 0) << "Live, the first time";
+        QTabBar *bar = tabs->tabBar();
+        QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(tabs->indexOf(w.busMonitorPanel())).center());
+        auto *on = child<QCheckBox>(w.busMonitorPanel(), "monitorOn");
+        ASSERT_TRUE(on && !on->isChecked()) << "off, the first time";
+        click(on);
+        ASSERT_TRUE(on->isChecked());
+        QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(tabs->indexOf(w.healthPanel())).center());
+        ASSERT_EQ(tabs->currentWidget(), w.healthPanel());
+    }
+    ControlWorkspace again;
+    again.show();
+    EXPECT_EQ(again.findChild<QTabWidget *>()->currentWidget(), again.healthPanel());
+    EXPECT_TRUE(child<QCheckBox>(again.busMonitorPanel(), "monitorOn")->isChecked());
+    EXPECT_TRUE(child(again.busMonitorPanel(), "capture")->isEnabled()) << "the monitor records again";
+    // A name the app no longer knows (a settings file from another version) opens Live.
+    QSettings().setValue(QStringLiteral("control/tab"), QStringLiteral("no-such-tab"));
+    ControlWorkspace other;
+    EXPECT_EQ(other.findChild<QTabWidget *>()->currentIndex(), 0);
 }
 
 TEST(ControlWorkspace, ABaudChangeInTheControlTableTakesTheLinkAlong)
