@@ -3677,7 +3677,7 @@ optimales θ_A0 = %3
     </message>
     <message>
         <source>Current</source>
-        <translation>Aktuell</translation>
+        <translation>Strom</translation>
     </message>
     <message>
         <source>A</source>

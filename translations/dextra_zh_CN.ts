@@ -3670,7 +3670,7 @@ H = %2
     </message>
     <message>
         <source>Current</source>
-        <translation>当前</translation>
+        <translation>电流</translation>
     </message>
     <message>
         <source>A</source>
