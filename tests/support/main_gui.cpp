@@ -2,19 +2,15 @@
 // GoogleTest main for widget tests: a QApplication on the offscreen platform (unless a platform
 // is chosen), and QSettings in a throw-away folder so a test run never touches the user's
 // settings nor depends on them.
+#include "guienvironment.h"
+
 #include <QApplication>
-#include <QSettings>
-#include <QTemporaryDir>
 
 #include <gtest/gtest.h>
 
 int main(int argc, char **argv)
 {
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    QTemporaryDir settingsDir;
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
+    const ThrowAwayGuiEnvironment environment;
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("DextraTests"));
     QApplication::setApplicationName(QStringLiteral("dextra-widget-tests"));

@@ -39,6 +39,7 @@ gtest_discover_tests(play_widgets_tests DISCOVERY_MODE PRE_TEST PROPERTIES ${_de
 if(DEXTRA_BUILD_BENCHMARKS)
     add_executable(bench_workspace design/bench_workspace.cpp $<TARGET_OBJECTS:dextra_resources>)
     target_link_libraries(bench_workspace PRIVATE dextra::shell)
+    target_include_directories(bench_workspace PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
     add_executable(bench_controlframes control/bench_controlframes.cpp)
     target_link_libraries(bench_controlframes PRIVATE dextra::control_widgets)
     target_include_directories(bench_controlframes PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

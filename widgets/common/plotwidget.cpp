@@ -432,8 +432,8 @@ void setNiceTicks(QValueAxis *axis, double lo, double hi, double *step)
 
 /// Sets the range and its nice ticks (with `niceTicks`). Qt Charts lays out a label for every
 /// tick of the range and interval it holds, even for a moment: a range grown from 0.015 to 10
-/// before its interval follows made 2000 labels, thousands of item pixmaps, and the pixmaps
-/// failed. So a coarser interval goes in before the wider range, a finer one after the narrower.
+/// before its interval followed left 2000 labels smeared along the Health tab's time axes. So a
+/// coarser interval goes in before the wider range, a finer one after the narrower.
 void setRangeWithTicks(QValueAxis *axis, double lo, double hi, double *step, bool niceTicks)
 {
     const bool coarser = niceTicks && niceStep(hi - lo, 5) > *step;

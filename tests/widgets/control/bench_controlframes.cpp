@@ -3,6 +3,7 @@
 // at most 16 ms for smooth frames) while the Control workspace logs the simulated hand at its
 // default 500 Hz and plots it live, the hand moving (Rock / Paper every 300 ms). Not a test:
 //   build/dev/tests/widgets/bench_controlframes [seconds]   (NO_MOTION=1: the hand stays still)
+#include "guienvironment.h"
 #include "percentile.h"
 #include "control/controlworkspace.h"
 #include "control/servopanel.h"
@@ -10,8 +11,6 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QElapsedTimer>
-#include <QSettings>
-#include <QTemporaryDir>
 #include <QThread>
 #include <QTimer>
 
@@ -75,11 +74,7 @@ public:
 
 int main(int argc, char **argv)
 {
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    QTemporaryDir settingsDir; // never the user's settings
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
+    const ThrowAwayGuiEnvironment environment;
     TimingApp app(argc, argv);
     const double seconds = argc > 1 ? std::max(1.0, QString::fromLocal8Bit(argv[1]).toDouble()) : 10.0;
 

@@ -15,6 +15,7 @@
 // --grab DIR writes DIR/idle.png and DIR/drag.png (the window at 1280×800, then in the middle of
 // a pulley drag; screen-*.png: what was painted on screen, the others: QWidget::grab()) and exits:
 // screenshots to compare two builds pixel by pixel.
+#include "guienvironment.h"
 #include "design/designmapview.h"
 #include "design/designmodel.h"
 #include "design/designworkspace.h"
@@ -38,8 +39,6 @@
 #include <QMouseEvent>
 #include <QSet>
 #include <QScreen>
-#include <QSettings>
-#include <QTemporaryDir>
 #include <QTimer>
 
 #include <algorithm>
@@ -207,11 +206,7 @@ int measureMapAndBand(MainWindow &window)
 
 int main(int argc, char **argv)
 {
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    QTemporaryDir settingsDir;
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
+    const ThrowAwayGuiEnvironment environment;
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("DextraBench"));
     int iterations = 200;

@@ -9,6 +9,7 @@
 // the Play workspace. Prints the log's rows and lost samples (read back from the CSV it wrote),
 // Play's prediction → command latencies, and how long the GUI thread's event loop was kept busy
 // (gaps between the firings of a 1 ms probe timer: a frame cannot come sooner).
+#include "guienvironment.h"
 #include "percentile.h"
 #include "control/busmonitorpanel.h"
 #include "control/controlworkspace.h"
@@ -28,7 +29,6 @@
 #include <QFileInfo>
 #include <QKeyEvent>
 #include <QPushButton>
-#include <QSettings>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -68,11 +68,7 @@ int fail(const char *what)
 
 int main(int argc, char **argv)
 {
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    QTemporaryDir settingsDir; // never the user's settings
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
+    const ThrowAwayGuiEnvironment environment;
     QApplication app(argc, argv);
     const double seconds = argc > 1 ? std::max(1.0, QString::fromLocal8Bit(argv[1]).toDouble()) : 30.0;
     const QString front = argc > 2 ? QString::fromLocal8Bit(argv[2]) : QStringLiteral("monitor");
