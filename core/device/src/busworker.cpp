@@ -546,11 +546,10 @@ bool BusWorker::awaitRow()
     if (!m_logger || !m_transport)
         return false;
     // The worker's transports run on the wall clock (connectBus), so a real wait is right;
-    // the last 300 µs are the logger's own yield-spin, which a sleep would overshoot.
-    constexpr double kSpin = 300e-6;
+    // its last part is the transport's own yield-spin (waitUntil), which a sleep would overshoot.
     std::unique_lock lock(m_jobsMutex);
     const auto jobQueued = [this] { return !m_jobs.empty(); }; // an emergency stop is a job too
-    const double wait = m_logger->nextDue() - m_transport->now() - kSpin;
+    const double wait = m_logger->nextDue() - m_transport->now() - kWaitSpinSeconds;
     return wait <= 0 || !m_jobQueued.wait_for(lock, std::chrono::duration<double>(wait), jobQueued);
 }
 

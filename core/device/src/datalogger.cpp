@@ -182,7 +182,7 @@ Result<LogRow> DataLogger::step()
         m_countersAtStart = m_bus.counters();
     } else {
         ++m_tick;
-        double due = m_start + double(m_tick) * period;
+        double due = tickTime(m_tick);
         // Fell behind (the process was descheduled): take the missed ticks back to back so
         // the log keeps its rate, each row with its true time; a backlog older than
         // maxCatchUp is skipped instead, so a long stall cannot turn into a long burst.
@@ -191,7 +191,7 @@ Result<LogRow> DataLogger::step()
             const auto skipped = std::uint64_t((behind - m_options.maxCatchUp) / period) + 1;
             m_summary.lateTicks += skipped;
             m_tick += skipped;
-            due = m_start + double(m_tick) * period;
+            due = tickTime(m_tick);
         }
         if (t.now() > due + period)
             ++m_summary.caughtUpTicks;
@@ -228,7 +228,7 @@ double DataLogger::nextDue() const
 {
     if (m_start < 0)
         return m_bus.transport().now();
-    return m_start + double(m_tick + 1) / m_options.rate;
+    return tickTime(m_tick + 1);
 }
 
 void DataLogger::record(const LogRow &row)

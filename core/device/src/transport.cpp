@@ -129,9 +129,7 @@ double QIODeviceTransport::now() const
 
 void QIODeviceTransport::waitUntil(double t)
 {
-    // Sleep most of the way, then yield-spin the last 300 µs: a plain sleep overshoots by
-    // the scheduler's slack, which shows up as jitter in a 1 kHz log.
-    sleepSeconds(t - now() - 300e-6);
+    sleepSeconds(t - now() - kWaitSpinSeconds);
     while (now() < t)
         std::this_thread::yield();
 }

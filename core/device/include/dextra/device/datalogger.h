@@ -139,6 +139,8 @@ public:
 private:
     QByteArray formatRow(const LogRow &row) const;
     void writeLines(const QByteArray &bytes, bool forceFlush);
+    /// When row `tick` is due, on the transport's clock (after the first row).
+    double tickTime(std::uint64_t tick) const { return m_start + double(tick) / m_options.rate; }
 
     BusController &m_bus;
     LogOptions m_options;

@@ -52,6 +52,10 @@ public:
     virtual sim::SimulatedHand *simulator() { return nullptr; }
 };
 
+/// The last part of a wall-clock wait for a deadline that is yield-spun rather than slept: a
+/// plain sleep overshoots by the scheduler's slack, which shows up as jitter in a 1 kHz log.
+inline constexpr double kWaitSpinSeconds = 300e-6;
+
 /**
  * Any QIODevice (a QSerialPort, a pty opened as a serial port, a socket) as a Transport.
  * Does not own the device. The device must live in the calling thread.
