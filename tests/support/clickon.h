@@ -3,6 +3,8 @@
 #pragma once
 
 #include <QCheckBox>
+#include <QTabBar>
+#include <QTabWidget>
 #include <QTest>
 #include <QWidget>
 
@@ -23,4 +25,18 @@ inline void click(QWidget *w)
     // A check box reacts on its indicator and text only, not on the rest of a wide row.
     const QPoint at = qobject_cast<QCheckBox *>(w) ? QPoint(8, w->height() / 2) : w->rect().center();
     QTest::mouseClick(w, Qt::LeftButton, {}, at);
+}
+
+/// Brings `page` to the front of the tab widget that holds it with a click on its tab, as a user
+/// does (fails the test when it is on no tab widget or stays behind).
+inline void clickTab(QWidget *page)
+{
+    ASSERT_TRUE(page);
+    // A tab widget keeps its pages in a stack of its own.
+    QWidget *stack = page->parentWidget();
+    auto *tabs = stack ? qobject_cast<QTabWidget *>(stack->parentWidget()) : nullptr;
+    ASSERT_TRUE(tabs) << page->objectName().toStdString() << " is not a tab's page";
+    QTabBar *bar = tabs->tabBar();
+    QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(tabs->indexOf(page)).center());
+    ASSERT_EQ(tabs->currentWidget(), page);
 }

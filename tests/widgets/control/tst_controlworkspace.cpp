@@ -31,7 +31,6 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
-#include <QTabBar>
 #include <QTabWidget>
 #include <QTableView>
 #include <QTableWidget>
@@ -463,14 +462,12 @@ TEST(ControlWorkspace, TheTabAndTheBusMonitorLastSetWithTheMouseComeBack)
         auto *tabs = w.findChild<QTabWidget *>();
         ASSERT_TRUE(tabs);
         EXPECT_EQ(tabs->currentIndex(), 0) << "Live, the first time";
-        QTabBar *bar = tabs->tabBar();
-        QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(tabs->indexOf(w.busMonitorPanel())).center());
+        ASSERT_NO_FATAL_FAILURE(clickTab(w.busMonitorPanel()));
         auto *on = child<QCheckBox>(w.busMonitorPanel(), "monitorOn");
         ASSERT_TRUE(on && !on->isChecked()) << "off, the first time";
         click(on);
         ASSERT_TRUE(on->isChecked());
-        QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(tabs->indexOf(w.healthPanel())).center());
-        ASSERT_EQ(tabs->currentWidget(), w.healthPanel());
+        ASSERT_NO_FATAL_FAILURE(clickTab(w.healthPanel()));
     }
     ControlWorkspace again;
     again.show();

@@ -19,8 +19,6 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalSpy>
-#include <QTabBar>
-#include <QTabWidget>
 #include <QTest>
 #include <QScopeGuard>
 #include <QTreeWidget>
@@ -31,16 +29,14 @@ using namespace dextra;
 
 namespace {
 
-/// Clicks the Health tab's label, as a user opens it.
-void openHealthTab(ControlWorkspace &w)
+/// The workspace at `size`, shown, connected to the simulated hand, and its Health tab
+/// clicked open as a user opens it.
+void showOnTheHealthTab(ControlWorkspace &w, QSize size)
 {
-    auto *tabs = w.healthPanel()->parentWidget()->parentWidget();
-    auto *tabWidget = qobject_cast<QTabWidget *>(tabs);
-    ASSERT_TRUE(tabWidget);
-    QTabBar *bar = tabWidget->tabBar();
-    const int index = tabWidget->indexOf(w.healthPanel());
-    QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(index).center());
-    ASSERT_EQ(tabWidget->currentWidget(), w.healthPanel());
+    w.resize(size);
+    w.show();
+    ASSERT_TRUE(connectToSim(w));
+    clickTab(w.healthPanel());
 }
 
 void setSimTemperature(ControlWorkspace &w, int motor, double celsius)
@@ -83,11 +79,8 @@ void typeInto(QDoubleSpinBox *box, const QString &text)
 TEST(HealthPanel, AnAlarmShowsInTheListThePanelAndTheStatusAndIsAcknowledgedWithTheMouse)
 {
     ControlWorkspace w;
-    w.resize(1100, 800);
-    w.show();
     QSignalSpy messages(&w, &ControlWorkspace::statusMessage);
-    ASSERT_TRUE(connectToSim(w));
-    openHealthTab(w);
+    ASSERT_NO_FATAL_FAILURE(showOnTheHealthTab(w, {1100, 800}));
     HealthPanel *h = w.healthPanel();
     auto *list = child<QTreeWidget>(h, "alarmList");
     ASSERT_TRUE(list);
@@ -128,10 +121,7 @@ TEST(HealthPanel, AnAlarmShowsInTheListThePanelAndTheStatusAndIsAcknowledgedWith
 TEST(HealthPanel, ProtectionSettingsChangedWithMouseAndKeysReachTheGuardAndActOnTheSimulatedHand)
 {
     ControlWorkspace w;
-    w.resize(1100, 800);
-    w.show();
-    ASSERT_TRUE(connectToSim(w));
-    openHealthTab(w);
+    ASSERT_NO_FATAL_FAILURE(showOnTheHealthTab(w, {1100, 800}));
     HealthPanel *h = w.healthPanel();
     auto *enabled = child<QCheckBox>(h, "protection");
     ASSERT_TRUE(enabled && enabled->isChecked()) << "on by default";
@@ -179,10 +169,7 @@ TEST(HealthPanel, TheFourTrendsShowTheSameLastMinutesAndPaintWithoutAWarning)
     const QtMessageHandler previous = qInstallMessageHandler(collectPainterWarnings);
     const auto restore = qScopeGuard([previous] { qInstallMessageHandler(previous); });
     ControlWorkspace w;
-    w.resize(1400, 900);
-    w.show();
-    ASSERT_TRUE(connectToSim(w));
-    openHealthTab(w);
+    ASSERT_NO_FATAL_FAILURE(showOnTheHealthTab(w, {1400, 900}));
     HealthPanel *h = w.healthPanel();
     const HealthQuantity quantities[] = {HealthQuantity::Temperature, HealthQuantity::Voltage, HealthQuantity::Load,
                                          HealthQuantity::Current};
