@@ -292,11 +292,7 @@ TEST(BusWorker, ALoggerHeldUpByAnotherJobTakesTheRowsItMissedAndCatchesUp)
         const std::lock_guard lock(mutex);
         return times.size();
     };
-    QElapsedTimer waited;
-    waited.start();
-    while (rows() < 200 && waited.elapsed() < kSignalBoundMs)
-        QTest::qWait(10);
-    ASSERT_GE(rows(), 200u);
+    ASSERT_TRUE(waitFor([&] { return rows() >= 200; }, kSignalBoundMs)) << rows() << " rows";
     // A job holds the bus thread for 50 ms: 50 ticks pass without a row.
     hand.submit(BusPriority::Safety, [](BusWorker &) { QThread::msleep(50); });
     QTest::qWait(500);
