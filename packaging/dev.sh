@@ -9,6 +9,8 @@
 #   bash packaging/dev.sh packages   print the package list, one a line (the ctest
 #                                    dependencies_complete checks the build needs nothing else)
 # All are idempotent: packages already present are not touched, the build is incremental.
+# run and test use the CMake preset in DEXTRA_PRESET (default dev); the ctest readme_run_command
+# runs `run` on the preset it was built with.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -40,9 +42,24 @@ install_missing() {
     DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
 }
 
+preset=${DEXTRA_PRESET:-dev}
+
+# Configures and builds $preset; sets build_dir to the folder the preset put the build in, as
+# CMake reports it (the preset decides, not this script).
 build() {
-    cmake --preset dev
-    cmake --build --preset dev --parallel "$(nproc)"
+    local log
+    log=$(mktemp)
+    if ! cmake --preset "$preset" 2>&1 | tee "$log"; then
+        rm -f "$log"
+        return 1
+    fi
+    build_dir=$(sed -n 's/^-- Build files have been written to: //p' "$log" | tail -n 1)
+    rm -f "$log"
+    if [ -z "$build_dir" ]; then
+        echo "dev.sh: cmake --preset $preset did not say where it wrote the build" >&2
+        return 1
+    fi
+    cmake --build --preset "$preset" --parallel "$(nproc)"
 }
 
 case "${1:-}" in
@@ -50,13 +67,15 @@ case "${1:-}" in
         install_missing
         build
         shift
-        exec "$here/build/dev/app/dextra-studio" "$@"
+        # Where the build put the program (app/studio/CMakeLists.txt writes it at configure time).
+        studio=$(cat "$build_dir/dextra-studio.path")
+        exec "$studio" "$@"
         ;;
     test)
         install_missing
         build
         # Widget tests need no display: they run on Qt's offscreen platform.
-        QT_QPA_PLATFORM=offscreen ctest --preset dev --parallel "$(nproc)"
+        QT_QPA_PLATFORM=offscreen ctest --preset "$preset" --parallel "$(nproc)"
         ;;
     asan)
         install_missing

@@ -5956,6 +5956,10 @@ Vorhergesagte Hubzeit %6 (Beugung %7, Kraftreserve %8, %9 bei %10 V)</translatio
         <source>With a recording: draw its measured lever range on the Design workspace, as the Recordings workspace&apos;s &quot;Show on design&quot; does, and start there.</source>
         <translation>Mit einer Aufzeichnung: ihren gemessenen Hebelbereich im Arbeitsbereich Entwurf einzeichnen, wie es „Im Entwurf zeigen“ im Arbeitsbereich Aufzeichnungen tut, und dort beginnen.</translation>
     </message>
+    <message>
+        <source>Quit as soon as the window has painted its first frame (a start-up check).</source>
+        <translation>Beenden, sobald das Fenster sein erstes Bild gezeichnet hat (eine Startprüfung).</translation>
+    </message>
 </context>
 <context>
     <name>units</name>

@@ -5934,6 +5934,10 @@ Predicted stroke time %6 (flexion %7, force margin %8, %9 at %10 V)</source>
         <source>With a recording: draw its measured lever range on the Design workspace, as the Recordings workspace&apos;s &quot;Show on design&quot; does, and start there.</source>
         <translation>打开记录时：像“记录”工作区的“在设计中显示”一样，在设计工作区中绘制其测得的杠杆范围，并从该工作区开始。</translation>
     </message>
+    <message>
+        <source>Quit as soon as the window has painted its first frame (a start-up check).</source>
+        <translation>窗口绘制出第一帧后立即退出（启动检查）。</translation>
+    </message>
 </context>
 <context>
     <name>units</name>

@@ -12,10 +12,38 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QEvent>
 #include <QIcon>
 #include <QTabWidget>
+#include <QTimer>
 
 #include <cstdio>
+
+namespace {
+
+/// Quits the application once `window` has painted its first frame: the check that the studio
+/// starts, opens its window and draws it (packaging/dev.sh's run path under test).
+class QuitAfterFirstPaint : public QObject
+{
+public:
+    explicit QuitAfterFirstPaint(QObject *parent) : QObject(parent) {}
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override
+    {
+        if (event->type() == QEvent::Paint && !m_armed) {
+            m_armed = true;
+            // After this paint has been delivered, not from inside it.
+            QTimer::singleShot(0, qApp, &QCoreApplication::quit);
+        }
+        return QObject::eventFilter(watched, event);
+    }
+
+private:
+    bool m_armed = false;
+};
+
+} // namespace
 
 int main(int argc, char **argv)
 {
@@ -48,7 +76,10 @@ int main(int argc, char **argv)
         QStringLiteral("show-on-design"),
         QApplication::translate("main", "With a recording: draw its measured lever range on the Design workspace, as the "
                                         "Recordings workspace's \"Show on design\" does, and start there."));
-    parser.addOptions({workspaceOption, connectOption, exhibitionOption, showOnDesignOption});
+    const QCommandLineOption quitAfterPaintOption(
+        QStringLiteral("quit-after-paint"),
+        QApplication::translate("main", "Quit as soon as the window has painted its first frame (a start-up check)."));
+    parser.addOptions({workspaceOption, connectOption, exhibitionOption, showOnDesignOption, quitAfterPaintOption});
     parser.process(app);
     const QStringList workspaceNames{QStringLiteral("design"), QStringLiteral("control"), QStringLiteral("play"),
                                      QStringLiteral("recordings")};
@@ -72,6 +103,8 @@ int main(int argc, char **argv)
     window.design()->newDocument(); // the built hand (Table III, resource :/designs/table3.json)
     const dextra::HandWorkspaces hand = dextra::installHandWorkspaces(window); // the Control and Play tabs
     dextra::RecordingsWorkspace *recordings = dextra::installRecordingsWorkspace(window);
+    if (parser.isSet(quitAfterPaintOption))
+        window.installEventFilter(new QuitAfterFirstPaint(&window));
     window.show();
     window.workspaces()->setCurrentIndex(parser.isSet(exhibitionOption) ? 2 : workspace);
     if (!parser.positionalArguments().isEmpty()) {

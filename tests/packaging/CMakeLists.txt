@@ -4,7 +4,20 @@ if(DEXTRA_BUILD_GUI)
     add_test(NAME package_contents
              COMMAND bash ${PROJECT_SOURCE_DIR}/packaging/check-package.sh ${CMAKE_BINARY_DIR})
     dextra_scaled_timeout(_package_timeout 300)
-    set_tests_properties(package_contents PROPERTIES TIMEOUT ${_package_timeout} RUN_SERIAL TRUE)
+    set_tests_properties(package_contents PROPERTIES LABELS packaging TIMEOUT ${_package_timeout} RUN_SERIAL TRUE)
+endif()
+
+# The README's first command as a new user types it: `bash packaging/dev.sh run` installs what is
+# missing, configures and builds the preset this tree was made with and starts the studio, which
+# quits after its first painted frame. It fails when the script, the preset or the program's
+# start breaks (a moved binary did once, and no unit test noticed). Serial: it runs the build.
+set(DEXTRA_PRESET "" CACHE STRING "The CMake preset this build was configured with (set by CMakePresets.json)")
+if(DEXTRA_BUILD_GUI AND DEXTRA_PRESET)
+    add_test(NAME readme_run_command
+             COMMAND env QT_QPA_PLATFORM=offscreen DEXTRA_PRESET=${DEXTRA_PRESET}
+                     bash ${PROJECT_SOURCE_DIR}/packaging/dev.sh run --quit-after-paint)
+    dextra_scaled_timeout(_run_timeout 300)
+    set_tests_properties(readme_run_command PROPERTIES LABELS packaging TIMEOUT ${_run_timeout} RUN_SERIAL TRUE)
 endif()
 
 # The desktop file and the AppStream metainfo validate.
@@ -12,6 +25,7 @@ add_test(NAME desktop_files_valid
          COMMAND sh -c "desktop-file-validate \"$0\" && appstreamcli validate --no-net --pedantic \"$1\""
                  ${PROJECT_SOURCE_DIR}/packaging/linux/org.dextra.Studio.desktop
                  ${PROJECT_SOURCE_DIR}/packaging/linux/org.dextra.Studio.metainfo.xml)
+set_tests_properties(desktop_files_valid PROPERTIES LABELS packaging)
 
 # Everything the build and the tests use comes from a package packaging/dev.sh installs (or one
 # those depend on): a package installed by hand on this machine would otherwise go unnoticed
@@ -35,4 +49,4 @@ endif()
 add_test(NAME dependencies_complete
          COMMAND bash ${PROJECT_SOURCE_DIR}/packaging/check-dependencies.sh ${CMAKE_BINARY_DIR}
                  ${DEXTRA_TEST_FILES} ${DEXTRA_TEST_PROGRAMS})
-set_tests_properties(dependencies_complete PROPERTIES TIMEOUT 60)
+set_tests_properties(dependencies_complete PROPERTIES LABELS packaging TIMEOUT 60)
