@@ -5,6 +5,7 @@
 # common (fabrication and interop → design), declared by each folder's target_link_libraries
 # and checked by tests/layout.
 add_subdirectory(common)
+add_subdirectory(formats)
 add_subdirectory(design)
 add_subdirectory(device)
 add_subdirectory(play)

@@ -96,10 +96,6 @@
         <translation>kein gültiges JSON bei %1: %2</translation>
     </message>
     <message>
-        <source>the file must hold one JSON object (a dextra-design parameter set)</source>
-        <translation>die Datei muss genau ein JSON-Objekt enthalten (einen dextra-design-Parametersatz)</translation>
-    </message>
-    <message>
         <source>format: expected &quot;%1&quot;, got &quot;%2&quot;</source>
         <translation>format: „%1“ erwartet, aber „%2“ erhalten</translation>
     </message>
@@ -126,10 +122,6 @@
     <message>
         <source>%1: cannot open (%2)</source>
         <translation>%1: kann nicht geöffnet werden (%2)</translation>
-    </message>
-    <message>
-        <source>%1: %2 bytes is too large for a design file (limit %3)</source>
-        <translation>%1: %2 Bytes sind zu groß für eine Entwurfsdatei (Grenze %3)</translation>
     </message>
     <message>
         <source>%1: cannot write (%2)</source>
@@ -1749,6 +1741,22 @@
     <message>
         <source>for this design (see the stroke)</source>
         <translation>für diesen Entwurf (siehe Hub)</translation>
+    </message>
+    <message>
+        <source>a dextra-design parameter set</source>
+        <translation>einen dextra-design-Parametersatz</translation>
+    </message>
+    <message>
+        <source>a design file</source>
+        <translation>eine Entwurfsdatei</translation>
+    </message>
+    <message>
+        <source>%1: %2 bytes is too large for %3 (limit %4)</source>
+        <translation>%1: %2 Bytes sind zu groß für %3 (Grenze %4)</translation>
+    </message>
+    <message>
+        <source>the file must hold one JSON object (%1)</source>
+        <translation>die Datei muss genau ein JSON-Objekt enthalten (%1)</translation>
     </message>
 </context>
 <context>

@@ -96,10 +96,6 @@
         <translation>%1 处不是有效的 JSON：%2</translation>
     </message>
     <message>
-        <source>the file must hold one JSON object (a dextra-design parameter set)</source>
-        <translation>文件必须包含一个 JSON 对象（一组 dextra-design 参数）</translation>
-    </message>
-    <message>
         <source>format: expected &quot;%1&quot;, got &quot;%2&quot;</source>
         <translation>format：应为 &quot;%1&quot;，实际为 &quot;%2&quot;</translation>
     </message>
@@ -126,10 +122,6 @@
     <message>
         <source>%1: cannot open (%2)</source>
         <translation>%1：无法打开（%2）</translation>
-    </message>
-    <message>
-        <source>%1: %2 bytes is too large for a design file (limit %3)</source>
-        <translation>%1：%2 字节，对设计文件而言过大（上限 %3）</translation>
     </message>
     <message>
         <source>%1: cannot write (%2)</source>
@@ -1748,6 +1740,22 @@
     <message>
         <source>for this design (see the stroke)</source>
         <translation>适用于此设计（见行程）</translation>
+    </message>
+    <message>
+        <source>a dextra-design parameter set</source>
+        <translation>一组 dextra-design 参数</translation>
+    </message>
+    <message>
+        <source>a design file</source>
+        <translation>设计文件</translation>
+    </message>
+    <message>
+        <source>%1: %2 bytes is too large for %3 (limit %4)</source>
+        <translation>%1：%2 字节，对%3而言过大（上限 %4）</translation>
+    </message>
+    <message>
+        <source>the file must hold one JSON object (%1)</source>
+        <translation>文件必须包含一个 JSON 对象（%1）</translation>
     </message>
 </context>
 <context>

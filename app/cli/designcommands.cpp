@@ -2,13 +2,14 @@
 // The design subcommands of dextra-cli: simulate, sweep, optimize, optimize-design, pareto, compare, export.
 #include "cli.h"
 
+#include "dextra/formats/file.h"
 #include "dextra/design/compare.h"
 #include "dextra/design/designoptimizer.h"
 #include "dextra/design/exports.h"
 #include "dextra/design/pareto.h"
 #include "dextra/design/papersolver.h"
 #include "dextra/design/loadprediction.h"
-#include "dextra/design/servo.h"
+#include "dextra/common/servounits.h"
 #include "dextra/design/servolibrary.h"
 #include "dextra/design/stroke.h"
 #include "dextra/design/sweep.h"

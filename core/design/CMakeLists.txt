@@ -12,20 +12,18 @@ add_library(dextra_design STATIC
     include/dextra/design/designoptimizer.h src/designoptimizer.cpp
     include/dextra/design/pareto.h src/pareto.cpp
     include/dextra/design/compare.h src/compare.cpp
-    include/dextra/design/servo.h src/servo.cpp
     include/dextra/design/fingerload.h src/fingerload.cpp
     include/dextra/design/servolibrary.h src/servolibrary.cpp
     include/dextra/design/loadprediction.h src/loadprediction.cpp
     include/dextra/design/designfile.h src/designfile.cpp
     include/dextra/design/exports.h src/exports.cpp
     include/dextra/design/provenance.h src/provenance.cpp
-    src/parallelfor.h src/parallelfor.cpp
     include/dextra/design/tolerance.h src/tolerance.cpp
     include/dextra/design/designmap.h src/designmap.cpp
 )
 add_library(dextra::design ALIAS dextra_design)
 target_include_directories(dextra_design PUBLIC include)
 target_link_libraries(dextra_design
-    PUBLIC dextra::common Qt6::Core Eigen3::Eigen dextra_options
+    PUBLIC dextra::common dextra::formats Qt6::Core Eigen3::Eigen dextra_options
     PRIVATE NLopt::nlopt_cxx)
 dextra_domain(dextra_design core/design)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "dextra/design/servo.h"
+#include "dextra/common/servounits.h"
 #include "dextra/design/loadprediction.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The DXF read back with dxflib and the SVG with an XML reader: the same circles and distances.
+#include "dextra/formats/file.h"
 #include "dextra/fabrication/drawings.h"
 
 #include <QTemporaryDir>

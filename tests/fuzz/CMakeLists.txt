@@ -6,7 +6,7 @@
 # libFuzzer needs clang, the main build uses g++: this file is both the main build's entry
 # (it builds itself as an ExternalProject with clang, and registers one bounded ctest smoke
 # run per target) and, as a project of its own, the clang build of the harnesses with the
-# core sources they test compiled with -fsanitize=fuzzer-no-link,address,undefined.
+# core libraries they test compiled with -fsanitize=fuzzer-no-link,address,undefined.
 cmake_minimum_required(VERSION 3.25)
 
 set(DEXTRA_FUZZ_TARGETS fuzz_sts_stream fuzz_design_file fuzz_flex_line fuzz_prediction_message fuzz_replay_log
@@ -49,42 +49,27 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT DEXTRA_SOURCE_DIR)
     get_filename_component(DEXTRA_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 endif()
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-
+# The core libraries themselves, built here with clang and instrumented for the fuzzer: the
+# harnesses link them as the programs do. dextra_options carries the instrumentation into every
+# core target (as it carries the warnings in the main build).
 # vptr checks would need the typeinfo of every class the tested objects mention (Transport, …).
 set(_sanitizers -fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all -fno-omit-frame-pointer)
-# Only the code under test: parsers and the few helpers their objects call.
-add_library(dextra_fuzz_core STATIC
-    ${DEXTRA_SOURCE_DIR}/core/device/src/stsparser.cpp
-    ${DEXTRA_SOURCE_DIR}/core/device/src/stsprotocol.cpp
-    ${DEXTRA_SOURCE_DIR}/core/device/src/flexinput.cpp
-    ${DEXTRA_SOURCE_DIR}/core/device/src/busmonitor.cpp
-    ${DEXTRA_SOURCE_DIR}/core/device/src/controltable.cpp
-    ${DEXTRA_SOURCE_DIR}/core/device/src/configbackup.cpp
-    ${DEXTRA_SOURCE_DIR}/core/design/src/designfile.cpp
-    ${DEXTRA_SOURCE_DIR}/core/design/src/design.cpp
-    ${DEXTRA_SOURCE_DIR}/core/design/src/geometry.cpp
-    ${DEXTRA_SOURCE_DIR}/core/design/src/servo.cpp
-    ${DEXTRA_SOURCE_DIR}/core/design/src/servolibrary.cpp
-    ${DEXTRA_SOURCE_DIR}/core/design/src/fingerload.cpp
-    ${DEXTRA_SOURCE_DIR}/core/play/src/message.cpp
-    ${DEXTRA_SOURCE_DIR}/core/play/src/symbol.cpp
-    ${DEXTRA_SOURCE_DIR}/core/recording/src/logreader.cpp
-    ${DEXTRA_SOURCE_DIR}/core/recording/src/decimation.cpp
-    ${DEXTRA_SOURCE_DIR}/core/recording/src/resulttable.cpp
-    ${DEXTRA_SOURCE_DIR}/core/interop/src/lerobot.cpp
-    ${DEXTRA_SOURCE_DIR}/core/interop/src/motors.cpp)
-target_include_directories(dextra_fuzz_core PUBLIC
-    ${DEXTRA_SOURCE_DIR}/core/common/include ${DEXTRA_SOURCE_DIR}/core/design/include
-    ${DEXTRA_SOURCE_DIR}/core/device/include ${DEXTRA_SOURCE_DIR}/core/play/include
-    ${DEXTRA_SOURCE_DIR}/core/recording/include ${DEXTRA_SOURCE_DIR}/core/interop/include)
-target_compile_definitions(dextra_fuzz_core PUBLIC QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII QT_NO_KEYWORDS)
-target_compile_options(dextra_fuzz_core PUBLIC ${_sanitizers} -fsanitize=fuzzer-no-link)
-target_link_libraries(dextra_fuzz_core PUBLIC Qt6::Core Eigen3::Eigen)
+add_library(dextra_options INTERFACE)
+target_compile_definitions(dextra_options INTERFACE
+    QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII QT_NO_URL_CAST_FROM_STRING QT_NO_FOREACH QT_NO_KEYWORDS
+    DEXTRA_VERSION="fuzz")
+target_compile_options(dextra_options INTERFACE ${_sanitizers} -fsanitize=fuzzer-no-link)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent SerialPort)
+qt_standard_project_setup()
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(NLopt 2.7 REQUIRED CONFIG
+    PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx NO_DEFAULT_PATH)
+include(${DEXTRA_SOURCE_DIR}/cmake/DextraLayout.cmake)
+add_subdirectory(${DEXTRA_SOURCE_DIR}/core ${CMAKE_CURRENT_BINARY_DIR}/core)
 
 foreach(target ${DEXTRA_FUZZ_TARGETS})
     add_executable(${target} ${target}.cpp)
-    target_link_libraries(${target} PRIVATE dextra_fuzz_core)
+    target_link_libraries(${target} PRIVATE dextra::device dextra::design dextra::formats dextra::play
+                                            dextra::recording dextra::interop)
     target_link_options(${target} PRIVATE ${_sanitizers} -fsanitize=fuzzer)
 endforeach()

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The exported MJCF loaded by MuJoCo itself: a real physics engine cross-checks the kinematics.
+#include "dextra/formats/file.h"
 #include "dextra/design/sweep.h"
 #include "dextra/interop/mjcf.h"
 #include "dextra/interop/motors.h"

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The URDF checked by urdfdom's check_urdf, the ros2_control fragment read back as XML.
+#include "dextra/formats/file.h"
 #include "dextra/interop/lerobot.h"
 #include "dextra/interop/motors.h"
 #include "dextra/interop/urdf.h"

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "dextra/design/design.h"
-#include "dextra/design/servo.h"
+#include "dextra/common/servounits.h"
 
 #include <QList>
 #include <QWidget>

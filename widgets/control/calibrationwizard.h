@@ -5,7 +5,7 @@
 #include "dextra/common/result.h"
 #include "dextra/device/buscontroller.h"
 #include "dextra/device/datalogger.h"
-#include "dextra/design/servo.h"
+#include "dextra/common/servounits.h"
 
 #include <QList>
 #include <QPointer>

@@ -3,7 +3,7 @@
 
 #include "dextra/device/datalogger.h"
 #include "dextra/design/design.h"
-#include "dextra/design/servo.h"
+#include "dextra/common/servounits.h"
 
 #include <QList>
 #include <QPointF>

@@ -5,6 +5,7 @@
 #include "common/plotwidget.h"
 #include "common/units.h"
 
+#include "dextra/formats/file.h"
 #include "dextra/design/designfile.h"
 
 #include <QColor>

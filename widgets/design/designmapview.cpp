@@ -426,7 +426,6 @@ void DesignMapView::start()
         using Clock = std::chrono::steady_clock;
         Clock::time_point lastReport{};
         DesignMapOptions options;
-        options.threads = 2;
         options.cancel = cancelFlag.get();
         // Queued to the GUI thread; `this` outlives the run (the destructor cancels and waits).
         options.progress = [this, &lastReport, generation](int done, int total) {

@@ -17,6 +17,7 @@
 #include "design/strokepreview.h"
 #include "design/tolerancepanel.h"
 
+#include "dextra/formats/file.h"
 #include "dextra/design/exports.h"
 
 #include <QAction>

@@ -5,7 +5,7 @@
 #include "design/designmodel.h"
 
 #include "dextra/design/loadprediction.h"
-#include "dextra/design/servo.h"
+#include "dextra/common/servounits.h"
 #include "dextra/design/servolibrary.h"
 
 #include <QCheckBox>

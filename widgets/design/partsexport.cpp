@@ -4,6 +4,7 @@
 #include "design/designmodel.h"
 #include "design/designworkspace.h"
 
+#include "dextra/formats/file.h"
 #include "dextra/design/designfile.h"
 #include "dextra/design/provenance.h"
 #include "dextra/fabrication/drawings.h"

@@ -6,7 +6,7 @@
 #include "common/settings.h"
 
 #include "dextra/design/loadprediction.h"
-#include "dextra/design/servo.h"
+#include "dextra/common/servounits.h"
 
 #include <QHBoxLayout>
 #include <QVBoxLayout>

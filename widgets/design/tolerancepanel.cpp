@@ -118,7 +118,6 @@ void TolerancePanel::run()
     spec.samples = m_samples->value();
     spec.seed = std::uint64_t(m_seed->value());
     spec.distribution = ToleranceDistribution(m_distribution->currentData().toInt());
-    spec.threads = 2;
     // The band holds the start angle the user sees: a manual θ_A0 when one is chosen.
     spec.thetaA0 = m_model->state().startAngle;
     const Design design = m_model->design();

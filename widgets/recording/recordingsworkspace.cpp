@@ -4,6 +4,7 @@
 
 #include "recording/recordingplot.h"
 
+#include "dextra/formats/file.h"
 #include "dextra/design/designfile.h"
 
 #include <QComboBox>

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dextra/design/designfile.h"
 #include "dextra/design/servolibrary.h"
+#include "dextra/formats/file.h"
+#include "dextra/formats/json.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -16,84 +18,8 @@ namespace dextra {
 
 namespace {
 
-QString typeName(const QJsonValue &v)
-{
-    switch (v.type()) {
-    case QJsonValue::Null: return QStringLiteral("null");
-    case QJsonValue::Bool: return QStringLiteral("a boolean");
-    case QJsonValue::Double: return QStringLiteral("a number");
-    case QJsonValue::String: return QStringLiteral("a string");
-    case QJsonValue::Array: return QStringLiteral("an array");
-    case QJsonValue::Object: return QStringLiteral("an object");
-    case QJsonValue::Undefined: break;
-    }
-    return QStringLiteral("nothing");
-}
-
-/// Reads fields of one JSON object, remembering the first problem with its field path.
-class FieldReader
-{
-public:
-    FieldReader(const QJsonObject &object, QString prefix)
-        : m_object(object)
-        , m_prefix(std::move(prefix))
-    {}
-
-    double number(const char *key, std::optional<double> fallback = std::nullopt)
-    {
-        const QJsonValue v = m_object.value(QLatin1String(key));
-        if (v.isUndefined() && fallback)
-            return *fallback;
-        if (v.isUndefined()) {
-            fail(key, QCoreApplication::translate("dextra", "missing (a number is required)"));
-            return 0;
-        }
-        if (!v.isDouble()) {
-            fail(key, QCoreApplication::translate("dextra", "must be a number, got %1").arg(typeName(v)));
-            return 0;
-        }
-        const double d = v.toDouble();
-        if (!std::isfinite(d))
-            fail(key, QCoreApplication::translate("dextra", "must be finite"));
-        return d;
-    }
-
-    int integer(const char *key, int lo, int hi, std::optional<int> fallback = std::nullopt)
-    {
-        const QJsonValue v = m_object.value(QLatin1String(key));
-        if (v.isUndefined() && fallback)
-            return *fallback;
-        const double d = number(key);
-        if (m_error.isEmpty() && (d != std::floor(d) || d < lo || d > hi))
-            fail(key, QCoreApplication::translate("dextra", "must be an integer in [%1, %2], got %3").arg(lo).arg(hi).arg(d, 0, 'g', 17));
-        return m_error.isEmpty() ? static_cast<int>(d) : 0;
-    }
-
-    QString string(const char *key, std::optional<QString> fallback = std::nullopt)
-    {
-        const QJsonValue v = m_object.value(QLatin1String(key));
-        if (v.isUndefined() && fallback)
-            return *fallback;
-        if (!v.isString()) {
-            fail(key, v.isUndefined() ? QCoreApplication::translate("dextra", "missing (a string is required)")
-                                      : QCoreApplication::translate("dextra", "must be a string, got %1").arg(typeName(v)));
-            return {};
-        }
-        return v.toString();
-    }
-
-    void fail(const char *key, const QString &problem)
-    {
-        if (m_error.isEmpty())
-            m_error = QStringLiteral("%1%2: %3").arg(m_prefix, QLatin1String(key), problem);
-    }
-    const QString &error() const { return m_error; }
-
-private:
-    const QJsonObject &m_object;
-    QString m_prefix;
-    QString m_error;
-};
+using json::FieldReader;
+using json::typeName;
 
 // Keys this version reads and writes; anything else is kept in DesignDocument::extra.
 const QStringList &knownKeys()
@@ -105,20 +31,6 @@ const QStringList &knownKeys()
         QStringLiteral("step"), QStringLiteral("max_stroke"), QStringLiteral("min_clearance"), QStringLiteral("motors"),
         QStringLiteral("notes"), QStringLiteral("servo"), QStringLiteral("load")};
     return keys;
-}
-
-QString lineAndColumn(const QByteArray &json, int offset)
-{
-    int line = 1, column = 1;
-    for (int i = 0; i < offset && i < json.size(); ++i) {
-        if (json.at(i) == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
-        }
-    }
-    return QCoreApplication::translate("dextra", "line %1, column %2").arg(line).arg(column);
 }
 
 /// The optional "servo" and "load" objects (issue #13); files without them keep the defaults.
@@ -186,13 +98,10 @@ std::optional<Error> parseServoAndLoad(const QJsonObject &o, Design &d)
 
 Result<DesignDocument> parseDesignDocument(const QByteArray &json)
 {
-    QJsonParseError parseError;
-    const QJsonDocument jdoc = QJsonDocument::fromJson(json, &parseError);
-    if (parseError.error != QJsonParseError::NoError)
-        return Error{QCoreApplication::translate("dextra", "not valid JSON at %1: %2").arg(lineAndColumn(json, parseError.offset), parseError.errorString())};
-    if (!jdoc.isObject())
-        return Error{QCoreApplication::translate("dextra", "the file must hold one JSON object (a dextra-design parameter set)")};
-    const QJsonObject o = jdoc.object();
+    auto parsed = json::parseObject(json, QCoreApplication::translate("dextra", "a dextra-design parameter set"));
+    if (!parsed)
+        return parsed.error();
+    const QJsonObject o = parsed.value();
 
     FieldReader r(o, QString());
     const QString format = r.string("format");
@@ -272,13 +181,11 @@ Result<DesignDocument> parseDesignDocument(const QByteArray &json)
 
 Result<DesignDocument> loadDesignDocument(const QString &path)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return Error{QCoreApplication::translate("dextra", "%1: cannot open (%2)").arg(path, file.errorString())};
     constexpr qint64 kMaxSize = 16 * 1024 * 1024; // a parameter set is a few hundred bytes
-    if (file.size() > kMaxSize)
-        return Error{QCoreApplication::translate("dextra", "%1: %2 bytes is too large for a design file (limit %3)").arg(path).arg(file.size()).arg(kMaxSize)};
-    Result<DesignDocument> doc = parseDesignDocument(file.readAll());
+    auto bytes = readFileLimited(path, kMaxSize, QCoreApplication::translate("dextra", "a design file"));
+    if (!bytes)
+        return bytes.error();
+    Result<DesignDocument> doc = parseDesignDocument(bytes.value());
     if (!doc)
         return Error{QStringLiteral("%1: %2").arg(path, doc.errorString())};
     return doc;
@@ -327,21 +234,6 @@ QByteArray serializeDesignDocument(const DesignDocument &doc)
     if (!doc.notes.isEmpty())
         o.insert(QStringLiteral("notes"), doc.notes);
     return QJsonDocument(o).toJson(QJsonDocument::Indented);
-}
-
-Status writeFileAtomically(const QString &path, const QByteArray &bytes)
-{
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return Error{QCoreApplication::translate("dextra", "%1: cannot write (%2)").arg(path, file.errorString())};
-    if (file.write(bytes) != bytes.size()) {
-        const QString why = file.errorString();
-        file.cancelWriting();
-        return Error{QCoreApplication::translate("dextra", "%1: write failed (%2)").arg(path, why)};
-    }
-    if (!file.commit())
-        return Error{QCoreApplication::translate("dextra", "%1: could not finish writing (%2)").arg(path, file.errorString())};
-    return Ok{};
 }
 
 Status saveDesignDocument(const DesignDocument &doc, const QString &path)

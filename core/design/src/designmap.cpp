@@ -4,7 +4,7 @@
 #include "dextra/design/loadprediction.h"
 #include "dextra/design/sweep.h"
 
-#include "parallelfor.h"
+#include "dextra/common/parallel.h"
 
 #include <QCoreApplication>
 
@@ -214,7 +214,7 @@ Result<DesignMap> computeDesignMap(const Design &basis, const DesignMapSpec &spe
         const auto progress = [&](int levelDone, int) {
             return !options.progress || options.progress(done + levelDone, cells);
         };
-        const detail::ParallelRun run = detail::parallelFor(
+        const ParallelRun run = parallelFor(
             int(level.size()), options.threads, kChunk, options.cancel, progress, [&](int k) {
                 const int i = level[size_t(k)];
                 const Design d = mapCellDesign(basis, spec, i % spec.x.size, i / spec.x.size);

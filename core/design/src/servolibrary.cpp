@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dextra/design/servolibrary.h"
 
+#include "dextra/common/servounits.h"
+
 #include <QCoreApplication>
 
 #include <array>
@@ -22,8 +24,8 @@ double speedFromSecondsPer60(double seconds) { return (std::numbers::pi / 3) / s
  * (× 345² ≈ 1.2e5). Its mechanical time constant J·ω₀/τ_s is ≈ 27 ms.
  */
 constexpr double kSt3025Inertia = 0.012; // kg·m²
-constexpr double kSt3025StallTorque = 40 * kNewtonMetresPerKgCm;
-const double kSt3025NoLoadSpeed = speedFromSecondsPer60(0.12);
+constexpr double kSt3025StallTorque = st3025::kStallKgCm * kNewtonMetresPerKgCm;
+const double kSt3025NoLoadSpeed = speedFromSecondsPer60(st3025::kSecondsPer60Degrees);
 
 /*
  * Models whose inertia is not known get the ST3025's mechanical time constant J·ω₀/τ_s
@@ -65,12 +67,12 @@ struct Entry
  *   not implemented yet (the design file names only the model and the voltage).
  */
 const std::array<Entry, 6> kEntries{{
-    {"ST3025", 12.0, 9.0, 12.6, 0.12, 40.0, 0.018, 4096, kSt3025Inertia},
+    {"ST3025", st3025::kRatedVoltage, 9.0, 12.6, st3025::kSecondsPer60Degrees, st3025::kStallKgCm, 0.018, 4096, kSt3025Inertia},
     {"STS3215-7.4V", 7.4, 6.0, 8.4, 0.222, 19.5, 0.018, 4096, 0},
     {"STS3215-12V", 12.0, 9.0, 12.6, 0.222, 30.0, 0.018, 4096, 0},
     {"STS3032", 6.0, 4.8, 7.4, 0.09, 4.5, 0.018, 4096, 0},
     {"SCS0009", 6.0, 4.8, 6.0, 0.10, 2.3, 0.018, 1229, 0},
-    {"custom", 12.0, 3.0, 24.0, 0.12, 40.0, 0.018, 4096, kSt3025Inertia},
+    {"custom", st3025::kRatedVoltage, 3.0, 24.0, st3025::kSecondsPer60Degrees, st3025::kStallKgCm, 0.018, 4096, kSt3025Inertia},
 }};
 
 } // namespace

@@ -5,7 +5,7 @@
 #include "dextra/design/stroke.h"
 #include "dextra/design/sweep.h"
 
-#include "parallelfor.h"
+#include "dextra/common/parallel.h"
 
 #include <QCoreApplication>
 
@@ -222,7 +222,7 @@ Result<ToleranceBand> computeToleranceBand(const Design &d, const ToleranceSpec 
     const auto blockProgress = [&](int doneBlocks, int) {
         return !progress || progress(std::min(spec.samples, doneBlocks * kBlock), spec.samples);
     };
-    const detail::ParallelRun run = detail::parallelFor(
+    const ParallelRun run = parallelFor(
         blocks, spec.threads, 1, cancel, blockProgress, [&job, &spec](int block) {
             std::mt19937_64 rng(splitmix64(spec.seed ^ splitmix64(std::uint64_t(block))));
             const int last = std::min(spec.samples, (block + 1) * kBlock);

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "dextra/formats/file.h"
 #include "dextra/recording/annotations.h"
 
 #include "dextra/design/designfile.h"

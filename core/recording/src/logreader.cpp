@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dextra/recording/recording.h"
 
+#include "dextra/common/parallel.h"
+
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
@@ -16,7 +18,6 @@
 
 #include <sys/mman.h>
 #include <limits>
-#include <thread>
 
 namespace dextra {
 
@@ -99,12 +100,7 @@ std::optional<double> parseNumber(QByteArrayView field)
 template<class Work>
 void onThreads(unsigned threads, const Work &work)
 {
-    std::vector<std::thread> workers;
-    for (unsigned k = 1; k < threads; ++k)
-        workers.emplace_back([&work, k] { work(k); });
-    work(0);
-    for (std::thread &w : workers)
-        w.join();
+    parallelParts(int(threads), [&work](int k) { work(unsigned(k)); });
 }
 
 /// Threads for reading `bytes`: one for a small file, where starting threads costs more.
@@ -112,7 +108,7 @@ unsigned readerThreads(const ReadOptions &options, std::size_t bytes)
 {
     if (options.threads > 0)
         return unsigned(options.threads);
-    return bytes < (std::size_t(8) << 20) ? 1u : std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
+    return bytes < (std::size_t(8) << 20) ? 1u : unsigned(std::clamp(machineThreads(), 1, 8));
 }
 
 /// Whether `bytes` holds a NUL, scanned in `threads` parts.

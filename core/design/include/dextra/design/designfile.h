@@ -2,7 +2,7 @@
 #pragma once
 
 #include "dextra/design/design.h"
-#include "dextra/design/servo.h"
+#include "dextra/common/servounits.h"
 
 #include <QByteArray>
 #include <QJsonObject>
@@ -37,8 +37,5 @@ Result<DesignDocument> loadDesignDocument(const QString &path);
 QByteArray serializeDesignDocument(const DesignDocument &doc);
 /// Atomic (QSaveFile): on any failure the old file is untouched.
 Status saveDesignDocument(const DesignDocument &doc, const QString &path);
-
-/// Writes bytes atomically through QSaveFile; the error names the path and the cause.
-Status writeFileAtomically(const QString &path, const QByteArray &bytes);
 
 } // namespace dextra

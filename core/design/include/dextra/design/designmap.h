@@ -94,7 +94,7 @@ using MapLevel = std::function<void(const DesignMap &)>;
 
 struct DesignMapOptions
 {
-    int threads = 2;           ///< worker threads, the calling one included (0: all cores)
+    int threads = 0;           ///< worker threads, the calling one included (0: every core, machineThreads())
     int coarsestStride = 8;    ///< first level computes every 8th cell per axis, then 4, 2, 1 (1: no levels)
     const std::atomic_bool *cancel = nullptr; ///< polled between chunks of cells
     MapProgress progress;

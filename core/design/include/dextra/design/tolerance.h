@@ -40,7 +40,7 @@ struct ToleranceSpec
     ToleranceDistribution distribution = ToleranceDistribution::Uniform;
     int samples = 10000;
     std::uint64_t seed = 1;    ///< samples 64k…64k+63 draw from an mt19937_64 seeded from (seed, k): thread-count free
-    int threads = 2;           ///< worker threads, the calling one included (0: all cores)
+    int threads = 0;           ///< worker threads, the calling one included (0: every core, machineThreads())
     int bandPoints = 16;       ///< cos φ band resolution along the nominal stroke (0: no band)
     bool load = true;          ///< also predict stroke time and force margin per sample (predictLoad)
     std::optional<double> thetaA0; ///< commanded start angle; nullopt: the nominal optimum (sweep)

@@ -7,7 +7,7 @@
 #include "dextra/device/stsparser.h"
 #include "dextra/device/transport.h"
 #include "dextra/common/result.h"
-#include "dextra/design/servo.h"
+#include "dextra/common/servounits.h"
 
 #include <QByteArray>
 #include <QString>

@@ -7,7 +7,7 @@
 #include "dextra/device/datalogger.h"
 #include "dextra/device/speedtest.h"
 #include "dextra/device/servohealth.h"
-#include "dextra/design/servo.h"
+#include "dextra/common/servounits.h"
 
 #include <QList>
 #include <QObject>

@@ -3,7 +3,7 @@
 
 #include "dextra/design/design.h"
 #include "dextra/common/result.h"
-#include "dextra/design/servo.h"
+#include "dextra/common/servounits.h"
 
 #include <utility>
 

@@ -4,7 +4,7 @@
 #include "dextra/device/stsparser.h"
 #include "dextra/design/geometry.h"
 #include "dextra/design/fingerload.h"
-#include "dextra/design/servo.h"
+#include "dextra/common/servounits.h"
 #include "dextra/design/servolibrary.h"
 
 #include <QByteArray>

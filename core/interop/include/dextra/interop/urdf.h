@@ -3,7 +3,7 @@
 
 #include "dextra/design/designfile.h"
 #include "dextra/design/provenance.h"
-#include "dextra/design/servo.h"
+#include "dextra/common/servounits.h"
 
 #include <QByteArray>
 

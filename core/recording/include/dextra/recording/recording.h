@@ -4,7 +4,7 @@
 #include "dextra/common/result.h"
 #include "dextra/recording/decimation.h"
 #include "dextra/design/designfile.h"
-#include "dextra/design/servo.h"
+#include "dextra/common/servounits.h"
 
 #include <QByteArrayView>
 #include <QMap>

@@ -3,10 +3,13 @@
 
 #include "dextra/common/result.h"
 
-#include <QString>
-
 #include <numbers>
 
+/**
+ * The servo's units as every domain sees them: encoder steps, the step ↔ lever-angle mapping
+ * with its soft limits, and the rated figures of the built hand's ST3025. The bus checks goals
+ * in these terms without knowing the design; the design maps its angles through them.
+ */
 namespace dextra {
 
 /// ST3025 encoder: 4096 steps per turn, centre 2048.
@@ -15,9 +18,20 @@ constexpr int kCentreStep = 2048;
 constexpr double kRadPerStep = 2 * std::numbers::pi / kStepsPerTurn;
 
 /**
+ * The ST3025's datasheet figures at its rated 12 V (docs/model.md §4.1): the one copy, read by
+ * the design's servo library and by the bus's plausibility checks of what a servo reports.
+ */
+namespace st3025 {
+constexpr double kRatedVoltage = 12.0;       ///< V
+constexpr double kSecondsPer60Degrees = 0.12; ///< s for 60° at no load
+constexpr double kStallKgCm = 40.0;          ///< kg·cm
+constexpr double kNoLoadSpeed = (std::numbers::pi / 3) / kSecondsPer60Degrees; ///< rad/s
+} // namespace st3025
+
+/**
  * Per-motor relation between encoder steps and the lever angle θ_A of the design:
  * θ_A = thetaRef + direction·(step − stepRef)·2π/4096, and the soft limits no goal may leave.
- * Default (an assumption, kinematics.md): step 2048 ↔ θ_A = π/2, motor 1 direction +1.
+ * Default (an assumption, docs/model.md §3): step 2048 ↔ θ_A = π/2, motor 1 direction +1.
  */
 struct MotorCalibration
 {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "dextra/design/servo.h"
+#include "dextra/common/servounits.h"
 
 #include <QCoreApplication>
 

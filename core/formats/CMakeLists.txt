@@ -1,0 +1,14 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# dextra::formats: every file the program reads or writes, one home each. Per format its schema
+# constants, its reader and its writer side by side, on the shared atomic write, bounded read,
+# CSV and JSON helpers. A leaf: it knows no other domain, so the bus, the recordings and the
+# design all use it without pulling in each other.
+add_library(dextra_formats STATIC
+    include/dextra/formats/file.h src/file.cpp
+    include/dextra/formats/csv.h src/csv.cpp
+    include/dextra/formats/json.h src/json.cpp
+)
+add_library(dextra::formats ALIAS dextra_formats)
+target_include_directories(dextra_formats PUBLIC include)
+target_link_libraries(dextra_formats PUBLIC dextra::common Qt6::Core dextra_options)
+dextra_domain(dextra_formats core/formats)
