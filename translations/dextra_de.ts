@@ -4885,6 +4885,10 @@ Kraftreserve %3 · %4</translation>
         <source>Connecting to the hand…</source>
         <translation>Verbinde mit der Hand…</translation>
     </message>
+    <message>
+        <source>Play has no link to the hand: it shares the window&apos;s one connection.</source>
+        <translation>Spielen hat keine Verbindung zur Hand: es teilt die eine Verbindung des Fensters.</translation>
+    </message>
 </context>
 <context>
     <name>dextra::PlotWidget</name>

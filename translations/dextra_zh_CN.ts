@@ -4874,6 +4874,10 @@ force margin %3 · %4</source>
         <source>Connecting to the hand…</source>
         <translation>正在连接机械手…</translation>
     </message>
+    <message>
+        <source>Play has no link to the hand: it shares the window&apos;s one connection.</source>
+        <translation>游戏没有连接到机械手：它共用窗口唯一的连接。</translation>
+    </message>
 </context>
 <context>
     <name>dextra::PlotWidget</name>

@@ -14,6 +14,6 @@ add_executable(dextra-cli
     tolerancecommands.cpp
 )
 target_link_libraries(dextra-cli PRIVATE
-    dextra::play dextra::recording dextra::device dextra::design dextra::interop dextra::fabrication)
+    dextra::play dextra::recording dextra::bus dextra::sim dextra::design dextra::interop dextra::fabrication)
 dextra_domain(dextra-cli app/cli)
 install(TARGETS dextra-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

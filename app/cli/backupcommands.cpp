@@ -2,10 +2,10 @@
 // The configuration-backup subcommands of dextra-cli: backup, restore, diff.
 #include "cli.h"
 
-#include "dextra/device/buscontroller.h"
-#include "dextra/device/configbackup.h"
-#include "dextra/device/configrestore.h"
-#include "dextra/device/transport.h"
+#include "dextra/bus/buscontroller.h"
+#include "dextra/bus/configbackup.h"
+#include "dextra/bus/configrestore.h"
+#include "dextra/bus/transport.h"
 
 #include <QJsonArray>
 

@@ -17,12 +17,17 @@
 #include <memory>
 
 namespace dextra {
+class FlexSource;
 struct SpeedTestOptions;
 struct SpeedTestResult;
 struct BusCounters;
 class BusController;
 class BusMonitor;
 class Transport;
+}
+
+namespace dextra::sim {
+class SimulatedHand;
 }
 
 namespace dextra::cli {
@@ -52,6 +57,8 @@ struct HandSession
 {
     std::shared_ptr<BusMonitor> monitor; ///< --capture: every frame to a file (outlives the bus's last words)
     std::unique_ptr<Transport> transport;
+    FlexSource *flex = nullptr;               ///< the link's own flex sensors (the simulated hand's)
+    sim::SimulatedHand *simulator = nullptr;  ///< the hand behind --port sim
     std::unique_ptr<BusController> bus;
     std::optional<DesignDocument> doc;
     QString port;

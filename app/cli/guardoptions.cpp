@@ -3,7 +3,7 @@
 
 #include "cli.h"
 
-#include "dextra/device/datalogger.h"
+#include "dextra/bus/datalogger.h"
 
 #include <QJsonObject>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "dextra/device/servohealth.h"
+#include "dextra/bus/servohealth.h"
 
 #include <QCommandLineParser>
 #include <QJsonArray>

@@ -4,15 +4,16 @@
 #include "cli.h"
 #include "guardoptions.h"
 
-#include "dextra/device/buscontroller.h"
-#include "dextra/device/busmonitor.h"
-#include "dextra/device/controltable.h"
-#include "dextra/device/datalogger.h"
-#include "dextra/device/flexinput.h"
-#include "dextra/device/realtime.h"
-#include "dextra/device/speedtest.h"
-#include "dextra/device/stsprotocol.h"
-#include "dextra/device/transport.h"
+#include "dextra/bus/buscontroller.h"
+#include "dextra/bus/busmonitor.h"
+#include "dextra/bus/controltable.h"
+#include "dextra/bus/datalogger.h"
+#include "dextra/bus/flexinput.h"
+#include "dextra/bus/realtime.h"
+#include "dextra/bus/speedtest.h"
+#include "dextra/bus/stsprotocol.h"
+#include "dextra/bus/transport.h"
+#include "dextra/sim/link.h"
 
 #include <QCoreApplication>
 #include <QJsonArray>
@@ -173,7 +174,10 @@ std::optional<int> openSession(const QCommandLineParser &p, Session &s, bool nee
         if (!s.doc)
             return code;
     }
-    s.transport = makeTransport(s.port, s.baud);
+    sim::MadeLink link = sim::makeLink(s.port, s.baud, SimTransport::Clock::Virtual);
+    s.simulator = link.simulator;
+    s.flex = link.flex;
+    s.transport = std::move(link.transport);
     if (p.isSet(kCapture)) {
         s.monitor = std::make_shared<BusMonitor>(1024); // the file keeps every frame; the ring only the last
         if (Status st = s.monitor->startCapture(p.value(kCapture)); !st)
@@ -509,11 +513,11 @@ int runLog(const QStringList &args)
         return *exit;
     DataLogger logger(*s.bus, o);
     if (s.doc)
-        logger.setDesign(*s.doc);
+        logger.setDesignJson(compactDesignJson(*s.doc));
+    logger.setFlexSource(s.flex);
     if (flex.input) {
-        Transport *clock = s.transport.get();
-        FlexSerialInput *input = flex.input.get();
-        logger.setFlexSource([input, clock] { return input->poll(clock); });
+        flex.input->setClock(s.transport.get());
+        logger.setFlexSource(flex.input.get());
     }
     // Punctual ticks where permitted (see realtime.h); the log says which it got.
     const Status realtime = RealtimeScheduling::request();
@@ -716,14 +720,14 @@ int runSpeedTestCommand(const QStringList &args)
     Session s;
     if (auto exit = openSession(p, s))
         return *exit;
+    o.flexSource = s.flex;
     if (flex.input) {
         // The flexion/extension times come from this sensor: it must be streaming before the
         // hand moves, and every trial must see it (requireFlex).
         if (auto exit = waitForFlexSamples(flex, *s.transport, flexTimeout))
             return *exit;
-        Transport *clock = s.transport.get();
-        FlexSerialInput *input = flex.input.get();
-        o.flexSource = [input, clock] { return input->poll(clock); };
+        flex.input->setClock(s.transport.get());
+        o.flexSource = flex.input.get();
         o.requireFlex = true;
         o.flexChannel = flex.twoValues ? -1 : 0;
     }
@@ -741,7 +745,7 @@ int runSpeedTestCommand(const QStringList &args)
         out.insert(QStringLiteral("flex_lines"), number(double(flex.input->lines())));
         out.insert(QStringLiteral("flex_bad_lines"), number(double(flex.input->badLines())));
     }
-    if (auto *hand = s.transport->simulator()) {
+    if (const sim::SimulatedHand *hand = s.simulator) {
         out.insert(QStringLiteral("simulator_latency_ms"), number(hand->trueLatency() * 1e3));
         out.insert(QStringLiteral("simulator"), simulatorTruthJson(*hand, r->trials));
     }

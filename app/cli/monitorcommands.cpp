@@ -3,8 +3,8 @@
 // (`--capture FILE`) or the Control workspace's monitor wrote, with the monitor's filters.
 #include "cli.h"
 
-#include "dextra/device/busmonitor.h"
-#include "dextra/device/stsprotocol.h"
+#include "dextra/bus/busmonitor.h"
+#include "dextra/bus/stsprotocol.h"
 
 #include <QFile>
 #include <QJsonArray>

@@ -5,8 +5,9 @@
 #include "cli.h"
 #include "guardoptions.h"
 
-#include "dextra/device/handconnection.h"
-#include "dextra/device/transport.h"
+#include "dextra/bus/handconnection.h"
+#include "dextra/sim/link.h"
+#include "dextra/bus/transport.h"
 #include "dextra/play/keyinput.h"
 #include "dextra/play/playsession.h"
 #include "dextra/play/predictionrecorder.h"
@@ -221,7 +222,7 @@ int runPlay(const QStringList &args)
         positions = *pos;
         // The kiosk owns the hand through the same connection object as the GUI (the bus in
         // its own thread); its simulated hand runs in real time, like the hardware.
-        connection = std::make_unique<HandConnection>();
+        connection = std::make_unique<HandConnection>(sim::linkFactory(SimTransport::Clock::RealTime));
         if (Status s = connection->connectAndWait(output, baud, 10.0); !s)
             return fail(ExitInvalid, s.errorString());
         const std::vector<MotorCalibration> cals = calibrationsFor(doc);

@@ -2,9 +2,10 @@
 // dextra-sim: serves the simulated hand (two ST3025 servos, the fingers and their flex
 // sensors) on a pseudo-terminal in real time. The first line on stdout is the pty's path;
 // point dextra-cli, Dextra Studio or any Feetech tool at it. Runs until SIGINT/SIGTERM.
-#include "dextra/device/busmonitor.h"
-#include "dextra/device/realtime.h"
-#include "dextra/device/simhand.h"
+#include "dextra/bus/busmonitor.h"
+#include "dextra/bus/realtime.h"
+#include "dextra/sim/replay.h"
+#include "dextra/sim/simhand.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -226,7 +227,7 @@ int main(int argc, char **argv)
             writeAll(bus.master, out);
         if (withFlex) {
             QByteArray lines;
-            for (const sim::FlexSample &s : hand.takeFlexSamples())
+            for (const FlexSample &s : hand.takeFlexSamples())
                 lines += QByteArray::number(qint64(s.time * 1e6)) + ',' + QByteArray::number(s.mv[0], 'f', 1) + ','
                          + QByteArray::number(s.mv[1], 'f', 1) + '\n';
             if (!lines.isEmpty())

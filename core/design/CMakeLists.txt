@@ -17,6 +17,7 @@ add_library(dextra_design STATIC
     include/dextra/design/loadprediction.h src/loadprediction.cpp
     include/dextra/design/designfile.h src/designfile.cpp
     include/dextra/design/exports.h src/exports.cpp
+    include/dextra/design/operatingpoint.h src/operatingpoint.cpp
     include/dextra/design/provenance.h src/provenance.cpp
     include/dextra/design/tolerance.h src/tolerance.cpp
     include/dextra/design/designmap.h src/designmap.cpp

@@ -10,5 +10,5 @@ add_library(dextra_recording STATIC
 )
 add_library(dextra::recording ALIAS dextra_recording)
 target_include_directories(dextra_recording PUBLIC include)
-target_link_libraries(dextra_recording PUBLIC dextra::device dextra::design Qt6::Core dextra_options)
+target_link_libraries(dextra_recording PUBLIC dextra::bus dextra::design Qt6::Core dextra_options)
 dextra_domain(dextra_recording core/recording)

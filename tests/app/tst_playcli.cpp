@@ -211,7 +211,7 @@ TEST(PlayCli, GestureFirmwareGetsExactlyItsBytesOnAPty)
 TEST(PlayCli, ServoBusOnARealSerialPortAgainstDextraSim)
 {
     // The --output PORT path end to end: QSerialPort on a pty served by dextra-sim in real
-    // time (the pattern of tests/device/simprocess.h).
+    // time (the pattern of tests/support/simprocess.h).
     QProcess sim;
     sim.start(QStringLiteral(DEXTRA_SIM_PATH), QStringList{});
     ASSERT_TRUE(sim.waitForStarted(5000));

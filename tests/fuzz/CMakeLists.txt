@@ -69,7 +69,7 @@ add_subdirectory(${DEXTRA_SOURCE_DIR}/core ${CMAKE_CURRENT_BINARY_DIR}/core)
 
 foreach(target ${DEXTRA_FUZZ_TARGETS})
     add_executable(${target} ${target}.cpp)
-    target_link_libraries(${target} PRIVATE dextra::device dextra::design dextra::formats dextra::play
+    target_link_libraries(${target} PRIVATE dextra::bus dextra::design dextra::formats dextra::play
                                             dextra::recording dextra::interop)
     target_link_options(${target} PRIVATE ${_sanitizers} -fsanitize=fuzzer)
 endforeach()

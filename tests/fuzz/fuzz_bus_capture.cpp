@@ -5,8 +5,8 @@
 // frames. The accepted frames then go through a bus monitor as the bytes of a live bus: each
 // frame it lists as whole has a right checksum, and it keeps no more than its ring's size.
 #include "require.h"
-#include "dextra/device/busmonitor.h"
-#include "dextra/device/stsprotocol.h"
+#include "dextra/bus/busmonitor.h"
+#include "dextra/bus/stsprotocol.h"
 
 #include <QBuffer>
 

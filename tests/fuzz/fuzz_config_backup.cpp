@@ -5,8 +5,8 @@
 // serialises and parses back to the same backup, serialising that gives the same bytes, and a
 // backup never differs from itself.
 #include "require.h"
-#include "dextra/device/configbackup.h"
-#include "dextra/device/stsprotocol.h"
+#include "dextra/bus/configbackup.h"
+#include "dextra/bus/stsprotocol.h"
 
 #include <cstdint>
 #include <set>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Flex-sensor lines on arbitrary bytes and column layouts: a line either does not fit the
 // format or gives finite numbers, never a NaN or an infinity.
-#include "dextra/device/flexinput.h"
+#include "dextra/bus/flexinput.h"
 
 #include <cmath>
 #include <cstdint>

@@ -2,8 +2,8 @@
 // The STS stream parser on arbitrary bytes: no crash, no undefined behaviour, and the frames
 // it finds do not depend on how the bytes arrive (all at once, byte by byte, or in chunks).
 #include "require.h"
-#include "dextra/device/stsparser.h"
-#include "dextra/device/stsprotocol.h"
+#include "dextra/bus/stsparser.h"
+#include "dextra/bus/stsprotocol.h"
 
 #include <cstdint>
 #include <cstdio>

@@ -8,13 +8,13 @@ add_executable(interop_tests
     ../fabrication/tst_parts.cpp
     ../fabrication/tst_drawings.cpp
 )
-# dextra::device only for its sign-magnitude encoder, the cross-check of the offset limit.
+# dextra::bus only for its sign-magnitude encoder, the cross-check of the offset limit.
 # MuJoCo 2.2 (libmujoco-dev; its CMake config also needs libqhull-dev and the GL headers).
 find_package(mujoco REQUIRED)
 # dxflib reads the DXF back.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
-target_link_libraries(interop_tests PRIVATE dextra::interop dextra::fabrication dextra::device dextra_test_main_core mujoco::mujoco
+target_link_libraries(interop_tests PRIVATE dextra::interop dextra::fabrication dextra::bus dextra_test_main_core mujoco::mujoco
     PkgConfig::DXFLIB)
 target_compile_definitions(interop_tests PRIVATE DEXTRA_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
 dextra_scaled_timeout(_interop_timeout 120)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "dextra/device/stsprotocol.h"
+#include "dextra/bus/stsprotocol.h"
 #include "dextra/interop/lerobot.h"
 
 #include <QJsonArray>

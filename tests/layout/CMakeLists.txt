@@ -4,11 +4,11 @@ set(_dextra_graph ${CMAKE_BINARY_DIR}/domain-graph.cmake)
 add_test(NAME layout_dependencies
          COMMAND ${CMAKE_COMMAND} -DGRAPH=${_dextra_graph} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check-dependencies.cmake)
-# The check can fail: a design file that includes the bus is refused, naming both.
+# The check can fail: a bus file that includes the design is refused, naming both.
 add_test(NAME layout_dependencies_refuse_violation
          COMMAND ${CMAKE_COMMAND} -DGRAPH=${_dextra_graph} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                 -DEXTRA_FILE=${CMAKE_CURRENT_SOURCE_DIR}/violation/design_includes_device.h
-                 -DEXTRA_FOLDER=core/design
+                 -DEXTRA_FILE=${CMAKE_CURRENT_SOURCE_DIR}/violation/bus_includes_design.h
+                 -DEXTRA_FOLDER=core/bus
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check-dependencies.cmake)
 set_tests_properties(layout_dependencies_refuse_violation PROPERTIES
-    PASS_REGULAR_EXPRESSION "design_includes_device.h: dextra_design may not include \"dextra/device/buscontroller.h\" of dextra_device.*1 include\\(s\\) outside the dependency graph")
+    PASS_REGULAR_EXPRESSION "bus_includes_design.h: dextra_bus may not include \"dextra/design/design.h\" of dextra_design.*1 include\\(s\\) outside the dependency graph")

@@ -10,6 +10,6 @@ add_executable(play_tests
     tst_outputs.cpp
     tst_session.cpp
 )
-target_link_libraries(play_tests PRIVATE dextra::play dextra_test_main_core Qt6::Test Qt6::Network)
+target_link_libraries(play_tests PRIVATE dextra::play dextra::sim dextra_test_main_core Qt6::Test Qt6::Network)
 dextra_scaled_timeout(_play_timeout 60)
 gtest_discover_tests(play_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT ${_play_timeout})

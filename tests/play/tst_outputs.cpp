@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Hand outputs: the gesture firmware's exact bytes, bus/simulator poses from the design and
 // the calibration, soft limits that keep every refused goal off the bus.
-#include "dextra/device/handconnection.h"
-#include "dextra/device/simhand.h"
-#include "dextra/device/stsprotocol.h"
-#include "dextra/device/transport.h"
+#include "dextra/sim/simtransport.h"
+#include "dextra/bus/handconnection.h"
+#include "dextra/sim/simhand.h"
+#include "dextra/bus/stsprotocol.h"
+#include "dextra/bus/transport.h"
 #include "dextra/play/game.h"
 #include "dextra/play/handoutput.h"
 
@@ -15,6 +16,8 @@
 
 #include <atomic>
 #include <functional>
+
+#include "simlinks.h"
 
 #include <gtest/gtest.h>
 
@@ -291,7 +294,8 @@ Result<std::optional<Arrival>> waitArrivalLive(HandOutput &out)
 
 TEST(ConnectionHandOutput, ThrowsThroughTheSharedLinkWhileTheLoggerRuns)
 {
-    HandConnection hand;
+    test::SimLinks links;
+    HandConnection hand(links.factory());
     ASSERT_TRUE(connectSim(hand, calibrationsFor(DesignDocument{})));
     QSignalSpy samples(hand.worker(), &BusWorker::samples);
     hand.submit(BusPriority::Logging, [](BusWorker &w) { w.startPolling(500, {1, 2}); });
@@ -316,18 +320,18 @@ TEST(ConnectionHandOutput, ThrowsThroughTheSharedLinkWhileTheLoggerRuns)
         EXPECT_GE(*out.commandDelay(), 0.0);
     }
     // Paper is every motor extended: on the simulated hand, within the tolerance.
-    onBus(hand, [&](BusWorker &w) {
+    onBus(hand, [&](BusWorker &) {
         for (int m = 0; m < 2; ++m)
-            EXPECT_NEAR(w.simulatedHand()->servo(m).rawPosition(), p.goalsFor(Symbol::Paper)[std::size_t(m)].step, 4);
+            EXPECT_NEAR(links.hand()->servo(m).rawPosition(), p.goalsFor(Symbol::Paper)[std::size_t(m)].step, 4);
     });
     // The logger kept going beside the throws, and closing Play leaves the link to the others.
     samples.clear();
     ASSERT_TRUE(samples.wait(kBoundMs));
     out.close();
     EXPECT_TRUE(hand.isConnected());
-    onBus(hand, [](BusWorker &w) {
-        EXPECT_FALSE(w.simulatedHand()->servo(0).torqueOn());
-        EXPECT_FALSE(w.simulatedHand()->servo(1).torqueOn());
+    onBus(hand, [&links](BusWorker &) {
+        EXPECT_FALSE(links.hand()->servo(0).torqueOn());
+        EXPECT_FALSE(links.hand()->servo(1).torqueOn());
     });
 }
 
@@ -337,26 +341,28 @@ TEST(ConnectionHandOutput, APoseOutsideTheBusLimitsNeverReachesTheServo)
     p.motors[0].flexion = 4000;
     std::vector<MotorCalibration> cals = calibrationsFor(DesignDocument{});
     cals[0].maxStep = 2600;
-    HandConnection hand;
+    test::SimLinks links;
+    HandConnection hand(links.factory());
     ASSERT_TRUE(connectSim(hand, cals));
     ConnectionHandOutput out(hand, p);
     ASSERT_TRUE(out.open());
     int goalBefore = 0;
-    onBus(hand, [&](BusWorker &w) { goalBefore = w.simulatedHand()->servo(0).regWord(sts::RegGoalPosition); });
+    onBus(hand, [&](BusWorker &) { goalBefore = links.hand()->servo(0).regWord(sts::RegGoalPosition); });
     ASSERT_TRUE(out.show(Symbol::Rock)); // queued; the bus's guard answers
     auto a = waitArrivalLive(out);
     ASSERT_FALSE(a);
     EXPECT_TRUE(a.errorString().contains(QLatin1String("4000"))) << a.errorString().toStdString();
-    onBus(hand, [&](BusWorker &w) {
-        EXPECT_EQ(w.simulatedHand()->servo(0).regWord(sts::RegGoalPosition), goalBefore);
-        EXPECT_FALSE(w.simulatedHand()->servo(0).torqueOn()); // refused before torque-on
+    onBus(hand, [&](BusWorker &) {
+        EXPECT_EQ(links.hand()->servo(0).regWord(sts::RegGoalPosition), goalBefore);
+        EXPECT_FALSE(links.hand()->servo(0).torqueOn()); // refused before torque-on
     });
     EXPECT_TRUE(hand.isConnected()); // a refusal is not a link failure
 }
 
 TEST(ConnectionHandOutput, OpenNeedsTheLinkAndMayAskForItAgain)
 {
-    HandConnection hand;
+    test::SimLinks links;
+    HandConnection hand(links.factory());
     ConnectionHandOutput never(hand, defaultPositions());
     EXPECT_FALSE(never.open());
     EXPECT_FALSE(never.show(Symbol::Rock));

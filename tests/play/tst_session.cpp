@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The whole loop: inputs → vote → policy → hand, with latency figures, the CSV log and
 // recovery after a simulated disconnect.
-#include "dextra/device/handconnection.h"
-#include "dextra/device/transport.h"
+#include "dextra/sim/simtransport.h"
+#include "dextra/bus/handconnection.h"
+#include "dextra/bus/transport.h"
 #include "dextra/play/keyinput.h"
 #include "dextra/play/playsession.h"
 #include "dextra/play/replayinput.h"
@@ -15,6 +16,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUdpSocket>
+
+#include "simlinks.h"
 
 #include <gtest/gtest.h>
 
@@ -298,7 +301,8 @@ TEST(PlaySession, TheKioskBringsTheSharedLinkBackAfterADisconnect)
 {
     // dextra-cli play and the exhibition mode: the session on the program's one connection,
     // whose link is lost (the port closed under it) and comes back by itself, torque-safe.
-    HandConnection hand;
+    test::SimLinks links;
+    HandConnection hand(links.factory());
     QSignalSpy link(&hand, &HandConnection::stateChanged);
     hand.connectTo(QStringLiteral("sim"));
     ASSERT_TRUE(link.wait(30000));

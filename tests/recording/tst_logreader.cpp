@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The log reader on logs DataLogger wrote against the simulated hand, and on damaged ones.
-#include "dextra/device/buscontroller.h"
-#include "dextra/device/datalogger.h"
-#include "dextra/device/transport.h"
+#include "dextra/sim/simtransport.h"
+#include "dextra/bus/buscontroller.h"
+#include "dextra/bus/datalogger.h"
+#include "dextra/bus/transport.h"
 #include "dextra/recording/recording.h"
 
 #include <QFile>
@@ -30,6 +31,7 @@ std::vector<LogRow> writeLog(const QString &path, double seconds, LogBlock block
     o.rate = 500;
     o.block = block;
     DataLogger logger(bus, o);
+    logger.setFlexSource(&sim.flexSource());
     EXPECT_TRUE(logger.openCsv(path));
     std::vector<LogRow> rows;
     const int n = int(seconds * o.rate);

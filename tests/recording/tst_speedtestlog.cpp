@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The speed test analysed offline: a speed test on the simulated hand recorded to a log, read
 // back, gives the very numbers the live test gave (one analysis, the same samples).
-#include "dextra/device/speedtest.h"
-#include "dextra/device/transport.h"
+#include "dextra/sim/simtransport.h"
+#include "dextra/bus/speedtest.h"
+#include "dextra/bus/transport.h"
 #include "dextra/recording/analysis.h"
 
 #include <QTemporaryDir>
@@ -33,6 +34,7 @@ TEST(SpeedTestLog, TheOfflineAnalysisOfARecordedSpeedTestEqualsTheLiveOne)
     SpeedTestOptions o;
     o.trials = 6;
     o.logPath = path;
+    o.flexSource = &sim.flexSource();
     Result<SpeedTestResult> live = runSpeedTest(bus, o);
     ASSERT_TRUE(live) << live.errorString().toStdString();
     ASSERT_TRUE(live->hasFlex);

@@ -17,7 +17,7 @@ add_executable(widgets_tests
     recording/tst_recordingsworkspace.cpp
     $<TARGET_OBJECTS:dextra_resources>
 )
-target_link_libraries(widgets_tests PRIVATE dextra::shell dextra_test_main_gui Qt6::Test GTest::gtest)
+target_link_libraries(widgets_tests PRIVATE dextra::shell dextra::sim dextra_test_main_gui Qt6::Test GTest::gtest)
 gtest_discover_tests(widgets_tests DISCOVERY_MODE PRE_TEST PROPERTIES ${_dextra_offscreen})
 
 add_executable(control_tests
@@ -26,11 +26,11 @@ add_executable(control_tests
     control/tst_healthpanel.cpp
     $<TARGET_OBJECTS:dextra_resources>
 )
-target_link_libraries(control_tests PRIVATE dextra::shell dextra_test_main_gui Qt6::Test)
+target_link_libraries(control_tests PRIVATE dextra::shell dextra::sim dextra_test_main_gui Qt6::Test)
 gtest_discover_tests(control_tests DISCOVERY_TIMEOUT 30 DISCOVERY_MODE PRE_TEST PROPERTIES ${_dextra_offscreen})
 
 add_executable(play_widgets_tests play/tst_playworkspace.cpp)
-target_link_libraries(play_widgets_tests PRIVATE dextra::play_widgets dextra_test_main_gui Qt6::Test GTest::gtest)
+target_link_libraries(play_widgets_tests PRIVATE dextra::play_widgets dextra::sim dextra_test_main_gui Qt6::Test GTest::gtest)
 gtest_discover_tests(play_widgets_tests DISCOVERY_MODE PRE_TEST PROPERTIES ${_dextra_offscreen})
 
 # Benchmarks, not ctests (see the README): parameter change → canvas and plots repainted and

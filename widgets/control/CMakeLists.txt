@@ -16,5 +16,5 @@ add_library(dextra_control_widgets STATIC
 )
 add_library(dextra::control_widgets ALIAS dextra_control_widgets)
 target_link_libraries(dextra_control_widgets
-    PUBLIC dextra::common_widgets dextra::recording_widgets dextra::device Qt6::Widgets dextra_options)
+    PUBLIC dextra::common_widgets dextra::recording_widgets dextra::bus dextra::sim dextra::design Qt6::Widgets dextra_options)
 dextra_domain(dextra_control_widgets widgets/control)

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "control/backuppanel.h"
 
-#include "dextra/device/configrestore.h"
-#include "dextra/device/handconnection.h"
+#include "dextra/bus/configrestore.h"
+#include "dextra/bus/handconnection.h"
 
 #include <QCoreApplication>
 #include <QFileDialog>

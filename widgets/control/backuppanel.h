@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "dextra/device/configbackup.h"
+#include "dextra/bus/configbackup.h"
 
 #include <QPointer>
 #include <QWidget>

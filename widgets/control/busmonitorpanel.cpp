@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "control/busmonitorpanel.h"
 
-#include "dextra/device/busmonitor.h"
-#include "dextra/device/handconnection.h"
-#include "dextra/device/stsprotocol.h"
+#include "dextra/bus/busmonitor.h"
+#include "dextra/bus/handconnection.h"
+#include "dextra/bus/stsprotocol.h"
 
 #include <QCheckBox>
 #include <QColor>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "dextra/device/busmonitor.h"
+#include "dextra/bus/busmonitor.h"
 
 #include <QAbstractTableModel>
 #include <QPointer>

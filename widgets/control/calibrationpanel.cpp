@@ -3,7 +3,8 @@
 
 #include "control/overflexbox.h"
 #include "control/wrappedlabel.h"
-#include "dextra/device/calibration.h"
+#include "dextra/bus/calibration.h"
+#include "dextra/design/operatingpoint.h"
 
 #include <QDoubleSpinBox>
 #include <QGridLayout>
@@ -154,12 +155,12 @@ void CalibrationPanel::applyDesign()
         return Q_EMIT message(tr("No feasible design stroke to apply."));
     QList<int> ids, steps, flexion;
     for (int m = 0; m < 2; ++m) {
-        auto goals = designGoals(m_calibrations[m], m_stroke, overFlexRadians(m_overFlex));
+        auto goals = motorPose(m_calibrations[m], m_stroke, overFlexRadians(m_overFlex));
         if (!goals)
             return Q_EMIT message(tr("Apply design refused: %1").arg(goals.errorString()));
         ids << m_calibrations[m].id;
-        steps << goals->first;
-        flexion << goals->second;
+        steps << goals->extension;
+        flexion << goals->flexion;
     }
     for (int m = 0; m < 2; ++m)
         Q_EMIT designStepsChanged(m, steps[m], flexion[m]);

@@ -3,9 +3,10 @@
 #include "control/overflexbox.h"
 #include "control/wrappedlabel.h"
 
-#include "dextra/device/busworker.h"
-#include "dextra/device/handconnection.h"
-#include "dextra/device/calibration.h"
+#include "dextra/bus/busworker.h"
+#include "dextra/bus/handconnection.h"
+#include "dextra/bus/calibration.h"
+#include "dextra/design/operatingpoint.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -741,13 +742,13 @@ void CalibrationWizard::driveDesign(bool flexion, double overFlex)
     QList<int> ids, goals;
     int ext[2] = {0, 0}, flex[2] = {0, 0};
     for (int m = 0; m < 2; ++m) {
-        const auto g = designGoals(m_saved[m], m_stroke, overFlex);
+        const auto g = motorPose(m_saved[m], m_stroke, overFlex);
         if (!g)
             return say(tr("Apply design refused: %1").arg(g.errorString()), true);
-        ext[m] = g->first;
-        flex[m] = g->second;
+        ext[m] = g->extension;
+        flex[m] = g->flexion;
         ids << m_saved[m].id;
-        goals << (flexion ? g->second : g->first);
+        goals << (flexion ? g->flexion : g->extension);
     }
     for (int m = 0; m < 2; ++m)
         Q_EMIT designStepsChanged(m, ext[m], flex[m]);
@@ -795,7 +796,7 @@ QString CalibrationWizard::designFitWarning(int motor) const
     const auto c = build(motor);
     if (!c)
         return {}; // nothing recorded yet, or refused for its own reason (shown on the result page)
-    const auto goals = designGoals(*c, m_stroke, overFlex());
+    const auto goals = motorPose(*c, m_stroke, overFlex());
     if (goals)
         return {};
     const double travel = std::abs(c->stepToTheta(m_flexion[motor]) - c->thetaRef);

@@ -3,8 +3,8 @@
 
 #include "dextra/design/design.h"
 #include "dextra/common/result.h"
-#include "dextra/device/buscontroller.h"
-#include "dextra/device/datalogger.h"
+#include "dextra/bus/buscontroller.h"
+#include "dextra/bus/datalogger.h"
 #include "dextra/common/servounits.h"
 
 #include <QList>
@@ -38,7 +38,7 @@ class FinishWizardPage;
  *     design's θ_A0), soft limits and the step ↔ θ_A mapping, all from the core's
  *     calibrationFromRecord() (travel across the encoder's 0/4095 wrap is refused there);
  *  5. finish: calibrationsReady() (the workspace turns it into one undoable edit of the design
- *     file's `motors`) and, optionally, "apply design" with the core's designGoals().
+ *     file's `motors`) and, optionally, "apply design" with the core's motorPose().
  *
  * Every bus request goes through the hand's one connection (HandConnection, its own thread)
  * at the wizard's priority; results come

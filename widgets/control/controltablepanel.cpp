@@ -2,7 +2,7 @@
 #include "control/controltablepanel.h"
 
 #include "control/wrappedlabel.h"
-#include "dextra/device/controltable.h"
+#include "dextra/bus/controltable.h"
 
 #include <QHBoxLayout>
 #include <QHeaderView>

@@ -11,11 +11,10 @@
 #include "control/speedtestpanel.h"
 #include "recording/recordingplot.h"
 
-#include "dextra/device/busworker.h"
-#include "dextra/device/controltable.h"
-#include "dextra/device/handconnection.h"
-#include "dextra/device/simhand.h"
-#include "dextra/device/transport.h"
+#include "dextra/bus/busworker.h"
+#include "dextra/bus/controltable.h"
+#include "dextra/bus/handconnection.h"
+#include "dextra/sim/link.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -52,7 +51,7 @@ constexpr double kKeep = 12.0;       ///< s of history kept
 
 ControlWorkspace::ControlWorkspace(HandConnection *hand, QWidget *parent)
     : QWidget(parent)
-    , m_hand(hand ? hand : new HandConnection(this))
+    , m_hand(hand ? hand : new HandConnection(sim::linkFactory(SimTransport::Clock::RealTime), this))
     , m_plotTimer(new QTimer(this))
 {
     setObjectName(QStringLiteral("controlWorkspace"));
@@ -61,7 +60,7 @@ ControlWorkspace::ControlWorkspace(HandConnection *hand, QWidget *parent)
         m_calibrations << MotorCalibration::defaultFor(i);
     buildUi();
     for (int i = 0; i < 2; ++i) {
-        const sim::FirmwarePositions fw = sim::firmwarePositions(i);
+        const FirmwarePositions fw = firmwarePositions(i);
         setStrokeSteps(i, fw.extension, fw.flexion);
     }
     setCalibrations(m_calibrations);
@@ -425,7 +424,7 @@ void ControlWorkspace::setDesignStroke(const Stroke &stroke)
 
 void ControlWorkspace::setDesignDocument(const DesignDocument &doc)
 {
-    onBus(BusPriority::Logging, [doc](BusWorker &w) { w.setDesign(doc); });
+    onBus(BusPriority::Logging, [json = compactDesignJson(doc)](BusWorker &w) { w.setDesignJson(json); });
 }
 
 CalibrationWizard *ControlWorkspace::calibrationWizard() const

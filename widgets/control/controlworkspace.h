@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "dextra/device/datalogger.h"
-#include "dextra/design/design.h"
+#include "dextra/bus/datalogger.h"
+#include "dextra/design/designfile.h"
 #include "dextra/common/servounits.h"
 
 #include <QList>

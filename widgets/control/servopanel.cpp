@@ -3,8 +3,8 @@
 
 #include "control/healthpanel.h"
 
-#include "dextra/device/controltable.h"
-#include "dextra/device/stsprotocol.h"
+#include "dextra/bus/controltable.h"
+#include "dextra/bus/stsprotocol.h"
 
 #include <QCheckBox>
 #include <QFormLayout>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "dextra/device/datalogger.h"
-#include "dextra/device/servohealth.h"
+#include "dextra/bus/datalogger.h"
+#include "dextra/bus/servohealth.h"
 #include "dextra/common/servounits.h"
 
 #include <QGroupBox>

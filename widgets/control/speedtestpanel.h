@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "dextra/device/speedtest.h"
+#include "dextra/bus/speedtest.h"
 
 #include <QWidget>
 

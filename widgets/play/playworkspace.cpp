@@ -5,8 +5,8 @@
 #include "play/playsettings.h"
 #include "play/symboldisplay.h"
 
-#include "dextra/device/handconnection.h"
-#include "dextra/device/transport.h"
+#include "dextra/bus/handconnection.h"
+#include "dextra/bus/transport.h"
 #include "dextra/play/keyinput.h"
 #include "dextra/play/replayinput.h"
 #include "dextra/play/udpinput.h"
@@ -457,7 +457,11 @@ void PlayWorkspace::connectOutput()
             Q_EMIT statusMessage(positions.errorString());
             return;
         }
-        if (shared && !linked) {
+        if (!m_handConnection) {
+            Q_EMIT statusMessage(tr("Play has no link to the hand: it shares the window's one connection."));
+            return;
+        }
+        if (!linked) {
             // The one link comes up first (for every workspace); Play follows it.
             m_connectWhenLinked = true;
             if (!m_handConnection->isConnecting())
@@ -465,19 +469,9 @@ void PlayWorkspace::connectOutput()
             Q_EMIT statusMessage(tr("Connecting to the hand…"));
             return;
         }
-        if (shared) {
-            BusOutputOptions options;
-            options.pollInterval = 0.002; // the session's timer; the logger's rows serve when it runs
-            connectOutput(std::make_unique<ConnectionHandOutput>(*m_handConnection, *positions, options, m_exhibition));
-            return;
-        }
-        auto transport = kind == QLatin1String("sim") ? makeTransport(QStringLiteral("sim"), 1000000, SimTransport::Clock::RealTime)
-                                                      : makeTransport(port);
         BusOutputOptions options;
-        // The session's 2 ms timer paces the polls; no sleeping in the GUI thread.
-        options.waitForPollTime = false;
-        options.pollInterval = 0.001;
-        out = std::make_unique<BusHandOutput>(std::move(transport), calibrationsFor(m_design), *positions, options);
+        options.pollInterval = 0.002; // the session's timer; the logger's rows serve when it runs
+        out = std::make_unique<ConnectionHandOutput>(*m_handConnection, *positions, options, m_exhibition);
     }
     connectOutput(std::move(out));
 }

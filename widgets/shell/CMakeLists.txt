@@ -12,5 +12,5 @@ add_library(dextra::shell ALIAS dextra_shell)
 target_link_libraries(dextra_shell
     PUBLIC dextra::design_widgets dextra::control_widgets dextra::play_widgets dextra::recording_widgets
            dextra::common_widgets Qt6::Widgets dextra_options
-    PRIVATE NLopt::nlopt_cxx dextra::fabrication)
+    PRIVATE NLopt::nlopt_cxx dextra::fabrication dextra::sim)
 dextra_domain(dextra_shell widgets/shell)

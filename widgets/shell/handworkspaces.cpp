@@ -10,7 +10,8 @@
 #include "play/playworkspace.h"
 
 #include "dextra/design/exports.h"
-#include "dextra/device/handconnection.h"
+#include "dextra/bus/handconnection.h"
+#include "dextra/sim/link.h"
 
 #include <QEvent>
 #include <QLabel>
@@ -106,7 +107,7 @@ void syncDesign(const DesignModel &model, ControlWorkspace &control, PlayWorkspa
 HandWorkspaces installHandWorkspaces(MainWindow &window)
 {
     HandWorkspaces w;
-    w.connection = new HandConnection(&window);
+    w.connection = new HandConnection(sim::linkFactory(SimTransport::Clock::RealTime), &window);
     w.control = new ControlWorkspace(w.connection);
     w.play = new PlayWorkspace;
     w.play->setHandConnection(w.connection);

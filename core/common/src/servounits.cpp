@@ -44,4 +44,15 @@ MotorCalibration MotorCalibration::defaultFor(int motorIndex)
     return c;
 }
 
+FirmwarePositions firmwarePositions(int motorIndex)
+{
+    const double pi = std::numbers::pi;
+    if (motorIndex == 0) {
+        const int ext = int(std::lround(2047 + 2047 * (0.11 + 0.0662 + 0.035) / pi));
+        return {ext, ext + 280};
+    }
+    const int ext = int(std::lround(2047 - 2047 * (0.11 + 0.0662) / pi));
+    return {ext, ext - 260};
+}
+
 } // namespace dextra

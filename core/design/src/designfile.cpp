@@ -236,6 +236,11 @@ QByteArray serializeDesignDocument(const DesignDocument &doc)
     return QJsonDocument(o).toJson(QJsonDocument::Indented);
 }
 
+QByteArray compactDesignJson(const DesignDocument &doc)
+{
+    return QJsonDocument::fromJson(serializeDesignDocument(doc)).toJson(QJsonDocument::Compact);
+}
+
 Status saveDesignDocument(const DesignDocument &doc, const QString &path)
 {
     return writeFileAtomically(path, serializeDesignDocument(doc));

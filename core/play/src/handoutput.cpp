@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dextra/play/handoutput.h"
 
-#include "dextra/device/handconnection.h"
-#include "dextra/device/stsprotocol.h"
+#include "dextra/bus/handconnection.h"
+#include "dextra/bus/stsprotocol.h"
 #include "dextra/play/game.h"
 #include "dextra/design/stroke.h"
 #include "dextra/design/sweep.h"
@@ -100,7 +100,7 @@ BusHandOutput::~BusHandOutput()
 
 QString BusHandOutput::kind() const
 {
-    return m_transport->simulator() ? QStringLiteral("sim") : QStringLiteral("bus");
+    return m_transport->description().startsWith(QLatin1String("simulated")) ? QStringLiteral("sim") : QStringLiteral("bus");
 }
 
 QString BusHandOutput::description() const

@@ -2,7 +2,7 @@
 #include "dextra/recording/analysis.h"
 
 #include "dextra/design/sweep.h"
-#include "dextra/device/calibration.h"
+#include "dextra/bus/calibration.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>

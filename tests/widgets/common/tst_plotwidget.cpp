@@ -5,9 +5,10 @@
 #include "common/plotwidget.h"
 #include "common/readouthost.h"
 
-#include "dextra/device/buscontroller.h"
-#include "dextra/device/speedtest.h"
-#include "dextra/device/transport.h"
+#include "dextra/sim/simtransport.h"
+#include "dextra/bus/buscontroller.h"
+#include "dextra/bus/speedtest.h"
+#include "dextra/bus/transport.h"
 
 #include <QApplication>
 #include <QDir>
@@ -65,6 +66,7 @@ SpeedTestResult simulatedSpeedTest(int trials)
     BusController bus(sim);
     SpeedTestOptions o;
     o.trials = trials;
+    o.flexSource = &sim.flexSource();
     auto r = runSpeedTest(bus, o);
     EXPECT_TRUE(r) << r.errorString().toStdString();
     return r ? *r : SpeedTestResult{};

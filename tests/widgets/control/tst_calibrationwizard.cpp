@@ -9,10 +9,11 @@
 #include "design/designworkspace.h"
 #include "shell/mainwindow.h"
 
-#include "dextra/device/busworker.h"
-#include "dextra/device/calibration.h"
-#include "dextra/device/controltable.h"
-#include "dextra/device/simhand.h"
+#include "dextra/bus/busworker.h"
+#include "dextra/bus/calibration.h"
+#include "dextra/design/operatingpoint.h"
+#include "dextra/bus/controltable.h"
+#include "dextra/sim/simhand.h"
 #include "clickon.h"
 #include "waitfor.h"
 
@@ -207,7 +208,7 @@ TEST(CalibrationWizard, WalksEveryStepAgainstTheSimulatedHand)
     EXPECT_FALSE(nextButton(wiz)->isEnabled());
     EXPECT_FALSE(child<QWidget>(page, "midpoint1")->isEnabled());
     ASSERT_TRUE(waitFor([&] { return wiz->presentPosition(1) >= 0; }, kStepWait)); // ID 3 is polled now
-    EXPECT_NEAR(wiz->presentPosition(0), sim::firmwarePositions(0).extension, 2);
+    EXPECT_NEAR(wiz->presentPosition(0), firmwarePositions(0).extension, 2);
     for (int m = 0; m < 2; ++m) {
         click(child(page, m == 0 ? "torqueOff1" : "torqueOff2"));
         click(child(page, m == 0 ? "midpoint1" : "midpoint2"));
@@ -280,24 +281,24 @@ TEST(CalibrationWizard, WalksEveryStepAgainstTheSimulatedHand)
     const double overFlex = 3 / (180 / std::numbers::pi);
     EXPECT_FALSE(child<QWidget>(page, "driveFlexion")->isEnabled()); // extension first
     click(child(page, "driveExtension"));
-    const auto goals = [&](int m) { return designGoals(saved[m], stroke, overFlex); };
+    const auto goals = [&](int m) { return motorPose(saved[m], stroke, overFlex); };
     ASSERT_TRUE(goals(0) && goals(1)) << goals(0).errorString().toStdString() << goals(1).errorString().toStdString();
     std::map<int, int> reg;
     ASSERT_TRUE(waitFor([&] {
         reg = readRegisters(wiz, {1, 3}, sts::RegGoalPosition);
-        return reg[1] == goals(0)->first && reg[3] == goals(1)->first;
+        return reg[1] == goals(0)->extension && reg[3] == goals(1)->extension;
     }, kStepWait)) << reg[1] << " " << reg[3];
-    EXPECT_EQ(goals(0)->first, saved[0].thetaToStep(stroke.thetaA0));
+    EXPECT_EQ(goals(0)->extension, saved[0].thetaToStep(stroke.thetaA0));
     click(child(page, "driveFlexion"));
     ASSERT_TRUE(waitFor([&] {
         reg = readRegisters(wiz, {1, 3}, sts::RegGoalPosition);
-        return reg[1] == goals(0)->second && reg[3] == goals(1)->second;
+        return reg[1] == goals(0)->flexion && reg[3] == goals(1)->flexion;
     }, kStepWait)) << reg[1] << " " << reg[3];
     for (int m = 0; m < 2; ++m) {
         EXPECT_TRUE(saved[m].withinLimits(reg[saved[m].id]));
-        EXPECT_EQ(w.servoPanel(m)->flexionStep(), goals(m)->second);
+        EXPECT_EQ(w.servoPanel(m)->flexionStep(), goals(m)->flexion);
     }
-    EXPECT_EQ(goals(0)->second, saved[0].thetaToStep(stroke.thetaA0 + stroke.deltaThetaA + overFlex));
+    EXPECT_EQ(goals(0)->flexion, saved[0].thetaToStep(stroke.thetaA0 + stroke.deltaThetaA + overFlex));
 
     // Finish closes; it does not save the same calibration twice.
     click(wiz->button(QWizard::FinishButton));
@@ -313,7 +314,7 @@ TEST(CalibrationWizard, TravelAcrossTheEncoderWrapIsRefused)
     skipIdsAndMidpoint(wiz);
     // Shift servo 1's frame so its extension reads 4070 (offset register, torque is off).
     BusWorker *bus = wiz->busWorker();
-    const int offset = sim::firmwarePositions(0).extension - 4070;
+    const int offset = firmwarePositions(0).extension - 4070;
     QMetaObject::invokeMethod(bus, [bus, offset] { bus->writeRegister(1, 31, offset); }, Qt::QueuedConnection);
     ASSERT_TRUE(waitFor([&] { return std::abs(wiz->presentPosition(0) - 4070) <= 1; }, kStepWait)) << wiz->presentPosition(0);
     recordMotor(wiz, 0, "jog+10", 2); // 4070 → 4090: the 20-step margin reaches past 4095

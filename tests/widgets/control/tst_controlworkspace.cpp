@@ -10,10 +10,10 @@
 #include "control/speedtestpanel.h"
 #include "recording/recordingplot.h"
 
-#include "dextra/device/busmonitor.h"
-#include "dextra/device/busworker.h"
-#include "dextra/device/handconnection.h"
-#include "dextra/device/simhand.h"
+#include "dextra/bus/busmonitor.h"
+#include "dextra/bus/busworker.h"
+#include "dextra/bus/handconnection.h"
+#include "dextra/sim/simhand.h"
 #include "clickon.h"
 #include "connecttosim.h"
 #include "waitfor.h"
@@ -63,7 +63,7 @@ TEST(ControlWorkspace, ConnectsToTheSimulatedHandAndDrivesIt)
     w.show();
     ASSERT_TRUE(connectToSim(w));
     EXPECT_TRUE(w.isConnected());
-    const int ext = sim::firmwarePositions(0).extension;
+    const int ext = firmwarePositions(0).extension;
     ASSERT_TRUE(waitFor([&] { return shownPosition(w, 0) == ext; })) << shownPosition(w, 0);
 
     // Torque on, then flexion with the panel's button: the finger ends on the palm.
@@ -108,7 +108,7 @@ TEST(ControlWorkspace, RefusedGoalIsShownAndEscapeStops)
     };
     ASSERT_TRUE(waitFor([&] { return said("soft limits"); }));
     QTest::qWait(100);
-    EXPECT_EQ(shownPosition(w, 0), sim::firmwarePositions(0).extension); // it did not move
+    EXPECT_EQ(shownPosition(w, 0), firmwarePositions(0).extension); // it did not move
 
     w.setFocus();
     QTest::keyClick(&w, Qt::Key_Escape);
@@ -354,7 +354,7 @@ TEST(ControlWorkspace, CalibrationTabBuildsCalibrationsAndAppliesTheDesign)
     QSignalSpy calibrated(&w, &ControlWorkspace::calibrationsChanged);
     QSignalSpy messages(&w, &ControlWorkspace::statusMessage);
     ASSERT_TRUE(connectToSim(w));
-    const int ext = sim::firmwarePositions(0).extension;
+    const int ext = firmwarePositions(0).extension;
     ASSERT_TRUE(waitFor([&] { return shownPosition(w, 0) == ext; }));
     CalibrationPanel *cal = w.calibrationPanel();
     cal->findChild<QPushButton *>(QStringLiteral("recordExtension1"))->click();
@@ -394,7 +394,8 @@ TEST(ControlWorkspace, ScanAcrossBaudRatesFindsAServoSetToAnotherRate)
 {
     // The workspace remembers the baud it ends at; the tests after this one expect 1 Mbaud.
     struct ForgetBaud { ~ForgetBaud() { QSettings().remove(QStringLiteral("control/baud")); } } forget;
-    ControlWorkspace w;
+    SimControl sim;
+    ControlWorkspace &w = sim.w;
     w.resize(1000, 700);
     w.show();
     ASSERT_TRUE(connectToSim(w));
@@ -406,13 +407,10 @@ TEST(ControlWorkspace, ScanAcrossBaudRatesFindsAServoSetToAnotherRate)
     ASSERT_TRUE(record);
     ASSERT_TRUE(waitFor([&] { return record->isEnabled(); }, 30000));
     // Both servos go to 115200 baud (register 6 = 4), as a servo fresh from another tool may be.
-    QMetaObject::invokeMethod(
-        worker,
-        [worker] {
-            for (int motor = 0; motor < 2; ++motor)
-                worker->simulatedHand()->servo(motor).write(6, QByteArray(1, 4), worker->simulatedHand()->now());
-        },
-        Qt::BlockingQueuedConnection);
+    onSimHand(sim, [](sim::SimulatedHand &hand) {
+        for (int motor = 0; motor < 2; ++motor)
+            hand.servo(motor).write(6, QByteArray(1, 4), hand.now());
+    });
 
     auto *scan = w.findChild<QPushButton *>(QStringLiteral("scan"));
     auto *allBauds = w.findChild<QCheckBox *>(QStringLiteral("scanAllBauds"));
@@ -559,7 +557,7 @@ TEST(ControlWorkspace, AJogAfterAGoalSentWithTorqueOffMovesOnlyItsStep)
     w.show();
     QSignalSpy messages(&w, &ControlWorkspace::statusMessage);
     ASSERT_TRUE(connectToSim(w));
-    const int ext = sim::firmwarePositions(0).extension;
+    const int ext = firmwarePositions(0).extension;
     ASSERT_TRUE(waitFor([&] { return shownPosition(w, 0) == ext; }));
     ServoPanel *p = w.servoPanel(0);
     auto *torque = named<QCheckBox>(p, "torque");
@@ -690,7 +688,8 @@ TEST(ControlWorkspace, ALatchedEmergencyStopOutlivesAReconnect)
 
 TEST(ControlWorkspace, ThePanelNamesAnOverheatedServoAndItsStatusBits)
 {
-    ControlWorkspace w;
+    SimControl sim;
+    ControlWorkspace &w = sim.w;
     w.resize(1000, 700);
     w.show();
     ASSERT_TRUE(connectToSim(w));
@@ -700,13 +699,10 @@ TEST(ControlWorkspace, ThePanelNamesAnOverheatedServoAndItsStatusBits)
     ASSERT_TRUE(temperature && status);
     EXPECT_FALSE(temperature->text().contains(QStringLiteral("70 °C")));
     EXPECT_EQ(status->text(), QStringLiteral("OK"));
-    BusWorker *worker = w.busWorker();
-    QMetaObject::invokeMethod(worker, [worker] { worker->simulatedHand()->servo(1).setTemperature(64); },
-                              Qt::BlockingQueuedConnection);
+    onSimHand(sim, [](sim::SimulatedHand &hand) { hand.servo(1).setTemperature(64); });
     ASSERT_TRUE(waitFor([&] { return temperature->text().contains(QStringLiteral("hot")); })) << temperature->text().toStdString();
     EXPECT_TRUE(temperature->styleSheet().contains(QStringLiteral("#e65100")));
-    QMetaObject::invokeMethod(worker, [worker] { worker->simulatedHand()->servo(1).setTemperature(76); },
-                              Qt::BlockingQueuedConnection);
+    onSimHand(sim, [](sim::SimulatedHand &hand) { hand.servo(1).setTemperature(76); });
     ASSERT_TRUE(waitFor([&] { return status->text().contains(QStringLiteral("overheat")); })) << status->text().toStdString();
     EXPECT_TRUE(temperature->text().contains(QStringLiteral("over 70 °C")));
     EXPECT_TRUE(temperature->styleSheet().contains(QStringLiteral("#c62828")));

@@ -7,9 +7,9 @@
 #include "control/servopanel.h"
 #include "common/plotwidget.h"
 
-#include "dextra/device/busworker.h"
-#include "dextra/device/controltable.h"
-#include "dextra/device/simhand.h"
+#include "dextra/bus/busworker.h"
+#include "dextra/bus/controltable.h"
+#include "dextra/sim/simhand.h"
 #include "clickon.h"
 #include "connecttosim.h"
 #include "waitfor.h"
@@ -39,11 +39,9 @@ void showOnTheHealthTab(ControlWorkspace &w, QSize size)
     clickTab(w.healthPanel());
 }
 
-void setSimTemperature(ControlWorkspace &w, int motor, double celsius)
+void setSimTemperature(SimControl &c, int motor, double celsius)
 {
-    BusWorker *worker = w.busWorker();
-    QMetaObject::invokeMethod(worker, [worker, motor, celsius] { worker->simulatedHand()->servo(motor).setTemperature(celsius); },
-                              Qt::BlockingQueuedConnection);
+    onSimHand(c, [&](sim::SimulatedHand &hand) { hand.servo(motor).setTemperature(celsius); });
 }
 
 template<typename T>
@@ -78,7 +76,8 @@ void typeInto(QDoubleSpinBox *box, const QString &text)
 
 TEST(HealthPanel, AnAlarmShowsInTheListThePanelAndTheStatusAndIsAcknowledgedWithTheMouse)
 {
-    ControlWorkspace w;
+    SimControl sim;
+    ControlWorkspace &w = sim.w;
     QSignalSpy messages(&w, &ControlWorkspace::statusMessage);
     ASSERT_NO_FATAL_FAILURE(showOnTheHealthTab(w, {1100, 800}));
     HealthPanel *h = w.healthPanel();
@@ -87,7 +86,7 @@ TEST(HealthPanel, AnAlarmShowsInTheListThePanelAndTheStatusAndIsAcknowledgedWith
     ASSERT_TRUE(waitFor([&] { return !h->trends().ids().empty(); })) << "the trends fill from the samples";
     EXPECT_EQ(list->topLevelItemCount(), 0);
 
-    setSimTemperature(w, 1, 62); // servo ID 2: over the 60 °C alarm, under the 65 °C protection
+    setSimTemperature(sim, 1, 62); // servo ID 2: over the 60 °C alarm, under the 65 °C protection
     ASSERT_TRUE(waitFor([&] { return alarmRow(list, 2, AlarmKind::Temperature) != nullptr; }));
     EXPECT_EQ(alarmRow(list, 2, AlarmKind::Temperature)->text(2), QStringLiteral("active"));
     auto *panelAlarms = child<QLabel>(w.servoPanel(1), "alarms");
@@ -111,7 +110,7 @@ TEST(HealthPanel, AnAlarmShowsInTheListThePanelAndTheStatusAndIsAcknowledgedWith
     }));
     EXPECT_TRUE(panelAlarms->text().contains(QStringLiteral("acknowledged")));
     // Cooler: acknowledged and over, it goes from the list and the panel.
-    setSimTemperature(w, 1, 40);
+    setSimTemperature(sim, 1, 40);
     ASSERT_TRUE(waitFor([&] { return list->topLevelItemCount() == 0; }));
     EXPECT_FALSE(panelAlarms->isVisible());
     h->refreshPlots();
@@ -120,7 +119,8 @@ TEST(HealthPanel, AnAlarmShowsInTheListThePanelAndTheStatusAndIsAcknowledgedWith
 
 TEST(HealthPanel, ProtectionSettingsChangedWithMouseAndKeysReachTheGuardAndActOnTheSimulatedHand)
 {
-    ControlWorkspace w;
+    SimControl sim;
+    ControlWorkspace &w = sim.w;
     ASSERT_NO_FATAL_FAILURE(showOnTheHealthTab(w, {1100, 800}));
     HealthPanel *h = w.healthPanel();
     auto *enabled = child<QCheckBox>(h, "protection");
@@ -135,10 +135,12 @@ TEST(HealthPanel, ProtectionSettingsChangedWithMouseAndKeysReachTheGuardAndActOn
     typeInto(child<QDoubleSpinBox>(h, "maxTemperature"), QStringLiteral("50"));
     ASSERT_TRUE(waitFor([&] { return onBusThread<double>(w, [](BusWorker &bw) { return bw.guard().protection().maxTemperature; }) == 50; }));
     const auto torqueLimit = [&] {
-        return onBusThread<int>(w, [](BusWorker &bw) { return bw.simulatedHand()->servo(0).regWord(sts::RegTorqueLimit); });
+        int limit = 0;
+        onSimHand(sim, [&](sim::SimulatedHand &hand) { limit = hand.servo(0).regWord(sts::RegTorqueLimit); });
+        return limit;
     };
     EXPECT_EQ(torqueLimit(), 1000);
-    setSimTemperature(w, 0, 55); // over the new limit: servo 1 drops to the holding torque
+    setSimTemperature(sim, 0, 55); // over the new limit: servo 1 drops to the holding torque
     ASSERT_TRUE(waitFor([&] { return torqueLimit() == 300; })) << torqueLimit();
     auto *list = child<QTreeWidget>(h, "alarmList");
     ASSERT_TRUE(waitFor([&] { return alarmRow(list, 1, AlarmKind::Protection) != nullptr; }));
@@ -147,7 +149,7 @@ TEST(HealthPanel, ProtectionSettingsChangedWithMouseAndKeysReachTheGuardAndActOn
         << panelAlarms->text().toStdString();
 
     // Cooled down, the servo panel's Acknowledge re-arms it and gives the torque back.
-    setSimTemperature(w, 0, 30);
+    setSimTemperature(sim, 0, 30);
     ASSERT_TRUE(waitFor([&] { return child<QLabel>(w.servoPanel(0), "temperature")->text().contains(QStringLiteral("30")); }));
     click(child<QPushButton>(w.servoPanel(0), "acknowledgeAlarms"));
     ASSERT_TRUE(waitFor([&] { return torqueLimit() == 1000; })) << torqueLimit();

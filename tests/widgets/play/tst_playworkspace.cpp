@@ -5,7 +5,10 @@
 #include "play/playworkspace.h"
 #include "play/symboldisplay.h"
 
-#include "dextra/device/transport.h"
+#include "dextra/bus/handconnection.h"
+#include "dextra/sim/link.h"
+#include "dextra/sim/simtransport.h"
+#include "dextra/bus/transport.h"
 #include "dextra/play/keyinput.h"
 
 #include <QElapsedTimer>
@@ -187,13 +190,19 @@ TEST(PlayWorkspace, ExhibitionModeIdlesAndSurvivesADisconnect)
 
 TEST(PlayWorkspace, ThePanelsSimulatedHandPlaysInRealTime)
 {
-    // The configuration a user gets: "Simulated hand" in the panel, real-time clock, polls
-    // paced by the GUI timer without sleeping.
+    // The configuration a user gets: "Simulated hand" in the panel, on the window's one link
+    // (its bus thread), real-time clock, polls paced by the GUI timer without sleeping.
+    HandConnection hand(sim::linkFactory(SimTransport::Clock::RealTime));
     PlayWorkspace ws;
+    ws.setHandConnection(&hand);
     ws.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&ws));
     ws.findChild<QSpinBox *>(QStringLiteral("holdOff"))->setValue(0);
-    ws.connectOutput();
+    ws.connectOutput(); // brings the link up first, then Play follows it
+    QElapsedTimer up;
+    up.start();
+    while (ws.session().outputState() != OutputState::Connected && up.elapsed() < 10000)
+        QTest::qWait(5);
     ASSERT_EQ(ws.session().outputState(), OutputState::Connected) << ws.stateText().toStdString();
     EXPECT_EQ(ws.session().output()->kind(), QStringLiteral("sim"));
     QTest::keyClick(&ws, Qt::Key_S);

@@ -12,10 +12,11 @@
 #include "shell/recordingstab.h"
 #include "control/speedtestpanel.h"
 
-#include "dextra/device/buscontroller.h"
-#include "dextra/device/datalogger.h"
-#include "dextra/device/speedtest.h"
-#include "dextra/device/transport.h"
+#include "dextra/sim/simtransport.h"
+#include "dextra/bus/buscontroller.h"
+#include "dextra/bus/datalogger.h"
+#include "dextra/bus/speedtest.h"
+#include "dextra/bus/transport.h"
 #include "dextra/play/latency.h"
 
 #include <QAction>
@@ -63,8 +64,9 @@ QString recordLog(const QTemporaryDir &dir, const QString &name = QStringLiteral
     LogOptions o;
     o.rate = 500;
     DataLogger logger(bus, o);
+    logger.setFlexSource(&sim.flexSource());
     if (design)
-        logger.setDesign(*design);
+        logger.setDesignJson(compactDesignJson(*design));
     EXPECT_TRUE(logger.openCsv(path));
     for (int i = 0; i < 1000; ++i) {
         if (i == 300) {
@@ -294,6 +296,7 @@ TEST_F(Workspace, OpensASpeedTestCsvAndAPlayLatencyLogRecognisedByTheirHeader)
     BusController bus(sim);
     SpeedTestOptions o;
     o.trials = 3;
+    o.flexSource = &sim.flexSource();
     Result<SpeedTestResult> result = runSpeedTest(bus, o);
     ASSERT_TRUE(result) << result.errorString().toStdString();
     const QString speedPath = dir.filePath(QStringLiteral("speed.csv"));

@@ -19,7 +19,7 @@
 #include "shell/mainwindow.h"
 #include "simprocess.h"
 
-#include "dextra/device/handconnection.h"
+#include "dextra/bus/handconnection.h"
 #include "dextra/recording/recording.h"
 
 #include <QApplication>

@@ -14,7 +14,7 @@
 #include "clickon.h"
 #include "waitfor.h"
 
-#include "dextra/device/handconnection.h"
+#include "dextra/bus/handconnection.h"
 
 #include <QApplication>
 #include <QCheckBox>

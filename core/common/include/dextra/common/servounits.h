@@ -55,4 +55,15 @@ struct MotorCalibration
     static MotorCalibration defaultFor(int motorIndex);
 };
 
+/// The extension and flexion goals of one motor in the published firmware (rps_demo_nano.ino).
+struct FirmwarePositions
+{
+    int extension = 0;
+    int flexion = 0;
+};
+/// The published firmware's goals of motor `motorIndex` (0 or 1) of the built hand, in its
+/// steps (docs/model.md §5.3): motor 1 extends at 2047 + 2047·(0.11 + 0.0662 + 0.035)/π and
+/// flexes 280 steps further, motor 2 at 2047 − 2047·(0.11 + 0.0662)/π and 260 steps back.
+FirmwarePositions firmwarePositions(int motorIndex);
+
 } // namespace dextra

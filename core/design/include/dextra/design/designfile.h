@@ -35,6 +35,8 @@ Result<DesignDocument> parseDesignDocument(const QByteArray &json);
 Result<DesignDocument> loadDesignDocument(const QString &path);
 
 QByteArray serializeDesignDocument(const DesignDocument &doc);
+/// The same document on one line (compact JSON): what a log's `# design:` header carries.
+QByteArray compactDesignJson(const DesignDocument &doc);
 /// Atomic (QSaveFile): on any failure the old file is untouched.
 Status saveDesignDocument(const DesignDocument &doc, const QString &path);
 

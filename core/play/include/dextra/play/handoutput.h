@@ -2,7 +2,7 @@
 #pragma once
 
 #include "dextra/design/designfile.h"
-#include "dextra/device/buscontroller.h"
+#include "dextra/bus/buscontroller.h"
 #include "dextra/play/symbol.h"
 #include "dextra/common/result.h"
 

@@ -5,7 +5,7 @@
 #include "dextra/design/designfile.h"
 #include "dextra/design/geometry.h"
 #include "dextra/design/stroke.h"
-#include "dextra/device/speedtest.h"
+#include "dextra/bus/speedtest.h"
 #include "dextra/recording/recording.h"
 
 #include <optional>
