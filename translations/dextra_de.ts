@@ -623,10 +623,6 @@
         <translation>motors: beide verwenden die Servo-ID %1</translation>
     </message>
     <message>
-        <source>%1: servo %2 does not answer (%3)</source>
-        <translation>%1: Servo %2 antwortet nicht (%3)</translation>
-    </message>
-    <message>
         <source>%1: not connected</source>
         <translation>%1: nicht verbunden</translation>
     </message>
@@ -2181,7 +2177,7 @@ Das Drehmoment jedes Servos wird zuerst abgeschaltet; EEPROM-Register werden ent
     </message>
 </context>
 <context>
-    <name>dextra::BusWorker</name>
+    <name>dextra::BusSession</name>
     <message>
         <source>Not connected to the hand.</source>
         <translation>Nicht mit der Hand verbunden.</translation>
@@ -2249,6 +2245,10 @@ Das Drehmoment jedes Servos wird zuerst abgeschaltet; EEPROM-Register werden ent
     <message>
         <source>The link failed while reading the servos&apos; health: %1</source>
         <translation>Die Verbindung ist beim Lesen des Servozustands ausgefallen: %1</translation>
+    </message>
+    <message>
+        <source>The link failed while the guard acted.</source>
+        <translation>Die Verbindung ist ausgefallen, während der Schutz eingriff.</translation>
     </message>
 </context>
 <context>

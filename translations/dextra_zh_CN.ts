@@ -622,10 +622,6 @@
         <translation>motors：两者都使用舵机 ID %1</translation>
     </message>
     <message>
-        <source>%1: servo %2 does not answer (%3)</source>
-        <translation>%1：舵机 %2 无应答（%3）</translation>
-    </message>
-    <message>
         <source>%1: not connected</source>
         <translation>%1：未连接</translation>
     </message>
@@ -2177,7 +2173,7 @@ Each servo&apos;s torque is switched off first; EEPROM registers are unlocked, w
     </message>
 </context>
 <context>
-    <name>dextra::BusWorker</name>
+    <name>dextra::BusSession</name>
     <message>
         <source>Not connected to the hand.</source>
         <translation>未连接到机械手。</translation>
@@ -2245,6 +2241,10 @@ Each servo&apos;s torque is switched off first; EEPROM registers are unlocked, w
     <message>
         <source>The link failed while reading the servos&apos; health: %1</source>
         <translation>读取舵机健康状态时连接失败：%1</translation>
+    </message>
+    <message>
+        <source>The link failed while the guard acted.</source>
+        <translation>保护机制动作时连接中断。</translation>
     </message>
 </context>
 <context>

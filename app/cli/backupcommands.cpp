@@ -44,7 +44,7 @@ std::optional<std::vector<int>> servoIds(const QCommandLineParser &p, HandSessio
     if (p.isSet(kIds))
         return idList(p, kIds);
     std::vector<int> ids;
-    for (const ServoInfo &info : s.bus->scan(0, sts::kMaxId, 0.003))
+    for (const ServoInfo &info : s.bus().scan(0, sts::kMaxId, 0.003))
         ids.push_back(info.id);
     return ids;
 }
@@ -79,9 +79,9 @@ int runBackup(const QStringList &args)
     auto ids = servoIds(p, s);
     if (!ids)
         return ExitUsage;
-    if (s.bus->linkLost())
+    if (s.bus().linkLost())
         return fail(ExitInvalid, QStringLiteral("%1: the link failed during the scan").arg(s.port));
-    auto backup = readConfigBackup(*s.bus, *ids, s.port);
+    auto backup = readConfigBackup(s.bus(), *ids, s.port);
     if (!backup)
         return fail(ExitInvalid, backup.errorString());
     const QString out = p.value(QStringLiteral("out"));
@@ -94,7 +94,7 @@ int runBackup(const QStringList &args)
                {QStringLiteral("port"), s.port},
                {QStringLiteral("date"), backup->date},
                {QStringLiteral("servos"), servos},
-               {QStringLiteral("bus"), busCountersJson(s.bus->counters())}});
+               {QStringLiteral("bus"), busCountersJson(s.bus().counters())}});
     return ExitOk;
 }
 
@@ -145,10 +145,10 @@ int runRestore(const QStringList &args)
         return *exit;
     options.linkBaud = s.baud;
 
-    const RestoreReport report = restoreConfigBackup(*s.bus, *backup, options);
+    const RestoreReport report = restoreConfigBackup(s.bus(), *backup, options);
     // A moved calibration (an offset or ID restored) goes into the design file, as in the GUI.
     QJsonArray carried;
-    const std::vector<CalibrationCarried> moved = s.bus->takeCarriedCalibrations();
+    const std::vector<CalibrationCarried> moved = s.bus().takeCarriedCalibrations();
     for (const CalibrationCarried &c : moved) {
         carried.append(c.text);
         if (s.doc)
@@ -180,7 +180,7 @@ int runRestore(const QStringList &args)
                {QStringLiteral("link_baud"), report.linkBaud},
                {QStringLiteral("eeprom_locked"), locked},
                {QStringLiteral("calibrations_carried"), carried},
-               {QStringLiteral("bus"), busCountersJson(s.bus->counters())}});
+               {QStringLiteral("bus"), busCountersJson(s.bus().counters())}});
     return ExitOk;
 }
 
@@ -210,12 +210,12 @@ int runDiff(const QStringList &args)
         std::vector<int> ids;
         for (const ServoBackup &servo : left->servos)
             ids.push_back(servo.id);
-        auto now = readConfigBackup(*s.bus, ids, s.port);
+        auto now = readConfigBackup(s.bus(), ids, s.port);
         if (!now)
             return fail(ExitInvalid, now.errorString());
         right = *now;
         rightName = QStringLiteral("live:%1").arg(s.port);
-        bus = busCountersJson(s.bus->counters());
+        bus = busCountersJson(s.bus().counters());
     } else {
         auto b = loadConfigBackup(files[1]);
         if (!b)

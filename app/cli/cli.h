@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "dextra/bus/session.h"
 #include "dextra/design/designfile.h"
 #include "dextra/design/design.h"
 
@@ -17,7 +18,6 @@
 #include <memory>
 
 namespace dextra {
-class FlexSource;
 struct SpeedTestOptions;
 struct SpeedTestResult;
 struct BusCounters;
@@ -52,17 +52,19 @@ std::vector<Command> backupCommands(); ///< backupcommands.cpp: backup, restore,
 std::vector<Command> monitorCommands(); ///< monitorcommands.cpp: monitor
 std::vector<Command> toleranceCommands(); ///< tolerancecommands.cpp: tolerance, map
 
-/// An open bus on --port, with the design's calibrations (handcommands.cpp).
+/// The bus session of a hand command on --port, with the design's calibrations, run
+/// synchronously in the command's thread (handcommands.cpp).
 struct HandSession
 {
     std::shared_ptr<BusMonitor> monitor; ///< --capture: every frame to a file (outlives the bus's last words)
-    std::unique_ptr<Transport> transport;
-    FlexSource *flex = nullptr;               ///< the link's own flex sensors (the simulated hand's)
-    sim::SimulatedHand *simulator = nullptr;  ///< the hand behind --port sim
-    std::unique_ptr<BusController> bus;
+    sim::SimulatedHand *simulator = nullptr; ///< the hand behind --port sim
+    std::unique_ptr<BusSession> session;
     std::optional<DesignDocument> doc;
     QString port;
     int baud = 1000000;
+
+    /// The open link's controller (the session keeps it until the command ends).
+    BusController &bus() { return *session->controller(); }
 };
 /// --port, --baud, --echo, --timeout, --design and --capture, as every hand command takes them.
 void addHandPortOptions(QCommandLineParser &parser);

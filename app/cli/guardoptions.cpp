@@ -3,8 +3,6 @@
 
 #include "cli.h"
 
-#include "dextra/bus/datalogger.h"
-
 #include <QJsonObject>
 
 #include <cstdio>
@@ -78,37 +76,24 @@ std::optional<int> guardFromOptions(const QCommandLineParser &p, ServoGuard &gua
     return std::nullopt;
 }
 
-bool CliGuard::feed(const LogRow &row)
+void GuardReport::alarm(const Alarm &a)
 {
-    const HealthUpdate u = m_guard.update(row);
-    for (const Alarm &a : u.raised) {
-        if (a.kind != AlarmKind::Protection) // its action is printed below, with the same words
-            say("alarm", a.text);
-        if (m_log)
-            m_log->addEvent(alarmEvent(a));
-        m_alarms.append(QJsonObject{{QStringLiteral("id"), a.id},
-                                    {QStringLiteral("kind"), alarmKindName(a.kind)},
-                                    {QStringLiteral("value"), number(a.value)},
-                                    {QStringLiteral("time_s"), number(a.raisedAt)},
-                                    {QStringLiteral("text"), a.text}});
-    }
-    if (u.actions.empty())
-        return true;
-    auto done = m_guard.apply(m_bus, u.actions);
-    if (!done) {
-        m_linkError = done.errorString();
-        return false;
-    }
-    for (const GuardReport &r : *done) {
-        say(r.action.kind == GuardAction::Kind::BackOff ? "hold" : "protection", r.message);
-        if (m_log)
-            m_log->addEvent(r.event);
-        m_actions.append(QJsonObject{{QStringLiteral("id"), r.action.id},
-                                     {QStringLiteral("event"), r.event},
-                                     {QStringLiteral("sent"), r.sent},
-                                     {QStringLiteral("text"), r.message}});
-    }
-    return true;
+    if (a.kind != AlarmKind::Protection) // its action is printed below, with the same words
+        say("alarm", a.text);
+    m_alarms.append(QJsonObject{{QStringLiteral("id"), a.id},
+                                {QStringLiteral("kind"), alarmKindName(a.kind)},
+                                {QStringLiteral("value"), number(a.value)},
+                                {QStringLiteral("time_s"), number(a.raisedAt)},
+                                {QStringLiteral("text"), a.text}});
+}
+
+void GuardReport::action(const dextra::GuardReport &r)
+{
+    say(r.action.kind == GuardAction::Kind::BackOff ? "hold" : "protection", r.message);
+    m_actions.append(QJsonObject{{QStringLiteral("id"), r.action.id},
+                                 {QStringLiteral("event"), r.event},
+                                 {QStringLiteral("sent"), r.sent},
+                                 {QStringLiteral("text"), r.message}});
 }
 
 } // namespace dextra::cli

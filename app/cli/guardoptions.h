@@ -2,15 +2,12 @@
 #pragma once
 
 #include "dextra/bus/servohealth.h"
+#include "dextra/bus/session.h"
 
 #include <QCommandLineParser>
 #include <QJsonArray>
 
 #include <optional>
-
-namespace dextra {
-class DataLogger;
-}
 
 namespace dextra::cli {
 
@@ -20,26 +17,25 @@ void addGuardOptions(QCommandLineParser &p);
 std::optional<int> guardFromOptions(const QCommandLineParser &p, ServoGuard &guard);
 
 /**
- * The guard on a command's own bus: each row through ServoGuard, alarms and what the guard
- * did printed on stderr ("dextra-cli: alarm: …", "dextra-cli: protection: …") and, when a log
- * is written, added to it as events. Collects both for the command's JSON.
+ * What the protection guard of a command's bus session reported: each alarm and each action
+ * printed on stderr ("dextra-cli: alarm: …", "dextra-cli: hold: …", "dextra-cli: protection:
+ * …") as it happens, and collected for the command's JSON. The session itself adds them to a
+ * log it writes. One report for the commands that run a session themselves (jog, log) and the
+ * kiosk, whose session runs in the bus thread (alarm() and action() from its signals).
  */
-class CliGuard
+class GuardReport : public BusSession::Observer
 {
 public:
-    CliGuard(ServoGuard &guard, BusController &bus, DataLogger *log = nullptr) : m_guard(guard), m_bus(bus), m_log(log) {}
-    /// False when the link was lost while acting (the error is then in linkError()).
-    bool feed(const LogRow &row);
-    QString linkError() const { return m_linkError; }
+    void alarmRaised(const Alarm &alarm) override { this->alarm(alarm); }
+    void guardActed(const dextra::GuardReport &report) override { action(report); }
+
+    void alarm(const Alarm &alarm);
+    void action(const dextra::GuardReport &report);
     /// Every alarm raised and every action taken, in order, for the JSON summary.
     QJsonArray alarms() const { return m_alarms; }
     QJsonArray actions() const { return m_actions; }
 
 private:
-    ServoGuard &m_guard;
-    BusController &m_bus;
-    DataLogger *m_log;
-    QString m_linkError;
     QJsonArray m_alarms;
     QJsonArray m_actions;
 };

@@ -4,6 +4,7 @@
 #include "cli.h"
 #include "guardoptions.h"
 
+#include "dextra/bus/arrival.h"
 #include "dextra/bus/buscontroller.h"
 #include "dextra/bus/busmonitor.h"
 #include "dextra/bus/controltable.h"
@@ -174,30 +175,28 @@ std::optional<int> openSession(const QCommandLineParser &p, Session &s, bool nee
         if (!s.doc)
             return code;
     }
-    sim::MadeLink link = sim::makeLink(s.port, s.baud, SimTransport::Clock::Virtual);
-    s.simulator = link.simulator;
-    s.flex = link.flex;
-    s.transport = std::move(link.transport);
+    // The command's one bus session; --port sim is the simulated hand on a virtual clock.
+    s.session = std::make_unique<BusSession>([&s](const QString &port, int baud) -> BusLink {
+        sim::MadeLink link = sim::makeLink(port, baud, SimTransport::Clock::Virtual);
+        s.simulator = link.simulator;
+        return BusLink{std::move(link.transport), link.flex};
+    });
+    s.session->setBusOptions(options);
     if (p.isSet(kCapture)) {
         s.monitor = std::make_shared<BusMonitor>(1024); // the file keeps every frame; the ring only the last
         if (Status st = s.monitor->startCapture(p.value(kCapture)); !st)
             return fail(ExitInvalid, QStringLiteral("--capture: %1").arg(st.errorString()));
         s.monitor->setEchoCancel(options.echo);
+        s.session->setMonitor(s.monitor);
         // The subcommand sent the requests: "dextra-cli jog", "dextra-cli log", …
-        s.monitor->setSource(QCoreApplication::arguments().mid(0, 2).join(QLatin1Char(' ')).section(QLatin1Char('/'), -1));
-        auto tap = std::make_unique<MonitoredTransport>(std::move(s.transport));
-        tap->setMonitor(s.monitor);
-        s.transport = std::move(tap);
+        s.session->setRequestSource(QCoreApplication::arguments().mid(0, 2).join(QLatin1Char(' ')).section(QLatin1Char('/'), -1));
     }
-    if (Status st = s.transport->open(); !st)
+    if (needDesignLimits)
+        s.session->setCalibrations(s.doc && !s.doc->motors.empty()
+                                       ? s.doc->motors
+                                       : std::vector<MotorCalibration>{MotorCalibration::defaultFor(0), MotorCalibration::defaultFor(1)});
+    if (Status st = s.session->connectBus(s.port, s.baud); !st)
         return fail(ExitInvalid, st.errorString());
-    s.bus = std::make_unique<BusController>(*s.transport, options);
-    if (needDesignLimits) {
-        if (s.doc && !s.doc->motors.empty())
-            s.bus->setCalibrations(s.doc->motors);
-        else
-            s.bus->setCalibrations({MotorCalibration::defaultFor(0), MotorCalibration::defaultFor(1)});
-    }
     return std::nullopt;
 }
 
@@ -303,11 +302,11 @@ int runScan(const QStringList &args)
     QJsonArray servos;
     for (int baud : bauds) {
         if (baud != s.baud) {
-            if (Status st = s.transport->setBaud(baud); !st)
+            if (Status st = s.bus().transport().setBaud(baud); !st)
                 return fail(ExitInvalid, st.errorString());
             s.baud = baud;
         }
-        for (const ServoInfo &info : s.bus->scan(first, last, 0.003)) {
+        for (const ServoInfo &info : s.bus().scan(first, last, 0.003)) {
             servos.append(QJsonObject{
                 {QStringLiteral("id"), info.id},
                 {QStringLiteral("model"), info.model},
@@ -315,14 +314,14 @@ int runScan(const QStringList &args)
                 {QStringLiteral("baud"), baud},
                 {QStringLiteral("st3025"), info.model == sts::kSt3025Model}});
         }
-        if (s.bus->linkLost())
+        if (s.bus().linkLost())
             return fail(ExitInvalid, QStringLiteral("%1: the link failed during the scan").arg(s.port));
     }
     printJson({{QStringLiteral("port"), s.port},
                {QStringLiteral("first"), first},
                {QStringLiteral("last"), last},
                {QStringLiteral("servos"), servos},
-               {QStringLiteral("bus"), countersJson(s.bus->counters())}});
+               {QStringLiteral("bus"), countersJson(s.bus().counters())}});
     return ExitOk;
 }
 
@@ -385,7 +384,11 @@ int runJog(const QStringList &args)
     Session s;
     if (auto exit = openSession(p, s))
         return *exit;
-    BusController &bus = *s.bus;
+    BusSession &session = *s.session;
+    GuardReport guarding;
+    session.setObserver(&guarding);
+    session.setGuard(guard.thresholds(), guard.protection());
+    BusController &bus = s.bus();
     if (Status st = relative ? Status(Ok{}) : bus.checkGoal(*id, *to); !st)
         return fail(ExitInvalid, st.errorString());
     auto before = bus.read(*id, sts::RegPresentPosition, 2);
@@ -397,51 +400,49 @@ int runJog(const QStringList &args)
     if (!torqueOn)
         return fail(ExitInvalid, torqueOn.errorString());
     if (!*torqueOn || !relative)
-        if (Status st = bus.setTorque(*id, true); !st)
+        if (Status st = session.setTorque(*id, true); !st)
             return fail(ExitInvalid, st.errorString());
-    Transport &t = *s.transport;
-    const double start = t.now();
+    const double start = session.busTime();
     if (relative) {
-        auto jogged = bus.jog(*id, *to, speed, acc);
+        auto jogged = session.jog(*id, *to, speed, acc);
         if (!jogged)
             return fail(ExitInvalid, jogged.errorString());
         to = jogged->goal;
-    } else if (Status st = bus.setGoal(*id, *to, speed, acc); !st) {
+    } else if (Status st = session.setGoal(*id, *to, speed, acc); !st) {
         return fail(ExitInvalid, st.errorString());
     }
+    // Arrived, stalled (e.g. the finger on the palm) or still moving when --wait is over: the
+    // same test as a throw's in Play. The guard watches the whole feedback block meanwhile.
+    ArrivalOptions arrivalOptions;
+    arrivalOptions.timeout = wait;
+    ArrivalTracker arrival(arrivalOptions);
+    arrival.start({*to}, start);
     int position = from;
     bool reached = false;
-    double lastChange = t.now();
-    CliGuard guarding(guard, bus);
-    while (t.now() - start < wait) {
-        t.waitUntil(t.now() + 0.01);
-        // The whole feedback block: the guard watches temperature, voltage and status too.
-        auto block = bus.read(*id, sts::kFeedbackAddress, sts::kFeedbackLength);
-        if (!block) {
-            bus.emergencyStop();
-            return fail(ExitInvalid, block.errorString());
+    while (session.busTime() - start < wait) {
+        session.wait(0.01);
+        auto row = session.readAndGuard({*id});
+        if (!row) {
+            if (session.isConnected())
+                (void)session.emergencyStop();
+            return fail(ExitInvalid, row.errorString());
         }
-        LogRow row;
-        row.time = t.now() - start;
-        row.servos.push_back(sampleFromSyncRead(SyncReadItem{*id, true, 0, *block}, sts::kFeedbackLength, bus));
-        if (!guarding.feed(row))
-            return fail(ExitInvalid, guarding.linkError());
-        if (guard.tripped(*id))
+        if (session.guard().tripped(*id))
             break; // protection acted: the move is over
-        const int now = row.servos.front().position;
-        if (now != position)
-            lastChange = t.now();
-        position = now;
-        if (std::abs(position - *to) <= 2) {
-            reached = true;
+        const ServoSample &sample = row->servos.front();
+        std::vector<int> positions;
+        if (sample.ok) {
+            position = sample.position;
+            positions.push_back(position);
+        }
+        if (const auto a = arrival.observe(session.busTime(), sample.ok ? &positions : nullptr)) {
+            reached = !a->stalled && !a->timedOut && std::abs(position - *to) <= arrivalOptions.tolerance;
             break;
         }
-        if (t.now() - lastChange > 0.2 && t.now() - start > 0.1)
-            break; // stalled (e.g. the finger on the palm)
     }
-    const double elapsed = t.now() - start;
+    const double elapsed = session.busTime() - start;
     if (p.isSet(QStringLiteral("release")))
-        (void)bus.setTorque(*id, false);
+        (void)session.setTorque(*id, false);
     const auto cal = bus.calibration(*id);
     QJsonObject out{{QStringLiteral("port"), s.port},
                     {QStringLiteral("id"), *id},
@@ -451,7 +452,8 @@ int runJog(const QStringList &args)
                     {QStringLiteral("reached"), reached},
                     {QStringLiteral("time_s"), number(elapsed)},
                     {QStringLiteral("torque"), !p.isSet(QStringLiteral("release"))
-                                                   && !(guard.tripped(*id) && guard.protection().action == ProtectionAction::TorqueOff)},
+                                                   && !(session.guard().tripped(*id)
+                                                        && session.guard().protection().action == ProtectionAction::TorqueOff)},
                     {QStringLiteral("alarms"), guarding.alarms()},
                     {QStringLiteral("protection"), guarding.actions()}};
     if (cal)
@@ -511,36 +513,22 @@ int runLog(const QStringList &args)
     Session s;
     if (auto exit = openSession(p, s))
         return *exit;
-    DataLogger logger(*s.bus, o);
+    BusSession &session = *s.session;
+    GuardReport guarding;
+    session.setObserver(&guarding);
+    session.setGuard(guard.thresholds(), guard.protection());
     if (s.doc)
-        logger.setDesignJson(compactDesignJson(*s.doc));
-    logger.setFlexSource(s.flex);
+        session.setDesignJson(compactDesignJson(*s.doc));
     if (flex.input) {
-        flex.input->setClock(s.transport.get());
-        logger.setFlexSource(flex.input.get());
+        flex.input->setClock(&s.bus().transport());
+        session.setFlexSource(flex.input.get());
     }
-    // Punctual ticks where permitted (see realtime.h); the log says which it got.
-    const Status realtime = RealtimeScheduling::request();
-    if (Status st = logger.openCsv(p.value(QStringLiteral("out"))); !st)
+    if (Status st = session.startPolling(o, p.value(QStringLiteral("out"))); !st)
         return fail(ExitInvalid, st.errorString());
-    CliGuard guarding(guard, *s.bus, &logger);
-    double lastHealthRead = -1e9;
-    const LogSummary sum = logger.run([&](const LogRow &row) {
-        if (!guarding.feed(row)) {
-            logger.finish(guarding.linkError());
-            return false;
-        }
-        // A block without temperature and voltage: the guard reads them every 0.2 s itself.
-        if (o.block != LogBlock::Full && row.time - lastHealthRead >= 0.2) {
-            lastHealthRead = row.time;
-            auto health = readHealthRow(*s.bus, o.ids, row.time);
-            if (!health || !guarding.feed(*health)) {
-                logger.finish(health ? guarding.linkError() : health.errorString());
-                return false;
-            }
-        }
-        return true;
-    });
+    const QString scheduling = session.loggingScheduling();
+    while (session.polling())
+        (void)session.step();
+    const LogSummary sum = session.lastLogSummary().value_or(LogSummary{});
     const QJsonObject out{{QStringLiteral("port"), s.port},
                           {QStringLiteral("out"), p.value(QStringLiteral("out"))},
                           {QStringLiteral("rate_hz"), number(o.rate)},
@@ -552,7 +540,7 @@ int runLog(const QStringList &args)
                           {QStringLiteral("duration_s"), number(sum.duration)},
                           {QStringLiteral("achieved_rate_hz"), number(sum.achievedRate)},
                           {QStringLiteral("max_interval_s"), number(sum.maxInterval)},
-                          {QStringLiteral("scheduling"), realtime ? RealtimeScheduling::describe() : realtime.errorString()},
+                          {QStringLiteral("scheduling"), scheduling},
                           {QStringLiteral("bus"), countersJson(sum.bus)},
                           {QStringLiteral("flex_lines"), number(flex.input ? double(flex.input->lines()) : 0.0)},
                           {QStringLiteral("flex_bad_lines"), number(flex.input ? double(flex.input->badLines()) : 0.0)},
@@ -562,7 +550,7 @@ int runLog(const QStringList &args)
         printJson(out);
         return fail(ExitInvalid, QStringLiteral("log stopped early: %1 (the CSV is complete up to there)").arg(sum.stopReason));
     }
-    s.bus->shutdown();
+    session.disconnectBus(); // torque off
     printJson(out);
     return ExitOk;
 }
@@ -720,26 +708,26 @@ int runSpeedTestCommand(const QStringList &args)
     Session s;
     if (auto exit = openSession(p, s))
         return *exit;
-    o.flexSource = s.flex;
     if (flex.input) {
         // The flexion/extension times come from this sensor: it must be streaming before the
         // hand moves, and every trial must see it (requireFlex).
-        if (auto exit = waitForFlexSamples(flex, *s.transport, flexTimeout))
+        if (auto exit = waitForFlexSamples(flex, s.bus().transport(), flexTimeout))
             return *exit;
-        flex.input->setClock(s.transport.get());
+        flex.input->setClock(&s.bus().transport());
         o.flexSource = flex.input.get();
         o.requireFlex = true;
         o.flexChannel = flex.twoValues ? -1 : 0;
     }
-    auto r = runSpeedTest(*s.bus, o);
+    auto r = s.session->runSpeedTest(o);
     if (!r) {
-        s.bus->emergencyStop();
+        if (s.session->isConnected())
+            (void)s.session->emergencyStop();
         return fail(ExitInvalid, flex.input ? QStringLiteral("--flex %1: %2").arg(flex.port, r.errorString()) : r.errorString());
     }
     QJsonObject out = speedTestJson(*r, o.low, o.high);
     out.insert(QStringLiteral("port"), s.port);
     out.insert(QStringLiteral("id"), o.id);
-    out.insert(QStringLiteral("bus"), countersJson(s.bus->counters()));
+    out.insert(QStringLiteral("bus"), countersJson(s.bus().counters()));
     if (flex.input) {
         out.insert(QStringLiteral("flex_port"), flex.port);
         out.insert(QStringLiteral("flex_lines"), number(double(flex.input->lines())));

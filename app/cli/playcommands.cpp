@@ -197,7 +197,7 @@ int runPlay(const QStringList &args)
 
     // ---- output ----------------------------------------------------------------------------
     const QString output = p.value(QStringLiteral("output"));
-    QJsonArray alarms, actions; // what the guard raised and did (filled in the main thread)
+    GuardReport guarding; // what the guard raised and did (filled in the main thread)
     std::unique_ptr<HandConnection> connection; // outlives the session and its output (declared first)
     std::unique_ptr<HandOutput> out;
     std::optional<HandPositions> positions;
@@ -225,15 +225,14 @@ int runPlay(const QStringList &args)
         connection = std::make_unique<HandConnection>(sim::linkFactory(SimTransport::Clock::RealTime));
         if (Status s = connection->connectAndWait(output, baud, 10.0); !s)
             return fail(ExitInvalid, s.errorString());
-        const std::vector<MotorCalibration> cals = calibrationsFor(doc);
-        const QList<MotorCalibration> limits(cals.begin(), cals.end());
+        const std::vector<MotorCalibration> limits = calibrationsFor(doc);
         auto silent = std::make_shared<QString>();
         std::vector<int> ids;
         for (const MotorTargets &m : positions->motors)
             ids.push_back(m.id);
         const QString where = connection->description();
         // The soft limits go to the bus first; then every motor must answer.
-        const bool answered = connection->call(BusPriority::Safety, [limits, ids, silent, where](BusWorker &w) {
+        const bool answered = connection->call(BusPriority::Safety, [limits, ids, silent, where](BusSession &w) {
             w.setCalibrations(limits);
             for (int id : ids)
                 if (Status s = w.transact([id](BusController &bus) { return bus.ping(id); }); !s) {
@@ -247,24 +246,15 @@ int runPlay(const QStringList &args)
         // kiosk does not log), its alarms and actions on stderr and in the summary.
         const HealthThresholds thresholds = guard.thresholds();
         const ProtectionOptions protection = guard.protection();
-        const QList<int> watched(ids.begin(), ids.end());
-        connection->submit(BusPriority::Safety, [thresholds, protection, watched](BusWorker &w) {
+        const std::vector<int> watched = ids;
+        connection->submit(BusPriority::Safety, [thresholds, protection, watched](BusSession &w) {
             w.setGuard(thresholds, protection);
             w.watchHealth(watched, 0.2);
         }, QStringLiteral("play"));
-        QObject::connect(connection->worker(), &BusWorker::alarmRaised, connection.get(), [&alarms](const Alarm &a) {
-            if (a.kind != AlarmKind::Protection) // printed as the protection's action, below
-                std::fprintf(stderr, "dextra-cli: alarm: %s\n", a.text.toLocal8Bit().constData());
-            alarms.append(QJsonObject{{QStringLiteral("id"), a.id},
-                                      {QStringLiteral("kind"), alarmKindName(a.kind)},
-                                      {QStringLiteral("value"), number(a.value)},
-                                      {QStringLiteral("text"), a.text}});
-        });
-        QObject::connect(connection->worker(), &BusWorker::guardActed, connection.get(), [&actions](const QString &event, const QString &text) {
-            const char *what = event.startsWith(QLatin1String("hold")) ? "hold" : "protection";
-            std::fprintf(stderr, "dextra-cli: %s: %s\n", what, text.toLocal8Bit().constData());
-            actions.append(QJsonObject{{QStringLiteral("event"), event}, {QStringLiteral("text"), text}});
-        });
+        QObject::connect(connection->worker(), &BusWorker::alarmRaised, connection.get(),
+                         [&guarding](const Alarm &a) { guarding.alarm(a); });
+        QObject::connect(connection->worker(), &BusWorker::guardActed, connection.get(),
+                         [&guarding](const dextra::GuardReport &r) { guarding.action(r); });
         out = std::make_unique<ConnectionHandOutput>(*connection, *positions, BusOutputOptions{}, /*reconnect=*/true);
     }
 
@@ -408,8 +398,8 @@ int runPlay(const QStringList &args)
         {QStringLiteral("reconnects"), number(double(session.reconnects()))},
         {QStringLiteral("history"), history}};
     if (connection) {
-        summary.insert(QStringLiteral("alarms"), alarms);
-        summary.insert(QStringLiteral("protection"), actions);
+        summary.insert(QStringLiteral("alarms"), guarding.alarms());
+        summary.insert(QStringLiteral("protection"), guarding.actions());
     }
     if (positions) {
         QJsonArray motors;

@@ -15,6 +15,8 @@ add_library(dextra_bus STATIC
     include/dextra/bus/buscontroller.h src/buscontroller.cpp
     include/dextra/bus/datalogger.h src/datalogger.cpp
     include/dextra/bus/speedtest.h src/speedtest.cpp
+    include/dextra/bus/arrival.h src/arrival.cpp
+    include/dextra/bus/session.h src/session.cpp
     include/dextra/bus/busworker.h src/busworker.cpp
     include/dextra/bus/handconnection.h src/handconnection.cpp
     include/dextra/bus/busmonitor.h src/busmonitor.cpp src/monitoredtransport.cpp

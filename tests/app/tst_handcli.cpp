@@ -381,8 +381,9 @@ TEST(HandCli, CaptureRecordsEveryFrameAndMonitorShowsItWithTheMonitorsFilters)
     EXPECT_LT(writes.size(), all.size());
     for (const QJsonValue &v : writes) {
         const QJsonObject f = v.toObject();
-        if (f.value(QStringLiteral("dir")).toString() == QLatin1String("tx"))
+        if (f.value(QStringLiteral("dir")).toString() == QLatin1String("tx")) {
             EXPECT_EQ(f.value(QStringLiteral("code")).toInt(), 3);
+        }
     }
     // A clean bus has no errors; the text table ends with the counts.
     r = cli({QStringLiteral("monitor"), capture, QStringLiteral("--errors")});

@@ -6,6 +6,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Test) # QSignalSpy; QtTest needs no GUI
 add_executable(bus_tests
     testutil.h
     wrappedtransport.h
+    tst_arrival.cpp
     tst_stsprotocol.cpp
     tst_stsparser.cpp
     tst_buscontroller.cpp

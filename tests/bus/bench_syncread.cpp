@@ -42,7 +42,7 @@ int sharedRun(const QString &pty, double rate, double seconds, LogBlock block, b
     if (!g_protection) {
         ProtectionOptions off;
         off.enabled = false;
-        hand.submit(BusPriority::Safety, [off](BusWorker &w) { w.setGuard({}, off); });
+        hand.submit(BusPriority::Safety, [off](BusSession &w) { w.setGuard({}, off); });
     }
     std::shared_ptr<BusMonitor> monitor;
     if (monitored)
@@ -52,8 +52,7 @@ int sharedRun(const QString &pty, double rate, double seconds, LogBlock block, b
         return 1;
     }
     const std::vector<MotorCalibration> cals = play::calibrationsFor(DesignDocument{});
-    const QList<MotorCalibration> limits(cals.begin(), cals.end());
-    hand.submit(BusPriority::Safety, [limits](BusWorker &w) { w.setCalibrations(limits); });
+    hand.submit(BusPriority::Safety, [cals](BusSession &w) { w.setCalibrations(cals); });
     std::uint64_t rows = 0, samples = 0, lost = 0;
     double first = -1, last = 0;
     QObject::connect(hand.worker(), &BusWorker::samples, [&](const QList<LogRow> &batch) {
@@ -68,7 +67,10 @@ int sharedRun(const QString &pty, double rate, double seconds, LogBlock block, b
             }
         }
     });
-    hand.submit(BusPriority::Logging, [rate, block](BusWorker &w) { w.startPolling(rate, {1, 2}, {}, int(block)); });
+    LogOptions logging;
+    logging.rate = rate;
+    logging.block = block;
+    hand.submit(BusPriority::Logging, [logging](BusSession &w) { (void)w.startPolling(logging); });
 
     auto positions = play::handPositionsFor(DesignDocument{});
     play::ConnectionHandOutput out(hand, *positions);
@@ -120,7 +122,7 @@ int sharedRun(const QString &pty, double rate, double seconds, LogBlock block, b
     thrower.stop();
     poller.stop();
     out.close();
-    hand.call(BusPriority::Logging, [](BusWorker &w) { w.stopPolling(); }, 10);
+    hand.call(BusPriority::Logging, [](BusSession &w) { w.stopPolling(); }, 10);
     QCoreApplication::processEvents(); // the last batch of samples
     const double span = last - first;
     const double expected = span * rate;

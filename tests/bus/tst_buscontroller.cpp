@@ -496,9 +496,11 @@ TEST(BusController, ASyncReadWaitsWhatTheRepliesTakeAndBacksOffWhenTheyTakeLonge
     for (; read < 20; ++read) {
         auto r = bus.syncRead(kFeedbackAddress, 2, {1, 2});
         ASSERT_TRUE(r);
-        for (const SyncReadItem &item : *r)
-            if (item.ok)
+        for (const SyncReadItem &item : *r) {
+            if (item.ok) {
                 EXPECT_EQ(wordAt(item.data, 0), item.id == 1 ? true1 : true2);
+            }
+        }
         if (r->at(0).ok && r->at(1).ok)
             break;
         ++lost;

@@ -34,6 +34,16 @@ namespace {
 /// How long a test waits for a signal before it fails: the signal ends the wait, so this only
 /// matters when something is broken; generous enough for ASan on a loaded machine.
 constexpr int kSignalBoundMs = 30000;
+
+/// Both servos at `rate` Hz, with `block`.
+LogOptions logOptions(double rate, LogBlock block = LogBlock::Motion)
+{
+    LogOptions o;
+    o.rate = rate;
+    o.ids = {1, 2};
+    o.block = block;
+    return o;
+}
 } // namespace
 
 TEST(BusWorker, RunsOffTheCallingThreadAndEmergencyStopTurnsTorqueOff)
@@ -49,20 +59,21 @@ TEST(BusWorker, RunsOffTheCallingThreadAndEmergencyStopTurnsTorqueOff)
     QSignalSpy stopped(w, &BusWorker::emergencyStopDone);
     QSignalSpy disconnected(w, &BusWorker::disconnected);
 
-    QMetaObject::invokeMethod(w, "connectBus", Q_ARG(QString, QStringLiteral("sim")), Q_ARG(int, 1000000));
+    w->submit(BusPriority::Safety, [](BusSession &s) { (void)s.connectBus(QStringLiteral("sim")); });
     ASSERT_TRUE(waitForSignals(connected, 1, kSignalBoundMs));
-    QMetaObject::invokeMethod(w, "scan", Q_ARG(int, 0), Q_ARG(int, 3));
+    w->submit(BusPriority::Scan, [](BusSession &s) { s.scan(0, 3); });
     ASSERT_TRUE(waitForSignals(found, 1, kSignalBoundMs));
     EXPECT_EQ(found.at(0).at(0).value<QList<ServoInfo>>().size(), 2);
 
     QTemporaryDir dir;
     const QString csv = dir.filePath(QStringLiteral("gui.csv"));
-    QMetaObject::invokeMethod(w, "startPolling", Q_ARG(double, 500.0), Q_ARG(QList<int>, (QList<int>{1, 2})),
-                              Q_ARG(QString, csv));
-    QMetaObject::invokeMethod(w, "setTorque", Q_ARG(int, 1), Q_ARG(bool, true));
-    QMetaObject::invokeMethod(w, "setGoal", Q_ARG(int, 1), Q_ARG(int, 2300), Q_ARG(int, 0), Q_ARG(int, 0));
+    QSignalSpy polling(w, &BusWorker::pollingChanged);
+    w->submit(BusPriority::Logging, [csv](BusSession &s) { (void)s.startPolling(logOptions(500), csv); });
+    ASSERT_TRUE(waitForSignals(polling, 1, kSignalBoundMs)); // the goals below go into the log
+    w->submit(BusPriority::Safety, [](BusSession &s) { s.setTorque(1, true); });
+    w->submit(BusPriority::Motion, [](BusSession &s) { s.setGoal(1, 2300); });
     // A goal outside the limits is refused with a message, the polling goes on.
-    QMetaObject::invokeMethod(w, "setGoal", Q_ARG(int, 1), Q_ARG(int, 9000), Q_ARG(int, 0), Q_ARG(int, 0));
+    w->submit(BusPriority::Motion, [](BusSession &s) { s.setGoal(1, 9000); });
     ASSERT_TRUE(waitForSignals(failed, 1, kSignalBoundMs));
     EXPECT_TRUE(failed.at(0).at(0).toString().contains(QStringLiteral("soft limits")));
     ASSERT_TRUE(waitForSignals(samples, 1, kSignalBoundMs));
@@ -86,11 +97,11 @@ TEST(BusWorker, RunsOffTheCallingThreadAndEmergencyStopTurnsTorqueOff)
     EXPECT_TRUE(stopped.at(0).at(0).toBool()) << stopped.at(0).at(1).toString().toStdString();
     // After the stop, torque-on is refused.
     failed.clear();
-    QMetaObject::invokeMethod(w, "setTorque", Q_ARG(int, 1), Q_ARG(bool, true));
+    w->submit(BusPriority::Safety, [](BusSession &s) { s.setTorque(1, true); });
     ASSERT_TRUE(waitForSignals(failed, 1, kSignalBoundMs));
     EXPECT_TRUE(failed.at(0).at(0).toString().contains(QStringLiteral("emergency stop")));
 
-    QMetaObject::invokeMethod(w, "disconnectBus");
+    w->submit(BusPriority::Safety, [](BusSession &s) { s.disconnectBus(); });
     ASSERT_TRUE(waitForSignals(disconnected, 1, kSignalBoundMs));
     QFile f(csv);
     ASSERT_TRUE(f.open(QIODevice::ReadOnly));
@@ -105,8 +116,7 @@ TEST(BusWorker, ConnectFailureSaysWhy)
     test::SimLinks links;
     BusThread thread(links.factory());
     QSignalSpy disconnected(thread.worker(), &BusWorker::disconnected);
-    QMetaObject::invokeMethod(thread.worker(), "connectBus", Q_ARG(QString, QStringLiteral("/dev/no-such-port")),
-                              Q_ARG(int, 1000000));
+    thread.worker()->submit(BusPriority::Safety, [](BusSession &s) { (void)s.connectBus(QStringLiteral("/dev/no-such-port")); });
     ASSERT_TRUE(waitForSignals(disconnected, 1, kSignalBoundMs));
     EXPECT_TRUE(disconnected.at(0).at(0).toString().contains(QStringLiteral("/dev/no-such-port")));
 }
@@ -126,28 +136,28 @@ TEST(BusWorker, ReportsTheOutcomeOfIdChangesAndMidpointCalibrations)
     QSignalSpy ids(w, &BusWorker::idChangeDone);
     QSignalSpy midpoints(w, &BusWorker::midpointDone);
     // Not connected: a refusal, with the reason.
-    QMetaObject::invokeMethod(w, "changeId", Q_ARG(int, 1), Q_ARG(int, 5));
+    w->submit(BusPriority::Wizard, [](BusSession &s) { s.changeId(1, 5); });
     ASSERT_TRUE(reach(ids, 1));
     EXPECT_FALSE(ids.at(0).at(2).toBool());
     EXPECT_TRUE(ids.at(0).at(3).toString().contains(QStringLiteral("Not connected")));
     ids.clear();
 
-    QMetaObject::invokeMethod(w, "connectBus", Q_ARG(QString, QStringLiteral("sim")), Q_ARG(int, 1000000));
+    w->submit(BusPriority::Safety, [](BusSession &s) { (void)s.connectBus(QStringLiteral("sim")); });
     ASSERT_TRUE(reach(connected, 1));
-    QMetaObject::invokeMethod(w, "changeId", Q_ARG(int, 1), Q_ARG(int, 2)); // 2 answers: refused
+    w->submit(BusPriority::Wizard, [](BusSession &s) { s.changeId(1, 2); }); // 2 answers: refused
     ASSERT_TRUE(reach(ids, 1));
     EXPECT_EQ(ids.at(0).at(0).toInt(), 1);
     EXPECT_EQ(ids.at(0).at(1).toInt(), 2);
     EXPECT_FALSE(ids.at(0).at(2).toBool());
     EXPECT_TRUE(ids.at(0).at(3).toString().contains(QStringLiteral("already used")));
-    QMetaObject::invokeMethod(w, "changeId", Q_ARG(int, 2), Q_ARG(int, 7));
+    w->submit(BusPriority::Wizard, [](BusSession &s) { s.changeId(2, 7); });
     ASSERT_TRUE(reach(ids, 2));
     EXPECT_TRUE(ids.at(1).at(2).toBool()) << ids.at(1).at(3).toString().toStdString();
-    QMetaObject::invokeMethod(w, "calibrateMidpoint", Q_ARG(int, 7));
+    w->submit(BusPriority::Wizard, [](BusSession &s) { s.calibrateMidpoint(7); });
     ASSERT_TRUE(reach(midpoints, 1));
     EXPECT_EQ(midpoints.at(0).at(0).toInt(), 7);
     EXPECT_TRUE(midpoints.at(0).at(1).toBool()) << midpoints.at(0).at(2).toString().toStdString();
-    QMetaObject::invokeMethod(w, "calibrateMidpoint", Q_ARG(int, 2)); // no servo 2 any more
+    w->submit(BusPriority::Wizard, [](BusSession &s) { s.calibrateMidpoint(2); }); // no servo 2 any more
     ASSERT_TRUE(reach(midpoints, 2));
     EXPECT_FALSE(midpoints.at(1).at(1).toBool());
 }
@@ -159,14 +169,13 @@ bool connectAndPoll(BusWorker *w)
 {
     QSignalSpy connected(w, &BusWorker::connected);
     QSignalSpy found(w, &BusWorker::servosFound);
-    QMetaObject::invokeMethod(w, "connectBus", Q_ARG(QString, QStringLiteral("sim")), Q_ARG(int, 1000000));
+    w->submit(BusPriority::Safety, [](BusSession &s) { (void)s.connectBus(QStringLiteral("sim")); });
     if (!waitForSignals(connected, 1, kSignalBoundMs))
         return false;
-    QMetaObject::invokeMethod(w, "scan", Q_ARG(int, 0), Q_ARG(int, 3));
+    w->submit(BusPriority::Scan, [](BusSession &s) { s.scan(0, 3); });
     if (!waitForSignals(found, 1, kSignalBoundMs))
         return false;
-    QMetaObject::invokeMethod(w, "startPolling", Q_ARG(double, 500.0), Q_ARG(QList<int>, (QList<int>{1, 2})),
-                              Q_ARG(QString, QString()), Q_ARG(int, int(LogBlock::Full)));
+    w->submit(BusPriority::Logging, [](BusSession &s) { (void)s.startPolling(logOptions(500, LogBlock::Full)); });
     return true;
 }
 
@@ -190,8 +199,8 @@ TEST(BusWorker, AServoStalledOnThePalmHoldsWhereItLies)
     ASSERT_TRUE(connectAndPoll(w));
     QSignalSpy info(w, &BusWorker::info);
     const FirmwarePositions fw = firmwarePositions(1);
-    QMetaObject::invokeMethod(w, "setTorque", Q_ARG(int, 2), Q_ARG(bool, true));
-    QMetaObject::invokeMethod(w, "setGoal", Q_ARG(int, 2), Q_ARG(int, fw.flexion), Q_ARG(int, 0), Q_ARG(int, 0));
+    w->submit(BusPriority::Safety, [](BusSession &s) { s.setTorque(2, true); });
+    w->submit(BusPriority::Motion, [fw](BusSession &s) { s.setGoal(2, fw.flexion); });
     const auto held = [&] {
         for (const auto &m : info)
             if (m.at(0).toString().contains(QStringLiteral("holds step")))
@@ -222,13 +231,13 @@ TEST(BusWorker, AGoalSentWithTorqueOffSaysSo)
     BusWorker *w = thread.worker();
     ASSERT_TRUE(connectAndPoll(w));
     QSignalSpy info(w, &BusWorker::info);
-    QMetaObject::invokeMethod(w, "setGoal", Q_ARG(int, 1), Q_ARG(int, 2300), Q_ARG(int, 0), Q_ARG(int, 0));
+    w->submit(BusPriority::Motion, [](BusSession &s) { s.setGoal(1, 2300); });
     ASSERT_TRUE(waitForSignals(info, 1, kSignalBoundMs));
     EXPECT_TRUE(info.at(0).at(0).toString().contains(QStringLiteral("Torque is off on servo 1")));
     // With torque on, nothing is said.
     info.clear();
-    QMetaObject::invokeMethod(w, "setTorque", Q_ARG(int, 1), Q_ARG(bool, true));
-    QMetaObject::invokeMethod(w, "setGoal", Q_ARG(int, 1), Q_ARG(int, 2300), Q_ARG(int, 0), Q_ARG(int, 0));
+    w->submit(BusPriority::Safety, [](BusSession &s) { s.setTorque(1, true); });
+    w->submit(BusPriority::Motion, [](BusSession &s) { s.setGoal(1, 2300); });
     EXPECT_FALSE(info.wait(300));
 }
 
@@ -241,7 +250,7 @@ TEST(BusWorker, WaitingRequestsRunHighestPriorityFirstAndTheEmergencyStopBeforeA
     std::mutex gate;
     gate.lock();
     std::atomic<bool> holding{false};
-    w->submit(BusPriority::Logging, [&](BusWorker &) {
+    w->submit(BusPriority::Logging, [&](BusSession &) {
         holding = true;
         const std::lock_guard wait(gate);
     });
@@ -252,7 +261,7 @@ TEST(BusWorker, WaitingRequestsRunHighestPriorityFirstAndTheEmergencyStopBeforeA
     ASSERT_TRUE(holding);
 
     std::vector<std::string> order; // written on the bus thread only, read after it is done
-    const auto note = [&order](std::string what) { return [&order, what](BusWorker &) { order.push_back(what); }; };
+    const auto note = [&order](std::string what) { return [&order, what](BusSession &) { order.push_back(what); }; };
     w->submit(BusPriority::Logging, note("logging"));
     w->submit(BusPriority::Scan, note("scan"));
     w->submit(BusPriority::Wizard, note("wizard"));
@@ -273,7 +282,7 @@ TEST(BusWorker, WaitingRequestsRunHighestPriorityFirstAndTheEmergencyStopBeforeA
         QThread::msleep(1);
     ASSERT_TRUE(stopped);
     std::atomic<bool> drained{false};
-    w->submit(BusPriority::Logging, [&drained](BusWorker &) { drained = true; });
+    w->submit(BusPriority::Logging, [&drained](BusSession &) { drained = true; });
     waited.restart();
     while (!drained && waited.elapsed() < kSignalBoundMs)
         QThread::msleep(1);
@@ -298,16 +307,16 @@ TEST(BusWorker, ALoggerHeldUpByAnotherJobTakesTheRowsItMissedAndCatchesUp)
             times.push_back(r.time);
     }, Qt::DirectConnection);
     constexpr double rate = 1000;
-    hand.submit(BusPriority::Logging, [](BusWorker &w) { w.startPolling(rate, {1, 2}, {}, 0); });
+    hand.submit(BusPriority::Logging, [](BusSession &s) { (void)s.startPolling(logOptions(rate, LogBlock::Position)); });
     const auto rows = [&] {
         const std::lock_guard lock(mutex);
         return times.size();
     };
     ASSERT_TRUE(waitFor([&] { return rows() >= 200; }, kSignalBoundMs)) << rows() << " rows";
     // A job holds the bus thread for 50 ms: 50 ticks pass without a row.
-    hand.submit(BusPriority::Safety, [](BusWorker &) { QThread::msleep(50); });
+    hand.submit(BusPriority::Safety, [](BusSession &) { QThread::msleep(50); });
     QTest::qWait(500);
-    hand.call(BusPriority::Logging, [](BusWorker &w) { w.stopPolling(); }, 10);
+    hand.call(BusPriority::Logging, [](BusSession &w) { w.stopPolling(); }, 10);
 
     const std::lock_guard lock(mutex);
     ASSERT_GT(times.size(), 300u);
@@ -338,17 +347,17 @@ TEST(HandConnection, OneLinkForEveryUserThatOnlyItOpensAndCloses)
 
     // Two users on the one link: a jog and a reading, each through submit().
     QSignalSpy found(hand.worker(), &BusWorker::servosFound);
-    hand.submit(BusPriority::Scan, [](BusWorker &w) { w.scan(0, 3); });
+    hand.submit(BusPriority::Scan, [](BusSession &w) { w.scan(0, 3); });
     ASSERT_TRUE(waitForSignals(found, 1, kSignalBoundMs));
     std::atomic<int> position{-1};
-    hand.submit(BusPriority::Motion, [](BusWorker &w) {
+    hand.submit(BusPriority::Motion, [](BusSession &w) {
         (void)w.transact([](BusController &bus) { return bus.setTorque(1, true); });
         (void)w.transact([](BusController &bus) { return bus.setGoal(1, 2300); });
     });
     QElapsedTimer waited;
     waited.start();
     while (std::abs(position - 2300) > 2 && waited.elapsed() < kSignalBoundMs) {
-        hand.submit(BusPriority::Logging, [&position](BusWorker &w) {
+        hand.submit(BusPriority::Logging, [&position](BusSession &w) {
             if (auto r = w.presentPositions({1}, 0))
                 position = r->second.at(0);
         });
@@ -357,7 +366,7 @@ TEST(HandConnection, OneLinkForEveryUserThatOnlyItOpensAndCloses)
     EXPECT_NEAR(position.load(), 2300, 2);
     // A goal outside the soft limits is refused by the bus, whoever sends it.
     std::atomic<bool> refused{false};
-    hand.submit(BusPriority::Motion, [&refused](BusWorker &w) {
+    hand.submit(BusPriority::Motion, [&refused](BusSession &w) {
         refused = !w.transact([](BusController &bus) { return bus.setGoal(1, 9000); });
     });
     waited.restart();
@@ -389,7 +398,7 @@ TEST(BusMonitor, ShowsEveryFrameWithItsSenderVerdictRoundTripAndValues)
     QTemporaryDir dir;
     const QString capture = dir.filePath(QStringLiteral("bus.capture"));
     ASSERT_TRUE(monitor->startCapture(capture));
-    ASSERT_TRUE(hand.call(BusPriority::Motion, [](BusWorker &w) {
+    ASSERT_TRUE(hand.call(BusPriority::Motion, [](BusSession &w) {
         (void)w.transact([](BusController &bus) { return bus.ping(1); });
         (void)w.transact([](BusController &bus) { return bus.setTorque(1, true); });
         (void)w.transact([](BusController &bus) { return bus.setGoal(1, 2300); });
@@ -425,8 +434,8 @@ TEST(BusMonitor, ShowsEveryFrameWithItsSenderVerdictRoundTripAndValues)
     EXPECT_TRUE(lines[3].contains(" rx 1 0 ok ")) << lines[3].toStdString();
 
     // Corrupted replies are shown as rejected bytes, raw.
-    hand.call(BusPriority::Motion, [&links](BusWorker &) { links.hand()->faults().corruptRate = 0.05; }, 30);
-    hand.call(BusPriority::Motion, [&links](BusWorker &w) {
+    hand.call(BusPriority::Motion, [&links](BusSession &) { links.hand()->faults().corruptRate = 0.05; }, 30);
+    hand.call(BusPriority::Motion, [&links](BusSession &w) {
         for (int i = 0; i < 60; ++i)
             (void)w.transact([](BusController &bus) { return bus.ping(1); });
         links.hand()->faults().corruptRate = 0;
@@ -439,9 +448,9 @@ TEST(BusMonitor, ShowsEveryFrameWithItsSenderVerdictRoundTripAndValues)
     // The logger's polls are named too, and the ring stays at its size.
     const std::uint64_t before = monitor->seen();
     QSignalSpy samples(hand.worker(), &BusWorker::samples);
-    hand.submit(BusPriority::Logging, [](BusWorker &w) { w.startPolling(500, {1, 2}); });
+    hand.submit(BusPriority::Logging, [](BusSession &s) { (void)s.startPolling(logOptions(500)); });
     ASSERT_TRUE(waitForSignals(samples, 2, kSignalBoundMs));
-    hand.call(BusPriority::Logging, [](BusWorker &w) { w.stopPolling(); }, 30);
+    hand.call(BusPriority::Logging, [](BusSession &w) { w.stopPolling(); }, 30);
     frames = monitor->framesAfter(before);
     ASSERT_FALSE(frames.empty());
     EXPECT_EQ(frames.back().source, QStringLiteral("logger"));

@@ -75,14 +75,14 @@ TEST(Calibration, RoundTripThroughTheDesignFile)
     for (int m = 0; m < 2; ++m) {
         const MotorCalibration &c = loaded->motors[std::size_t(m)];
         const Stroke &stroke = strokes[std::size_t(m)];
-        auto goals = motorPose(c, stroke, 0.0);
+        auto goals = motorPoses(c, stroke, 0.0);
         ASSERT_TRUE(goals) << goals.errorString().toStdString();
         EXPECT_EQ(goals->extension, c.stepRef);
         jogTo(bus, sim, c.id, goals->flexion);
         const double measured = c.stepToTheta(present(bus, c.id));
         EXPECT_NEAR(measured, sim.simulator()->servo(m).theta(), kRadPerStep * 1.01);
         EXPECT_NEAR(measured, stroke.thetaA0 + stroke.deltaThetaA, 2 * kRadPerStep);
-        const auto tooFar = motorPose(c, stroke, 0.3);
+        const auto tooFar = motorPoses(c, stroke, 0.3);
         ASSERT_FALSE(tooFar);
         EXPECT_TRUE(tooFar.errorString().contains(QStringLiteral("soft limits")));
     }

@@ -403,7 +403,9 @@ TEST(ServoGuardOnTheSimulator, AServoThatVanishesWhileInUseIsNamedAndTheOtherIsL
     EXPECT_TRUE(hand.servo(0).torqueOn()) << "servo 1 still answers and keeps its torque";
     EXPECT_EQ(hand.reports.size(), 1u) << "acted once, not at every lost sample";
     // The samples of servo 2 are lost, never made up.
-    for (const LogRow &r : hand.rows)
-        if (r.time > offAt)
+    for (const LogRow &r : hand.rows) {
+        if (r.time > offAt) {
             EXPECT_FALSE(r.servos[1].ok);
+        }
+    }
 }

@@ -334,9 +334,9 @@ TEST(SoftLimits, PropertyTheShaftNeverLeavesTheSoftLimits)
             const int commands = 1 + int(rng() % 4);
             for (int c = 0; c < commands; ++c) {
                 std::string command = randomCommand(h.bus, rng);
-                for (int k = 0; k < 2; ++k)
-                    command += " | " + std::to_string(h.servo(k).id()) + "@" + std::to_string(int(h.servo(k).rawPosition()))
-                               + "/" + std::to_string(h.servo(k).offset()) + "/" + std::to_string(h.servo(k).regWord(RegGoalPosition));
+                for (int m = 0; m < 2; ++m)
+                    command += " | " + std::to_string(h.servo(m).id()) + "@" + std::to_string(int(h.servo(m).rawPosition()))
+                               + "/" + std::to_string(h.servo(m).offset()) + "/" + std::to_string(h.servo(m).regWord(RegGoalPosition));
                 recent.push_back(command);
                 if (recent.size() > 40)
                     recent.pop_front();

@@ -26,23 +26,33 @@ using namespace dextra::play;
 
 namespace {
 
+/// A play session on the program's one connection to the real-time simulated hand, as the GUI
+/// and the kiosk run it; it asks the connection for the link again after a loss.
 struct SimSession
 {
+    test::SimLinks links;
+    HandConnection hand{links.factory()};
     PlaySession session;
-    SimTransport *sim = nullptr;
 
     explicit SimSession(GameOptions o = beatFast())
     {
-        auto t = std::make_unique<SimTransport>(sim::HandConfig::builtHand(), SimTransport::Clock::Virtual);
-        sim = t.get();
+        EXPECT_TRUE(hand.connectAndWait(QStringLiteral("sim"), 1000000, 30));
+        const std::vector<MotorCalibration> cals = calibrationsFor(DesignDocument{});
+        hand.submit(BusPriority::Safety, [cals](BusSession &bus) { bus.setCalibrations(cals); });
         auto positions = handPositionsFor(DesignDocument{});
         EXPECT_TRUE(positions);
-        session.setOutput(std::make_unique<BusHandOutput>(std::move(t), calibrationsFor(DesignDocument{}), *positions));
+        session.setOutput(std::make_unique<ConnectionHandOutput>(hand, *positions, BusOutputOptions{}, /*reconnect=*/true));
         PlaySession::Options so;
-        so.pollIntervalMs = 0;        // virtual clock: poll every turn
         so.reconnectInterval = 0.02;
         session.setOptions(so);
         EXPECT_TRUE(session.setGameOptions(o));
+    }
+    /// Whether servo `motor` of the simulated hand has torque on (read in the bus thread).
+    bool torqueOn(int motor)
+    {
+        bool on = false;
+        EXPECT_TRUE(test::onBusThread(hand, [&] { on = links.hand()->servo(motor).torqueOn(); }));
+        return on;
     }
     static GameOptions beatFast()
     {
@@ -61,6 +71,17 @@ struct SimSession
         return session.latencies().size() >= n;
     }
 };
+
+/// Waits (bounded) until `done()` holds, processing events meanwhile.
+template<class F>
+bool waitFor(const F &done, int ms = 30000)
+{
+    QElapsedTimer t;
+    t.start();
+    while (!done() && t.elapsed() < ms)
+        QTest::qWait(2);
+    return done();
+}
 
 Prediction now(Symbol s)
 {
@@ -109,7 +130,7 @@ TEST(PlaySession, KeysDriveTheSimulatedHandAndLatencyIsMeasured)
         total += c;
     EXPECT_EQ(total, 6);
     s.session.stop();
-    EXPECT_FALSE(s.sim->simulator()->servo(0).torqueOn()); // stop leaves the hand torque-free
+    EXPECT_TRUE(waitFor([&] { return !s.torqueOn(0); })); // stop leaves the hand torque-free
 }
 
 TEST(PlaySession, ReplayThroughTheWholeLoopWritesTheCsv)
@@ -191,18 +212,22 @@ TEST(PlaySession, RecoversAfterASimulatedDisconnect)
     for (int i = 0; i < 5; ++i)
         s.session.feed(now(Symbol::Rock));
     ASSERT_TRUE(s.waitLatencies(1));
-    EXPECT_TRUE(s.sim->simulator()->servo(0).torqueOn());
+    EXPECT_TRUE(s.torqueOn(0));
 
-    // Unplug: the next throw fails, the session goes to Reconnecting and keeps trying.
-    s.sim->simulator()->setConnected(false);
+    // Unplug: the link is lost at its next transaction, every attempt to open it again fails,
+    // and the session goes to Reconnecting and keeps trying.
+    s.links.setPlugged(false);
+    ASSERT_TRUE(test::onBusThread(s.hand, [&] { s.links.hand()->setConnected(false); }));
     for (int i = 0; i < 5; ++i)
         s.session.feed(now(Symbol::Paper));
-    ASSERT_EQ(s.session.outputState(), OutputState::Reconnecting);
     ASSERT_TRUE(s.waitLatencies(2));
-    EXPECT_FALSE(s.session.latencies().back().sent);
+    EXPECT_FALSE(s.session.latencies().back().toArrival); // the throw failed on the bus
     EXPECT_FALSE(s.session.latencies().back().error.isEmpty());
-    QTest::qWait(60); // several reconnect attempts, all failing
+    ASSERT_TRUE(waitFor([&] { return s.session.outputState() == OutputState::Reconnecting; }));
+    const auto attempts = s.hand.connectCount();
+    QTest::qWait(100); // several reconnect attempts, all failing
     EXPECT_EQ(s.session.outputState(), OutputState::Reconnecting);
+    EXPECT_EQ(s.hand.connectCount(), attempts);
     // Predictions while away are voted but not thrown.
     const int throwsBefore = s.session.engine().score().throws();
     for (int i = 0; i < 5; ++i)
@@ -210,15 +235,12 @@ TEST(PlaySession, RecoversAfterASimulatedDisconnect)
     EXPECT_EQ(s.session.engine().score().throws(), throwsBefore);
 
     // Plug back in: reconnect, torque-safe, then play on.
-    s.sim->simulator()->setConnected(true);
-    QElapsedTimer t;
-    t.start();
-    while (s.session.outputState() != OutputState::Connected && t.elapsed() < 3000)
-        QTest::qWait(5);
-    ASSERT_EQ(s.session.outputState(), OutputState::Connected) << s.session.outputMessage().toStdString();
+    s.links.setPlugged(true);
+    ASSERT_TRUE(waitFor([&] { return s.session.outputState() == OutputState::Connected; }))
+        << s.session.outputMessage().toStdString();
     EXPECT_EQ(s.session.reconnects(), 1u);
-    EXPECT_FALSE(s.sim->simulator()->servo(0).torqueOn());
-    EXPECT_FALSE(s.sim->simulator()->servo(1).torqueOn());
+    EXPECT_FALSE(s.torqueOn(0));
+    EXPECT_FALSE(s.torqueOn(1));
     for (int i = 0; i < 5; ++i)
         s.session.feed(now(Symbol::Scissors));
     ASSERT_TRUE(s.waitLatencies(3));
@@ -307,9 +329,8 @@ TEST(PlaySession, TheKioskBringsTheSharedLinkBackAfterADisconnect)
     hand.connectTo(QStringLiteral("sim"));
     ASSERT_TRUE(link.wait(30000));
     ASSERT_TRUE(hand.isConnected());
-    const std::vector<MotorCalibration> cals = calibrationsFor(DesignDocument{});
-    const QList<MotorCalibration> limits(cals.begin(), cals.end());
-    hand.submit(BusPriority::Safety, [limits](BusWorker &w) { w.setCalibrations(limits); });
+    const std::vector<MotorCalibration> limits = calibrationsFor(DesignDocument{});
+    hand.submit(BusPriority::Safety, [limits](BusSession &bus) { bus.setCalibrations(limits); });
     PlaySession session;
     PlaySession::Options so;
     so.reconnectInterval = 0.02;
@@ -322,13 +343,6 @@ TEST(PlaySession, TheKioskBringsTheSharedLinkBackAfterADisconnect)
     ASSERT_TRUE(positions);
     session.setOutput(std::make_unique<ConnectionHandOutput>(hand, *positions, BusOutputOptions{}, /*reconnect=*/true));
     ASSERT_TRUE(session.start());
-    const auto waitFor = [](const auto &done) {
-        QElapsedTimer t;
-        t.start();
-        while (!done() && t.elapsed() < 30000)
-            QTest::qWait(2);
-        return done();
-    };
     for (int i = 0; i < 5; ++i)
         session.feed(now(Symbol::Rock));
     ASSERT_TRUE(waitFor([&] { return session.latencies().size() >= 1; }));

@@ -152,7 +152,7 @@ void BackupPanel::backUp()
     m_result->setText(tr("Reading every register…"));
     QPointer<BackupPanel> self(this);
     const QString port = m_hand->port();
-    m_hand->submit(BusPriority::Wizard, [self, path, port](BusWorker &w) {
+    m_hand->submit(BusPriority::Wizard, [self, path, port](BusSession &w) {
         auto read = std::make_shared<Result<ConfigBackup>>(Error{});
         const Status s = w.transact([&](BusController &bus) -> Status {
             std::vector<int> ids;
@@ -214,7 +214,7 @@ void BackupPanel::compareWithLive()
     for (const ServoBackup &s : m_backup->servos)
         ids.push_back(s.id);
     const QString port = m_hand->port();
-    m_hand->submit(BusPriority::Wizard, [self, ids, port](BusWorker &w) {
+    m_hand->submit(BusPriority::Wizard, [self, ids, port](BusSession &w) {
         auto live = std::make_shared<Result<ConfigBackup>>(Error{});
         (void)w.transact([&](BusController &bus) -> Status {
             *live = readConfigBackup(bus, ids, port);
@@ -302,7 +302,7 @@ void BackupPanel::restoreSelected()
     m_result->setText(tr("Restoring…"));
     QPointer<BackupPanel> self(this);
     const ConfigBackup backup = *m_backup;
-    m_hand->submit(BusPriority::Wizard, [self, backup, selection](BusWorker &w) {
+    m_hand->submit(BusPriority::Wizard, [self, backup, selection](BusSession &w) {
         RestoreOptions options;
         options.selection = selection;
         options.progress = [self](int done, int total) {

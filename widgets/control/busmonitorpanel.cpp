@@ -307,7 +307,7 @@ void BusMonitorPanel::sendPacket()
     if (!m_hand)
         return;
     QPointer<BusMonitorPanel> self(this);
-    m_hand->submit(BusPriority::Wizard, [self, instruction, id, address, bytes](BusWorker &w) {
+    m_hand->submit(BusPriority::Wizard, [self, instruction, id, address, bytes](BusSession &w) {
         const Status s = w.transact([&](BusController &bus) -> Status {
             switch (instruction) {
             case sts::Instruction::Ping: return bus.ping(id);

@@ -155,7 +155,7 @@ void CalibrationPanel::applyDesign()
         return Q_EMIT message(tr("No feasible design stroke to apply."));
     QList<int> ids, steps, flexion;
     for (int m = 0; m < 2; ++m) {
-        auto goals = motorPose(m_calibrations[m], m_stroke, overFlexRadians(m_overFlex));
+        auto goals = motorPoses(m_calibrations[m], m_stroke, overFlexRadians(m_overFlex));
         if (!goals)
             return Q_EMIT message(tr("Apply design refused: %1").arg(goals.errorString()));
         ids << m_calibrations[m].id;

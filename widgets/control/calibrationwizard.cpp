@@ -611,7 +611,7 @@ void CalibrationWizard::onBus(F call)
 {
     if (!m_hand)
         return;
-    m_hand->submit(BusPriority::Wizard, [call](BusWorker &w) { call(&w); }, QStringLiteral("wizard"));
+    m_hand->submit(BusPriority::Wizard, [call](BusSession &s) { call(s); }, QStringLiteral("wizard"));
 }
 
 BusWorker *CalibrationWizard::busWorker() const
@@ -654,9 +654,9 @@ void CalibrationWizard::scan()
         return;
     m_scanning = true;
     refreshPages();
-    onBus([](BusWorker *w) {
-        w->stopPolling();
-        w->scan(0, 253);
+    onBus([](BusSession &s) {
+        s.stopPolling();
+        s.scan(0, 253);
     });
 }
 
@@ -672,7 +672,7 @@ void CalibrationWizard::changeId(int oldId, int newId)
         return refreshPages();
     }
     say(tr("Changing servo %1 to ID %2…").arg(oldId).arg(newId));
-    onBus([oldId, newId](BusWorker *w) { w->changeId(oldId, newId); });
+    onBus([oldId, newId](BusSession &s) { s.changeId(oldId, newId); });
 }
 
 void CalibrationWizard::torqueOff(int motor)
@@ -687,7 +687,7 @@ void CalibrationWizard::setTorque(int motor, bool on)
     if (!m_linkUp)
         return;
     const int id = m_motorIds[motor];
-    onBus([id, on](BusWorker *w) { w->setTorque(id, on); });
+    onBus([id, on](BusSession &s) { s.setTorque(id, on); });
     showTorque(motor, on);
     Q_EMIT torqueRequested(motor, on);
 }
@@ -698,7 +698,7 @@ void CalibrationWizard::calibrateMidpoint(int motor)
         return;
     const int id = m_motorIds[motor];
     say(tr("Motor %1: mid-point calibration…").arg(motor + 1));
-    onBus([id](BusWorker *w) { w->calibrateMidpoint(id); });
+    onBus([id](BusSession &s) { s.calibrateMidpoint(id); });
 }
 
 void CalibrationWizard::jog(int motor, int delta)
@@ -709,7 +709,7 @@ void CalibrationWizard::jog(int motor, int delta)
         return say(tr("No position from motor %1 yet.").arg(motor + 1), true);
     const int id = m_motorIds[motor];
     // From the goal the servo holds (read by the bus); soft limits checked there.
-    onBus([id, delta](BusWorker *w) { w->jog(id, delta); });
+    onBus([id, delta](BusSession &s) { s.jog(id, delta); });
 }
 
 void CalibrationWizard::record(int motor, bool flexion)
@@ -742,7 +742,7 @@ void CalibrationWizard::driveDesign(bool flexion, double overFlex)
     QList<int> ids, goals;
     int ext[2] = {0, 0}, flex[2] = {0, 0};
     for (int m = 0; m < 2; ++m) {
-        const auto g = motorPose(m_saved[m], m_stroke, overFlex);
+        const auto g = motorPoses(m_saved[m], m_stroke, overFlex);
         if (!g)
             return say(tr("Apply design refused: %1").arg(g.errorString()), true);
         ext[m] = g->extension;
@@ -754,10 +754,13 @@ void CalibrationWizard::driveDesign(bool flexion, double overFlex)
         Q_EMIT designStepsChanged(m, ext[m], flex[m]);
     // Torque on first (goal := present, nothing jumps), then both goals in one sync write;
     // the bus checks them against the saved soft limits once more.
-    onBus([ids, goals](BusWorker *w) {
-        for (int id : ids)
-            w->setTorque(id, true);
-        w->setGoals(ids, goals);
+    std::vector<GoalCommand> commands;
+    for (qsizetype i = 0; i < ids.size(); ++i)
+        commands.push_back({ids[i], goals[i]});
+    onBus([commands](BusSession &s) {
+        for (const GoalCommand &g : commands)
+            s.setTorque(g.id, true);
+        s.setGoals(commands);
     });
     for (int m = 0; m < 2; ++m) {
         showTorque(m, true);
@@ -796,7 +799,7 @@ QString CalibrationWizard::designFitWarning(int motor) const
     const auto c = build(motor);
     if (!c)
         return {}; // nothing recorded yet, or refused for its own reason (shown on the result page)
-    const auto goals = motorPose(*c, m_stroke, overFlex());
+    const auto goals = motorPoses(*c, m_stroke, overFlex());
     if (goals)
         return {};
     const double travel = std::abs(c->stepToTheta(m_flexion[motor]) - c->thetaRef);

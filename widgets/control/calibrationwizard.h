@@ -38,7 +38,7 @@ class FinishWizardPage;
  *     design's θ_A0), soft limits and the step ↔ θ_A mapping, all from the core's
  *     calibrationFromRecord() (travel across the encoder's 0/4095 wrap is refused there);
  *  5. finish: calibrationsReady() (the workspace turns it into one undoable edit of the design
- *     file's `motors`) and, optionally, "apply design" with the core's motorPose().
+ *     file's `motors`) and, optionally, "apply design" with the core's motorPoses().
  *
  * Every bus request goes through the hand's one connection (HandConnection, its own thread)
  * at the wizard's priority; results come
@@ -103,7 +103,7 @@ private:
     friend class ResultWizardPage;
     friend class FinishWizardPage;
 
-    /// Queues `call(worker)` on the bus thread.
+    /// Queues `call(session)` on the bus thread.
     template<typename F>
     void onBus(F call);
     /// The core's calibrationFromRecord() of the motor's record (the only place it is built).

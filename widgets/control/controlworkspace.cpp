@@ -88,20 +88,20 @@ ControlWorkspace::ControlWorkspace(HandConnection *hand, QWidget *parent)
         }
     });
     connect(m_health, &HealthPanel::acknowledgeRequested, this, [this](int id, AlarmKind kind) {
-        onBus(BusPriority::Safety, [id, kind](BusWorker &bw) { bw.acknowledgeAlarm(id, kind); });
+        onBus(BusPriority::Safety, [id, kind](BusSession &s) { s.acknowledgeAlarm(id, kind); });
     });
     connect(m_health, &HealthPanel::acknowledgeAllRequested, this, [this] {
-        onBus(BusPriority::Safety, [](BusWorker &bw) { bw.acknowledgeAllAlarms(); });
+        onBus(BusPriority::Safety, [](BusSession &s) { s.acknowledgeAllAlarms(); });
     });
     connect(m_health, &HealthPanel::guardChanged, this, [this](const HealthThresholds &h, const ProtectionOptions &p) {
-        onBus(BusPriority::Safety, [h, p](BusWorker &bw) { bw.setGuard(h, p); });
+        onBus(BusPriority::Safety, [h, p](BusSession &s) { s.setGuard(h, p); });
     });
     for (ServoPanel *p : m_panels)
         connect(p, &ServoPanel::acknowledgeRequested, this, [this](int id) {
-            onBus(BusPriority::Safety, [id](BusWorker &bw) {
-                for (const Alarm &a : bw.guard().alarms())
+            onBus(BusPriority::Safety, [id](BusSession &s) {
+                for (const Alarm &a : s.guard().alarms())
                     if (a.id == id)
-                        bw.acknowledgeAlarm(a.id, a.kind);
+                        s.acknowledgeAlarm(a.id, a.kind);
             });
         });
     connect(w, &BusWorker::emergencyStopDone, this, [this](bool confirmed, const QString &text) {
@@ -135,7 +135,7 @@ ControlWorkspace::ControlWorkspace(HandConnection *hand, QWidget *parent)
 
 ControlWorkspace::~ControlWorkspace() = default; // an own HandConnection (a child) disconnects and joins
 
-void ControlWorkspace::onBus(BusPriority priority, std::function<void(BusWorker &)> job)
+void ControlWorkspace::onBus(BusPriority priority, std::function<void(BusSession &)> job)
 {
     m_hand->submit(priority, std::move(job), QStringLiteral("control"));
 }
@@ -166,9 +166,9 @@ void ControlWorkspace::buildUi()
         m_scanRange = tr("IDs 0–253");
         if (m_scanAllBauds->isChecked()) {
             m_scanRange = tr("IDs 0–253 at any baud rate");
-            onBus(BusPriority::Scan, [](BusWorker &w) { w.stopPolling(); w.scanAllBauds(0, sts::kMaxId); });
+            onBus(BusPriority::Scan, [](BusSession &s) { s.stopPolling(); s.scanAllBauds(0, sts::kMaxId); });
         } else {
-            onBus(BusPriority::Scan, [](BusWorker &w) { w.stopPolling(); w.scan(0, sts::kMaxId); });
+            onBus(BusPriority::Scan, [](BusSession &s) { s.stopPolling(); s.scan(0, sts::kMaxId); });
         }
     });
     m_stop = new QPushButton(tr("EMERGENCY STOP (Esc)"));
@@ -218,7 +218,7 @@ void ControlWorkspace::buildUi()
         connect(m_panels[i], &ServoPanel::goalRequested, this, &ControlWorkspace::sendGoal);
         connect(m_panels[i], &ServoPanel::jogRequested, this, &ControlWorkspace::sendJog);
         connect(m_panels[i], &ServoPanel::torqueRequested, this, [this](int id, bool on) {
-            onBus(BusPriority::Safety, [id, on](BusWorker &w) { w.setTorque(id, on); });
+            onBus(BusPriority::Safety, [id, on](BusSession &s) { s.setTorque(id, on); });
         });
         panels->addWidget(m_panels[i]);
     }
@@ -299,21 +299,26 @@ void ControlWorkspace::buildUi()
             return;
         say(tr("Speed test running on servo %1 (%n trial(s)); Esc stops it.", nullptr, trials).arg(id));
         m_speedTest->setLinkUp(false);
-        onBus(BusPriority::Motion, [id, trials](BusWorker &w) { w.runSpeedTest(id, trials); });
+        onBus(BusPriority::Motion, [id, trials](BusSession &s) {
+            SpeedTestOptions o;
+            o.id = id;
+            o.trials = trials;
+            (void)s.runSpeedTest(o);
+        });
     });
     m_table = new ControlTablePanel;
     // Control-table requests are one-off configuration, queued like the wizard's steps.
     connect(m_table, &ControlTablePanel::readRequested, this, [this](int id, int address) {
-        onBus(BusPriority::Wizard, [id, address](BusWorker &w) { w.readRegister(id, address); });
+        onBus(BusPriority::Wizard, [id, address](BusSession &s) { s.readRegister(id, address); });
     });
     connect(m_table, &ControlTablePanel::writeRequested, this, [this](int id, int address, int value) {
-        onBus(BusPriority::Wizard, [id, address, value](BusWorker &w) { w.writeRegister(id, address, value); });
+        onBus(BusPriority::Wizard, [id, address, value](BusSession &s) { s.writeRegister(id, address, value); });
     });
     connect(m_table, &ControlTablePanel::changeIdRequested, this, [this](int oldId, int newId) {
-        onBus(BusPriority::Wizard, [oldId, newId](BusWorker &w) { w.changeId(oldId, newId); });
+        onBus(BusPriority::Wizard, [oldId, newId](BusSession &s) { s.changeId(oldId, newId); });
     });
     connect(m_table, &ControlTablePanel::midpointRequested, this, [this](int id) {
-        onBus(BusPriority::Wizard, [id](BusWorker &w) { w.calibrateMidpoint(id); });
+        onBus(BusPriority::Wizard, [id](BusSession &s) { s.calibrateMidpoint(id); });
     });
     // An ID or offset change carried a calibration along: it belongs in the design file too,
     // or the next design sync would bring back limits that no longer describe the servo.
@@ -412,8 +417,8 @@ void ControlWorkspace::setCalibrations(const QList<MotorCalibration> &calibratio
     for (int i = 0; i < 2; ++i)
         m_panels[i]->setCalibration(m_calibrations[i]);
     m_calibration->setCalibrations(m_calibrations);
-    const QList<MotorCalibration> c = m_calibrations;
-    onBus(BusPriority::Safety, [c](BusWorker &w) { w.setCalibrations(c); });
+    const std::vector<MotorCalibration> c(m_calibrations.begin(), m_calibrations.end());
+    onBus(BusPriority::Safety, [c](BusSession &s) { s.setCalibrations(c); });
 }
 
 void ControlWorkspace::setDesignStroke(const Stroke &stroke)
@@ -424,7 +429,7 @@ void ControlWorkspace::setDesignStroke(const Stroke &stroke)
 
 void ControlWorkspace::setDesignDocument(const DesignDocument &doc)
 {
-    onBus(BusPriority::Logging, [json = compactDesignJson(doc)](BusWorker &w) { w.setDesignJson(json); });
+    onBus(BusPriority::Logging, [json = compactDesignJson(doc)](BusSession &s) { s.setDesignJson(json); });
 }
 
 CalibrationWizard *ControlWorkspace::calibrationWizard() const
@@ -497,7 +502,7 @@ void ControlWorkspace::resume()
 {
     if (!m_stopLatched)
         return;
-    onBus(BusPriority::Safety, [](BusWorker &w) { w.clearEmergencyStop(); });
+    onBus(BusPriority::Safety, [](BusSession &s) { s.clearEmergencyStop(); });
     m_stopLatched = false;
     m_status->setStyleSheet(QString());
     refreshMotionControls();
@@ -529,7 +534,7 @@ void ControlWorkspace::onConnected(const QString &description)
     say(tr("Connected: %1. Scanning…").arg(description));
     Q_EMIT connectionChanged(true);
     m_scanRange = tr("IDs 0–20");
-    onBus(BusPriority::Scan, [](BusWorker &w) { w.scan(0, 20); });
+    onBus(BusPriority::Scan, [](BusSession &s) { s.scan(0, 20); });
 }
 
 void ControlWorkspace::onDisconnected(const QString &reason)
@@ -592,9 +597,11 @@ void ControlWorkspace::restartPolling(const QString &csvPath)
 {
     if (m_ids.isEmpty())
         return;
-    const double rate = m_rate->value();
-    const QList<int> ids = m_ids;
-    onBus(BusPriority::Logging, [rate, ids, csvPath](BusWorker &w) { w.startPolling(rate, ids, csvPath, int(LogBlock::Full)); });
+    LogOptions o;
+    o.rate = m_rate->value();
+    o.ids.assign(m_ids.begin(), m_ids.end());
+    o.block = LogBlock::Full;
+    onBus(BusPriority::Logging, [o, csvPath](BusSession &s) { s.startPolling(o, csvPath); });
 }
 
 void ControlWorkspace::toggleRecording()
@@ -706,7 +713,7 @@ void ControlWorkspace::sendGoal(int id, int step)
 {
     const int speed = m_speed->value();
     const int acc = m_acceleration->value();
-    onBus(BusPriority::Motion, [id, step, speed, acc](BusWorker &w) { w.setGoal(id, step, speed, acc); });
+    onBus(BusPriority::Motion, [id, step, speed, acc](BusSession &s) { s.setGoal(id, step, speed, acc); });
 }
 
 void ControlWorkspace::sendJog(int id, int delta)
@@ -715,7 +722,7 @@ void ControlWorkspace::sendJog(int id, int delta)
         return;
     const int speed = m_speed->value();
     const int acc = m_acceleration->value();
-    onBus(BusPriority::Motion, [id, delta, speed, acc](BusWorker &w) { w.jog(id, delta, speed, acc); });
+    onBus(BusPriority::Motion, [id, delta, speed, acc](BusSession &s) { s.jog(id, delta, speed, acc); });
 }
 
 void ControlWorkspace::sendGoals(const QList<int> &ids, const QList<int> &steps)
@@ -723,7 +730,10 @@ void ControlWorkspace::sendGoals(const QList<int> &ids, const QList<int> &steps)
     // A servo with torque off is reported by the bus (it asks the servo, not this window).
     const int speed = m_speed->value();
     const int acc = m_acceleration->value();
-    onBus(BusPriority::Motion, [ids, steps, speed, acc](BusWorker &w) { w.setGoals(ids, steps, speed, acc); });
+    std::vector<GoalCommand> goals;
+    for (qsizetype i = 0; i < ids.size() && i < steps.size(); ++i)
+        goals.push_back({ids[i], steps[i]});
+    onBus(BusPriority::Motion, [goals, speed, acc](BusSession &s) { s.setGoals(goals, speed, acc); });
 }
 
 void ControlWorkspace::rock()

@@ -25,6 +25,7 @@ class QTimer;
 namespace dextra {
 
 class BackupPanel;
+class BusSession;
 class BusMonitorPanel;
 class HealthPanel;
 class BusWorker;
@@ -137,7 +138,7 @@ private:
     void selectMotor(int motor);
 
     /// Queues `job` on the bus at `priority`.
-    void onBus(BusPriority priority, std::function<void(BusWorker &)> job);
+    void onBus(BusPriority priority, std::function<void(BusSession &)> job);
 
     HandConnection *m_hand;
     QList<MotorCalibration> m_calibrations;

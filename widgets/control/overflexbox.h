@@ -27,7 +27,7 @@ inline QDoubleSpinBox *overFlexBox()
     return box;
 }
 
-/// The box's value in rad, for the core (motorPose()).
+/// The box's value in rad, for the core (motorPoses()).
 inline double overFlexRadians(const QDoubleSpinBox *box)
 {
     return box->value() / (180 / std::numbers::pi);

@@ -266,15 +266,20 @@ LogSummary DataLogger::run(const std::function<bool(const LogRow &)> &keepGoing)
             break;
         }
         if (durationReached()) {
-            // Ticks of the duration the loop was still behind on are skipped like late ones.
-            const auto ticks = std::uint64_t(std::round(m_options.duration * m_options.rate));
-            if (m_tick + 1 < ticks)
-                m_summary.lateTicks += ticks - (m_tick + 1);
-            finish();
+            finishAtDuration();
             break;
         }
     }
     return m_summary;
+}
+
+void DataLogger::finishAtDuration()
+{
+    // Ticks of the duration the loop was still behind on are skipped like late ones.
+    const auto ticks = std::uint64_t(std::round(m_options.duration * m_options.rate));
+    if (!m_finished && m_tick + 1 < ticks)
+        m_summary.lateTicks += ticks - (m_tick + 1);
+    finish();
 }
 
 bool DataLogger::durationReached() const

@@ -38,7 +38,7 @@ void HandConnection::connectTo(const QString &port, int baud)
     m_port = port;
     m_baud = baud;
     m_connecting = true;
-    submit(BusPriority::Safety, [port, baud](BusWorker &w) { w.connectBus(port, baud); }, QStringLiteral("connection"));
+    submit(BusPriority::Safety, [port, baud](BusSession &s) { (void)s.connectBus(port, baud); }, QStringLiteral("connection"));
 }
 
 void HandConnection::reconnect()
@@ -56,8 +56,8 @@ bool HandConnection::call(BusPriority priority, BusWorker::Job job, double timeo
         bool done = false;
     };
     auto done = std::make_shared<Done>();
-    submit(priority, [done, job = std::move(job)](BusWorker &w) {
-        job(w);
+    submit(priority, [done, job = std::move(job)](BusSession &s) {
+        job(s);
         const std::lock_guard lock(done->mutex);
         done->done = true;
         done->cv.notify_all();
@@ -86,19 +86,19 @@ Status HandConnection::connectAndWait(const QString &port, int baud, double time
 std::shared_ptr<BusMonitor> HandConnection::startMonitor(std::size_t capacity)
 {
     auto monitor = std::make_shared<BusMonitor>(capacity);
-    submit(BusPriority::Safety, [monitor](BusWorker &w) { w.setMonitor(monitor); });
+    submit(BusPriority::Safety, [monitor](BusSession &s) { s.setMonitor(monitor); });
     return monitor;
 }
 
 void HandConnection::stopMonitor()
 {
-    submit(BusPriority::Safety, [](BusWorker &w) { w.setMonitor(nullptr); });
+    submit(BusPriority::Safety, [](BusSession &s) { s.setMonitor(nullptr); });
 }
 
 void HandConnection::disconnectFrom()
 {
     m_connecting = false;
-    submit(BusPriority::Safety, [](BusWorker &w) { w.disconnectBus(); }, QStringLiteral("connection"));
+    submit(BusPriority::Safety, [](BusSession &s) { s.disconnectBus(); }, QStringLiteral("connection"));
 }
 
 } // namespace dextra

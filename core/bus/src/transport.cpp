@@ -7,6 +7,7 @@
 #include <QSerialPortInfo>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -32,6 +33,21 @@ bool isGone(const QIODevice *device)
 }
 
 } // namespace
+
+namespace {
+std::atomic<TransportWriteHook> g_writeHook{nullptr};
+} // namespace
+
+void setTransportWriteHook(TransportWriteHook hook)
+{
+    g_writeHook = hook;
+}
+
+void callTransportWriteHook()
+{
+    if (const TransportWriteHook hook = g_writeHook.load())
+        hook();
+}
 
 void sleepSeconds(double s)
 {
@@ -75,6 +91,7 @@ bool QIODeviceTransport::isOpen() const
 
 Status QIODeviceTransport::write(const QByteArray &bytes)
 {
+    callTransportWriteHook();
     if (!isOpen())
         return Error{QCoreApplication::translate("dextra", "%1: not open").arg(m_description)};
     if (m_device->write(bytes) != bytes.size()) {

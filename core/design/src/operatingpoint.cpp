@@ -7,13 +7,13 @@
 
 namespace dextra {
 
-Result<MotorPose> motorPose(const MotorCalibration &c, const Stroke &stroke, double overFlex)
+Result<MotorPoses> motorPoses(const MotorCalibration &c, const Stroke &stroke, double overFlex)
 {
     if (!stroke.feasible)
         return Error{QCoreApplication::translate("dextra", "the design's stroke is infeasible: %1").arg(stroke.reason)};
     if (!std::isfinite(overFlex) || overFlex < 0 || overFlex > 1)
         return Error{QCoreApplication::translate("dextra", "over-flex: must be in [0, 1] rad, got %1").arg(overFlex)};
-    MotorPose pose;
+    MotorPoses pose;
     pose.id = c.id;
     pose.extension = c.thetaToStep(stroke.thetaA0);
     pose.flexion = c.thetaToStep(stroke.thetaA0 + stroke.deltaThetaA + overFlex);

@@ -81,221 +81,6 @@ Result<HandPositions> handPositionsFor(const DesignDocument &doc, std::optional<
     return p;
 }
 
-// ---- BusHandOutput --------------------------------------------------------------------------
-
-BusHandOutput::BusHandOutput(std::unique_ptr<Transport> transport, std::vector<MotorCalibration> calibrations,
-                             HandPositions positions, BusOutputOptions options)
-    : m_transport(std::move(transport))
-    , m_calibrations(std::move(calibrations))
-    , m_positions(positions)
-    , m_options(options)
-    , m_arrival(options)
-{
-}
-
-BusHandOutput::~BusHandOutput()
-{
-    close();
-}
-
-QString BusHandOutput::kind() const
-{
-    return m_transport->description().startsWith(QLatin1String("simulated")) ? QStringLiteral("sim") : QStringLiteral("bus");
-}
-
-QString BusHandOutput::description() const
-{
-    return m_transport->description();
-}
-
-double BusHandOutput::now() const
-{
-    return m_transport->now();
-}
-
-bool BusHandOutput::isOpen() const
-{
-    return m_open && m_bus && !m_bus->linkLost();
-}
-
-Status BusHandOutput::open()
-{
-    close();
-    if (Status s = m_transport->open(); !s)
-        return s;
-    // A fresh controller: a lost link latches in the old one.
-    m_bus = std::make_unique<BusController>(*m_transport, m_options.bus);
-    m_bus->setCalibrations(m_calibrations);
-    for (const MotorTargets &m : m_positions.motors) {
-        if (Status s = m_bus->ping(m.id); !s) {
-            const QString why = s.errorString();
-            m_bus.reset();
-            m_transport->close();
-            return Error{QCoreApplication::translate("dextra", "%1: servo %2 does not answer (%3)").arg(m_transport->description()).arg(m.id).arg(why)};
-        }
-    }
-    m_open = true;
-    if (Status s = safeState(); !s) {
-        close();
-        return s;
-    }
-    return Ok{};
-}
-
-void BusHandOutput::close()
-{
-    m_inFlight = false;
-    m_torqueOn = false;
-    if (m_bus) {
-        m_bus->shutdown(); // torque off on every known servo (if the link is up), then close
-        m_bus.reset();
-    } else if (m_transport->isOpen()) {
-        m_transport->close();
-    }
-    m_open = false;
-}
-
-Status BusHandOutput::linkFailed(const Status &s)
-{
-    if (m_bus && m_bus->linkLost()) {
-        m_inFlight = false;
-        m_open = false;
-    }
-    return s;
-}
-
-Status BusHandOutput::safeState()
-{
-    if (!isOpen())
-        return Error{QCoreApplication::translate("dextra", "%1: not connected").arg(description())};
-    m_inFlight = false;
-    for (const MotorTargets &m : m_positions.motors)
-        if (Status s = m_bus->setTorque(m.id, false); !s)
-            return linkFailed(s);
-    m_torqueOn = false;
-    return Ok{};
-}
-
-Status BusHandOutput::show(Symbol s)
-{
-    if (!isOpen())
-        return Error{QCoreApplication::translate("dextra", "%1: not connected").arg(description())};
-    const std::vector<GoalCommand> goals = m_positions.goalsFor(s);
-    // Checked before anything is sent (torque on included): a refused pose moves nothing.
-    for (const GoalCommand &g : goals)
-        if (Status st = m_bus->checkGoal(g.id, g.step); !st)
-            return st;
-    if (!m_torqueOn) {
-        for (const GoalCommand &g : goals)
-            if (Status st = m_bus->setTorque(g.id, true); !st)
-                return linkFailed(st);
-        m_torqueOn = true;
-    }
-    if (Status st = m_bus->setGoals(goals); !st)
-        return linkFailed(st);
-    m_goals = goals;
-    m_commandTime = m_transport->now();
-    m_lastPoll = m_commandTime;
-    std::vector<int> steps;
-    for (const GoalCommand &g : goals)
-        steps.push_back(g.step);
-    m_arrival.start(std::move(steps), m_commandTime);
-    m_inFlight = true;
-    return Ok{};
-}
-
-Result<std::optional<Arrival>> BusHandOutput::poll()
-{
-    if (!m_inFlight)
-        return std::optional<Arrival>{};
-    if (!isOpen()) {
-        m_inFlight = false;
-        return Error{QCoreApplication::translate("dextra", "%1: not connected").arg(description())};
-    }
-    if (m_options.waitForPollTime)
-        m_transport->waitUntil(m_lastPoll + m_options.pollInterval);
-    else if (m_transport->now() < m_lastPoll + m_options.pollInterval)
-        return std::optional<Arrival>{};
-    m_lastPoll = m_transport->now();
-    std::vector<int> ids;
-    for (const GoalCommand &g : m_goals)
-        ids.push_back(g.id);
-    auto items = m_bus->syncRead(sts::RegPresentPosition, 2, ids);
-    if (!items) {
-        m_inFlight = false;
-        (void)linkFailed(Status(items.error()));
-        return items.error();
-    }
-    const double t = m_transport->now();
-    std::vector<int> positions;
-    for (const SyncReadItem &it : *items) {
-        if (!it.ok || it.data.size() < 2)
-            break;
-        positions.push_back(sts::wordAt(it.data, 0));
-    }
-    const bool complete = positions.size() == items->size();
-    const std::optional<Arrival> a = m_arrival.observe(t, complete ? &positions : nullptr);
-    if (a)
-        m_inFlight = false;
-    return a;
-}
-
-// ---- ArrivalTracker -------------------------------------------------------------------------
-
-void ArrivalTracker::start(std::vector<int> goals, double commandTime)
-{
-    m_goals = std::move(goals);
-    m_commandTime = commandTime;
-    m_lastMove = commandTime;
-    m_moved = false;
-    m_lastPositions.clear();
-}
-
-std::optional<Arrival> ArrivalTracker::observe(double t, const std::vector<int> *positions)
-{
-    bool all = positions != nullptr && positions->size() == m_goals.size();
-    if (all) {
-        for (std::size_t i = 0; i < m_goals.size(); ++i)
-            if (std::abs((*positions)[i] - m_goals[i]) > m_options.arrivalTolerance)
-                all = false;
-        // Movement counts only beyond the tolerance from where the motors last were seen
-        // moving: a motor pressing the finger on the palm creeps a step now and then, and
-        // that must not postpone "stalled".
-        if (m_lastPositions.empty()) {
-            m_lastPositions = *positions;
-        } else {
-            for (std::size_t i = 0; i < positions->size(); ++i) {
-                if (std::abs((*positions)[i] - m_lastPositions[i]) > m_options.arrivalTolerance) {
-                    m_moved = true;
-                    m_lastMove = t;
-                    m_lastPositions = *positions;
-                    break;
-                }
-            }
-        }
-    }
-    if (all) {
-        // At the goal without having moved: the hand already held this pose (a tie after a
-        // beat with the same answer), nothing to time. Polls come every few ms and no motor
-        // moves before its response latency, so a real move is always seen moving first.
-        Arrival a{t, false, false};
-        a.noMotion = !m_moved;
-        return a;
-    }
-    if (!m_moved && t - m_commandTime >= m_options.noMotionTime) {
-        // Nothing moved well past the response latency: the hand already showed this pose
-        // (e.g. a tie after a beat with the same answer), stopped short on the palm.
-        Arrival a{t, false, false};
-        a.noMotion = true;
-        return a;
-    }
-    if (m_moved && t - m_lastMove >= m_options.stallTime)
-        return Arrival{m_lastMove, true, false};
-    if (t - m_commandTime >= m_options.arrivalTimeout)
-        return Arrival{t, false, true};
-    return std::nullopt;
-}
-
 // ---- ConnectionHandOutput -------------------------------------------------------------------
 
 namespace {
@@ -323,7 +108,7 @@ ConnectionHandOutput::ConnectionHandOutput(HandConnection &connection, HandPosit
     , m_positions(positions)
     , m_options(options)
     , m_reconnect(reconnect)
-    , m_arrival(options)
+    , m_arrival(options.arrival)
     , m_shared(std::make_shared<Shared>())
 {
 }
@@ -402,7 +187,7 @@ Status ConnectionHandOutput::safeState()
     std::vector<int> ids;
     for (const MotorTargets &m : m_positions.motors)
         ids.push_back(m.id);
-    m_connection->submit(BusPriority::Safety, [ids](BusWorker &w) {
+    m_connection->submit(BusPriority::Safety, [ids](BusSession &w) {
         for (int id : ids)
             if (!w.transact([id](BusController &bus) { return bus.setTorque(id, false); }))
                 return;
@@ -430,7 +215,7 @@ Status ConnectionHandOutput::show(Symbol s)
         m_shared->readDone = false;
     }
     const double submitted = m_submitted;
-    m_connection->submit(BusPriority::Motion, [shared = m_shared, goals, torqueFirst, command, submitted](BusWorker &w) {
+    m_connection->submit(BusPriority::Motion, [shared = m_shared, goals, torqueFirst, command, submitted](BusSession &w) {
         const Status st = w.transact([&](BusController &bus) -> Status {
             // Checked before anything is sent (torque on included): a refused pose moves nothing.
             for (const GoalCommand &g : goals)
@@ -472,7 +257,7 @@ void ConnectionHandOutput::requestPositions()
         m_shared->readDone = false;
     }
     const double maxAge = m_options.pollInterval;
-    m_connection->submit(BusPriority::Motion, [shared = m_shared, ids, maxAge](BusWorker &w) {
+    m_connection->submit(BusPriority::Motion, [shared = m_shared, ids, maxAge](BusSession &w) {
         auto r = w.presentPositions(ids, maxAge);
         const double t = monotonicSeconds();
         const std::lock_guard lock(shared->mutex);
@@ -504,7 +289,7 @@ Result<std::optional<Arrival>> ConnectionHandOutput::poll()
         const std::lock_guard lock(m_shared->mutex);
         if (!m_shared->commandDone) {
             // The bus is busy with a longer request (a scan): the throw waits, but not for ever.
-            if (t - m_submitted >= m_options.arrivalTimeout) {
+            if (t - m_submitted >= m_options.arrival.timeout) {
                 m_inFlight = false;
                 return std::optional<Arrival>(Arrival{t, false, true});
             }

@@ -263,10 +263,11 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
     const auto version = parseNumber(first.sliced(magic.size()));
     if (!version || *version != std::floor(*version))
         return lineError(name, 1, tr("the version '%1' is not a number").arg(shown(first.sliced(magic.size()))));
-    rec.version = int(*version);
-    if (rec.version != kSupportedVersion)
+    // Compared as read: a version too large for an int is simply another version.
+    if (*version != kSupportedVersion)
         return lineError(name, 1, tr("dextra-log version %1; this build reads version %2")
-                                      .arg(rec.version).arg(kSupportedVersion));
+                                      .arg(shown(first.sliced(magic.size()))).arg(kSupportedVersion));
+    rec.version = kSupportedVersion;
 
     // Header comments, then the column line.
     QMap<int, MotorCalibration> calibrations;

@@ -480,7 +480,7 @@ void SimulatedHand::physicsStep(double dt)
             StrokeTruth &st = m_strokes[std::size_t(m_openStroke[i])];
             if (st.motorArrive < 0 && m_time + dt > st.motionStart + dt) {
                 const double remaining = std::abs(s.goalTheta() - s.theta()) / kRadPerStep;
-                const bool stalled = std::abs(s.reg(RegMoving)) == 0 && m_time + dt > st.motionStart + 0.005;
+                const bool stalled = s.reg(RegMoving) == 0 && m_time + dt > st.motionStart + 0.005;
                 if (remaining < 1.0 || stalled)
                     st.motorArrive = m_time + dt;
             }

@@ -48,6 +48,7 @@ void SimTransport::advance(double t)
 
 Status SimTransport::write(const QByteArray &bytes)
 {
+    callTransportWriteHook();
     if (!m_open)
         return Error{QCoreApplication::translate("dextra", "simulated hand: not open")};
     if (!m_hand.connected())

@@ -120,7 +120,7 @@ std::map<int, int> readRegisters(CalibrationWizard *wiz, const QList<int> &ids, 
     BusWorker *bus = wiz->busWorker();
     QSignalSpy reads(bus, &BusWorker::registerRead);
     for (int id : ids)
-        QMetaObject::invokeMethod(bus, [bus, id, address] { bus->readRegister(id, address); }, Qt::QueuedConnection);
+        bus->submit(BusPriority::Wizard, [id, address](BusSession &s) { s.readRegister(id, address); });
     std::map<int, int> values;
     waitFor([&] {
         for (const QList<QVariant> &r : reads)
@@ -281,7 +281,7 @@ TEST(CalibrationWizard, WalksEveryStepAgainstTheSimulatedHand)
     const double overFlex = 3 / (180 / std::numbers::pi);
     EXPECT_FALSE(child<QWidget>(page, "driveFlexion")->isEnabled()); // extension first
     click(child(page, "driveExtension"));
-    const auto goals = [&](int m) { return motorPose(saved[m], stroke, overFlex); };
+    const auto goals = [&](int m) { return motorPoses(saved[m], stroke, overFlex); };
     ASSERT_TRUE(goals(0) && goals(1)) << goals(0).errorString().toStdString() << goals(1).errorString().toStdString();
     std::map<int, int> reg;
     ASSERT_TRUE(waitFor([&] {
@@ -315,7 +315,7 @@ TEST(CalibrationWizard, TravelAcrossTheEncoderWrapIsRefused)
     // Shift servo 1's frame so its extension reads 4070 (offset register, torque is off).
     BusWorker *bus = wiz->busWorker();
     const int offset = firmwarePositions(0).extension - 4070;
-    QMetaObject::invokeMethod(bus, [bus, offset] { bus->writeRegister(1, 31, offset); }, Qt::QueuedConnection);
+    bus->submit(BusPriority::Wizard, [offset](BusSession &s) { s.writeRegister(1, 31, offset); });
     ASSERT_TRUE(waitFor([&] { return std::abs(wiz->presentPosition(0) - 4070) <= 1; }, kStepWait)) << wiz->presentPosition(0);
     recordMotor(wiz, 0, "jog+10", 2); // 4070 → 4090: the 20-step margin reaches past 4095
     click(nextButton(wiz));

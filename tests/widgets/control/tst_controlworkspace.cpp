@@ -115,8 +115,7 @@ TEST(ControlWorkspace, RefusedGoalIsShownAndEscapeStops)
     ASSERT_TRUE(waitFor([&] { return said("torque off on every servo"); }));
     // Torque-on is refused until Resume: the check box is disabled, and the bus refuses too.
     EXPECT_FALSE(p->findChild<QCheckBox *>(QStringLiteral("torque"))->isEnabled());
-    BusWorker *worker = w.busWorker();
-    QMetaObject::invokeMethod(worker, [worker] { worker->setTorque(1, true); }, Qt::QueuedConnection);
+    w.busWorker()->submit(BusPriority::Safety, [](BusSession &s) { s.setTorque(1, true); });
     ASSERT_TRUE(waitFor([&] { return said("emergency stop is active"); }));
 }
 
@@ -681,8 +680,7 @@ TEST(ControlWorkspace, ALatchedEmergencyStopOutlivesAReconnect)
     EXPECT_TRUE(named(&w, "emergencyStopBanner")->isVisible());
     EXPECT_FALSE(named(w.servoPanel(0), "torque")->isEnabled());
     // The bus refuses too, not just the window.
-    BusWorker *worker = w.busWorker();
-    QMetaObject::invokeMethod(worker, [worker] { worker->setTorque(1, true); }, Qt::QueuedConnection);
+    w.busWorker()->submit(BusPriority::Safety, [](BusSession &s) { s.setTorque(1, true); });
     ASSERT_TRUE(waitFor([&] { return saidIn(messages, QStringLiteral("emergency stop is active")); }));
 }
 
@@ -863,7 +861,7 @@ std::optional<int> busRegister(ControlWorkspace &w, int id, const char *name, st
     auto value = std::make_shared<std::optional<int>>();
     const sts::Register *reg = sts::findRegister(QString::fromLatin1(name));
     EXPECT_TRUE(reg) << name;
-    EXPECT_TRUE(w.handConnection()->call(BusPriority::Wizard, [=](BusWorker &worker) {
+    EXPECT_TRUE(w.handConnection()->call(BusPriority::Wizard, [=](BusSession &worker) {
         (void)worker.transact([&](BusController &bus) -> Status {
             if (write)
                 if (Status s = bus.writeRegister(id, *reg, *write); !s)

@@ -45,12 +45,11 @@ void setSimTemperature(SimControl &c, int motor, double celsius)
 }
 
 template<typename T>
-T onBusThread(ControlWorkspace &w, std::function<T(BusWorker &)> f)
+T onBusThread(ControlWorkspace &w, std::function<T(BusSession &)> f)
 {
-    T value{};
-    BusWorker *worker = w.busWorker();
-    QMetaObject::invokeMethod(worker, [&] { value = f(*worker); }, Qt::BlockingQueuedConnection);
-    return value;
+    auto value = std::make_shared<T>();
+    EXPECT_TRUE(w.handConnection()->call(BusPriority::Safety, [value, f](BusSession &s) { *value = f(s); }, 30));
+    return *value;
 }
 
 QTreeWidgetItem *alarmRow(QTreeWidget *list, int id, AlarmKind kind)
@@ -125,15 +124,15 @@ TEST(HealthPanel, ProtectionSettingsChangedWithMouseAndKeysReachTheGuardAndActOn
     HealthPanel *h = w.healthPanel();
     auto *enabled = child<QCheckBox>(h, "protection");
     ASSERT_TRUE(enabled && enabled->isChecked()) << "on by default";
-    ASSERT_TRUE(onBusThread<bool>(w, [](BusWorker &bw) { return bw.guard().protection().enabled; }));
+    ASSERT_TRUE(onBusThread<bool>(w, [](BusSession &bw) { return bw.guard().protection().enabled; }));
     click(enabled);
-    ASSERT_TRUE(waitFor([&] { return !onBusThread<bool>(w, [](BusWorker &bw) { return bw.guard().protection().enabled; }); }));
+    ASSERT_TRUE(waitFor([&] { return !onBusThread<bool>(w, [](BusSession &bw) { return bw.guard().protection().enabled; }); }));
     click(enabled);
-    ASSERT_TRUE(waitFor([&] { return onBusThread<bool>(w, [](BusWorker &bw) { return bw.guard().protection().enabled; }); }));
+    ASSERT_TRUE(waitFor([&] { return onBusThread<bool>(w, [](BusSession &bw) { return bw.guard().protection().enabled; }); }));
 
     // The temperature limit typed in: 50 °C.
     typeInto(child<QDoubleSpinBox>(h, "maxTemperature"), QStringLiteral("50"));
-    ASSERT_TRUE(waitFor([&] { return onBusThread<double>(w, [](BusWorker &bw) { return bw.guard().protection().maxTemperature; }) == 50; }));
+    ASSERT_TRUE(waitFor([&] { return onBusThread<double>(w, [](BusSession &bw) { return bw.guard().protection().maxTemperature; }) == 50; }));
     const auto torqueLimit = [&] {
         int limit = 0;
         onSimHand(sim, [&](sim::SimulatedHand &hand) { limit = hand.servo(0).regWord(sts::RegTorqueLimit); });
@@ -154,7 +153,7 @@ TEST(HealthPanel, ProtectionSettingsChangedWithMouseAndKeysReachTheGuardAndActOn
     click(child<QPushButton>(w.servoPanel(0), "acknowledgeAlarms"));
     ASSERT_TRUE(waitFor([&] { return torqueLimit() == 1000; })) << torqueLimit();
     ASSERT_TRUE(waitFor([&] { return alarmRow(list, 1, AlarmKind::Protection) == nullptr; }));
-    EXPECT_FALSE(onBusThread<bool>(w, [](BusWorker &bw) { return bw.guard().tripped(1); }));
+    EXPECT_FALSE(onBusThread<bool>(w, [](BusSession &bw) { return bw.guard().tripped(1); }));
 }
 namespace {
 QStringList g_painterWarnings; ///< what Qt said about painting while a test listened

@@ -8,6 +8,7 @@
 #include "dextra/bus/handconnection.h"
 #include "dextra/sim/link.h"
 #include "dextra/sim/simtransport.h"
+#include "simlinks.h"
 #include "dextra/bus/transport.h"
 #include "dextra/play/keyinput.h"
 
@@ -25,26 +26,44 @@ using namespace dextra::play;
 
 namespace {
 
+/// The Play workspace on the window's one link to the real-time simulated hand ("Simulated
+/// hand" in its panel), connected.
 struct Fixture
 {
+    test::SimLinks links;
+    HandConnection hand{links.factory()};
     PlayWorkspace ws;
-    SimTransport *sim = nullptr;
 
     Fixture()
     {
+        ws.setHandConnection(&hand);
         ws.resize(1000, 800);
         ws.show();
         EXPECT_TRUE(QTest::qWaitForWindowExposed(&ws));
-        auto t = std::make_unique<SimTransport>(sim::HandConfig::builtHand(), SimTransport::Clock::Virtual);
-        sim = t.get();
-        auto positions = handPositionsFor(DesignDocument{});
-        ws.connectOutput(std::make_unique<BusHandOutput>(std::move(t), calibrationsFor(DesignDocument{}), *positions));
         PlaySession::Options o = ws.session().options();
-        o.pollIntervalMs = 0;
         o.reconnectInterval = 0.02;
         ws.session().setOptions(o);
         ws.findChild<QSpinBox *>(QStringLiteral("holdOff"))->setValue(0);
+        ws.connectOutput(); // the link comes up first, then Play follows it
+        EXPECT_TRUE(waitUntil([&] { return ws.session().outputState() == OutputState::Connected; }))
+            << ws.stateText().toStdString();
         ws.setFocus();
+    }
+    template<class F>
+    static bool waitUntil(const F &done, int ms = 30000)
+    {
+        QElapsedTimer t;
+        t.start();
+        while (!done() && t.elapsed() < ms)
+            QTest::qWait(5);
+        return done();
+    }
+    /// Whether servo `motor` has torque on, read in the bus thread.
+    bool torqueOn(int motor)
+    {
+        bool on = false;
+        EXPECT_TRUE(test::onBusThread(hand, [&] { on = links.hand()->servo(motor).torqueOn(); }));
+        return on;
     }
     bool waitThrows(int n, int ms = 3000)
     {
@@ -163,17 +182,15 @@ TEST(PlayWorkspace, ExhibitionModeIdlesAndSurvivesADisconnect)
     ASSERT_TRUE(f.waitThrows(1));
 
     // Unplug: the throw fails, the workspace reconnects by itself when the hand is back.
-    f.sim->simulator()->setConnected(false);
+    f.links.setPlugged(false);
+    ASSERT_TRUE(test::onBusThread(f.hand, [&] { f.links.hand()->setConnected(false); }));
     QTest::keyClick(&f.ws, Qt::Key_R);
-    EXPECT_EQ(f.ws.session().outputState(), OutputState::Reconnecting);
+    ASSERT_TRUE(f.waitUntil([&] { return f.ws.session().outputState() == OutputState::Reconnecting; }));
     EXPECT_TRUE(f.ws.stateText().contains(QLatin1String("reconnecting"))) << f.ws.stateText().toStdString();
     QTest::qWait(50);
-    f.sim->simulator()->setConnected(true);
-    t.restart();
-    while (f.ws.session().outputState() != OutputState::Connected && t.elapsed() < 3000)
-        QTest::qWait(10);
-    ASSERT_EQ(f.ws.session().outputState(), OutputState::Connected);
-    EXPECT_FALSE(f.sim->simulator()->servo(0).torqueOn()); // torque-safe after the reconnect
+    f.links.setPlugged(true);
+    ASSERT_TRUE(f.waitUntil([&] { return f.ws.session().outputState() == OutputState::Connected; }));
+    EXPECT_FALSE(f.torqueOn(0)); // torque-safe after the reconnect
     const std::size_t before = f.ws.session().latencies().size();
     QTest::keyClick(&f.ws, Qt::Key_S);
     ASSERT_TRUE(f.waitThrows(int(before) + 1));

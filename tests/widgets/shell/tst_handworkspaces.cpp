@@ -15,8 +15,11 @@
 #include "waitfor.h"
 
 #include "dextra/bus/handconnection.h"
+#include "dextra/bus/transport.h"
+#include "dextra/sim/simtransport.h"
 
 #include <QApplication>
+#include <QThread>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFileInfo>
@@ -34,6 +37,8 @@
 #include <QWizard>
 
 #include <gtest/gtest.h>
+
+#include <atomic>
 
 using namespace dextra;
 
@@ -234,8 +239,46 @@ constexpr int kBound = 30000; // only reached when something is broken (ASan, a 
 
 } // namespace
 
+namespace {
+
+/// Bus writes made on the GUI thread, as the transports' write hook saw them.
+std::atomic<int> g_busWritesOnTheGuiThread{0};
+
+void countGuiThreadWrites()
+{
+    if (QThread::currentThread() == QCoreApplication::instance()->thread())
+        ++g_busWritesOnTheGuiThread;
+}
+
+/// Installs the check for one test: no bus transaction may run on the GUI thread, whatever
+/// the workspace (a blocking sync read there freezes the window for its timeout).
+class NoBusCallOnTheGuiThread
+{
+public:
+    NoBusCallOnTheGuiThread()
+    {
+        g_busWritesOnTheGuiThread = 0;
+        setTransportWriteHook(&countGuiThreadWrites);
+    }
+    ~NoBusCallOnTheGuiThread() { setTransportWriteHook(nullptr); }
+    int writes() const { return g_busWritesOnTheGuiThread; }
+};
+
+} // namespace
+
+TEST(NoBusCallOnTheGuiThread, TheCheckCountsAWriteMadeHere)
+{
+    // The check can fail: a transport written on this (the GUI) thread is counted.
+    NoBusCallOnTheGuiThread check;
+    SimTransport sim;
+    ASSERT_TRUE(sim.open());
+    ASSERT_TRUE(sim.write(QByteArray::fromHex("FFFF010201FB")));
+    EXPECT_EQ(check.writes(), 1);
+}
+
 TEST_F(HandWorkspacesTest, OneConnectionLogsThrowsCalibratesAndWatchesTheTwinWithoutReconnecting)
 {
+    const NoBusCallOnTheGuiThread check;
     ASSERT_TRUE(hand.connection);
     auto *linkState = child<QLabel>(&window, "handLink");
     auto *linkButton = child<QPushButton>(&window, "handLinkButton");
@@ -327,4 +370,5 @@ TEST_F(HandWorkspacesTest, OneConnectionLogsThrowsCalibratesAndWatchesTheTwinWit
     ASSERT_TRUE(waitFor([&] { return !hand.connection->isConnected(); }, kBound));
     EXPECT_TRUE(linkState->text().contains(QStringLiteral("not connected")));
     EXPECT_FALSE(hand.control->isConnected());
+    EXPECT_EQ(check.writes(), 0) << "bus transactions ran on the GUI thread";
 }

@@ -132,6 +132,10 @@ public:
     bool hasPendingEvent() const { return !m_pendingEvent.isEmpty(); }
     /// Ends the CSV with a '# stopped: reason' line and closes it (idempotent).
     void finish(const QString &reason = {});
+    /// The duration is over: the ticks the loop was still behind on count as late ones, then
+    /// finish().
+    void finishAtDuration();
+    bool finished() const { return m_finished; }
     const LogSummary &summary() const { return m_summary; }
     const LogOptions &options() const { return m_options; }
     static QByteArray columnHeader(const LogOptions &options);

@@ -50,6 +50,14 @@ public:
 /// Sleeps `seconds` (nothing when ≤ 0): the wall-clock part of a wait.
 void sleepSeconds(double seconds);
 
+/// Called by every transport of the process before it writes (serial ports and the simulated
+/// hand alike); null, the default, for none. A test installs one that checks no bus transaction
+/// runs on the GUI thread. Set it before the bus is used.
+using TransportWriteHook = void (*)();
+void setTransportWriteHook(TransportWriteHook hook);
+/// The installed hook, called by Transport implementations' write().
+void callTransportWriteHook();
+
 /// The last part of a wall-clock wait for a deadline that is yield-spun rather than slept: a
 /// plain sleep overshoots by the scheduler's slack, which shows up as jitter in a 1 kHz log.
 inline constexpr double kWaitSpinSeconds = 300e-6;

@@ -8,7 +8,7 @@
 namespace dextra {
 
 /// One motor's two poses in its own steps: the finger extended and flexed onto the palm.
-struct MotorPose
+struct MotorPoses
 {
     int id = 1;
     int extension = 0; ///< the goal at θ_A0
@@ -21,6 +21,6 @@ struct MotorPose
  * the limits when one falls outside the motor's soft limits, so such a pose never gets as far
  * as the bus. The one copy of the pose formula.
  */
-Result<MotorPose> motorPose(const MotorCalibration &c, const Stroke &stroke, double overFlex);
+Result<MotorPoses> motorPoses(const MotorCalibration &c, const Stroke &stroke, double overFlex);
 
 } // namespace dextra

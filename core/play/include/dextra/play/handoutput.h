@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dextra/design/designfile.h"
+#include "dextra/bus/arrival.h"
 #include "dextra/bus/buscontroller.h"
 #include "dextra/play/symbol.h"
 #include "dextra/common/result.h"
@@ -57,15 +58,6 @@ Result<HandPositions> handPositionsFor(const DesignDocument &doc, std::optional<
 /// The calibrations handPositionsFor() uses (doc.motors, completed with the defaults).
 std::vector<MotorCalibration> calibrationsFor(const DesignDocument &doc);
 
-/// The hand reached (or stopped short of) the pose; `time` on the output's clock.
-struct Arrival
-{
-    double time = 0;
-    bool stalled = false;  ///< stopped moving short of the goal (finger on the palm)
-    bool timedOut = false; ///< neither within the arrival timeout
-    bool noMotion = false; ///< the motors never moved: the pose was already held (same symbol)
-};
-
 /**
  * Where the game's throws go. One interface for the servo bus, the simulated hand and the
  * gesture firmware, so the same game code drives all three. Used from one thread.
@@ -102,94 +94,11 @@ public:
     virtual std::optional<double> commandDelay() const { return std::nullopt; }
 };
 
+/// How a throw's arrival is told from the encoders, and how often they are read.
 struct BusOutputOptions
 {
-    double pollInterval = 0.002;   ///< s between encoder polls while a throw is in flight
-    /// true: poll() waits on the transport's clock for the next poll time (needed with the
-    /// simulator's virtual clock, which only advances when the bus waits). false: poll()
-    /// returns at once when it is too early and only the sync read itself blocks (the GUI,
-    /// with a real-time clock and a timer pacing the polls).
-    bool waitForPollTime = true;
-    int arrivalTolerance = 3;      ///< steps
-    double stallTime = 0.03;       ///< s without movement beyond the tolerance (after it began) = stalled;
-                                   ///< the arrival is then the last movement
-    double noMotionTime = 0.1;     ///< s without any movement after the command = the pose was held
-    double arrivalTimeout = 1.0;   ///< s
-    BusOptions bus;
-};
-
-/**
- * Tells from encoder readings when a throw arrived: every motor within the tolerance of its
- * goal, stalled short of it (moving, then still for stallTime), never moved (noMotionTime),
- * or the arrival timeout. Times are seconds on one clock, the command's included.
- */
-class ArrivalTracker
-{
-public:
-    explicit ArrivalTracker(const BusOutputOptions &options = {})
-        : m_options(options)
-    {
-    }
-    /// A new throw: `goals` (steps, one per motor) commanded at `commandTime`.
-    void start(std::vector<int> goals, double commandTime);
-    /// One reading at `t`: `positions` in the goals' order, or null for an incomplete one.
-    /// Returns the arrival once it is decided.
-    std::optional<Arrival> observe(double t, const std::vector<int> *positions);
-
-private:
-    BusOutputOptions m_options;
-    std::vector<int> m_goals;
-    double m_commandTime = 0;
-    double m_lastMove = 0;
-    bool m_moved = false;
-    std::vector<int> m_lastPositions;
-};
-
-/**
- * The servo bus (a serial port or the in-process simulator) through BusController: the
- * calibrations are installed as soft limits, so a goal outside them is refused there and
- * never reaches the bus. Torque is switched on (safe start, goal := present) before the
- * first throw after open(), and off by safeState()/close().
- */
-class BusHandOutput : public HandOutput
-{
-public:
-    BusHandOutput(std::unique_ptr<Transport> transport, std::vector<MotorCalibration> calibrations,
-                  HandPositions positions, BusOutputOptions options = {});
-    ~BusHandOutput() override;
-
-    Status open() override;
-    void close() override;
-    bool isOpen() const override;
-    Status show(Symbol s) override;
-    Status safeState() override;
-    QString kind() const override;
-    QString description() const override;
-    bool tracksArrival() const override { return true; }
-    Result<std::optional<Arrival>> poll() override;
-    double now() const override;
-    double lastCommandTime() const override { return m_commandTime; }
-
-    Transport &transport() { return *m_transport; }
-    BusController *bus() { return m_bus.get(); }
-    const HandPositions &positions() const { return m_positions; }
-    bool torqueOn() const { return m_torqueOn; }
-
-private:
-    Status linkFailed(const Status &s);
-
-    std::unique_ptr<Transport> m_transport;
-    std::unique_ptr<BusController> m_bus;
-    std::vector<MotorCalibration> m_calibrations;
-    HandPositions m_positions;
-    BusOutputOptions m_options;
-    bool m_open = false;
-    bool m_torqueOn = false;
-    bool m_inFlight = false;
-    std::vector<GoalCommand> m_goals;
-    double m_commandTime = 0;
-    double m_lastPoll = 0;
-    ArrivalTracker m_arrival;
+    double pollInterval = 0.002; ///< s between encoder polls while a throw is in flight
+    ArrivalOptions arrival;
 };
 
 /**
