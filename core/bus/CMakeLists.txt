@@ -11,8 +11,11 @@ add_library(dextra_bus STATIC
     include/dextra/bus/transport.h src/transport.cpp
     include/dextra/bus/link.h src/link.cpp
     include/dextra/bus/flexsource.h
-    include/dextra/bus/feedbackcheck.h src/feedbackcheck.cpp
+    src/feedbackcheck.h src/feedbackcheck.cpp
     include/dextra/bus/buscontroller.h src/buscontroller.cpp
+    src/calibrationtracker.h src/calibrationtracker.cpp
+    src/safetygate.h src/safetygate.cpp
+    src/transactor.h src/transactor.cpp
     include/dextra/bus/datalogger.h src/datalogger.cpp
     include/dextra/bus/speedtest.h src/speedtest.cpp
     include/dextra/bus/arrival.h src/arrival.cpp

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "dextra/bus/feedbackcheck.h"
+#include "feedbackcheck.h"
 
 #include "dextra/bus/controltable.h"
 #include "dextra/bus/stsprotocol.h"

@@ -2,7 +2,6 @@
 #pragma once
 
 #include "dextra/bus/controltable.h"
-#include "dextra/bus/feedbackcheck.h"
 #include "dextra/bus/stsprotocol.h"
 #include "dextra/bus/stsparser.h"
 #include "dextra/bus/transport.h"
@@ -13,11 +12,18 @@
 #include <QString>
 
 #include <cstdint>
-#include <map>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
 namespace dextra {
+
+namespace detail {
+class CalibrationTracker;
+class SafetyGate;
+class Transactor;
+} // namespace detail
 
 struct BusOptions
 {
@@ -149,6 +155,9 @@ class BusController
 {
 public:
     explicit BusController(Transport &transport, BusOptions options = {});
+    ~BusController();
+    BusController(const BusController &) = delete;
+    BusController &operator=(const BusController &) = delete;
 
     Transport &transport() { return m_transport; }
     const BusOptions &options() const { return m_options; }
@@ -217,72 +226,40 @@ public:
     /// Torque off on every servo (broadcast twice, then each known ID confirmed), and latch:
     /// goals and torque-on are refused until clearEmergencyStop().
     Status emergencyStop();
-    void clearEmergencyStop() { m_stopped = false; }
-    bool emergencyStopped() const { return m_stopped; }
+    void clearEmergencyStop();
+    bool emergencyStopped() const;
     /// Best-effort torque off on every known servo, then closes the transport.
     void shutdown();
 
     const BusCounters &counters() const;
     void resetCounters();
     /// IDs seen answering (scan, ping, reads): the ones the emergency stop confirms.
-    const std::vector<int> &knownIds() const { return m_known; }
-    bool linkLost() const { return m_linkLost; }
+    const std::vector<int> &knownIds() const;
+    bool linkLost() const;
 
 private:
-    /// One data block of a WRITE, REG_WRITE or SYNC_WRITE: what `target` gets at `address`.
-    struct WriteBlock
+    /// What the EEPROM procedure did: the unlock, the change, the lock.
+    struct EepromOutcome
     {
-        int target = 0;
-        int address = 0;
-        QByteArray data;
+        Status unlocked = Ok{};
+        Status written = Ok{};
+        Status locked = Ok{};
     };
-    static Result<std::vector<WriteBlock>> writeBlocks(const QByteArray &packet);
-    Status send(const QByteArray &packet);
-    Status checkPacket(const QByteArray &packet) const;
-    Status checkBlock(const WriteBlock &block) const;
-    /// What the servos' goal registers and REG_WRITE buffers now hold, after a packet went out.
-    void recordWritten(const QByteArray &packet);
-    /// Sends `packet` and collects one reply per `ids` entry (in order), each with
-    /// `dataLength` data bytes. Missing replies are nullopt. Error only on a link failure.
-    /// `probe`: silent IDs are a scan's expected answer, counted as scanSilent, not timeouts.
-    Result<std::vector<std::optional<sts::Packet>>> exchange(const QByteArray &packet, const std::vector<int> &ids,
-                                                            int dataLength, double timeout, bool probe = false);
-    /// exchange() with retries for one unicast reply.
-    Result<sts::Packet> request(const QByteArray &packet, int id, int dataLength, double timeout = 0);
-    void drain();
-    void rememberId(int id);
-    /// After the timeout of exchange(): is a missing reply more likely late than lost?
-    bool lateReplyLikely(const std::vector<int> &ids, const std::vector<std::optional<sts::Packet>> &results,
-                         bool damaged);
-    /// Seconds `bytes` take on the wire at the link's baud rate (1 Mbaud when it is unknown).
-    double wireTime(int bytes) const;
-    /// Rejected frames, garbage, echo mismatches and frames from IDs not asked so far: any
-    /// growth is noise on the line.
-    std::uint64_t damageCount() const;
-    bool noisy() const { return m_transport.now() < m_noisyUntil; }
-    void noteNoise() { m_noisyUntil = m_transport.now() + m_options.noiseMemory; }
-    /// Range and (on a noisy bus) agreement checks of feedback registers in a reply.
-    bool acceptFeedback(int id, int address, const QByteArray &data);
+    /// The servo's EEPROM procedure, written once (docs/protocol.md §5.1): unlock (register
+    /// 55 = 0) at `id`, `change`, lock (55 = 1) at `lockId`, the ID the servo answers at after
+    /// the change. Nothing is changed when the unlock fails.
+    EepromOutcome withEepromUnlocked(int id, int lockId, const std::function<Status()> &change);
+    Status lockEeprom(int id);
+    /// Unlock → write → lock → read back of an EEPROM register.
+    Status writeEeprom(int id, const sts::Register &reg, const QByteArray &bytes, int value);
     /// Reads the register back: an error unless it holds `value`.
     Status verifyRegister(int id, const sts::Register &reg, int value);
-    /// The error for a write of `data` at `address` to `target` that would change the goal
-    /// ↔ shaft mapping under an active calibration (none while m_carrying).
-    std::optional<QString> mappingChange(int target, int address, const QByteArray &data) const;
-    /// Shifts servo `id`'s calibration for an offset change of `delta` steps (present =
-    /// shaft − offset); an error when the shifted limits would leave 0…4095.
-    Result<MotorCalibration> shiftedCalibration(int id, int delta) const;
-    /// The servo clamps goals into its angle limits (9, 11): a min above the soft maximum or a
-    /// max below the soft minimum would move a goal out of the soft limits.
-    std::optional<QString> angleLimitOutside(int target, int reg, int value) const;
     /// Reads the angle limits: an error when they would clamp goals out of `shifted`.
     Status angleLimitsFit(int id, const MotorCalibration &shifted);
-    void carry(int previousId, const MotorCalibration &c, const QString &text);
     /// Position-offset write under an active calibration: refused when the shifted limits
     /// would not fit, else torque off, written, and the calibration shifted by what the servo
     /// reads back.
     Status writeOffset(int id, const sts::Register &reg, int value);
-    /// Unlock → write → lock → read back of an EEPROM register.
-    Status writeEeprom(int id, const sts::Register &reg, const QByteArray &bytes, int value);
     /// After a write that may have moved servo `id`'s offset from `before`: shifts its
     /// calibration by what the servo now holds, or invalidates it (goals refused) when the
     /// offset cannot be read or the shifted limits do not fit.
@@ -291,36 +268,15 @@ private:
     /// has a calibration of its own (the motor it was assigned to).
     void followId(int oldId, int newId);
     void failSafe();
-    Status linkError(const Error &e);
+    /// A command refused before the bus: counted.
+    void refuse();
 
     Transport &m_transport;
     BusOptions m_options;
-    sts::PacketParser m_parser;
-    std::map<int, MotorCalibration> m_calibrations;
-    std::vector<int> m_known;
-    std::map<int, bool> m_answeredLast; ///< per ID: did it answer the last transaction that asked it
-    FeedbackCheck m_feedback;
-    double m_noisyUntil = -1;
-    double m_graceBudget = -1;   ///< s of unrewarded grace still allowed (−1: full)
-    double m_graceBudgetTime = 0;
-    /// Per number of servos sync-read: smoothed turnaround (reply time beyond the wire time)
-    /// and its mean deviation, s (adaptiveTimeout).
-    struct Turnaround
-    {
-        double smoothed = 0;
-        double deviation = 0;
-    };
-    std::map<std::size_t, Turnaround> m_turnaround;
-    int m_lastReplyBytes = 0; ///< bytes the last exchange received in its wait
-    mutable BusCounters m_counters;
-    bool m_stopped = false;
-    bool m_linkLost = false;
+    std::unique_ptr<detail::CalibrationTracker> m_calibrations;
+    std::unique_ptr<detail::SafetyGate> m_gate;
+    std::unique_ptr<detail::Transactor> m_link; ///< the wire: every packet through the gate
     bool m_inFailSafe = false;
-    bool m_carrying = false; ///< inside changeId/writeOffset/calibrateMidpoint: they move the calibration
-    std::vector<int> m_invalidCalibrations; ///< IDs whose calibration no longer fits after an offset change
-    std::vector<CalibrationCarried> m_carried;
-    std::map<int, int> m_heldGoals;               ///< per ID: the goal its register holds, as far as this controller wrote it
-    std::map<int, WriteBlock> m_pendingRegWrites; ///< per ID: the REG_WRITE waiting for ACTION
 };
 
 } // namespace dextra
