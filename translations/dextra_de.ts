@@ -427,18 +427,6 @@
         <translation>simulierte Hand: Gerät getrennt</translation>
     </message>
     <message>
-        <source>firmware: the stroke is infeasible (%1)</source>
-        <translation>firmware: der Hub ist nicht realisierbar (%1)</translation>
-    </message>
-    <message>
-        <source>over_flex: must be in [0, 1] rad, got %1</source>
-        <translation>over_flex: muss in [0, 1] rad liegen, ist aber %1</translation>
-    </message>
-    <message>
-        <source>firmware: motor %1 position %2 outside its soft limits [%3, %4]</source>
-        <translation>firmware: Position %2 von Motor %1 liegt außerhalb seiner Software-Grenzen [%3, %4]</translation>
-    </message>
-    <message>
         <source>paper solver: cos φ fell to %1 after %2 steps before the target pull</source>
         <translation>Paper-Löser: cos φ fiel nach %2 Schritten auf %1, bevor der Ziel-Zug erreicht war</translation>
     </message>
@@ -595,28 +583,12 @@
         <translation>%1: %2 Baud kann nicht eingestellt werden: %3</translation>
     </message>
     <message>
-        <source>theta_A0: must be finite</source>
-        <translation>theta_A0: muss endlich sein</translation>
-    </message>
-    <message>
-        <source>design: no feasible stroke (%1)</source>
-        <translation>Entwurf: kein realisierbarer Hub (%1)</translation>
-    </message>
-    <message>
-        <source>stroke from theta_A0 = %1 rad is infeasible: %2</source>
-        <translation>Hub ab theta_A0 = %1 rad ist nicht realisierbar: %2</translation>
-    </message>
-    <message>
         <source>extension</source>
         <translation>Streckung</translation>
     </message>
     <message>
         <source>flexion</source>
         <translation>Beugung</translation>
-    </message>
-    <message>
-        <source>motor %1 (servo %2): %3 position %4 is outside its soft limits [%5, %6]</source>
-        <translation>Motor %1 (Servo %2): Position %4 für %3 liegt außerhalb seiner Software-Grenzen [%5, %6]</translation>
     </message>
     <message>
         <source>motors: both use servo ID %1</source>
@@ -1753,6 +1725,14 @@
     <message>
         <source>the file must hold one JSON object (%1)</source>
         <translation>die Datei muss genau ein JSON-Objekt enthalten (%1)</translation>
+    </message>
+    <message>
+        <source>theta_a0: must be finite</source>
+        <translation>theta_a0: muss endlich sein</translation>
+    </message>
+    <message>
+        <source>no feasible start angle: %1</source>
+        <translation>kein machbarer Startwinkel: %1</translation>
     </message>
 </context>
 <context>

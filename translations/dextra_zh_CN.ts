@@ -426,18 +426,6 @@
         <translation>模拟机械手：设备已断开</translation>
     </message>
     <message>
-        <source>firmware: the stroke is infeasible (%1)</source>
-        <translation>firmware：该行程不可行（%1）</translation>
-    </message>
-    <message>
-        <source>over_flex: must be in [0, 1] rad, got %1</source>
-        <translation>over_flex：必须在 [0, 1] rad 内，实际为 %1</translation>
-    </message>
-    <message>
-        <source>firmware: motor %1 position %2 outside its soft limits [%3, %4]</source>
-        <translation>firmware：电机 %1 的位置 %2 超出其软限位 [%3, %4]</translation>
-    </message>
-    <message>
         <source>paper solver: cos φ fell to %1 after %2 steps before the target pull</source>
         <translation>论文求解器：在达到目标拉动长度之前，cos φ 在 %2 步后降至 %1</translation>
     </message>
@@ -594,28 +582,12 @@
         <translation>%1：无法设置为 %2 波特：%3</translation>
     </message>
     <message>
-        <source>theta_A0: must be finite</source>
-        <translation>theta_A0：必须是有限值</translation>
-    </message>
-    <message>
-        <source>design: no feasible stroke (%1)</source>
-        <translation>设计：没有可行的行程（%1）</translation>
-    </message>
-    <message>
-        <source>stroke from theta_A0 = %1 rad is infeasible: %2</source>
-        <translation>从 theta_A0 = %1 rad 起的行程不可行：%2</translation>
-    </message>
-    <message>
         <source>extension</source>
         <translation>伸展</translation>
     </message>
     <message>
         <source>flexion</source>
         <translation>屈曲</translation>
-    </message>
-    <message>
-        <source>motor %1 (servo %2): %3 position %4 is outside its soft limits [%5, %6]</source>
-        <translation>电机 %1（舵机 %2）：%3位置 %4 超出其软限位 [%5, %6]</translation>
     </message>
     <message>
         <source>motors: both use servo ID %1</source>
@@ -1752,6 +1724,14 @@
     <message>
         <source>the file must hold one JSON object (%1)</source>
         <translation>文件必须包含一个 JSON 对象（%1）</translation>
+    </message>
+    <message>
+        <source>theta_a0: must be finite</source>
+        <translation>theta_a0：必须为有限值</translation>
+    </message>
+    <message>
+        <source>no feasible start angle: %1</source>
+        <translation>没有可行的起始角：%1</translation>
     </message>
 </context>
 <context>

@@ -6,6 +6,7 @@
 #include "dextra/design/compare.h"
 #include "dextra/design/designoptimizer.h"
 #include "dextra/design/exports.h"
+#include "dextra/design/operatingpoint.h"
 #include "dextra/design/pareto.h"
 #include "dextra/design/papersolver.h"
 #include "dextra/design/loadprediction.h"
@@ -167,7 +168,9 @@ void addLoadPrediction(QJsonObject &o, const LoadPrediction &load)
         o.insert(QStringLiteral("load_reason"), load.reason);
 }
 
-/// The servo side of a stroke: the load-aware prediction (loadprediction.h) and per-motor goal steps.
+/// The servo side of a stroke: the load-aware prediction (loadprediction.h) and each motor's
+/// poses on it, as the hand goes to them (motorPoses(), with the firmware's over-flex); a pose
+/// outside the motor's soft limits is given as the error that refuses it.
 void addServoPrediction(QJsonObject &o, const DesignDocument &doc, const Stroke &s)
 {
     const LoadPrediction load = predictLoad(doc.design, s);
@@ -175,11 +178,16 @@ void addServoPrediction(QJsonObject &o, const DesignDocument &doc, const Stroke 
                                                   {QStringLiteral("voltage_v"), number(doc.design.supplyVoltage)}});
     addLoadPrediction(o, load);
     QJsonArray motors;
-    for (int i = 0; i < 2; ++i) {
-        const MotorCalibration c = i < int(doc.motors.size()) ? doc.motors[size_t(i)] : MotorCalibration::defaultFor(i);
-        motors.append(QJsonObject{{QStringLiteral("id"), c.id},
-                                  {QStringLiteral("extension_step"), c.thetaToStep(s.thetaA0)},
-                                  {QStringLiteral("flexion_step"), c.thetaToStep(s.thetaA0 + s.deltaThetaA)}});
+    for (const MotorCalibration &c : handMotors(doc)) {
+        QJsonObject m{{QStringLiteral("id"), c.id}};
+        if (auto pose = motorPoses(c, s, kDefaultOverFlex)) {
+            m.insert(QStringLiteral("extension_step"), pose->extension);
+            m.insert(QStringLiteral("flexion_step"), pose->flexion);
+            m.insert(QStringLiteral("over_flex_rad"), number(kDefaultOverFlex));
+        } else {
+            m.insert(QStringLiteral("error"), pose.errorString());
+        }
+        motors.append(m);
     }
     o.insert(QStringLiteral("motors"), motors);
 }
@@ -212,32 +220,39 @@ std::optional<DesignDocument> parseAndLoad(QCommandLineParser &p, const QStringL
     return loadWithOptions(p, exitCode);
 }
 
-/// The stroke from --theta0 X or the sweep's optimum; prints why and sets *exitCode when none.
-std::optional<Stroke> chosenStroke(const QCommandLineParser &p, const Design &d, int *exitCode)
+/// The operating point's overrides from --theta0 X (when the command has it and it is set);
+/// nullopt after a usage error.
+std::optional<OperatingPointOverrides> overridesFromOptions(const QCommandLineParser &p)
 {
-    if (p.isSet(kTheta0)) {
+    OperatingPointOverrides o;
+    if (p.optionNames().contains(kTheta0) && p.isSet(kTheta0)) {
         auto theta0 = doubleOption(p, kTheta0);
-        if (!theta0) {
-            *exitCode = ExitUsage;
+        if (!theta0)
             return std::nullopt;
-        }
-        Stroke s = d.solver == Solver::Paper ? evaluatePaperStroke(d, *theta0).stroke : evaluateStroke(d, *theta0);
-        if (!s.feasible) {
-            *exitCode = fail(ExitInvalid, s.reason);
-            return std::nullopt;
-        }
-        return s;
+        o.thetaA0 = *theta0;
     }
-    Result<SweepResult> r = sweep(d);
-    if (!r) {
-        *exitCode = fail(ExitInvalid, r.errorString());
+    return o;
+}
+
+/// The operating point's stroke: --theta0 X, else the file's theta_a0, else the sweep's optimum.
+/// Prints why and sets *exitCode when it is not feasible.
+std::optional<Stroke> chosenStroke(const QCommandLineParser &p, const DesignDocument &doc, int *exitCode)
+{
+    const auto overrides = overridesFromOptions(p);
+    if (!overrides) {
+        *exitCode = ExitUsage;
         return std::nullopt;
     }
-    if (!r->feasible()) {
-        *exitCode = fail(ExitInvalid, QStringLiteral("no feasible start angle: %1").arg(r->reason));
+    Result<Stroke> s = operatingStroke(doc, *overrides);
+    if (!s) {
+        *exitCode = fail(ExitInvalid, s.errorString());
         return std::nullopt;
     }
-    return r->best;
+    if (!s->feasible) {
+        *exitCode = fail(ExitInvalid, s->reason);
+        return std::nullopt;
+    }
+    return s.value();
 }
 
 int runOptimize(const QStringList &args)
@@ -272,7 +287,7 @@ int runOptimize(const QStringList &args)
         out.insert(QStringLiteral("pull_error"), number(paper.pullError));
         out.insert(QStringLiteral("max_theta_b_drift"), number(paper.maxThetaBDrift));
     } else if (p.isSet(kTheta0)) {
-        auto stroke = chosenStroke(p, d, &code);
+        auto stroke = chosenStroke(p, *doc, &code);
         if (!stroke)
             return code;
         best = *stroke;
@@ -370,7 +385,7 @@ int runSimulate(const QStringList &args)
         return ExitUsage;
     if (!(*sampleStep >= 1e-6))
         return fail(ExitUsage, QStringLiteral("--sample-step: must be ≥ 1e-6 rad, got %1").arg(*sampleStep));
-    auto stroke = chosenStroke(p, doc->design, &code);
+    auto stroke = chosenStroke(p, *doc, &code);
     if (!stroke)
         return code;
     auto samples = sampleTrajectory(doc->design, stroke->thetaA0, stroke->deltaThetaA, *sampleStep);
@@ -673,7 +688,7 @@ int runExport(const QStringList &args)
                      .arg(toolExportFormats().join(QStringLiteral(", "))),
                  QStringLiteral("FORMAT")});
     p.addOption({kOut, QStringLiteral("Output file (written atomically); default: stdout."), QStringLiteral("PATH")});
-    p.addOption({kTheta0, QStringLiteral("Start angle for trajectory/firmware (rad); default: the optimum."),
+    p.addOption({kTheta0, QStringLiteral("Start angle for trajectory/firmware (rad); default: the file's theta_a0, else the optimum."),
                  QStringLiteral("X")});
     p.addOption({QStringLiteral("sample-step"), QStringLiteral("Trajectory sampling step (rad, default 0.01)."),
                  QStringLiteral("RAD"), QStringLiteral("0.01")});
@@ -696,7 +711,7 @@ int runExport(const QStringList &args)
     QByteArray bytes;
     if (toolExportFormats().contains(format)) {
         std::optional<Stroke> stroke;
-        if (toolExportNeedsStroke(format) && !(stroke = chosenStroke(p, doc->design, &code)))
+        if (toolExportNeedsStroke(format) && !(stroke = chosenStroke(p, *doc, &code)))
             return code;
         Result<QByteArray> r = toolExport(format, *doc, designNameOf(p.positionalArguments().constFirst()),
                                           stroke ? &*stroke : nullptr);
@@ -711,7 +726,7 @@ int runExport(const QStringList &args)
             return fail(ExitInvalid, r.errorString());
         bytes = sweepCsv(r.value());
     } else {
-        auto stroke = chosenStroke(p, doc->design, &code);
+        auto stroke = chosenStroke(p, *doc, &code);
         if (!stroke)
             return code;
         if (format == QLatin1String("trajectory-csv")) {
@@ -726,12 +741,10 @@ int runExport(const QStringList &args)
             auto overFlex = doubleOption(p, QStringLiteral("over-flex"));
             if (!overFlex)
                 return ExitUsage;
-            FirmwareOptions options;
-            options.overFlex = *overFlex;
-            Result<QByteArray> header = firmwareHeader(*doc, *stroke, options);
-            if (!header)
-                return fail(ExitInvalid, header.errorString());
-            bytes = header.value();
+            auto op = operatingPointAt(*doc, *stroke, !doc->thetaA0 && !p.isSet(kTheta0), *overFlex);
+            if (!op)
+                return fail(ExitInvalid, QStringLiteral("firmware: %1").arg(op.errorString()));
+            bytes = firmwareHeader(*doc, *op);
         }
     }
     if (!p.isSet(kOut)) {

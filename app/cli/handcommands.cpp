@@ -14,6 +14,7 @@
 #include "dextra/bus/speedtest.h"
 #include "dextra/bus/stsprotocol.h"
 #include "dextra/bus/transport.h"
+#include "dextra/design/operatingpoint.h"
 #include "dextra/sim/link.h"
 
 #include <QCoreApplication>
@@ -191,10 +192,8 @@ std::optional<int> openSession(const QCommandLineParser &p, Session &s, bool nee
         // The subcommand sent the requests: "dextra-cli jog", "dextra-cli log", …
         s.session->setRequestSource(QCoreApplication::arguments().mid(0, 2).join(QLatin1Char(' ')).section(QLatin1Char('/'), -1));
     }
-    if (needDesignLimits)
-        s.session->setCalibrations(s.doc && !s.doc->motors.empty()
-                                       ? s.doc->motors
-                                       : std::vector<MotorCalibration>{MotorCalibration::defaultFor(0), MotorCalibration::defaultFor(1)});
+    if (needDesignLimits) // the hand's two motors: the design's, else the built hand's defaults
+        s.session->setCalibrations(handMotors(s.doc.value_or(DesignDocument{})));
     if (Status st = s.session->connectBus(s.port, s.baud); !st)
         return fail(ExitInvalid, st.errorString());
     return std::nullopt;

@@ -79,7 +79,7 @@ int runPlay(const QStringList &args)
     p.addOption({QStringLiteral("input"), QStringLiteral("udp:PORT, keys (R/P/S on stdin, q quits) or replay:FILE."), QStringLiteral("SRC")});
     p.addOption({QStringLiteral("output"), QStringLiteral("sim, a servo-bus serial port, or gesture:PORT (the ESP32 firmware, 115200 baud)."), QStringLiteral("DST")});
     p.addOption({QStringLiteral("design"), QStringLiteral("Design file: stroke and motor calibrations (soft limits) for the bus/sim."), QStringLiteral("FILE")});
-    p.addOption({QStringLiteral("theta0"), QStringLiteral("Start angle θ_A0 of the stroke (rad; default: the design's optimum)."), QStringLiteral("RAD")});
+    p.addOption({QStringLiteral("theta0"), QStringLiteral("Start angle θ_A0 of the stroke (rad; default: the design's theta_a0, else its optimum)."), QStringLiteral("RAD")});
     p.addOption({QStringLiteral("duration"), QStringLiteral("Seconds to run (default: until the input ends or a signal)."), QStringLiteral("S")});
     p.addOption({QStringLiteral("log"), QStringLiteral("Latency CSV, one line per throw, flushed as it goes."), QStringLiteral("FILE.csv")});
     p.addOption({QStringLiteral("record"), QStringLiteral("Write every valid prediction to a replay log (for --input replay:FILE later)."), QStringLiteral("FILE")});
@@ -200,7 +200,7 @@ int runPlay(const QStringList &args)
     GuardReport guarding; // what the guard raised and did (filled in the main thread)
     std::unique_ptr<HandConnection> connection; // outlives the session and its output (declared first)
     std::unique_ptr<HandOutput> out;
-    std::optional<HandPositions> positions;
+    std::optional<OperatingPoint> positions;
     if (output.startsWith(QLatin1String("gesture:"))) {
         if (output.size() <= 8)
             return fail(ExitUsage, QStringLiteral("--output gesture:PORT: the port is missing"));
@@ -216,7 +216,9 @@ int runPlay(const QStringList &args)
                 return code;
             doc = *d;
         }
-        auto pos = handPositionsFor(doc, theta0);
+        OperatingPointOverrides overrides;
+        overrides.thetaA0 = theta0;
+        auto pos = operatingPoint(doc, overrides);
         if (!pos)
             return fail(ExitInvalid, pos.errorString());
         positions = *pos;
@@ -225,10 +227,10 @@ int runPlay(const QStringList &args)
         connection = std::make_unique<HandConnection>(sim::linkFactory(SimTransport::Clock::RealTime));
         if (Status s = connection->connectAndWait(output, baud, 10.0); !s)
             return fail(ExitInvalid, s.errorString());
-        const std::vector<MotorCalibration> limits = calibrationsFor(doc);
+        const std::vector<MotorCalibration> limits = positions->motors;
         auto silent = std::make_shared<QString>();
         std::vector<int> ids;
-        for (const MotorTargets &m : positions->motors)
+        for (const MotorPoses &m : positions->poses)
             ids.push_back(m.id);
         const QString where = connection->description();
         // The soft limits go to the bus first; then every motor must answer.
@@ -403,14 +405,15 @@ int runPlay(const QStringList &args)
     }
     if (positions) {
         QJsonArray motors;
-        for (const MotorTargets &m : positions->motors)
+        for (const MotorPoses &m : positions->poses)
             motors.append(QJsonObject{{QStringLiteral("id"), m.id},
                                       {QStringLiteral("extension"), m.extension},
                                       {QStringLiteral("flexion"), m.flexion}});
         summary.insert(QStringLiteral("positions"),
-                       QJsonObject{{QStringLiteral("theta_a0"), number(positions->thetaA0)},
-                                   {QStringLiteral("delta_theta_a"), number(positions->deltaThetaA)},
+                       QJsonObject{{QStringLiteral("theta_a0"), number(positions->stroke.thetaA0)},
+                                   {QStringLiteral("delta_theta_a"), number(positions->stroke.deltaThetaA)},
                                    {QStringLiteral("over_flex"), number(positions->overFlex)},
+                                   {QStringLiteral("optimum"), positions->optimum},
                                    {QStringLiteral("motors"), motors}});
     }
     if (p.isSet(QStringLiteral("record")))

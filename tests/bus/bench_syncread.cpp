@@ -51,7 +51,7 @@ int sharedRun(const QString &pty, double rate, double seconds, LogBlock block, b
         std::fprintf(stderr, "bench_syncread: %s\n", qPrintable(s.errorString()));
         return 1;
     }
-    const std::vector<MotorCalibration> cals = play::calibrationsFor(DesignDocument{});
+    const std::vector<MotorCalibration> cals = handMotors(DesignDocument{});
     hand.submit(BusPriority::Safety, [cals](BusSession &w) { w.setCalibrations(cals); });
     std::uint64_t rows = 0, samples = 0, lost = 0;
     double first = -1, last = 0;
@@ -72,7 +72,7 @@ int sharedRun(const QString &pty, double rate, double seconds, LogBlock block, b
     logging.block = block;
     hand.submit(BusPriority::Logging, [logging](BusSession &w) { (void)w.startPolling(logging); });
 
-    auto positions = play::handPositionsFor(DesignDocument{});
+    auto positions = operatingPoint(DesignDocument{});
     play::ConnectionHandOutput out(hand, *positions);
     std::vector<double> toCommand, toArrival;
     int shown = 0, arrived = 0, timedOut = 0, errors = 0;

@@ -9,6 +9,7 @@ add_executable(design_tests
     tst_pareto.cpp
     tst_designfile.cpp
     tst_exports.cpp
+    tst_operatingpoint.cpp
     tst_servo.cpp
     tst_loadmodel.cpp
     tst_tolerance.cpp

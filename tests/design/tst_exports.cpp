@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dextra/design/exports.h"
+#include "dextra/design/operatingpoint.h"
 
 #include <QRegularExpression>
 
@@ -43,13 +44,15 @@ TEST(Exports, SweepCsvMarksTheBestRowAndQuotesReasons)
     EXPECT_TRUE(lines[2].contains(QStringLiteral(",0,0,\""))); // the first candidate is infeasible, reason quoted
 }
 
-TEST(Exports, FirmwareHeaderHasBothMotorsInSteps)
+TEST(Exports, FirmwareHeaderHasBothMotorsInStepsAtTheFilesStartAngle)
 {
     DesignDocument doc; // default calibrations: step 2048 ↔ π/2, motor 2 mirrored
-    const Stroke s = evaluateStroke(doc.design, std::numbers::pi / 2);
-    auto header = firmwareHeader(doc, s, FirmwareOptions{.overFlex = 0.15});
-    ASSERT_TRUE(header.ok()) << header.errorString().toStdString();
-    const QString text = QString::fromUtf8(header.value());
+    doc.thetaA0 = std::numbers::pi / 2;
+    auto op = operatingPoint(doc);
+    ASSERT_TRUE(op.ok()) << op.errorString().toStdString();
+    EXPECT_FALSE(op->optimum);
+    EXPECT_DOUBLE_EQ(op->stroke.thetaA0, std::numbers::pi / 2);
+    const QString text = QString::fromUtf8(firmwareHeader(doc, *op));
     // Extension at π/2 is the reference step; flexion = 2048 ± round((0.280013 + 0.15)/(2π/4096)) = ±280.
     EXPECT_TRUE(text.contains(QStringLiteral("#define DEXTRA_MOTOR1_EXTENSION 2048\n")));
     EXPECT_TRUE(text.contains(QStringLiteral("#define DEXTRA_MOTOR1_FLEXION 2328\n")));
@@ -58,14 +61,19 @@ TEST(Exports, FirmwareHeaderHasBothMotorsInSteps)
     EXPECT_TRUE(text.contains(QStringLiteral("#pragma once")));
 }
 
-TEST(Exports, FirmwareRefusesPositionsOutsideSoftLimits)
+TEST(Exports, NoOperatingPointForPositionsOutsideSoftLimitsOrAnInfeasibleStroke)
 {
+    // The firmware header is written from an operating point: a pose outside a motor's soft
+    // limits has none, so it can be exported no more than sent to the bus.
     DesignDocument doc;
+    doc.thetaA0 = std::numbers::pi / 2;
     doc.motors = {MotorCalibration::defaultFor(0), MotorCalibration::defaultFor(1)};
     doc.motors[0].maxStep = 2200;
-    const Stroke s = evaluateStroke(doc.design, std::numbers::pi / 2);
-    auto header = firmwareHeader(doc, s);
-    ASSERT_FALSE(header.ok());
-    EXPECT_TRUE(header.errorString().contains(QStringLiteral("soft limits [0, 2200]")));
-    EXPECT_FALSE(firmwareHeader(DesignDocument{}, Stroke{}).ok()); // infeasible stroke
+    auto op = operatingPoint(doc);
+    ASSERT_FALSE(op.ok());
+    EXPECT_TRUE(op.errorString().contains(QStringLiteral("flexion goal 2328 for servo 1 outside its soft limits 0…2200")))
+        << op.errorString().toStdString();
+    DesignDocument far;
+    far.thetaA0 = 0.1; // below θ_min: the stroke is infeasible
+    EXPECT_FALSE(operatingPoint(far).ok());
 }

@@ -26,9 +26,9 @@ using namespace dextra::play;
 
 namespace {
 
-HandPositions defaultPositions()
+OperatingPoint defaultPositions()
 {
-    auto p = handPositionsFor(DesignDocument{});
+    auto p = operatingPoint(DesignDocument{});
     EXPECT_TRUE(p) << p.errorString().toStdString();
     return *p;
 }
@@ -62,38 +62,17 @@ TEST(GestureOutput, ClosedDeviceIsReportedNotWritten)
     EXPECT_TRUE(s.errorString().contains(QLatin1String("buffer")));
 }
 
-TEST(HandPositions, FromTheDesignStrokeAndCalibration)
+TEST(Play, GoalsForEachSymbolAreTheOperatingPointsPoses)
 {
-    const HandPositions p = defaultPositions();
-    const auto cals = calibrationsFor(DesignDocument{});
-    for (std::size_t i = 0; i < 2; ++i) {
-        EXPECT_EQ(p.motors[i].id, int(i) + 1);
-        EXPECT_EQ(p.motors[i].extension, cals[i].thetaToStep(p.thetaA0));
-        EXPECT_EQ(p.motors[i].flexion, cals[i].thetaToStep(p.thetaA0 + p.deltaThetaA + p.overFlex));
+    const OperatingPoint p = defaultPositions();
+    const auto rock = goalsFor(p, Symbol::Rock), paper = goalsFor(p, Symbol::Paper), sc = goalsFor(p, Symbol::Scissors);
+    for (std::size_t m = 0; m < 2; ++m) {
+        EXPECT_EQ(rock[m].id, p.poses[m].id);
+        EXPECT_EQ(rock[m].step, p.poses[m].flexion);
+        EXPECT_EQ(paper[m].step, p.poses[m].extension);
     }
-    // Motor 2 is mirrored: flexion lowers its step.
-    EXPECT_GT(p.motors[0].flexion, p.motors[0].extension);
-    EXPECT_LT(p.motors[1].flexion, p.motors[1].extension);
-    const auto rock = p.goalsFor(Symbol::Rock), paper = p.goalsFor(Symbol::Paper), sc = p.goalsFor(Symbol::Scissors);
-    EXPECT_EQ(rock[0].step, p.motors[0].flexion);
-    EXPECT_EQ(rock[1].step, p.motors[1].flexion);
-    EXPECT_EQ(paper[0].step, p.motors[0].extension);
-    EXPECT_EQ(paper[1].step, p.motors[1].extension);
-    EXPECT_EQ(sc[0].step, p.motors[0].extension);
-    EXPECT_EQ(sc[1].step, p.motors[1].flexion);
-}
-
-TEST(HandPositions, OutsideTheSoftLimitsIsRefusedWithTheNumbers)
-{
-    DesignDocument doc;
-    doc.motors = {MotorCalibration::defaultFor(0), MotorCalibration::defaultFor(1)};
-    doc.motors[0].maxStep = 2100; // flexion of motor 1 lies beyond
-    auto p = handPositionsFor(doc);
-    ASSERT_FALSE(p);
-    const QString e = p.errorString();
-    EXPECT_TRUE(e.contains(QLatin1String("motor 1")) && e.contains(QLatin1String("2100"))) << e.toStdString();
-    EXPECT_FALSE(handPositionsFor(DesignDocument{}, std::nan("")));
-    EXPECT_FALSE(handPositionsFor(DesignDocument{}, std::nullopt, -1));
+    EXPECT_EQ(sc[0].step, p.poses[0].extension);
+    EXPECT_EQ(sc[1].step, p.poses[1].flexion);
 }
 
 namespace {
@@ -155,7 +134,7 @@ TEST(ConnectionHandOutput, ThrowsThroughTheSharedLinkWhileTheLoggerRuns)
 {
     test::SimLinks links;
     HandConnection hand(links.factory());
-    ASSERT_TRUE(connectSim(hand, calibrationsFor(DesignDocument{})));
+    ASSERT_TRUE(connectSim(hand, handMotors(DesignDocument{})));
     QSignalSpy samples(hand.worker(), &BusWorker::samples);
     hand.submit(BusPriority::Logging, [](BusSession &bus) {
         LogOptions o;
@@ -167,7 +146,7 @@ TEST(ConnectionHandOutput, ThrowsThroughTheSharedLinkWhileTheLoggerRuns)
     ConnectionHandOutput out(hand, defaultPositions());
     ASSERT_TRUE(out.open());
     EXPECT_EQ(out.kind(), QStringLiteral("sim"));
-    const HandPositions &p = out.positions();
+    const OperatingPoint &p = out.operatingPoint();
     for (Symbol s : {Symbol::Rock, Symbol::Paper}) {
         const double before = monotonicSeconds();
         ASSERT_TRUE(out.show(s));
@@ -185,7 +164,7 @@ TEST(ConnectionHandOutput, ThrowsThroughTheSharedLinkWhileTheLoggerRuns)
     // Paper is every motor extended: on the simulated hand, within the tolerance.
     onBus(hand, [&](BusSession &) {
         for (int m = 0; m < 2; ++m)
-            EXPECT_NEAR(links.hand()->servo(m).rawPosition(), p.goalsFor(Symbol::Paper)[std::size_t(m)].step, 4);
+            EXPECT_NEAR(links.hand()->servo(m).rawPosition(), goalsFor(p, Symbol::Paper)[std::size_t(m)].step, 4);
     });
     // The logger kept going beside the throws, and closing Play leaves the link to the others.
     samples.clear();
@@ -202,11 +181,11 @@ TEST(ConnectionHandOutput, ShowsEverySymbolAndLeavesTheHandTorqueFree)
 {
     test::SimLinks links;
     HandConnection hand(links.factory());
-    ASSERT_TRUE(connectSim(hand, calibrationsFor(DesignDocument{})));
+    ASSERT_TRUE(connectSim(hand, handMotors(DesignDocument{})));
     ConnectionHandOutput out(hand, defaultPositions());
     ASSERT_TRUE(out.open());
     onBus(hand, [&](BusSession &) { EXPECT_FALSE(links.hand()->servo(0).torqueOn()); }); // torque-safe after open
-    const HandPositions &p = out.positions();
+    const OperatingPoint &p = out.operatingPoint();
     for (Symbol s : {Symbol::Rock, Symbol::Scissors, Symbol::Paper}) {
         ASSERT_TRUE(out.show(s));
         auto a = waitArrivalLive(out);
@@ -217,10 +196,10 @@ TEST(ConnectionHandOutput, ShowsEverySymbolAndLeavesTheHandTorqueFree)
         const double took = (*a)->time - out.lastCommandTime();
         EXPECT_GT(took, 0.018) << symbolName(s).toStdString();
         EXPECT_LT(took, 0.5);
-        const auto goals = p.goalsFor(s);
+        const auto goals = goalsFor(p, s);
         onBus(hand, [&](BusSession &) {
             for (int m = 0; m < 2; ++m) {
-                if (!poseOf(s).flexed(m)) { // flexion may stop on the palm; extension arrives
+                if (!shapeOf(s).flexed(m)) { // flexion may stop on the palm; extension arrives
                     EXPECT_NEAR(links.hand()->servo(m).rawPosition(), goals[std::size_t(m)].step, 4) << m;
                 }
             }
@@ -241,7 +220,7 @@ TEST(ConnectionHandOutput, TheSamePoseAgainIsNoMotionNotAnEndlessWait)
     // not waited for until the timeout and superseded.
     test::SimLinks links;
     HandConnection hand(links.factory());
-    ASSERT_TRUE(connectSim(hand, calibrationsFor(DesignDocument{})));
+    ASSERT_TRUE(connectSim(hand, handMotors(DesignDocument{})));
     ConnectionHandOutput out(hand, defaultPositions());
     ASSERT_TRUE(out.open());
     ASSERT_TRUE(out.show(Symbol::Scissors));
@@ -258,9 +237,9 @@ TEST(ConnectionHandOutput, TheSamePoseAgainIsNoMotionNotAnEndlessWait)
 
 TEST(ConnectionHandOutput, APoseOutsideTheBusLimitsNeverReachesTheServo)
 {
-    HandPositions p = defaultPositions();
-    p.motors[0].flexion = 4000;
-    std::vector<MotorCalibration> cals = calibrationsFor(DesignDocument{});
+    OperatingPoint p = defaultPositions();
+    p.poses[0].flexion = 4000;
+    std::vector<MotorCalibration> cals = handMotors(DesignDocument{});
     cals[0].maxStep = 2600;
     test::SimLinks links;
     HandConnection hand(links.factory());
@@ -287,7 +266,7 @@ TEST(ConnectionHandOutput, OpenNeedsTheLinkAndMayAskForItAgain)
     ConnectionHandOutput never(hand, defaultPositions());
     EXPECT_FALSE(never.open());
     EXPECT_FALSE(never.show(Symbol::Rock));
-    ASSERT_TRUE(connectSim(hand, calibrationsFor(DesignDocument{})));
+    ASSERT_TRUE(connectSim(hand, handMotors(DesignDocument{})));
     QSignalSpy state(&hand, &HandConnection::stateChanged);
     hand.disconnectFrom();
     ASSERT_TRUE(state.wait(kBoundMs));

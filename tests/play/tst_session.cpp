@@ -37,9 +37,9 @@ struct SimSession
     explicit SimSession(GameOptions o = beatFast())
     {
         EXPECT_TRUE(hand.connectAndWait(QStringLiteral("sim"), 1000000, 30));
-        const std::vector<MotorCalibration> cals = calibrationsFor(DesignDocument{});
+        const std::vector<MotorCalibration> cals = handMotors(DesignDocument{});
         hand.submit(BusPriority::Safety, [cals](BusSession &bus) { bus.setCalibrations(cals); });
-        auto positions = handPositionsFor(DesignDocument{});
+        auto positions = operatingPoint(DesignDocument{});
         EXPECT_TRUE(positions);
         session.setOutput(std::make_unique<ConnectionHandOutput>(hand, *positions, BusOutputOptions{}, /*reconnect=*/true));
         PlaySession::Options so;
@@ -329,7 +329,7 @@ TEST(PlaySession, TheKioskBringsTheSharedLinkBackAfterADisconnect)
     hand.connectTo(QStringLiteral("sim"));
     ASSERT_TRUE(link.wait(30000));
     ASSERT_TRUE(hand.isConnected());
-    const std::vector<MotorCalibration> limits = calibrationsFor(DesignDocument{});
+    const std::vector<MotorCalibration> limits = handMotors(DesignDocument{});
     hand.submit(BusPriority::Safety, [limits](BusSession &bus) { bus.setCalibrations(limits); });
     PlaySession session;
     PlaySession::Options so;
@@ -339,7 +339,7 @@ TEST(PlaySession, TheKioskBringsTheSharedLinkBackAfterADisconnect)
     o.policy = Policy::Beat;
     o.holdOff = 0;
     ASSERT_TRUE(session.setGameOptions(o));
-    auto positions = handPositionsFor(DesignDocument{});
+    auto positions = operatingPoint(DesignDocument{});
     ASSERT_TRUE(positions);
     session.setOutput(std::make_unique<ConnectionHandOutput>(hand, *positions, BusOutputOptions{}, /*reconnect=*/true));
     ASSERT_TRUE(session.start());

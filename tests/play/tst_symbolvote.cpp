@@ -43,9 +43,9 @@ TEST(Symbol, FirmwareBytesAreThePublishedOnes)
 TEST(Symbol, PosesMatchTheHand)
 {
     // Motor 1 = index + middle; rock both flexed, paper both extended, scissors 1 ext + 2 flex.
-    EXPECT_TRUE(poseOf(R).motor1Flexed && poseOf(R).motor2Flexed);
-    EXPECT_TRUE(!poseOf(P).motor1Flexed && !poseOf(P).motor2Flexed);
-    EXPECT_TRUE(!poseOf(S).motor1Flexed && poseOf(S).motor2Flexed);
+    EXPECT_TRUE(shapeOf(R).motor1Flexed && shapeOf(R).motor2Flexed);
+    EXPECT_TRUE(!shapeOf(P).motor1Flexed && !shapeOf(P).motor2Flexed);
+    EXPECT_TRUE(!shapeOf(S).motor1Flexed && shapeOf(S).motor2Flexed);
 }
 
 TEST(Symbol, NamesKeysAndLetters)

@@ -18,6 +18,9 @@ add_executable(widgets_tests
     $<TARGET_OBJECTS:dextra_resources>
 )
 target_link_libraries(widgets_tests PRIVATE dextra::shell dextra::sim dextra_test_main_gui Qt6::Test GTest::gtest)
+# The window's operating point against what dextra-cli plays with the saved file.
+target_compile_definitions(widgets_tests PRIVATE DEXTRA_CLI_PATH="$<TARGET_FILE:dextra-cli>")
+add_dependencies(widgets_tests dextra-cli)
 gtest_discover_tests(widgets_tests DISCOVERY_MODE PRE_TEST PROPERTIES ${_dextra_offscreen})
 
 add_executable(control_tests

@@ -458,6 +458,21 @@ void ControlWorkspace::openCalibrationWizard()
     m_wizard->activateWindow();
 }
 
+void ControlWorkspace::setOperatingPoint(const std::optional<OperatingPoint> &op, const QString &why)
+{
+    if (!op) {
+        Stroke none;
+        none.reason = why;
+        setDesignStroke(none);
+        for (ServoPanel *p : m_panels)
+            p->clearStrokeSteps(why);
+        return;
+    }
+    setDesignStroke(op->stroke);
+    for (std::size_t i = 0; i < op->poses.size() && i < 2; ++i)
+        setStrokeSteps(int(i), op->poses[i].extension, op->poses[i].flexion);
+}
+
 void ControlWorkspace::setStrokeSteps(int motor, int extension, int flexion)
 {
     m_panels[std::clamp(motor, 0, 1)]->setStrokeSteps(extension, flexion);

@@ -3,6 +3,7 @@
 
 #include "dextra/bus/datalogger.h"
 #include "dextra/design/designfile.h"
+#include "dextra/design/operatingpoint.h"
 #include "dextra/common/servounits.h"
 
 #include <QList>
@@ -66,6 +67,10 @@ public:
     void setCalibrations(const QList<MotorCalibration> &calibrations);
     /// Extension / flexion goals of a motor (0 or 1); default: the published firmware's.
     void setStrokeSteps(int motor, int extension, int flexion);
+    /// The design's operating point: the stroke the calibration wizard applies and each motor's
+    /// extension and flexion steps. None: `why` says why the design gives no poses, and the
+    /// motors' Extension and Flexion are off.
+    void setOperatingPoint(const std::optional<OperatingPoint> &op, const QString &why = {});
     bool isConnected() const { return m_connected; }
     /// The emergency stop is latched: the banner shows and nothing that moves is enabled.
     bool emergencyStopLatched() const { return m_stopLatched; }

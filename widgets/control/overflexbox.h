@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "dextra/design/exports.h"
+#include "dextra/design/operatingpoint.h"
 
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
@@ -11,7 +11,7 @@
 namespace dextra {
 
 /// The over-flex beyond Δθ_A for "apply design", in degrees like every other angle of the
-/// Control workspace; it starts at the firmware header's over-flex (FirmwareOptions).
+/// Control workspace; it starts at the firmware header's over-flex (kDefaultOverFlex).
 inline QDoubleSpinBox *overFlexBox()
 {
     constexpr double deg = 180 / std::numbers::pi;
@@ -19,11 +19,11 @@ inline QDoubleSpinBox *overFlexBox()
     box->setRange(0, 45);
     box->setSingleStep(0.5);
     box->setDecimals(2);
-    box->setValue(FirmwareOptions{}.overFlex * deg);
+    box->setValue(kDefaultOverFlex * deg);
     box->setSuffix(QStringLiteral("°"));
     box->setToolTip(QCoreApplication::translate("dextra", "Beyond Δθ_A so the finger presses on the palm "
                                                           "(the firmware header uses %1°)")
-                        .arg(FirmwareOptions{}.overFlex * deg, 0, 'f', 2));
+                        .arg(kDefaultOverFlex * deg, 0, 'f', 2));
     return box;
 }
 

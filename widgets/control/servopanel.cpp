@@ -138,8 +138,18 @@ void ServoPanel::setStrokeSteps(int extension, int flexion)
 {
     m_extension = extension;
     m_flexion = flexion;
+    m_haveStroke = true;
     m_extend->setToolTip(tr("Go to step %1").arg(extension));
     m_flex->setToolTip(tr("Go to step %1").arg(flexion));
+    refreshEnabled();
+}
+
+void ServoPanel::clearStrokeSteps(const QString &why)
+{
+    m_haveStroke = false;
+    m_extend->setToolTip(why);
+    m_flex->setToolTip(why);
+    refreshEnabled();
 }
 
 void ServoPanel::setLinkUp(bool up)
@@ -167,8 +177,10 @@ void ServoPanel::setMotionAllowed(bool allowed)
 void ServoPanel::refreshEnabled()
 {
     const bool on = m_linkUp && m_motionAllowed;
-    for (QWidget *w : std::initializer_list<QWidget *>{m_torque, m_slider, m_extend, m_flex})
+    for (QWidget *w : std::initializer_list<QWidget *>{m_torque, m_slider})
         w->setEnabled(on);
+    for (QWidget *w : std::initializer_list<QWidget *>{m_extend, m_flex})
+        w->setEnabled(on && m_haveStroke);
     for (QPushButton *b : m_jogButtons)
         b->setEnabled(on);
 }

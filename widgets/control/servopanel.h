@@ -30,6 +30,9 @@ public:
     int id() const { return m_calibration.id; }
     void setCalibration(const MotorCalibration &c);
     void setStrokeSteps(int extension, int flexion);
+    /// No pose to go to (the design has no operating point): Extension and Flexion are off,
+    /// their tooltip says why.
+    void clearStrokeSteps(const QString &why);
     int extensionStep() const { return m_extension; }
     int flexionStep() const { return m_flexion; }
     /// Shows the values, and colours and names a temperature, load or voltage outside its
@@ -60,6 +63,7 @@ private:
     MotorCalibration m_calibration;
     int m_extension = 0;
     int m_flexion = 0;
+    bool m_haveStroke = true;
     int m_position = -1;
     bool m_linkUp = false;
     bool m_motionAllowed = true;

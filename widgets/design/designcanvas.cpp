@@ -695,7 +695,7 @@ void DesignCanvas::dragTo(const QPointF &scenePos, Qt::KeyboardModifiers modifie
             const double current = m_model->analysis().thetaA0;
             double theta = std::atan2(p.y(), p.x());
             theta += 2 * kPi * std::round((current - theta) / (2 * kPi));
-            next.startAngle = theta;
+            next.document.thetaA0 = theta;
         }
         text = radiusOnly ? tr("Change R_A") : angleOnly ? tr("Change start angle") : tr("Move lever tip");
         id = DesignModel::EditLeverTip;
@@ -896,7 +896,7 @@ QString DesignCanvas::handleReadout(Handle h) const
     case Handle::PulleyCentre:
         // At the optimum, cos φ0, Δθ_A and J depend on R_A only: moving the pulley moves where
         // the stroke lies, which the read-out says, instead of numbers that seem stuck.
-        if (!m_model->state().startAngle && m_model->analysis().valid && m_model->analysis().sweep.feasible())
+        if (!m_model->state().document.thetaA0 && m_model->analysis().valid && m_model->analysis().sweep.feasible())
             return tr("L = %1\nH = %2\noptimal θ_A0 = %3\n(at the optimum cos φ0, Δθ_A and J depend on R_A only)")
                 .arg(units::mm(g.l, 2), units::mm(g.h, 2), units::angle(m_model->analysis().thetaA0, m_unit));
         return tr("L = %1\nH = %2").arg(units::mm(g.l, 2), units::mm(g.h, 2));

@@ -152,8 +152,8 @@ DesignAnalysis analyzeDesign(const DesignState &state, int curveSamples, const s
     DesignAnalysis a;
     const Design &d = state.document.design;
     a.design = d;
-    a.manualStart = state.startAngle.has_value();
-    a.thetaA0 = state.startAngle.value_or(d.thetaMin);
+    a.manualStart = state.document.thetaA0.has_value();
+    a.thetaA0 = state.document.thetaA0.value_or(d.thetaMin);
     if (!std::isfinite(a.thetaA0))
         a.thetaA0 = std::numbers::pi / 2;
 
@@ -189,12 +189,14 @@ DesignAnalysis analyzeDesign(const DesignState &state, int curveSamples, const s
     }
 
     if (a.valid) {
-        if (a.manualStart) {
-            a.stroke = d.solver == Solver::Paper ? evaluatePaperStroke(d, a.thetaA0).stroke
-                                                 : evaluateStroke(d, a.thetaA0);
-        } else if (a.sweep.feasible()) {
-            a.stroke = a.sweep.best;
-            a.thetaA0 = a.sweep.best.thetaA0;
+        // The operating point's stroke (a chosen start angle, else the optimum) on the sweep above.
+        if (Result<Stroke> shown = operatingStroke(state.document, {}, &a.sweep)) {
+            a.stroke = *shown;
+            a.thetaA0 = shown->thetaA0;
+            if (auto op = operatingPointAt(state.document, a.stroke, !a.manualStart))
+                a.operatingPoint = *op;
+            else
+                a.operatingPointError = op.errorString();
         } else {
             a.stroke = evaluateStroke(d, a.thetaA0);
             a.stroke.feasible = false;
@@ -286,11 +288,6 @@ void DesignModel::resetDocument(const DesignDocument &doc, const QString &filePa
     m_undoStack->clear();
     DesignState s;
     s.document = doc;
-    // The Studio's own section of the file: the start angle the designer chose.
-    const QJsonValue studio = doc.extra.value(QStringLiteral("studio"));
-    const QJsonValue theta = studio.toObject().value(QStringLiteral("theta_A0"));
-    if (theta.isDouble() && std::isfinite(theta.toDouble()))
-        s.startAngle = theta.toDouble();
     setStateDirect(s);
     setFilePath(filePath);
     m_undoStack->setClean();

@@ -5,6 +5,7 @@
 
 #include "dextra/design/designfile.h"
 #include "dextra/design/loadprediction.h"
+#include "dextra/design/operatingpoint.h"
 #include "dextra/design/stroke.h"
 #include "dextra/design/sweep.h"
 
@@ -23,13 +24,12 @@ namespace dextra {
 
 /**
  * Everything an edit can change, kept by value so undo/redo restore it exactly: the document
- * (the core's design file) plus the start angle the designer chose by dragging the lever
- * (none: show the sweep's optimum).
+ * (the core's design file), the start angle the designer chose by dragging the lever included
+ * (DesignDocument::thetaA0; none: the sweep's optimum).
  */
 struct DesignState
 {
     DesignDocument document;
-    std::optional<double> startAngle; ///< manual θ_A0, rad; nullopt = the optimum
 
     bool operator==(const DesignState &) const = default;
 };
@@ -50,8 +50,13 @@ struct DesignAnalysis
     std::vector<TrajectorySample> samples;        ///< the shown stroke, for canvas and plots
     std::vector<TrajectorySample> optimumSamples; ///< the optimum's stroke (= samples unless manual)
     Pose startPose;           ///< evaluatePose at thetaA0 (drawn even when infeasible)
-    /// The load-aware prediction of the shown stroke (issue #13), with tension samples for the plot.
+    /// The load-aware prediction of the shown stroke, with tension samples for the plot.
     LoadPrediction load;
+    /// The hand's operating point on the shown stroke (the motors' poses, as Control, Play and
+    /// the firmware export use them); none when the stroke is infeasible or a pose is outside a
+    /// motor's soft limits, and then operatingPointError says why.
+    std::optional<OperatingPoint> operatingPoint;
+    QString operatingPointError;
     Design design;            ///< the design analysed (its limits go into the reasons)
     /// The stroke the reason is about: the shown one, or the sweep's closest candidate.
     Stroke reasonStroke;

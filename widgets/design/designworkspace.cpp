@@ -51,8 +51,6 @@ namespace dextra {
 namespace {
 
 const QString kDefaultDesign = QStringLiteral(":/designs/table3.json");
-const QString kStudioKey = QStringLiteral("studio");
-const QString kStartAngleKey = QStringLiteral("theta_A0");
 
 QString designFilter()
 {
@@ -301,7 +299,7 @@ void DesignWorkspace::createActions(QMenu *file, QMenu *view, QToolBar *toolBar)
     optimize->setToolTip(tr("Optimise R_A, R_B, H, L on a worker thread"));
     design->addAction(tr("Use the optimal &start angle"), this, [this] {
         DesignState next = m_model->state();
-        next.startAngle.reset();
+        next.document.thetaA0.reset();
         m_model->apply(next, tr("Use the optimal start angle"));
     });
     QAction *play = design->addAction(st->standardIcon(QStyle::SP_MediaPlay), tr("&Play stroke"), m_preview,
@@ -407,7 +405,7 @@ void DesignWorkspace::applyOptimization(const DesignOptimizationResult &result)
 {
     DesignState next = m_model->state();
     next.document.design = result.optimized;
-    next.startAngle.reset();
+    next.document.thetaA0.reset();
     m_model->apply(next, tr("Optimise design (%1)").arg(result.algorithm));
 }
 
@@ -475,17 +473,7 @@ void DesignWorkspace::openFileInteractive()
 
 DesignDocument DesignWorkspace::documentToSave() const
 {
-    DesignDocument doc = m_model->state().document;
-    QJsonObject studio = doc.extra.value(kStudioKey).toObject();
-    if (m_model->state().startAngle)
-        studio.insert(kStartAngleKey, *m_model->state().startAngle);
-    else
-        studio.remove(kStartAngleKey);
-    if (studio.isEmpty())
-        doc.extra.remove(kStudioKey);
-    else
-        doc.extra.insert(kStudioKey, studio);
-    return doc;
+    return m_model->state().document;
 }
 
 bool DesignWorkspace::saveTo(const QString &path)
@@ -660,12 +648,11 @@ bool DesignWorkspace::exportFirmwareHeader(const QString &path)
         showError(tr("Export failed"), tr("No feasible stroke to export: %1").arg(a.problem()));
         return false;
     }
-    Result<QByteArray> header = firmwareHeader(documentToSave(), a.stroke);
-    if (!header.ok()) {
-        showError(tr("Export failed"), header.errorString());
+    if (!a.operatingPoint) {
+        showError(tr("Export failed"), a.operatingPointError);
         return false;
     }
-    return writeExport(path, header.value());
+    return writeExport(path, firmwareHeader(documentToSave(), *a.operatingPoint));
 }
 
 bool DesignWorkspace::exportCanvasPng(const QString &path)

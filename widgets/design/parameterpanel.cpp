@@ -308,9 +308,9 @@ ParameterPanel::ParameterPanel(DesignModel *model, QWidget *parent)
             return;
         DesignState next = m_model->state();
         if (optimal)
-            next.startAngle.reset();
+            next.document.thetaA0.reset();
         else
-            next.startAngle = m_model->analysis().thetaA0;
+            next.document.thetaA0 = m_model->analysis().thetaA0;
         m_model->apply(next, optimal ? tr("Use the optimal start angle") : tr("Choose the start angle"));
     });
     m_syncing = false;
@@ -369,7 +369,7 @@ void ParameterPanel::syncFromModel()
         QSignalBlocker b2(m_solver);
         m_solver->setCurrentIndex(m_solver->findData(int(d.solver)));
         QSignalBlocker b3(m_optimalStart);
-        m_optimalStart->setChecked(!m_model->state().startAngle.has_value());
+        m_optimalStart->setChecked(!m_model->state().document.thetaA0.has_value());
     }
     spinBox(Step)->setEnabled(d.solver == Solver::Paper);
 
@@ -565,7 +565,7 @@ void ParameterPanel::commitDouble(Field f, double shown)
     DesignState next = m_model->state();
     const double si = isAngle(f) ? units::fromAngle(shown, m_unit) : f == Gamma ? shown : units::fromMm(shown);
     if (f == StartAngle)
-        next.startAngle = si;
+        next.document.thetaA0 = si;
     else
         fieldRef(next.document.design, f) = si;
     m_refusal->hide();

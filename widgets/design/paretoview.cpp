@@ -290,7 +290,7 @@ void ParetoView::applyPreview()
     // Only the varied geometry: edits made since the run (servo, load, range) stay.
     DesignState next = m_model->state();
     next.document.design.geometry = p.design.geometry;
-    next.startAngle.reset();
+    next.document.thetaA0.reset();
     const QString text = tr("Apply Pareto design (%1, margin %2)")
                              .arg(units::milliseconds(p.strokeTime), units::number(p.forceMargin, 3));
     clearPreview();

@@ -119,7 +119,7 @@ void TolerancePanel::run()
     spec.seed = std::uint64_t(m_seed->value());
     spec.distribution = ToleranceDistribution(m_distribution->currentData().toInt());
     // The band holds the start angle the user sees: a manual θ_A0 when one is chosen.
-    spec.thetaA0 = m_model->state().startAngle;
+    spec.thetaA0 = m_model->state().document.thetaA0;
     const Design design = m_model->design();
     m_running = true;
     m_run->setEnabled(false);

@@ -98,6 +98,8 @@ PlayWorkspace::PlayWorkspace(QWidget *parent)
     , m_idleTimer(new QTimer(this))
     , m_animationTimer(new QTimer(this))
 {
+    if (auto op = operatingPoint(DesignDocument{}))
+        m_operatingPoint = *op;
     setFocusPolicy(Qt::StrongFocus);
     PlaySession::Options so;
     so.pollIntervalMs = 2;
@@ -402,9 +404,10 @@ void PlayWorkspace::saveSettings() const
     settings::setValue(settings::kPlayIdleSeconds, m_idleSeconds->value());
 }
 
-void PlayWorkspace::setDesign(const DesignDocument &doc)
+void PlayWorkspace::setOperatingPoint(const std::optional<OperatingPoint> &op, const QString &whyNone)
 {
-    m_design = doc;
+    m_operatingPoint = op;
+    m_noOperatingPoint = whyNone;
 }
 
 bool PlayWorkspace::setOutputSelection(const QString &kind, const QString &port)
@@ -451,10 +454,9 @@ void PlayWorkspace::connectOutput()
     if (kind == QLatin1String("gesture")) {
         out = std::make_unique<GestureOutput>(port);
     } else {
-        auto positions = handPositionsFor(m_design);
-        if (!positions) {
-            onState(OutputState::None, positions.errorString());
-            Q_EMIT statusMessage(positions.errorString());
+        if (!m_operatingPoint) {
+            onState(OutputState::None, m_noOperatingPoint);
+            Q_EMIT statusMessage(m_noOperatingPoint);
             return;
         }
         if (!m_handConnection) {
@@ -471,7 +473,7 @@ void PlayWorkspace::connectOutput()
         }
         BusOutputOptions options;
         options.pollInterval = 0.002; // the session's timer; the logger's rows serve when it runs
-        out = std::make_unique<ConnectionHandOutput>(*m_handConnection, *positions, options, m_exhibition);
+        out = std::make_unique<ConnectionHandOutput>(*m_handConnection, *m_operatingPoint, options, m_exhibition);
     }
     connectOutput(std::move(out));
 }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "dextra/design/designfile.h"
+#include "dextra/design/operatingpoint.h"
 #include "dextra/play/playsession.h"
 
 #include <QPointer>
@@ -47,12 +47,12 @@ class SymbolDisplay;
  * session reconnects on its own after a disconnect (the hand comes back torque-off), and an
  * idle animation plays after the idle timeout. Esc leaves it.
  *
- * It owns its session, inputs and output and needs nothing but an optional design
- * (setDesign) for the servo positions. Given the program's HandConnection
- * (setHandConnection), the simulated hand and the servo bus are that one shared link: a
- * throw's transactions run on its bus thread (ConnectionHandOutput), beside whatever the
+ * It owns its session, inputs and output. The servos' poses are the design's operating point
+ * (setOperatingPoint), the one Control calibrates at and the firmware header exports. The
+ * simulated hand and the servo bus are the program's one HandConnection (setHandConnection):
+ * a throw's transactions run on its bus thread (ConnectionHandOutput), beside whatever the
  * other workspaces do with the hand, and connecting Play connects the link only if it is
- * down. Without one (a standalone workspace) it opens its own. Lives in the GUI thread.
+ * down. Lives in the GUI thread.
  */
 class PlayWorkspace : public QWidget
 {
@@ -61,9 +61,10 @@ public:
     explicit PlayWorkspace(QWidget *parent = nullptr);
     ~PlayWorkspace() override;
 
-    /// The design whose stroke and motor calibrations place the servos (bus and simulator);
-    /// applied at the next connect. Default: the built hand (Table III, default calibrations).
-    void setDesign(const DesignDocument &doc);
+    /// Where the throws go: the design's operating point (the motors' poses); none: `whyNone`
+    /// says why the design gives no poses, and connecting is refused with it. Applied at the
+    /// next connect. Default: the built hand (Table III, default calibrations).
+    void setOperatingPoint(const std::optional<OperatingPoint> &op, const QString &whyNone = {});
     /// The program's one link to the hand (not owned): "sim" and "bus" go through it.
     void setHandConnection(HandConnection *connection);
 
@@ -125,7 +126,8 @@ private:
     play::KeyPredictionInput *m_keys;
     play::UdpPredictionInput *m_udp = nullptr;
     play::ReplayPredictionInput *m_replay = nullptr;
-    DesignDocument m_design;
+    std::optional<OperatingPoint> m_operatingPoint; ///< the built hand's until the window's design says otherwise
+    QString m_noOperatingPoint;
     QPointer<HandConnection> m_handConnection;
     bool m_connectWhenLinked = false; ///< connectOutput() waits for the shared link to come up
     bool m_exhibition = false;

@@ -9,7 +9,7 @@
 #include "shell/mainwindow.h"
 #include "play/playworkspace.h"
 
-#include "dextra/design/exports.h"
+#include "dextra/design/operatingpoint.h"
 #include "dextra/bus/handconnection.h"
 #include "dextra/sim/link.h"
 
@@ -74,32 +74,18 @@ private:
     QWidget *m_footer;
 };
 
-QList<MotorCalibration> calibrationsOf(const DesignDocument &doc)
-{
-    QList<MotorCalibration> list;
-    for (int i = 0; i < 2; ++i)
-        list.append(i < int(doc.motors.size()) ? doc.motors[size_t(i)] : MotorCalibration::defaultFor(i));
-    return list;
-}
-
-/// Pushes the design's calibrations and stroke into both workspaces.
+/// Pushes the design's calibrations and operating point into both workspaces: Control
+/// calibrates at the start angle Play throws from and the firmware header exports.
 void syncDesign(const DesignModel &model, ControlWorkspace &control, PlayWorkspace &play)
 {
     const DesignDocument &doc = model.state().document;
-    const QList<MotorCalibration> calibrations = calibrationsOf(doc);
-    control.setCalibrations(calibrations);
+    const std::vector<MotorCalibration> motors = handMotors(doc);
+    control.setCalibrations(QList<MotorCalibration>(motors.begin(), motors.end()));
     control.setDesignDocument(doc);
-    const Stroke &stroke = model.analysis().stroke;
-    if (model.analysis().valid && stroke.feasible) {
-        control.setDesignStroke(stroke);
-        const double overFlex = FirmwareOptions{}.overFlex; // the goals the firmware header exports
-        for (int i = 0; i < 2; ++i) {
-            const MotorCalibration &c = calibrations[i];
-            control.setStrokeSteps(i, c.thetaToStep(stroke.thetaA0),
-                                   c.thetaToStep(stroke.thetaA0 + stroke.deltaThetaA + overFlex));
-        }
-    }
-    play.setDesign(doc);
+    const DesignAnalysis &a = model.analysis();
+    const QString why = a.valid ? a.operatingPointError : a.error;
+    control.setOperatingPoint(a.operatingPoint, why);
+    play.setOperatingPoint(a.operatingPoint, why);
 }
 
 } // namespace

@@ -29,8 +29,29 @@ const QStringList &knownKeys()
         QStringLiteral("H"), QStringLiteral("L"), QStringLiteral("target_pull"), QStringLiteral("theta_min"),
         QStringLiteral("theta_max"), QStringLiteral("gamma"), QStringLiteral("candidates"), QStringLiteral("solver"),
         QStringLiteral("step"), QStringLiteral("max_stroke"), QStringLiteral("min_clearance"), QStringLiteral("motors"),
-        QStringLiteral("notes"), QStringLiteral("servo"), QStringLiteral("load")};
+        QStringLiteral("notes"), QStringLiteral("servo"), QStringLiteral("load"), QStringLiteral("theta_a0")};
     return keys;
+}
+
+/// Files the studio saved before the start angle was a key of the format carry it in its own
+/// section, `extra.studio.theta_A0`: it becomes `theta_a0` (which wins where both are given),
+/// and the section goes when nothing else is left in it.
+void migrateStudioStartAngle(DesignDocument &doc)
+{
+    const QString studioKey = QStringLiteral("studio");
+    if (!doc.extra.contains(studioKey) || !doc.extra.value(studioKey).isObject())
+        return;
+    QJsonObject studio = doc.extra.value(studioKey).toObject();
+    const QJsonValue theta = studio.value(QLatin1String("theta_A0"));
+    if (!theta.isDouble() || !std::isfinite(theta.toDouble()))
+        return;
+    if (!doc.thetaA0)
+        doc.thetaA0 = theta.toDouble();
+    studio.remove(QLatin1String("theta_A0"));
+    if (studio.isEmpty())
+        doc.extra.remove(studioKey);
+    else
+        doc.extra.insert(studioKey, studio);
 }
 
 /// The optional "servo" and "load" objects (issue #13); files without them keep the defaults.
@@ -132,6 +153,8 @@ Result<DesignDocument> parseDesignDocument(const QByteArray &json)
     d.step = r.number("step", defaults.step);
     d.maxStroke = r.number("max_stroke", defaults.maxStroke);
     d.minClearance = r.number("min_clearance", defaults.minClearance);
+    if (o.contains(QLatin1String("theta_a0")))
+        doc.thetaA0 = r.number("theta_a0");
     doc.notes = r.string("notes", QString());
     if (!r.error().isEmpty())
         return Error{r.error()};
@@ -176,6 +199,7 @@ Result<DesignDocument> parseDesignDocument(const QByteArray &json)
     for (auto it = o.begin(); it != o.end(); ++it)
         if (!knownKeys().contains(it.key()))
             doc.extra.insert(it.key(), it.value());
+    migrateStudioStartAngle(doc);
     return doc;
 }
 
@@ -210,6 +234,8 @@ QByteArray serializeDesignDocument(const DesignDocument &doc)
     o.insert(QStringLiteral("step"), d.step);
     o.insert(QStringLiteral("max_stroke"), d.maxStroke);
     o.insert(QStringLiteral("min_clearance"), d.minClearance);
+    if (doc.thetaA0)
+        o.insert(QStringLiteral("theta_a0"), *doc.thetaA0);
     o.insert(QStringLiteral("servo"), QJsonObject{{QStringLiteral("model"), d.servoModel},
                                                   {QStringLiteral("voltage_v"), d.supplyVoltage}});
     QJsonArray fingers;

@@ -5,13 +5,6 @@
 
 namespace dextra::interop {
 
-std::vector<MotorCalibration> handMotors(const DesignDocument &doc)
-{
-    if (!doc.motors.empty())
-        return doc.motors;
-    return {MotorCalibration::defaultFor(0), MotorCalibration::defaultFor(1)};
-}
-
 std::pair<double, double> softLimitAngles(const MotorCalibration &c)
 {
     const double a = c.stepToTheta(c.minStep);

@@ -4,8 +4,6 @@
 #include "dextra/bus/handconnection.h"
 #include "dextra/bus/stsprotocol.h"
 #include "dextra/play/game.h"
-#include "dextra/design/stroke.h"
-#include "dextra/design/sweep.h"
 
 #include <QCoreApplication>
 #include <QSerialPort>
@@ -17,68 +15,15 @@
 
 namespace dextra::play {
 
-std::vector<GoalCommand> HandPositions::goalsFor(Symbol s) const
+std::vector<GoalCommand> goalsFor(const OperatingPoint &op, Symbol s)
 {
-    const MotorPose pose = poseOf(s);
+    const HandShape shape = shapeOf(s);
     std::vector<GoalCommand> goals;
-    for (int i = 0; i < 2; ++i) {
-        const MotorTargets &m = motors[std::size_t(i)];
-        goals.push_back({m.id, pose.flexed(i) ? m.flexion : m.extension});
+    for (std::size_t i = 0; i < op.poses.size(); ++i) {
+        const MotorPoses &m = op.poses[i];
+        goals.push_back({m.id, shape.flexed(int(i)) ? m.flexion : m.extension});
     }
     return goals;
-}
-
-std::vector<MotorCalibration> calibrationsFor(const DesignDocument &doc)
-{
-    std::vector<MotorCalibration> motors = doc.motors;
-    for (int i = int(motors.size()); i < 2; ++i)
-        motors.push_back(MotorCalibration::defaultFor(i));
-    motors.resize(2);
-    return motors;
-}
-
-Result<HandPositions> handPositionsFor(const DesignDocument &doc, std::optional<double> thetaA0, double overFlex)
-{
-    if (!std::isfinite(overFlex) || overFlex < 0 || overFlex > 1)
-        return Error{QCoreApplication::translate("dextra", "over-flex: must be in [0, 1] rad, got %1").arg(overFlex)};
-    if (Status s = validateDesign(doc.design); !s)
-        return s.error();
-    Stroke stroke;
-    if (thetaA0) {
-        if (!std::isfinite(*thetaA0))
-            return Error{QCoreApplication::translate("dextra", "theta_A0: must be finite")};
-        stroke = evaluateStroke(doc.design, *thetaA0);
-    } else {
-        auto sw = sweep(doc.design);
-        if (!sw)
-            return sw.error();
-        if (!sw->feasible())
-            return Error{QCoreApplication::translate("dextra", "design: no feasible stroke (%1)").arg(sw->reason)};
-        stroke = sw->best;
-    }
-    if (!stroke.feasible)
-        return Error{QCoreApplication::translate("dextra", "stroke from theta_A0 = %1 rad is infeasible: %2").arg(stroke.thetaA0).arg(stroke.reason)};
-    HandPositions p;
-    p.thetaA0 = stroke.thetaA0;
-    p.deltaThetaA = stroke.deltaThetaA;
-    p.overFlex = overFlex;
-    const std::vector<MotorCalibration> cals = calibrationsFor(doc);
-    for (std::size_t i = 0; i < 2; ++i) {
-        const MotorCalibration &c = cals[i];
-        if (Status s = c.validate(); !s)
-            return s.error();
-        MotorTargets &m = p.motors[i];
-        m.id = c.id;
-        m.extension = c.thetaToStep(stroke.thetaA0);
-        m.flexion = c.thetaToStep(stroke.thetaA0 + stroke.deltaThetaA + overFlex);
-        for (const auto &[name, step] : {std::pair{QCoreApplication::translate("dextra", "extension"), m.extension}, std::pair{QCoreApplication::translate("dextra", "flexion"), m.flexion}})
-            if (!c.withinLimits(step))
-                return Error{QCoreApplication::translate("dextra", "motor %1 (servo %2): %3 position %4 is outside its soft limits [%5, %6]")
-                                 .arg(i + 1).arg(c.id).arg(name).arg(step).arg(c.minStep).arg(c.maxStep)};
-    }
-    if (p.motors[0].id == p.motors[1].id)
-        return Error{QCoreApplication::translate("dextra", "motors: both use servo ID %1").arg(p.motors[0].id)};
-    return p;
 }
 
 // ---- ConnectionHandOutput -------------------------------------------------------------------
@@ -102,10 +47,10 @@ struct ConnectionHandOutput::Shared
     std::vector<int> positions;
 };
 
-ConnectionHandOutput::ConnectionHandOutput(HandConnection &connection, HandPositions positions,
+ConnectionHandOutput::ConnectionHandOutput(HandConnection &connection, OperatingPoint operatingPoint,
                                            BusOutputOptions options, bool reconnect)
     : m_connection(&connection)
-    , m_positions(positions)
+    , m_operatingPoint(std::move(operatingPoint))
     , m_options(options)
     , m_reconnect(reconnect)
     , m_arrival(options.arrival)
@@ -185,7 +130,7 @@ Status ConnectionHandOutput::safeState()
     m_inFlight = false;
     m_torqueOn = false;
     std::vector<int> ids;
-    for (const MotorTargets &m : m_positions.motors)
+    for (const MotorPoses &m : m_operatingPoint.poses)
         ids.push_back(m.id);
     m_connection->submit(BusPriority::Safety, [ids](BusSession &w) {
         for (int id : ids)
@@ -199,7 +144,7 @@ Status ConnectionHandOutput::show(Symbol s)
 {
     if (!isOpen())
         return Error{QCoreApplication::translate("dextra", "%1: not connected").arg(description())};
-    const std::vector<GoalCommand> goals = m_positions.goalsFor(s);
+    const std::vector<GoalCommand> goals = goalsFor(m_operatingPoint, s);
     const bool torqueFirst = !m_torqueOn;
     m_torqueOn = true;
     m_submitted = monotonicSeconds();
@@ -249,7 +194,7 @@ Status ConnectionHandOutput::show(Symbol s)
 void ConnectionHandOutput::requestPositions()
 {
     std::vector<int> ids;
-    for (const MotorTargets &m : m_positions.motors)
+    for (const MotorPoses &m : m_operatingPoint.poses)
         ids.push_back(m.id);
     {
         const std::lock_guard lock(m_shared->mutex);

@@ -107,7 +107,7 @@ std::optional<Symbol> symbolFromFirmwareCommand(char c)
     }
 }
 
-MotorPose poseOf(Symbol s)
+HandShape shapeOf(Symbol s)
 {
     switch (s) {
     case Symbol::Rock:

@@ -171,11 +171,11 @@ TEST_F(DesignWorkspaceTest, DraggingTheLeverTipSetsRadiusAndStartAngleFromThePoi
 
     const double tol = 1.5 / ppm / 1000.0;
     EXPECT_NEAR(model->design().geometry.rA, target.norm(), tol);
-    ASSERT_TRUE(model->state().startAngle.has_value()) << "dragging the tip chooses the start angle";
-    EXPECT_NEAR(*model->state().startAngle, std::atan2(target.y(), target.x()), tol / target.norm());
-    EXPECT_NEAR(model->analysis().thetaA0, *model->state().startAngle, 1e-12);
+    ASSERT_TRUE(model->state().document.thetaA0.has_value()) << "dragging the tip chooses the start angle";
+    EXPECT_NEAR(*model->state().document.thetaA0, std::atan2(target.y(), target.x()), tol / target.norm());
+    EXPECT_NEAR(model->analysis().thetaA0, *model->state().document.thetaA0, 1e-12);
     EXPECT_NEAR(spin(ParameterPanel::RA)->value(), model->design().geometry.rA * 1000, 0.006);
-    EXPECT_NEAR(spin(ParameterPanel::StartAngle)->value(), *model->state().startAngle * 180 / std::numbers::pi, 0.006);
+    EXPECT_NEAR(spin(ParameterPanel::StartAngle)->value(), *model->state().document.thetaA0 * 180 / std::numbers::pi, 0.006);
     EXPECT_FALSE(window->design()->parameterPanel()->optimalStartBox()->isChecked());
 }
 
@@ -189,7 +189,7 @@ TEST_F(DesignWorkspaceTest, ShiftDragOfTheLeverTipChangesOnlyTheRadius)
     drag(canvas->viewport(), from, to, Qt::ShiftModifier);
 
     const Eigen::Vector2d target = designPointAt(to) + (model->analysis().startPose.tip - designPointAt(from));
-    EXPECT_FALSE(model->state().startAngle.has_value()) << "the start angle still follows the optimum";
+    EXPECT_FALSE(model->state().document.thetaA0.has_value()) << "the start angle still follows the optimum";
     EXPECT_GT(model->design().geometry.rA, 0.1126);
     EXPECT_NEAR(model->design().geometry.rA, designPointAt(to).norm(), 2.0 / ppm / 1000.0);
     (void)target;
@@ -205,10 +205,10 @@ TEST_F(DesignWorkspaceTest, ControlDragOfTheLeverTipChangesOnlyTheStartAngle)
     drag(canvas->viewport(), from, to, Qt::ControlModifier);
 
     EXPECT_DOUBLE_EQ(model->design().geometry.rA, rA);
-    ASSERT_TRUE(model->state().startAngle.has_value());
+    ASSERT_TRUE(model->state().document.thetaA0.has_value());
     const Eigen::Vector2d p = designPointAt(to);
-    EXPECT_NEAR(*model->state().startAngle, std::atan2(p.y(), p.x()), 0.01);
-    EXPECT_GT(*model->state().startAngle, std::numbers::pi / 2) << "dragged to the left: a larger θ_A0";
+    EXPECT_NEAR(*model->state().document.thetaA0, std::atan2(p.y(), p.x()), 0.01);
+    EXPECT_GT(*model->state().document.thetaA0, std::numbers::pi / 2) << "dragged to the left: a larger θ_A0";
 }
 
 TEST_F(DesignWorkspaceTest, DraggingThePulleyRimSetsRB)
@@ -419,7 +419,7 @@ TEST_F(DesignWorkspaceTest, SaveAndOpenRoundTrip)
     ASSERT_NE(model->state(), edited);
     ASSERT_TRUE(window->design()->openFile(path));
     EXPECT_EQ(model->state().document.design, edited.document.design);
-    EXPECT_EQ(model->state().startAngle, edited.startAngle) << "the chosen start angle is kept in the file";
+    EXPECT_EQ(model->state().document.thetaA0, edited.document.thetaA0) << "the chosen start angle is kept in the file";
     EXPECT_EQ(model->filePath(), path);
     EXPECT_TRUE(messages.isEmpty());
 }
@@ -516,7 +516,7 @@ TEST_F(DesignWorkspaceTest, DraggingThePulleyOntoTheLeverShowsTheCoreReasonAndSt
 {
     // The lever stays at its start angle (at the optimum it would turn away from the pulley).
     QTest::mouseClick(window->design()->parameterPanel()->optimalStartBox(), Qt::LeftButton);
-    ASSERT_TRUE(model->state().startAngle.has_value());
+    ASSERT_TRUE(model->state().document.thetaA0.has_value());
     const int steps = model->undoStack()->count();
     const QPoint tip = canvas->handleViewPos(DesignCanvas::Handle::LeverTip);
     drag(canvas->viewport(), canvas->handleViewPos(DesignCanvas::Handle::PulleyCentre), tip);
@@ -730,15 +730,15 @@ TEST_F(DesignWorkspaceTest, TypingAStartAngleTurnsTheLeverOnTheCanvas)
     QTest::keyClicks(theta, QStringLiteral("120"));
     QTest::keyClick(theta, Qt::Key_Return);
 
-    ASSERT_TRUE(model->state().startAngle.has_value());
+    ASSERT_TRUE(model->state().document.thetaA0.has_value());
     const double t = 120.0 * std::numbers::pi / 180.0;
-    EXPECT_DOUBLE_EQ(*model->state().startAngle, t);
+    EXPECT_DOUBLE_EQ(*model->state().document.thetaA0, t);
     const double rA = model->design().geometry.rA;
     const QPoint expected = canvas->mapFromScene(DesignCanvas::toScene({rA * std::cos(t), rA * std::sin(t)}));
     EXPECT_EQ(canvas->handleViewPos(DesignCanvas::Handle::LeverTip), expected);
     // Back to the optimum with the check box.
     QTest::mouseClick(window->design()->parameterPanel()->optimalStartBox(), Qt::LeftButton);
-    EXPECT_FALSE(model->state().startAngle.has_value());
+    EXPECT_FALSE(model->state().document.thetaA0.has_value());
     EXPECT_NEAR(model->analysis().thetaA0, model->analysis().sweep.best.thetaA0, 1e-15);
 }
 
@@ -1025,7 +1025,7 @@ TEST_F(DesignWorkspaceTest, TheBuiltInDesignIsCalledByItsName)
 
 TEST_F(DesignWorkspaceTest, DraggingThePulleyAtTheOptimumVisiblyMovesTheStartAngle)
 {
-    ASSERT_FALSE(model->state().startAngle.has_value());
+    ASSERT_FALSE(model->state().document.thetaA0.has_value());
     const double theta0 = model->analysis().thetaA0;
     const QPoint tip = canvas->handleViewPos(DesignCanvas::Handle::LeverTip);
     EXPECT_TRUE(canvas->handleReadout(DesignCanvas::Handle::PulleyCentre).contains(QStringLiteral("θ_A0")));

@@ -4,6 +4,7 @@
 #include "design/analysisplots.h"
 #include "control/calibrationwizard.h"
 #include "control/controlworkspace.h"
+#include "control/servopanel.h"
 #include "design/designcanvas.h"
 #include "design/designmodel.h"
 #include "shell/handworkspaces.h"
@@ -12,9 +13,13 @@
 #include "play/playworkspace.h"
 #include "common/plotwidget.h"
 #include "clickon.h"
+#include "clirun.h"
 #include "waitfor.h"
 
+#include "dextra/bus/busmonitor.h"
 #include "dextra/bus/handconnection.h"
+#include "dextra/design/operatingpoint.h"
+#include "dextra/play/handoutput.h"
 #include "dextra/bus/transport.h"
 #include "dextra/sim/simtransport.h"
 
@@ -27,7 +32,10 @@
 #include <QFile>
 #include <QLabel>
 #include <QMenuBar>
+#include <QJsonArray>
+#include <QMouseEvent>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QScrollArea>
 #include <QSignalSpy>
 #include <QTabWidget>
@@ -41,6 +49,10 @@
 #include <atomic>
 
 using namespace dextra;
+
+namespace {
+constexpr int kBound = 30000; // only reached when something is broken (ASan, a loaded machine)
+} // namespace
 
 class HandWorkspacesTest : public ::testing::Test
 {
@@ -182,6 +194,86 @@ TEST_F(HandWorkspacesTest, ExhibitionModeHidesTheChrome)
     EXPECT_TRUE(window.menuBar()->isVisible());
 }
 
+TEST_F(HandWorkspacesTest, AStartAngleDraggedOffTheOptimumIsWhereEveryUserPutsTheMotors)
+{
+    // The designer Ctrl-drags the lever tip: only the start angle changes, off the optimum.
+    DesignCanvas *canvas = window.design()->canvas();
+    DesignModel *model = window.design()->model();
+    const QPoint from = canvas->handleViewPos(DesignCanvas::Handle::LeverTip);
+    const QPoint to = from + QPoint(-30, 8);
+    QTest::mousePress(canvas->viewport(), Qt::LeftButton, Qt::ControlModifier, from);
+    for (int i = 1; i <= 5; ++i) {
+        QMouseEvent move(QEvent::MouseMove, QPointF(from + (to - from) * i / 5), QPointF(canvas->viewport()->mapToGlobal(from)),
+                         Qt::NoButton, Qt::LeftButton, Qt::ControlModifier);
+        QApplication::sendEvent(canvas->viewport(), &move);
+    }
+    QTest::mouseRelease(canvas->viewport(), Qt::LeftButton, Qt::ControlModifier, to);
+    ASSERT_TRUE(model->state().document.thetaA0.has_value());
+    const DesignDocument doc = model->state().document;
+    const auto op = operatingPoint(doc);
+    ASSERT_TRUE(op) << op.errorString().toStdString();
+    DesignDocument atOptimum = doc;
+    atOptimum.thetaA0.reset();
+    const auto optimum = operatingPoint(atOptimum);
+    ASSERT_TRUE(optimum);
+    ASSERT_NE(op->poses[0].extension, optimum->poses[0].extension) << "the drag moved the start angle";
+
+    // Control: each motor's Extension and Flexion go to the operating point's poses.
+    for (int m = 0; m < 2; ++m) {
+        EXPECT_EQ(hand.control->servoPanel(m)->extensionStep(), op->poses[std::size_t(m)].extension) << m;
+        EXPECT_EQ(hand.control->servoPanel(m)->flexionStep(), op->poses[std::size_t(m)].flexion) << m;
+    }
+
+    // The firmware header exports them.
+    QTemporaryDir dir;
+    const QString header = dir.filePath(QStringLiteral("positions.h"));
+    ASSERT_TRUE(window.design()->exportFirmwareHeader(header));
+    QFile h(header);
+    ASSERT_TRUE(h.open(QIODevice::ReadOnly));
+    const QByteArray headerText = h.readAll();
+    for (int m = 0; m < 2; ++m) {
+        const QByteArray motor = "#define DEXTRA_MOTOR" + QByteArray::number(m + 1);
+        EXPECT_TRUE(headerText.contains(motor + "_EXTENSION " + QByteArray::number(op->poses[std::size_t(m)].extension) + '\n'));
+        EXPECT_TRUE(headerText.contains(motor + "_FLEXION " + QByteArray::number(op->poses[std::size_t(m)].flexion) + '\n'));
+    }
+
+    // Play throws them, on the one link: the goals its request writes are the poses of the hand's symbol.
+    const std::shared_ptr<BusMonitor> monitor = hand.connection->startMonitor();
+    ASSERT_TRUE(hand.play->setOutputSelection(QStringLiteral("sim"), QStringLiteral("sim")));
+    hand.play->findChild<QSpinBox *>(QStringLiteral("holdOff"))->setValue(0);
+    hand.play->connectOutput();
+    ASSERT_TRUE(waitFor([&] { return hand.play->session().outputState() == play::OutputState::Connected; }, kBound));
+    window.workspaces()->setCurrentIndex(2);
+    hand.play->setFocus();
+    QTest::keyClick(hand.play, Qt::Key_S);
+    ASSERT_TRUE(waitFor([&] { return !hand.play->session().latencies().empty(); }, kBound));
+    const play::ThrowLatency &thrown = hand.play->session().latencies().front();
+    ASSERT_TRUE(thrown.sent) << thrown.error.toStdString();
+    QStringList expected;
+    for (const GoalCommand &g : play::goalsFor(*op, thrown.hand))
+        expected << QStringLiteral("goal_position=%1").arg(g.step);
+    bool written = false;
+    for (const BusFrame &f : monitor->framesAfter(0))
+        if (f.source == QLatin1String("play") && f.decoded.contains(expected[0]) && f.decoded.contains(expected[1]))
+            written = true;
+    EXPECT_TRUE(written) << expected.join(QLatin1Char(' ')).toStdString();
+    hand.play->disconnectOutput();
+
+    // dextra-cli play --design FILE: the file carries the start angle, and the kiosk the same poses.
+    const QString file = dir.filePath(QStringLiteral("dragged.json"));
+    ASSERT_TRUE(window.design()->saveTo(file));
+    const test::CliRun cli = test::runCli({QStringLiteral("play"), QStringLiteral("--design"), file, QStringLiteral("--input"),
+                                           QStringLiteral("keys"), QStringLiteral("--output"), QStringLiteral("sim")},
+                                          QByteArray(""));
+    ASSERT_EQ(cli.exitCode, 0) << cli.err.toStdString();
+    const QJsonArray motors = cli.json().value(QStringLiteral("positions")).toObject().value(QStringLiteral("motors")).toArray();
+    ASSERT_EQ(motors.size(), 2);
+    for (int m = 0; m < 2; ++m) {
+        EXPECT_EQ(motors[m].toObject().value(QStringLiteral("extension")).toInt(), op->poses[std::size_t(m)].extension) << m;
+        EXPECT_EQ(motors[m].toObject().value(QStringLiteral("flexion")).toInt(), op->poses[std::size_t(m)].flexion) << m;
+    }
+}
+
 TEST(FirstStart, FitsA1280x800ScreenWithTheImportantPartsInSight)
 {
     MainWindow window;
@@ -233,11 +325,6 @@ TEST(FirstStart, FitsA1280x800ScreenWithTheImportantPartsInSight)
         << "Play's latency summary";
 }
 
-namespace {
-
-constexpr int kBound = 30000; // only reached when something is broken (ASan, a loaded machine)
-
-} // namespace
 
 namespace {
 

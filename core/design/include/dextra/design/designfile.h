@@ -8,6 +8,8 @@
 #include <QJsonObject>
 #include <QString>
 
+#include <optional>
+
 #include <vector>
 
 namespace dextra {
@@ -20,6 +22,9 @@ namespace dextra {
 struct DesignDocument
 {
     Design design;
+    /// `theta_a0`: the stroke's start angle the designer chose (rad); none: the sweep's optimum.
+    /// The operating point (operatingpoint.h) of every user of the design starts here.
+    std::optional<double> thetaA0;
     std::vector<MotorCalibration> motors; ///< the "motors" section (may be empty)
     QString notes;
     QJsonObject extra;                    ///< unknown top-level keys, kept verbatim

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dextra/design/designfile.h"
+#include "dextra/design/operatingpoint.h"
 #include "dextra/design/stroke.h"
 #include "dextra/design/sweep.h"
 
@@ -15,18 +16,10 @@ QByteArray trajectoryCsv(const Design &d, const Stroke &stroke, const std::vecto
 /// Sweep CSV: one row per candidate (θ_A0, Δθ_A, J, cos φ0, cos φ_min, …, feasible, reason).
 QByteArray sweepCsv(const SweepResult &sweep);
 
-/// Over-flex beyond Δθ_A the firmware drives so the finger presses on the palm.
-struct FirmwareOptions
-{
-    double overFlex = 0.15; ///< rad (the published firmware's 280 steps ≈ 0.43 rad vs Δθ_A 0.28)
-};
-
 /**
- * A C header for the published `rps_demo_nano.ino` firmware: per motor the extension
- * (θ_A0) and flexion (θ_A0 + Δθ_A + overFlex) goal positions in servo steps, mapped through
- * each motor's calibration. Error if a position falls outside a motor's soft limits.
+ * A C header for the published `rps_demo_nano.ino` firmware: per motor the extension and flexion
+ * goal positions of the operating point `op` of `doc` (operatingPoint()), in servo steps.
  */
-Result<QByteArray> firmwareHeader(const DesignDocument &doc, const Stroke &stroke,
-                                  const FirmwareOptions &options = {});
+QByteArray firmwareHeader(const DesignDocument &doc, const OperatingPoint &op);
 
 } // namespace dextra

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "dextra/design/designfile.h"
+#include "dextra/design/operatingpoint.h"
 #include "dextra/bus/arrival.h"
 #include "dextra/bus/buscontroller.h"
 #include "dextra/play/symbol.h"
@@ -23,40 +23,9 @@ class HandConnection;
 
 namespace dextra::play {
 
-/// Extension and flexion goal of one motor, in its servo steps.
-struct MotorTargets
-{
-    int id = 1;
-    int extension = 0;
-    int flexion = 0;
-};
-
-/**
- * The two poses of each motor for the game, from the design's stroke and the motors'
- * calibrations, with the convention of the firmware export (exports.h): extension at θ_A0,
- * flexion at θ_A0 + Δθ_A + overFlex (the finger presses on the palm).
- */
-struct HandPositions
-{
-    std::array<MotorTargets, 2> motors;
-    double thetaA0 = 0;
-    double deltaThetaA = 0;
-    double overFlex = 0;
-
-    /// The goals that show `s` (motor 1 = index 0).
-    std::vector<GoalCommand> goalsFor(Symbol s) const;
-};
-
-/**
- * Positions for `doc`: the stroke from θ_A0 = `thetaA0` if given, else the sweep's optimum;
- * calibrations from doc.motors (defaults for missing motors). Error if the stroke is
- * infeasible or any position is outside its motor's soft limits (the message names motor,
- * step and limits), so such a design never gets as far as the bus.
- */
-Result<HandPositions> handPositionsFor(const DesignDocument &doc, std::optional<double> thetaA0 = {},
-                                       double overFlex = 0.15);
-/// The calibrations handPositionsFor() uses (doc.motors, completed with the defaults).
-std::vector<MotorCalibration> calibrationsFor(const DesignDocument &doc);
+/// The goals that show `s` on the hand at `op` (motor 1 = index 0): each motor extended or
+/// flexed onto the palm.
+std::vector<GoalCommand> goalsFor(const OperatingPoint &op, Symbol s);
 
 /**
  * Where the game's throws go. One interface for the servo bus, the simulated hand and the
@@ -118,7 +87,7 @@ struct BusOutputOptions
 class ConnectionHandOutput : public HandOutput
 {
 public:
-    ConnectionHandOutput(HandConnection &connection, HandPositions positions, BusOutputOptions options = {},
+    ConnectionHandOutput(HandConnection &connection, OperatingPoint operatingPoint, BusOutputOptions options = {},
                          bool reconnect = false);
     ~ConnectionHandOutput() override;
 
@@ -135,7 +104,7 @@ public:
     double lastCommandTime() const override;
     std::optional<double> commandDelay() const override;
 
-    const HandPositions &positions() const { return m_positions; }
+    const OperatingPoint &operatingPoint() const { return m_operatingPoint; }
     /// Whether open() asks the connection to connect again (the kiosk) or only uses it.
     void setReconnect(bool on) { m_reconnect = on; }
 
@@ -147,7 +116,7 @@ private:
     bool linkUp() const;
 
     QPointer<HandConnection> m_connection; ///< it may go first: then the output is closed
-    HandPositions m_positions;
+    OperatingPoint m_operatingPoint;
     BusOutputOptions m_options;
     bool m_reconnect;
     bool m_open = false;

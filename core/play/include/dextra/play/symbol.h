@@ -42,13 +42,13 @@ QString outcomeName(Outcome o); ///< "hand", "tie", "human"
 char firmwareCommand(Symbol s);
 std::optional<Symbol> symbolFromFirmwareCommand(char c);
 
-/// Which motor pulls (flexes) for a symbol: index 0 = motor 1 (index + middle finger).
-struct MotorPose
+/// The hand's shape for a symbol: which motor pulls (flexes); index 0 = motor 1 (index + middle finger).
+struct HandShape
 {
     bool motor1Flexed = false;
     bool motor2Flexed = false;
     bool flexed(int motorIndex) const { return motorIndex == 0 ? motor1Flexed : motor2Flexed; }
 };
-MotorPose poseOf(Symbol s);
+HandShape shapeOf(Symbol s);
 
 } // namespace dextra::play
