@@ -1163,10 +1163,6 @@
         <translation>%1: annotations[%2].text: %3 Zeichen, höchstens %4</translation>
     </message>
     <message>
-        <source>%1: %2 bytes is too large for an annotations file (limit %3)</source>
-        <translation>%1: %2 Bytes sind zu groß für eine Anmerkungsdatei (Grenze %3)</translation>
-    </message>
-    <message>
         <source>%1: no &apos;%2&apos; table</source>
         <translation>%1: keine Tabelle ‚%2‘</translation>
     </message>
@@ -1733,6 +1729,14 @@
     <message>
         <source>no feasible start angle: %1</source>
         <translation>kein machbarer Startwinkel: %1</translation>
+    </message>
+    <message>
+        <source>an annotations file</source>
+        <translation>eine Anmerkungsdatei</translation>
+    </message>
+    <message>
+        <source>the capture is not open</source>
+        <translation>der Mitschnitt ist nicht geöffnet</translation>
     </message>
 </context>
 <context>

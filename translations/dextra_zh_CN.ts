@@ -1162,10 +1162,6 @@
         <translation>%1：annotations[%2].text：%3 个字符，最多 %4 个</translation>
     </message>
     <message>
-        <source>%1: %2 bytes is too large for an annotations file (limit %3)</source>
-        <translation>%1：%2 字节，对注释文件来说太大（上限 %3）</translation>
-    </message>
-    <message>
         <source>%1: no &apos;%2&apos; table</source>
         <translation>%1：没有“%2”表</translation>
     </message>
@@ -1732,6 +1728,14 @@
     <message>
         <source>no feasible start angle: %1</source>
         <translation>没有可行的起始角：%1</translation>
+    </message>
+    <message>
+        <source>an annotations file</source>
+        <translation>注释文件</translation>
+    </message>
+    <message>
+        <source>the capture is not open</source>
+        <translation>捕获文件未打开</translation>
     </message>
 </context>
 <context>

@@ -7,6 +7,9 @@ add_library(dextra_formats STATIC
     include/dextra/formats/file.h src/file.cpp
     include/dextra/formats/csv.h src/csv.cpp
     include/dextra/formats/json.h src/json.cpp
+    include/dextra/formats/capture.h src/capture.cpp
+    include/dextra/formats/annotations.h src/annotations.cpp
+    include/dextra/formats/lerobot.h src/lerobot.cpp
 )
 add_library(dextra::formats ALIAS dextra_formats)
 target_include_directories(dextra_formats PUBLIC include)

@@ -11,5 +11,5 @@ add_library(dextra_interop STATIC
 )
 add_library(dextra::interop ALIAS dextra_interop)
 target_include_directories(dextra_interop PUBLIC include)
-target_link_libraries(dextra_interop PUBLIC dextra::design)
+target_link_libraries(dextra_interop PUBLIC dextra::design dextra::formats)
 dextra_domain(dextra_interop core/interop)

@@ -6,9 +6,8 @@ add_library(dextra_recording STATIC
     include/dextra/recording/recording.h src/logreader.cpp src/resulttable.cpp
     include/dextra/recording/decimation.h src/decimation.cpp
     include/dextra/recording/analysis.h src/analysis.cpp
-    include/dextra/recording/annotations.h src/annotations.cpp
 )
 add_library(dextra::recording ALIAS dextra_recording)
 target_include_directories(dextra_recording PUBLIC include)
-target_link_libraries(dextra_recording PUBLIC dextra::bus dextra::design Qt6::Core dextra_options)
+target_link_libraries(dextra_recording PUBLIC dextra::formats dextra::bus dextra::design Qt6::Core dextra_options)
 dextra_domain(dextra_recording core/recording)

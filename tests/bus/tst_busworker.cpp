@@ -429,7 +429,7 @@ TEST(BusMonitor, ShowsEveryFrameWithItsSenderVerdictRoundTripAndValues)
     ASSERT_TRUE(file.open(QIODevice::ReadOnly));
     const QList<QByteArray> lines = file.readAll().split('\n');
     ASSERT_GE(lines.size(), 8);
-    EXPECT_EQ(lines[0], QByteArray(BusMonitor::kCaptureHeader));
+    EXPECT_EQ(lines[0], QByteArray(kCaptureHeader));
     EXPECT_TRUE(lines[2].endsWith(" tx 1 1 ok - test FF FF 01 02 01 FB")) << lines[2].toStdString();
     EXPECT_TRUE(lines[3].contains(" rx 1 0 ok ")) << lines[3].toStdString();
 
@@ -516,22 +516,22 @@ TEST(BusCapture, ReplayedIntoTheSimulatorGivesTheCapturedRepliesAndBadFilesAreNa
     auto bad = replayCapture(write("none.capture", "hello\n"));
     ASSERT_FALSE(bad);
     EXPECT_TRUE(bad.errorString().contains(QStringLiteral("not a bus capture")));
-    bad = replayCapture(write("dir.capture", QByteArray(BusMonitor::kCaptureHeader) + "\n12 up 1 1 ok - x FF FF 01 02 01 FB\n"));
+    bad = replayCapture(write("dir.capture", QByteArray(kCaptureHeader) + "\n12 up 1 1 ok - x FF FF 01 02 01 FB\n"));
     ASSERT_FALSE(bad);
     EXPECT_TRUE(bad.errorString().contains(QStringLiteral("line 2: dir 'up'"))) << bad.errorString().toStdString();
-    bad = replayCapture(write("cut.capture", QByteArray(BusMonitor::kCaptureHeader) + "\n12 tx 1 1 ok - x FF FF 01 02 01 F\n"));
+    bad = replayCapture(write("cut.capture", QByteArray(kCaptureHeader) + "\n12 tx 1 1 ok - x FF FF 01 02 01 F\n"));
     ASSERT_FALSE(bad);
     EXPECT_TRUE(bad.errorString().contains(QStringLiteral("byte 'F'"))) << bad.errorString().toStdString();
-    bad = replayCapture(write("short.capture", QByteArray(BusMonitor::kCaptureHeader) + "\n12 tx 1\n"));
+    bad = replayCapture(write("short.capture", QByteArray(kCaptureHeader) + "\n12 tx 1\n"));
     ASSERT_FALSE(bad);
     EXPECT_TRUE(bad.errorString().contains(QStringLiteral("line 2: 3 fields"))) << bad.errorString().toStdString();
     // A capture whose times jump days ahead is refused rather than simulated second by second.
-    bad = replayCapture(write("gap.capture", QByteArray(BusMonitor::kCaptureHeader)
+    bad = replayCapture(write("gap.capture", QByteArray(kCaptureHeader)
                                                  + "\n0 tx 1 1 ok - x FF FF 01 02 01 FB\n900000000000 tx 1 1 ok - x FF FF 01 02 01 FB\n"));
     ASSERT_FALSE(bad);
     EXPECT_TRUE(bad.errorString().contains(QStringLiteral("line 3: time_us 900000000000 is 900000 s after the first request, more than the 3600 s")))
         << bad.errorString().toStdString();
-    bad = replayCapture(write("back.capture", QByteArray(BusMonitor::kCaptureHeader)
+    bad = replayCapture(write("back.capture", QByteArray(kCaptureHeader)
                                                   + "\n5000 tx 1 1 ok - x FF FF 01 02 01 FB\n4000 tx 1 1 ok - x FF FF 01 02 01 FB\n"));
     ASSERT_FALSE(bad);
     EXPECT_TRUE(bad.errorString().contains(QStringLiteral("line 3: time_us 4000 is before"))) << bad.errorString().toStdString();
@@ -541,7 +541,7 @@ TEST(BusCapture, EveryFieldIsReadBackAsWrittenAndCheckedAgainstItsRange)
 {
     const auto read = [](const QByteArray &text) {
         QBuffer in;
-        in.setData(QByteArray(BusMonitor::kCaptureHeader) + '\n' + text);
+        in.setData(QByteArray(kCaptureHeader) + '\n' + text);
         in.open(QIODevice::ReadOnly | QIODevice::Text);
         return readCapture(in, QStringLiteral("t.capture"));
     };

@@ -38,7 +38,7 @@ void check(const QByteArray &bytes)
     const std::vector<CapturedFrame> &frames = r.value();
     double lastRequest = -1;
     int lastLine = 1;
-    QByteArray written = QByteArray(BusMonitor::kCaptureHeader) + '\n';
+    QByteArray written = QByteArray(kCaptureHeader) + '\n';
     for (const CapturedFrame &c : frames) {
         const BusFrame &f = c.frame;
         require(c.line > lastLine, "line numbers not increasing");
@@ -87,6 +87,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
 {
     const QByteArray bytes(reinterpret_cast<const char *>(data), qsizetype(size));
     check(bytes);
-    check(QByteArray(BusMonitor::kCaptureHeader) + '\n' + bytes);
+    check(QByteArray(kCaptureHeader) + '\n' + bytes);
     return 0;
 }

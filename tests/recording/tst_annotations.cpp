@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Annotations beside a recording: written atomically, read back as written, refused with the
 // field and the reason when damaged.
-#include "dextra/recording/annotations.h"
+#include "dextra/formats/annotations.h"
 
 #include <QFile>
 #include <QTemporaryDir>

@@ -848,7 +848,7 @@ TEST(ControlWorkspace, TheBusMonitorShowsFilteredFramesCapturesAndSendsThroughTh
     QFile f(capture);
     ASSERT_TRUE(f.open(QIODevice::ReadOnly));
     const QByteArray text = f.readAll();
-    EXPECT_TRUE(text.startsWith(BusMonitor::kCaptureHeader));
+    EXPECT_TRUE(text.startsWith(kCaptureHeader));
     EXPECT_TRUE(text.contains(" packet_builder FF FF 01 02 01 FB")) << text.left(400).toStdString();
     EXPECT_FALSE(text.contains("2A 88 13"));
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dextra/common/result.h"
+#include "dextra/formats/capture.h"
 #include "dextra/bus/stsparser.h"
 #include "dextra/bus/transport.h"
 
@@ -20,31 +21,6 @@ class QIODevice;
 
 namespace dextra {
 
-/// One frame on the bus as the monitor saw it.
-struct BusFrame
-{
-    enum class Direction { Request, Reply };
-    /// Ok: a whole frame with a right checksum. Rejected: bytes the parser threw away
-    /// (a wrong checksum, header or length, garbage), shown raw as they came.
-    enum class Verdict { Ok, Rejected };
-
-    std::uint64_t sequence = 0; ///< 1, 2, … in the order seen
-    double time = 0;            ///< s on the transport clock
-    Direction direction = Direction::Request;
-    int id = -1;                ///< −1 for rejected bytes
-    int code = -1;              ///< instruction (request) or status byte (reply); −1 if rejected
-    QByteArray raw;
-    Verdict verdict = Verdict::Ok;
-    QString reason;             ///< why bytes were rejected ("checksum", "header", …)
-    double roundTrip = -1;      ///< reply: s since its request was sent; −1 unknown
-    QString source;             ///< the part of the program that sent the request (a reply: its request's)
-    QString decoded;            ///< instruction, register names and decoded values
-
-    bool operator==(const BusFrame &) const = default;
-};
-
-/// Bytes as the monitor and captures show them: "FF FF 01 02 01 FB".
-QString hexBytes(const QByteArray &bytes);
 /// "PING", "READ", "SYNC_WRITE", …; "0x%02X" for a code the protocol does not define.
 QString instructionName(int code);
 /// What a frame means: instruction, register names and values; for a reply, the values of
@@ -72,8 +48,7 @@ private:
  * Every frame on one bus, for the bus monitor: a bounded ring of the last `capacity` frames
  * (older ones are dropped and counted), each with its time, direction, ID, instruction, raw
  * bytes, checksum verdict, round-trip time and the part of the program that sent it, and an
- * optional capture of every frame to a file (format: busmonitor.cpp, the README's "Bus
- * capture").
+ * optional capture of every frame to a file (core/formats: capture.h).
  *
  * sent()/received() are called on the bus thread by MonitoredTransport; the readers
  * (framesAfter(), the counters) from any thread.
@@ -81,8 +56,6 @@ private:
 class BusMonitor
 {
 public:
-    static constexpr const char *kCaptureHeader = "# dextra-bus-capture 1";
-
     explicit BusMonitor(std::size_t capacity = 10000);
     ~BusMonitor();
 
@@ -117,7 +90,7 @@ private:
     std::deque<BusFrame> m_ring;
     std::uint64_t m_seen = 0;
     std::uint64_t m_dropped = 0;
-    std::unique_ptr<QFile> m_capture;
+    std::unique_ptr<CaptureWriter> m_capture;
     // Bus thread only:
     QString m_source;
     sts::PacketParser m_parser{sts::PacketParser::Mode::Status};
@@ -129,25 +102,6 @@ private:
     QString m_lastSource;
     bool m_echoCancel = false;
 };
-
-/// One frame of a capture file as read back, with its line number in the file.
-struct CapturedFrame
-{
-    int line = 0;
-    BusFrame frame; ///< every field but `sequence` and `decoded`
-};
-
-/// A frame's capture line (without the newline): time_us dir id code verdict rtt_us source
-/// bytes (the README's "Bus capture"). readCapture() reads it back to the same frame.
-QByteArray captureLine(const BusFrame &frame);
-
-/**
- * Reads a capture file's frames in file order. Error, naming the file, the line and the field,
- * for a file that is not a capture, a line with too few fields, a field out of its range
- * (`id` and `code` 0…255, times and `rtt_us` 0…10^13 µs, so that each is exact as a double), a
- * byte that is not two hex digits, or a request earlier than the request before it.
- */
-Result<std::vector<CapturedFrame>> readCapture(QIODevice &in, const QString &name);
 
 /// A transport that shows every byte it carries to a monitor (none: it only passes them on).
 class MonitoredTransport : public Transport

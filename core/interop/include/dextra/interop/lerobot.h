@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dextra/design/designfile.h"
+#include "dextra/formats/lerobot.h"
 
 #include <QByteArray>
 #include <QString>
@@ -9,9 +10,7 @@
 namespace dextra::interop {
 
 /**
- * LeRobot's Feetech calibration file (huggingface/lerobot `MotorCalibration`, written by draccus):
- * one JSON object keyed by motor name, per motor exactly `{id, drive_mode, homing_offset,
- * range_min, range_max}` as integers.
+ * LeRobot's Feetech calibration file (core/formats: lerobot.h) against the design's motors.
  *
  * The mapping to the design's `motors` section (both sides count in present-position steps, the
  * servo's reading after its position offset, register 31):
@@ -22,8 +21,6 @@ namespace dextra::interop {
  *   step_ref/theta_ref have no LeRobot counterpart: an import keeps the design's θ_ref and moves
  *   step_ref by (old offset − new offset), so the same lever pose keeps the same θ_A.
  */
-constexpr int kLeRobotMaxHomingOffset = 2047; ///< 11-bit magnitude of register 31
-constexpr int kLeRobotMaxTick = 4095;         ///< STS3215/ST3025 single-turn readings 0…4095
 inline constexpr char kLeRobotSection[] = "lerobot";
 
 /// The names an export uses when the design's `lerobot` section has none: what each motor drives.

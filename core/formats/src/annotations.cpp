@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "dextra/formats/file.h"
-#include "dextra/recording/annotations.h"
+#include "dextra/formats/annotations.h"
 
-#include "dextra/design/designfile.h"
+#include "dextra/formats/file.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -93,14 +92,12 @@ Result<std::vector<Annotation>> parseAnnotations(const QByteArray &bytes, const 
 Result<std::vector<Annotation>> loadAnnotations(const QString &recordingPath)
 {
     const QString path = annotationsPath(recordingPath);
-    QFile file(path);
-    if (!file.exists())
+    if (!QFile::exists(path))
         return std::vector<Annotation>{};
-    if (!file.open(QIODevice::ReadOnly))
-        return Error{tr("%1: cannot open: %2").arg(path, file.errorString())};
-    if (file.size() > kMaxFileBytes)
-        return Error{tr("%1: %2 bytes is too large for an annotations file (limit %3)").arg(path).arg(file.size()).arg(kMaxFileBytes)};
-    return parseAnnotations(file.readAll(), path);
+    auto bytes = readFileLimited(path, kMaxFileBytes, tr("an annotations file"));
+    if (!bytes)
+        return bytes.error();
+    return parseAnnotations(bytes.value(), path);
 }
 
 Status saveAnnotations(const QString &recordingPath, const std::vector<Annotation> &annotations)

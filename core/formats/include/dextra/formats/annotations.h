@@ -32,7 +32,8 @@ constexpr int kMaxAnnotationLength = 500; ///< characters of one note
 QByteArray serializeAnnotations(const std::vector<Annotation> &annotations, const QString &recordingName);
 Result<std::vector<Annotation>> parseAnnotations(const QByteArray &bytes, const QString &name);
 
-/// The recording's annotations; none (and no error) when it has no annotations file.
+/// The recording's annotations; none (and no error) when it has no annotations file. The
+/// error starts with the file's path.
 Result<std::vector<Annotation>> loadAnnotations(const QString &recordingPath);
 /// Writes them atomically beside the recording (an empty list writes an empty list).
 Status saveAnnotations(const QString &recordingPath, const std::vector<Annotation> &annotations);
