@@ -1735,7 +1735,7 @@
     </message>
     <message>
         <source>the capture is not open</source>
-        <translation>捕获文件未打开</translation>
+        <translation>抓包文件未打开</translation>
     </message>
 </context>
 <context>

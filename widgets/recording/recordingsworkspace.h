@@ -2,7 +2,7 @@
 #pragma once
 
 #include "dextra/recording/analysis.h"
-#include "dextra/recording/annotations.h"
+#include "dextra/formats/annotations.h"
 #include "dextra/recording/recording.h"
 #include "recording/recordingplot.h"
 
