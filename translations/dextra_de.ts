@@ -447,14 +447,6 @@
         <translation>Taste ‚%1‘ ist nicht R, P oder S</translation>
     </message>
     <message>
-        <source>%1: cannot write the latency log (%2)</source>
-        <translation>%1: Latenzprotokoll kann nicht geschrieben werden (%2)</translation>
-    </message>
-    <message>
-        <source>latency log: not open</source>
-        <translation>Latenzprotokoll: nicht geöffnet</translation>
-    </message>
-    <message>
         <source>malformed: %1</source>
         <translation>fehlerhaft: %1</translation>
     </message>
@@ -1195,10 +1187,6 @@
         <translation>%1: das Latenzprotokoll enthält keine Würfe</translation>
     </message>
     <message>
-        <source>%1: not a speed test or Play latency log</source>
-        <translation>%1: weder ein Geschwindigkeitstest noch ein Play-Latenzprotokoll</translation>
-    </message>
-    <message>
         <source>%1.id: %2 takes the name of motor %3, which the file does not name (LeRobot names each motor once)</source>
         <translation>%1.id: %2 übernimmt den Namen von Motor %3, den die Datei nicht nennt (LeRobot vergibt jeden Motornamen nur einmal)</translation>
     </message>
@@ -1737,6 +1725,22 @@
     <message>
         <source>the capture is not open</source>
         <translation>der Mitschnitt ist nicht geöffnet</translation>
+    </message>
+    <message>
+        <source>%1: not a Play latency log</source>
+        <translation>%1: kein Play-Latenzprotokoll</translation>
+    </message>
+    <message>
+        <source>%1: not a speed test table</source>
+        <translation>%1: keine Geschwindigkeitstest-Tabelle</translation>
+    </message>
+    <message>
+        <source>%1: cannot write the latency log (%2)</source>
+        <translation>%1: Latenzprotokoll kann nicht geschrieben werden (%2)</translation>
+    </message>
+    <message>
+        <source>latency log: not open</source>
+        <translation>Latenzprotokoll: nicht geöffnet</translation>
     </message>
 </context>
 <context>

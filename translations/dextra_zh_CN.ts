@@ -446,14 +446,6 @@
         <translation>按键 &apos;%1&apos; 不是 R、P 或 S</translation>
     </message>
     <message>
-        <source>%1: cannot write the latency log (%2)</source>
-        <translation>%1：无法写入延迟日志（%2）</translation>
-    </message>
-    <message>
-        <source>latency log: not open</source>
-        <translation>延迟日志：未打开</translation>
-    </message>
-    <message>
         <source>malformed: %1</source>
         <translation>格式错误：%1</translation>
     </message>
@@ -1194,10 +1186,6 @@
         <translation>%1：延迟日志中没有出拳记录</translation>
     </message>
     <message>
-        <source>%1: not a speed test or Play latency log</source>
-        <translation>%1：既不是速度测试，也不是 Play 延迟日志</translation>
-    </message>
-    <message>
         <source>%1.id: %2 takes the name of motor %3, which the file does not name (LeRobot names each motor once)</source>
         <translation>%1.id：%2 使用了电机 %3 的名称，而文件未为该电机命名（LeRobot 中每个电机名称只能使用一次）</translation>
     </message>
@@ -1736,6 +1724,22 @@
     <message>
         <source>the capture is not open</source>
         <translation>抓包文件未打开</translation>
+    </message>
+    <message>
+        <source>%1: not a Play latency log</source>
+        <translation>%1：不是 Play 延迟日志</translation>
+    </message>
+    <message>
+        <source>%1: not a speed test table</source>
+        <translation>%1：不是速度测试结果表</translation>
+    </message>
+    <message>
+        <source>%1: cannot write the latency log (%2)</source>
+        <translation>%1：无法写入延迟日志（%2）</translation>
+    </message>
+    <message>
+        <source>latency log: not open</source>
+        <translation>延迟日志：未打开</translation>
     </message>
 </context>
 <context>

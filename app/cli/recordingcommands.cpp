@@ -90,7 +90,7 @@ int runAnalyze(const QStringList &args)
                                   {QStringLiteral("theta_min"), optionalNumber(servo.thetaMin)},
                                   {QStringLiteral("theta_max"), optionalNumber(servo.thetaMax)}});
     QJsonArray events;
-    for (const RecordingEvent &e : rec->events)
+    for (const DataEvent &e : rec->events)
         events.append(QJsonObject{{QStringLiteral("time_s"), number(e.time)}, {QStringLiteral("text"), e.text}});
     QJsonObject header;
     for (auto it = rec->header.cbegin(); it != rec->header.cend(); ++it)

@@ -7,6 +7,10 @@ add_library(dextra_formats STATIC
     include/dextra/formats/file.h src/file.cpp
     include/dextra/formats/csv.h src/csv.cpp
     include/dextra/formats/json.h src/json.cpp
+    include/dextra/formats/columns.h src/columns.cpp
+    include/dextra/formats/log.h src/log.cpp
+    include/dextra/formats/speedtesttable.h src/speedtesttable.cpp
+    include/dextra/formats/latencylog.h src/latencylog.cpp
     include/dextra/formats/capture.h src/capture.cpp
     include/dextra/formats/annotations.h src/annotations.cpp
     include/dextra/formats/lerobot.h src/lerobot.cpp

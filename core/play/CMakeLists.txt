@@ -20,5 +20,5 @@ add_library(dextra_play STATIC
 )
 add_library(dextra::play ALIAS dextra_play)
 target_include_directories(dextra_play PUBLIC include)
-target_link_libraries(dextra_play PUBLIC dextra::bus dextra::design Qt6::Core Qt6::Network dextra_options)
+target_link_libraries(dextra_play PUBLIC dextra::formats dextra::bus dextra::design Qt6::Core Qt6::Network dextra_options)
 dextra_domain(dextra_play core/play)

@@ -3,7 +3,7 @@
 # proportion to the data), min/max decimation for drawing, the summary of a recording and the
 # comparison of the measured motion with the design (as built vs as designed).
 add_library(dextra_recording STATIC
-    include/dextra/recording/recording.h src/logreader.cpp src/resulttable.cpp
+    include/dextra/recording/recording.h src/recording.cpp
     include/dextra/recording/decimation.h src/decimation.cpp
     include/dextra/recording/analysis.h src/analysis.cpp
 )

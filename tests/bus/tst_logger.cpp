@@ -70,7 +70,7 @@ TEST(DataLogger, LogsBothServosAtTheRateWithMonotonicTime)
     EXPECT_NEAR(s.maxInterval, 0.002, 1e-6);
     const Csv csv = readCsv(path);
     EXPECT_TRUE(csv.endsWithNewline);
-    EXPECT_EQ(csv.header + '\n', DataLogger::columnHeader(o));
+    EXPECT_EQ(csv.header + '\n', logColumnLine(o.ids, o.block));
     ASSERT_EQ(csv.rows.size(), 500);
     const int columns = int(csv.header.split(',').size());
     double last = -1;

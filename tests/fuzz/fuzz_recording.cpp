@@ -23,7 +23,7 @@ bool sameValue(double a, double b)
     return std::memcmp(&a, &b, sizeof a) == 0; // NaN equals NaN, −0 differs from 0
 }
 
-bool sameServo(const RecordedServo &a, const RecordedServo &b)
+bool sameServo(const LoggedServo &a, const LoggedServo &b)
 {
     return a.id == b.id && a.ok == b.ok && a.position == b.position && a.theta == b.theta && a.speed == b.speed
            && a.load == b.load && a.voltage == b.voltage && a.temperature == b.temperature && a.status == b.status
@@ -57,7 +57,7 @@ bool sameRecording(const Recording &a, const Recording &b)
 void checkRecording(const Recording &rec)
 {
     require(!rec.columns.empty() && rec.columns.front().name == QLatin1String("time_s"), "column 0 is not time_s");
-    for (const RecordingColumn &c : rec.columns) {
+    for (const DataColumn &c : rec.columns) {
         require(c.values.size() == rec.rows, "a column holds more or fewer values than there are rows");
         for (double v : c.values)
             require(!std::isinf(v), "an infinite value");
@@ -71,7 +71,7 @@ void checkRecording(const Recording &rec)
         require(index > 0 && std::size_t(index) < rec.columns.size(), "a servo field outside the columns");
         return rec.columns[std::size_t(index)].values;
     };
-    for (const RecordedServo &s : rec.servos) {
+    for (const LoggedServo &s : rec.servos) {
         const ColumnValues &ok = column(s.ok);
         for (int field : {s.position, s.theta, s.speed, s.load, s.voltage, s.temperature, s.status}) {
             if (field < 0)
@@ -84,7 +84,7 @@ void checkRecording(const Recording &rec)
         }
     }
     for (std::size_t e = 0; e < rec.events.size(); ++e) {
-        const RecordingEvent &ev = rec.events[e];
+        const DataEvent &ev = rec.events[e];
         require(ev.row < rec.rows, "an event on a row that does not exist");
         require(e == 0 || ev.row > rec.events[e - 1].row, "two events on one row, or out of order");
         require(sameValue(ev.time, time[ev.row]), "an event's time is not its row's");
@@ -100,7 +100,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
 {
     const QByteArrayView bytes(reinterpret_cast<const char *>(data), qsizetype(size));
     const QString name = QStringLiteral("fuzz.csv");
-    ReadOptions one;
+    LogReadOptions one;
     one.threads = 1;
     const Result<Recording> reference = parseRecording(bytes, name, one);
     if (reference.ok()) {
@@ -110,7 +110,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         require(reference.errorString().startsWith(name + QLatin1Char(':')), "an error that does not name the file");
     }
     for (unsigned threads : {2u, 3u, 7u}) {
-        ReadOptions split;
+        LogReadOptions split;
         split.threads = threads;
         const Result<Recording> r = parseRecording(bytes, name, split);
         require(r.ok() == reference.ok(), "success depends on how the rows are split between threads");

@@ -167,7 +167,7 @@ TEST(PlaySession, ReplayThroughTheWholeLoopWritesTheCsv)
     const QList<QByteArray> lines = f.readAll().split('\n');
     ASSERT_GE(lines.size(), 6);
     EXPECT_TRUE(lines.at(1).startsWith("# test run"));
-    EXPECT_EQ(lines.at(2), latencyCsvHeader().trimmed());
+    EXPECT_EQ(lines.at(2), latencyLogColumnLine().trimmed());
     int rows = 0;
     for (int i = 3; i < lines.size(); ++i) {
         if (lines.at(i).isEmpty())

@@ -7,7 +7,6 @@ add_executable(recording_tests
     tst_decimation.cpp
     tst_asbuilt.cpp
     tst_speedtestlog.cpp
-    tst_annotations.cpp
     tst_overlay.cpp
 )
 target_link_libraries(recording_tests PRIVATE dextra::recording dextra::bus dextra::sim dextra_test_main_core)

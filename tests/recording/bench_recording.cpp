@@ -87,7 +87,7 @@ int main(int argc, char **argv)
     std::size_t blockBuckets = 0;
     for (std::size_t c = 1; c < r->columns.size(); ++c)
         blockBuckets += dextra::decimateMinMax(time, r->columns[c].values, time.front(), time.back(), 1920,
-                                               &r->columns[c].blocks).size();
+                                               &r->blocks[c]).size();
     const double drawBlocksS = timer.nsecsElapsed() * 1e-9;
     timer.restart();
     // A zoom to a tenth of the recording (what a frame costs while zooming): one column.

@@ -78,7 +78,7 @@ TEST(LogReader, ReadsBackEveryValueTheLoggerWrote)
         for (std::size_t i = 0; i < rows.size(); ++i) {
             EXPECT_NEAR(rec.time()[i], rows[i].time, 1e-6);
             for (std::size_t s = 0; s < 2; ++s) {
-                const RecordedServo &servo = rec.servos[s];
+                const LoggedServo &servo = rec.servos[s];
                 EXPECT_EQ(servo.id, rows[i].servos[s].id);
                 EXPECT_EQ(rec.columns[std::size_t(servo.position)].values[i], rows[i].servos[s].position);
                 EXPECT_NEAR(rec.columns[std::size_t(servo.theta)].values[i], rows[i].servos[s].theta, 1e-6);
@@ -102,7 +102,7 @@ TEST(LogReader, ALostSampleIsAGapNeverAValue)
     std::size_t lost = 0;
     for (std::size_t i = 0; i < rows.size(); ++i) {
         for (std::size_t s = 0; s < 2; ++s) {
-            const RecordedServo &servo = r->servos[s];
+            const LoggedServo &servo = r->servos[s];
             const bool ok = rows[i].servos[s].ok;
             EXPECT_EQ(r->columns[std::size_t(servo.ok)].values[i], ok ? 1.0 : 0.0);
             EXPECT_EQ(std::isnan(r->columns[std::size_t(servo.position)].values[i]), !ok);
@@ -131,7 +131,7 @@ TEST(LogReader, ALogCutMidRowLoadsUpToTheLastCompleteRowAndSaysSo)
     EXPECT_FALSE(r->finished());
     EXPECT_GT(r->rows, 0u);
     EXPECT_LT(r->rows, rows.size());
-    for (const RecordingColumn &c : r->columns)
+    for (const DataColumn &c : r->columns)
         EXPECT_EQ(c.values.size(), r->rows);
 }
 
@@ -219,11 +219,11 @@ TEST(LogReader, MutatedLogsGiveAReasonOrAConsistentRecording)
         }
         ++accepted;
         const Recording &rec = r.value();
-        for (const RecordingColumn &c : rec.columns)
+        for (const DataColumn &c : rec.columns)
             ASSERT_EQ(c.values.size(), rec.rows);
         for (std::size_t k = 1; k < rec.rows; ++k)
             ASSERT_GT(rec.time()[k], rec.time()[k - 1]);
-        for (const RecordingEvent &ev : rec.events)
+        for (const DataEvent &ev : rec.events)
             ASSERT_LT(ev.row, rec.rows);
     }
     EXPECT_GT(accepted, 0); // some mutations (e.g. a changed digit) still make a valid log
@@ -235,7 +235,7 @@ TEST(LogReader, ReportsProgressAndCancelStopsReadingWithAReason)
     const QString path = dir.filePath(QStringLiteral("log.csv"));
     writeLog(path, 300, LogBlock::Motion); // 150 000 rows, 12 MB: read in parallel chunks
     std::vector<double> fractions;
-    ReadOptions o;
+    LogReadOptions o;
     o.progress = [&](double f) { fractions.push_back(f); };
     Result<Recording> whole = readRecording(path, o);
     ASSERT_TRUE(whole.ok()) << whole.errorString().toStdString();
@@ -245,7 +245,7 @@ TEST(LogReader, ReportsProgressAndCancelStopsReadingWithAReason)
     EXPECT_EQ(fractions.back(), 1.0);
 
     std::atomic<bool> cancel{true};
-    ReadOptions c;
+    LogReadOptions c;
     c.cancel = &cancel;
     Result<Recording> r = readRecording(path, c);
     ASSERT_FALSE(r.ok());
@@ -310,7 +310,7 @@ TEST(LogReader, TheFirstErrorInFileOrderWinsHoweverTheRowsAreSplit)
     };
     for (const auto &c : cases)
         for (unsigned threads = 1; threads <= 8; ++threads) {
-            ReadOptions options;
+            LogReadOptions options;
             options.threads = threads;
             const Result<Recording> r = parseRecording(c.log, QStringLiteral("split.csv"), options);
             ASSERT_FALSE(r.ok()) << threads << " threads";
@@ -328,7 +328,7 @@ TEST(LogReader, ANulAnywhereIsBinaryDataHoweverTheRowsAreSplit)
     const QByteArray good = readAll(path);
     ASSERT_GT(good.size(), 8 << 20);
     for (unsigned threads : {1u, 2u, 4u}) {
-        ReadOptions o;
+        LogReadOptions o;
         o.threads = threads;
         for (qsizetype at : {good.size() / 3, good.size() - 10}) {
             QByteArray bad = good;

@@ -6,7 +6,7 @@
 #include "common/units.h"
 
 #include "dextra/formats/file.h"
-#include "dextra/design/designfile.h"
+#include "dextra/formats/speedtesttable.h"
 
 #include <QColor>
 #include <QComboBox>
@@ -213,41 +213,6 @@ void SpeedTestPanel::showResult(const SpeedTestResult &r)
                                         : done);
 }
 
-QByteArray SpeedTestPanel::resultCsv(const SpeedTestResult &r)
-{
-    // An empty field, never "nan", for a value there is none of (no trial left, travel not timed).
-    const auto ms = [](double s) { return std::isfinite(s) ? QByteArray::number(s * 1000, 'f', 3) : QByteArray(); };
-    const auto travel = [&ms](double s) { return s > 0 ? ms(s) : QByteArray(); };
-    const auto quoted = [](const QString &text) { return '"' + text.toUtf8().replace('"', "\"\"") + '"'; };
-    QByteArray out = "# dextra speed test (Fig. 9); times in ms; thresholds 5 % / 95 % of the flex signal\n";
-    out += "# outliers: " + QByteArray::number(r.excludedTrials) + " of " + QByteArray::number(qulonglong(r.trials.size()))
-           + " trials excluded from mean, std and the band; rule: " + outlierRuleText(r.timingResolution).toUtf8() + '\n';
-    out += "trial,latency_ms,extension_latency_ms,flexion_ms,extension_ms,backlash_ms,motor_flexion_ms,motor_extension_ms,"
-           "excluded,excluded_reason\n";
-    for (std::size_t i = 0; i < r.trials.size(); ++i) {
-        const TrialTimings &t = r.trials[i];
-        out += QByteArray::number(qulonglong(i + 1)) + ',' + ms(t.latency) + ',' + ms(t.extensionLatency) + ','
-               + (t.hasFlex ? ms(t.flexion) + ',' + ms(t.extension) + ',' + ms(t.backlash) : QByteArray(",,")) + ','
-               + travel(t.motorFlexion) + ',' + travel(t.motorExtension) + ',' + (t.excluded() ? "1," + quoted(t.excludedBecause) : "0,")
-               + '\n';
-    }
-    const auto stat = [&](const char *name, double (MeanStd::*field)) {
-        QByteArray line = name;
-        line += ',' + ms(r.latency.*field) + ',' + ms(r.extensionLatency.*field) + ',';
-        line += r.hasFlex ? ms(r.flexion.*field) + ',' + ms(r.extension.*field) + ',' + ms(r.backlash.*field) : QByteArray(",,");
-        line += ',' + ms(r.motorFlexion.*field) + ',' + ms(r.motorExtension.*field) + ",,\n";
-        return line;
-    };
-    out += stat("mean", &MeanStd::mean);
-    out += stat("std", &MeanStd::std);
-    out += "\ntime_ms,flexion_mean,flexion_std,extension_mean,extension_std\n";
-    const auto fraction = [](double v) { return std::isfinite(v) ? QByteArray::number(v, 'f', 5) : QByteArray(); };
-    for (std::size_t i = 0; i < r.bandTime.size() && i < r.flexionBand.size() && i < r.extensionBand.size(); ++i)
-        out += ms(r.bandTime[i]) + ',' + fraction(r.flexionBand[i].mean) + ',' + fraction(r.flexionBand[i].std) + ','
-               + fraction(r.extensionBand[i].mean) + ',' + fraction(r.extensionBand[i].std) + '\n';
-    return out;
-}
-
 void SpeedTestPanel::exportCsv()
 {
     if (!m_haveResult)
@@ -256,7 +221,7 @@ void SpeedTestPanel::exportCsv()
     const QString path = m_path ? m_path(filter) : QFileDialog::getSaveFileName(this, tr("Export speed test"), QString(), filter);
     if (path.isEmpty())
         return;
-    const Status s = writeFileAtomically(path, resultCsv(m_result));
+    const Status s = writeFileAtomically(path, speedTestTable(m_result, outlierRuleText(m_result.timingResolution)));
     Q_EMIT message(s ? tr("Saved %1.").arg(path) : s.errorString());
 }
 

@@ -41,8 +41,6 @@ public:
     PlotWidget *plot() const { return m_plot; }
     /// One row per trial: its timings and, for an outlier, why it is left out of the summary.
     QTableWidget *trialsTable() const { return m_trials; }
-    /// The result as CSV: one row per trial, then the mean and std rows, then the band.
-    static QByteArray resultCsv(const SpeedTestResult &result);
 
 Q_SIGNALS:
     void runRequested(int id, int trials);

@@ -39,17 +39,12 @@ namespace {
 const QColor kColours[] = {QColor(31, 119, 180), QColor(214, 39, 40), QColor(44, 160, 44), QColor(148, 103, 189)};
 
 /// A recording's column as a plot series, with the reader's block summary for drawing it whole.
-RecordingPlot::Series columnSeries(const QString &name, const QColor &colour, std::span<const double> time,
-                                   const RecordingColumn &column)
+RecordingPlot::Series columnSeries(const QString &name, const QColor &colour, const Recording &recording, int column)
 {
-    RecordingPlot::Series out{name, colour, time, std::span<const double>(column.values)};
-    out.blocks = &column.blocks;
+    const std::size_t c = std::size_t(column);
+    RecordingPlot::Series out{name, colour, recording.time(), std::span<const double>(recording.columns[c].values)};
+    out.blocks = &recording.blocks[c];
     return out;
-}
-
-QByteArray csvNumber(double v)
-{
-    return std::isfinite(v) ? QByteArray::number(v, 'g', 12) : QByteArray();
 }
 
 } // namespace
@@ -231,7 +226,7 @@ bool RecordingsWorkspace::open(const QString &path)
     Loading *loading = m_loading.get();
     connect(&loading->watcher, &QFutureWatcherBase::finished, this, &RecordingsWorkspace::finishLoading);
     loading->watcher.setFuture(QtConcurrent::run(backgroundPool(), [path, loading] {
-        ReadOptions options;
+        LogReadOptions options;
         options.cancel = &loading->cancel;
         options.progress = [loading](double f) { loading->fraction = f; };
         return std::make_shared<Result<Recording>>(readRecording(path, options));
@@ -361,9 +356,8 @@ void RecordingsWorkspace::showCurrent()
     }
     const Recording &r = *m_recordings[std::size_t(row)];
     std::vector<RecordingPlot::Marker> markers;
-    for (const RecordingEvent &e : r.events)
+    for (const DataEvent &e : r.events)
         markers.push_back({e.time, e.text});
-    const std::span<const double> time(r.time());
     if (r.format != Recording::Format::Log) {
         showResultTable(r, markers);
         return;
@@ -374,10 +368,10 @@ void RecordingsWorkspace::showCurrent()
         m_plots[i]->setAxisTitles(timeTitle, titles[i]);
     std::vector<RecordingPlot::Series> position, theta, load, flex;
     for (std::size_t i = 0; i < r.servos.size(); ++i) {
-        const RecordedServo &s = r.servos[i];
+        const LoggedServo &s = r.servos[i];
         const QColor colour = kColours[i % std::size(kColours)];
         const QString name = tr("ID %1").arg(s.id);
-        const auto series = [&](int column) { return columnSeries(name, colour, time, r.columns[std::size_t(column)]); };
+        const auto series = [&](int column) { return columnSeries(name, colour, r, column); };
         position.push_back(series(s.position));
         if (s.theta >= 0)
             theta.push_back(series(s.theta));
@@ -385,9 +379,9 @@ void RecordingsWorkspace::showCurrent()
             load.push_back(series(s.load));
     }
     if (r.flex1 >= 0)
-        flex.push_back(columnSeries(tr("flex 1"), kColours[2], time, r.columns[std::size_t(r.flex1)]));
+        flex.push_back(columnSeries(tr("flex 1"), kColours[2], r, r.flex1));
     if (r.flex2 >= 0)
-        flex.push_back(columnSeries(tr("flex 2"), kColours[3], time, r.columns[std::size_t(r.flex2)]));
+        flex.push_back(columnSeries(tr("flex 2"), kColours[3], r, r.flex2));
     const std::vector<RecordingPlot::Series> *seriesOf[] = {&position, &theta, &load, &flex};
     for (std::size_t i = 0; i < m_plots.size(); ++i) {
         m_plots[i]->setData(*seriesOf[i], markers);
@@ -412,7 +406,7 @@ void RecordingsWorkspace::showLogDetails()
         if (r.header.contains(QLatin1String(key)))
             lines << QStringLiteral("%1: %2").arg(QLatin1String(key), r.header.value(QLatin1String(key)));
     lines << (r.design ? tr("design: in the header") : tr("design: none"));
-    for (const RecordedServo &s : r.servos)
+    for (const LoggedServo &s : r.servos)
         lines << tr("ID %1: step_ref %2, θ_ref %3 rad, direction %4, limits %5…%6%7")
                      .arg(s.id)
                      .arg(s.calibration.stepRef)
@@ -483,10 +477,9 @@ void RecordingsWorkspace::showLogDetails()
 
 void RecordingsWorkspace::showResultTable(const Recording &r, const std::vector<RecordingPlot::Marker> &markers)
 {
-    const std::span<const double> time(r.time());
     const auto series = [&](const char *column, const QString &name, int colour) {
         const int c = r.columnIndex(QLatin1String(column));
-        return columnSeries(name, kColours[colour], time, r.columns[std::size_t(c)]);
+        return columnSeries(name, kColours[colour], r, c);
     };
     std::vector<RecordingPlot::Series> first, second;
     QStringList lines;
@@ -603,20 +596,10 @@ bool RecordingsWorkspace::exportRange(const QString &path, double t0, double t1)
         return false;
     }
     const Recording &r = *m_recordings[std::size_t(row)];
-    QByteArray csv = "# exported from " + QFileInfo(r.path).fileName().toUtf8() + ", time " + csvNumber(t0) + " to "
-                     + csvNumber(t1) + " s\n";
-    for (std::size_t c = 0; c < r.columns.size(); ++c)
-        csv += (c ? "," : "") + r.columns[c].name.toUtf8();
-    csv += '\n';
     const auto &time = r.time();
-    const auto first = std::lower_bound(time.begin(), time.end(), t0);
-    const auto last = std::upper_bound(first, time.end(), t1);
-    for (auto it = first; it != last; ++it) {
-        const std::size_t i = std::size_t(it - time.begin());
-        for (std::size_t c = 0; c < r.columns.size(); ++c)
-            csv += (c ? "," : "") + csvNumber(r.columns[c].values[i]);
-        csv += '\n';
-    }
+    const std::size_t first = std::size_t(std::lower_bound(time.begin(), time.end(), t0) - time.begin());
+    const std::size_t last = std::size_t(std::upper_bound(time.begin() + qsizetype(first), time.end(), t1) - time.begin());
+    const QByteArray csv = columnRangeCsv(r, first, last, QFileInfo(r.path).fileName(), t0, t1);
     if (Status s = writeFileAtomically(path, csv); !s) {
         showError(s.errorString());
         return false;
@@ -644,7 +627,7 @@ void RecordingsWorkspace::updateOverlayChoices()
     const QString event = m_overlayEvent->currentText(), column = m_overlayColumn->currentText();
     QStringList events;
     for (const auto &r : m_recordings)
-        for (const RecordingEvent &e : r->events)
+        for (const DataEvent &e : r->events)
             if (const QString key = eventKey(e.text); !events.contains(key))
                 events << key;
     m_overlayEvent->clear();

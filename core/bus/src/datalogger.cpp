@@ -5,8 +5,6 @@
 #include "dextra/bus/stsprotocol.h"
 
 #include <QCoreApplication>
-#include <QDateTime>
-#include <QJsonDocument>
 
 #include <algorithm>
 #include <cmath>
@@ -25,11 +23,6 @@ int blockLength(LogBlock b)
     case LogBlock::Full: return kFeedbackLength;
     }
     return 2;
-}
-
-QByteArray num(double v, int decimals)
-{
-    return std::isfinite(v) ? QByteArray::number(v, 'f', decimals) : QByteArray();
 }
 
 } // namespace
@@ -76,100 +69,36 @@ DataLogger::~DataLogger()
     finish();
 }
 
-QByteArray DataLogger::columnHeader(const LogOptions &options)
-{
-    QByteArray h = "time_s";
-    for (int id : options.ids) {
-        const QByteArray p = "id" + QByteArray::number(id) + '_';
-        h += ',' + p + "ok," + p + "position," + p + "theta_rad";
-        if (options.block != LogBlock::Position)
-            h += ',' + p + "speed," + p + "load";
-        if (options.block == LogBlock::Full)
-            h += ',' + p + "voltage," + p + "temperature," + p + "status";
-    }
-    h += ",flex_time_s,flex1_mv,flex2_mv,event\n";
-    return h;
-}
-
 Status DataLogger::openCsv(const QString &path)
 {
     if (m_options.rate <= 0 || !std::isfinite(m_options.rate) || m_options.rate > 10000)
         return Error{QCoreApplication::translate("dextra", "rate: must be in (0, 10000] Hz, got %1").arg(m_options.rate)};
     if (!(m_options.maxCatchUp >= 0) || m_options.maxCatchUp > 10)
         return Error{QCoreApplication::translate("dextra", "catch-up: must be in [0, 10] s, got %1").arg(m_options.maxCatchUp)};
-    m_file.setFileName(path);
-    if (!m_file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text))
-        return Error{QCoreApplication::translate("dextra", "%1: cannot write: %2").arg(path, m_file.errorString())};
-    QByteArray h;
-    h += "# dextra-log 1\n";
-    h += "# started_utc: " + QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toUtf8() + '\n';
-    h += "# transport: " + m_bus.transport().description().toUtf8() + '\n';
-    h += "# rate_hz: " + QByteArray::number(m_options.rate) + '\n';
-    h += "# scheduling: " + RealtimeScheduling::describe().toUtf8() + '\n';
-    h += "# units: time_s s since start (monotonic, time the servos sampled); position steps (0-4095); "
-         "theta_rad lever angle from the calibration; speed steps/s; load 0.1 % duty (signed); voltage V; "
-         "temperature degC; flex mV; ok 1 = frame intact, 0 = lost (fields empty)\n";
+    LogHeader header;
+    header.transport = m_bus.transport().description();
+    header.rate = m_options.rate;
+    header.scheduling = RealtimeScheduling::describe();
+    header.ids = m_options.ids;
+    header.block = m_options.block;
+    header.designJson = m_designJson;
     for (int id : m_options.ids) {
         const auto c = m_bus.calibration(id);
-        const MotorCalibration cal = c ? *c : MotorCalibration{};
-        h += "# calibration id=" + QByteArray::number(id) + (c ? "" : " (default)") + " step_ref="
-             + QByteArray::number(cal.stepRef) + " theta_ref=" + QByteArray::number(cal.thetaRef, 'f', 6)
-             + " direction=" + QByteArray::number(cal.direction) + " min_step=" + QByteArray::number(cal.minStep)
-             + " max_step=" + QByteArray::number(cal.maxStep) + '\n';
+        LogCalibration logged{c ? *c : MotorCalibration{}, !c};
+        logged.calibration.id = id;
+        header.calibrations.push_back(logged);
     }
-    if (!m_designJson.isEmpty())
-        h += "# design: " + m_designJson + '\n';
-    else
-        h += "# design: none\n";
-    h += columnHeader(m_options);
-    writeLines(h, true);
-    if (m_file.error() != QFileDevice::NoError)
-        return Error{QCoreApplication::translate("dextra", "%1: write failed: %2").arg(path, m_file.errorString())};
-    return Ok{};
+    m_lastFlush = m_bus.transport().now();
+    return m_writer.open(path, header);
 }
 
-void DataLogger::writeLines(const QByteArray &bytes, bool forceFlush)
+void DataLogger::flushIfDue(bool now)
 {
-    m_pending += bytes;
-    if (!m_file.isOpen())
-        return;
     const double t = m_bus.transport().now();
-    if (forceFlush || t - m_lastFlush >= m_options.flushInterval) {
-        m_file.write(m_pending);
-        m_file.flush();
-        m_pending.clear();
+    if (now || t - m_lastFlush >= m_options.flushInterval) {
+        m_writer.flush();
         m_lastFlush = t;
     }
-}
-
-QByteArray DataLogger::formatRow(const LogRow &row) const
-{
-    QByteArray line = num(row.time, 6);
-    for (const ServoSample &s : row.servos) {
-        line += ',' + QByteArray(s.ok ? "1" : "0");
-        if (s.ok) {
-            line += ',' + QByteArray::number(s.position) + ',' + num(s.theta, 6);
-            if (m_options.block != LogBlock::Position)
-                line += ',' + QByteArray::number(s.speed) + ',' + QByteArray::number(s.load);
-            if (m_options.block == LogBlock::Full)
-                line += ',' + num(s.voltage, 1) + ',' + QByteArray::number(s.temperature) + ','
-                        + QByteArray::number(s.status);
-        } else {
-            line += ",,";
-            if (m_options.block != LogBlock::Position)
-                line += ",,";
-            if (m_options.block == LogBlock::Full)
-                line += ",,,";
-        }
-    }
-    if (row.hasFlex)
-        line += ',' + num(row.flexTime, 6) + ',' + num(row.flexMv[0], 1) + ',' + num(row.flexMv[1], 1);
-    else
-        line += ",,,";
-    QString event = row.event;
-    event.replace(QLatin1Char(','), QLatin1Char(';')).replace(QLatin1Char('\n'), QLatin1Char(' '));
-    line += ',' + event.toUtf8() + '\n';
-    return line;
 }
 
 Result<LogRow> DataLogger::step()
@@ -247,12 +176,8 @@ void DataLogger::record(const LogRow &row)
     }
     ++m_summary.rows;
     m_summary.duration = row.time;
-    writeLines(formatRow(row), !row.event.isEmpty());
-}
-
-double DataLogger::asLogged(double value, int decimals)
-{
-    return std::isfinite(value) ? QByteArray::number(value, 'f', decimals).toDouble() : value;
+    m_writer.append(row);
+    flushIfDue(!row.event.isEmpty());
 }
 
 LogSummary DataLogger::run(const std::function<bool(const LogRow &)> &keepGoing)
@@ -301,20 +226,10 @@ void DataLogger::finish(const QString &reason)
     if (m_summary.duration > 0)
         m_summary.achievedRate = double(m_summary.rows - 1) / m_summary.duration;
     m_summary.bus = m_bus.counters().since(m_countersAtStart);
-    if (!m_file.isOpen())
-        return;
-    QByteArray tail;
-    if (!reason.isEmpty())
-        tail += "# stopped: " + reason.toUtf8().replace('\n', ' ') + '\n';
     const BusCounters &c = m_summary.bus;
-    tail += "# summary: rows=" + QByteArray::number(m_summary.rows) + " lost=" + QByteArray::number(m_summary.lost)
-            + " late_ticks=" + QByteArray::number(m_summary.lateTicks) + " caught_up_ticks="
-            + QByteArray::number(m_summary.caughtUpTicks) + " timeouts=" + QByteArray::number(c.timeouts)
-            + " stalls=" + QByteArray::number(c.stalls) + " late_replies=" + QByteArray::number(c.lateReplies)
-            + " bad_checksum=" + QByteArray::number(c.parser.badChecksum) + " implausible="
-            + QByteArray::number(c.implausible) + " unconfirmed=" + QByteArray::number(c.unconfirmed) + '\n';
-    writeLines(tail, true);
-    m_file.close();
+    m_writer.close(reason, LogTotals{m_summary.rows, m_summary.lost, m_summary.lateTicks, m_summary.caughtUpTicks,
+                                     c.timeouts, c.stalls, c.lateReplies, c.parser.badChecksum, c.implausible,
+                                     c.unconfirmed});
 }
 
 } // namespace dextra

@@ -457,7 +457,7 @@ Result<SpeedTestResult> runSpeedTest(BusController &bus, const SpeedTestOptions 
     // Every time and value is analysed as a log of the test holds it (times since the start
     // in µs, flex in 0.1 mV): the analysis of that log then gives these very numbers.
     const double origin = t.now();
-    const auto logTime = [origin](double busTime) { return DataLogger::asLogged(busTime - origin, 6); };
+    const auto logTime = [origin](double busTime) { return asLogged(busTime - origin, 6); };
     std::uint64_t lostSamples = 0;
     QString pendingEvent;
     std::optional<FlexSample> newestFlex;
@@ -498,7 +498,7 @@ Result<SpeedTestResult> runSpeedTest(BusController &bus, const SpeedTestOptions 
             const std::vector<FlexSample> fresh = o.flexSource ? o.flexSource->takeFlexSamples() : std::vector<FlexSample>{};
             for (const FlexSample &f : fresh) {
                 rec.flex.t.push_back(logTime(f.time));
-                rec.flex.v.push_back(DataLogger::asLogged(f.mv[flexChannel], 1));
+                rec.flex.v.push_back(asLogged(f.mv[flexChannel], 1));
             }
             if (!fresh.empty())
                 newestFlex = fresh.back();

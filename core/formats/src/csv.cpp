@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dextra/formats/csv.h"
 
+#include <QCoreApplication>
+
 #include <cmath>
 #include <limits>
 
@@ -61,6 +63,46 @@ std::optional<double> numberOrEmpty(const QString &field)
     if (!ok || !std::isfinite(v))
         return std::nullopt;
     return v;
+}
+
+Result<QStringList> textLines(QByteArrayView bytes, const QString &name)
+{
+    if (bytes.contains('\0'))
+        return Error{QCoreApplication::translate("dextra", "%1: not a Dextra log: it holds binary data").arg(name)};
+    QStringList lines = QString::fromUtf8(bytes).split(QLatin1Char('\n'));
+    for (QString &l : lines)
+        if (l.endsWith(QLatin1Char('\r')))
+            l.chop(1);
+    while (!lines.isEmpty() && lines.back().isEmpty())
+        lines.removeLast();
+    return lines;
+}
+
+Error lineError(const QString &name, qsizetype line, const QString &what)
+{
+    return Error{QCoreApplication::translate("dextra", "%1: line %2: %3").arg(name).arg(line).arg(what)};
+}
+
+Result<Table> readTable(const QStringList &lines, int &at, const QStringList &expected, const QString &name)
+{
+    Table t;
+    while (at < lines.size() && (lines[at].startsWith(QLatin1Char('#')) || lines[at].isEmpty()))
+        ++at;
+    if (at >= lines.size())
+        return Error{QCoreApplication::translate("dextra", "%1: no '%2' table").arg(name, expected.join(QLatin1Char(',')))};
+    t.header = fields(lines[at]);
+    for (const QString &column : expected)
+        if (!t.header.contains(column))
+            return lineError(name, at + 1, QCoreApplication::translate("dextra", "missing column '%1'").arg(column));
+    for (++at; at < lines.size() && !lines[at].isEmpty(); ++at) {
+        const QStringList row = fields(lines[at]);
+        if (row.size() != t.header.size())
+            return lineError(name, at + 1, QCoreApplication::translate("dextra", "expected %1 fields, got %2")
+                                               .arg(t.header.size()).arg(row.size()));
+        t.rows << row;
+        t.lines << at + 1;
+    }
+    return t;
 }
 
 } // namespace dextra::csv

@@ -282,7 +282,7 @@ void PlaySession::record(ThrowLatency l)
         m_totalStats.add(*l.total());
     }
     if (m_log.isOpen())
-        if (Status s = m_log.write(l); !s) {
+        if (Status s = m_log.write(latencyRecord(l)); !s) {
             Q_EMIT errorOccurred(s.errorString());
             m_log.close();
         }

@@ -16,14 +16,14 @@ namespace dextra {
 
 namespace {
 
-bool intact(const Recording &r, const RecordedServo &s, std::size_t row)
+bool intact(const Recording &r, const LoggedServo &s, std::size_t row)
 {
     return r.columns[std::size_t(s.ok)].values[row] == 1.0;
 }
 
 } // namespace
 
-std::vector<double> leverAngles(const Recording &recording, const RecordedServo &servo)
+std::vector<double> leverAngles(const Recording &recording, const LoggedServo &servo)
 {
     if (servo.theta >= 0) {
         const ColumnValues &theta = recording.columns[std::size_t(servo.theta)].values;
@@ -47,7 +47,7 @@ RecordingSummary summarize(const Recording &recording)
     }
     s.events = recording.events.size();
     s.cut = recording.truncated || !recording.finished();
-    for (const RecordedServo &servo : recording.servos) {
+    for (const LoggedServo &servo : recording.servos) {
         RecordedServoSummary out;
         out.id = servo.id;
         out.samples = recording.rows;
@@ -72,10 +72,10 @@ RecordingSummary summarize(const Recording &recording)
 Result<SpeedTestResult> speedTestFromRecording(const Recording &recording, const SpeedTestOptions &o)
 {
     const auto servo = std::find_if(recording.servos.begin(), recording.servos.end(),
-                                    [&o](const RecordedServo &s) { return s.id == o.id; });
+                                    [&o](const LoggedServo &s) { return s.id == o.id; });
     if (servo == recording.servos.end()) {
         QStringList ids;
-        for (const RecordedServo &s : recording.servos)
+        for (const LoggedServo &s : recording.servos)
             ids << QString::number(s.id);
         return Error{QCoreApplication::translate("dextra", "id: servo %1 is not in the log (it has %2)")
                          .arg(o.id)
@@ -89,7 +89,7 @@ Result<SpeedTestResult> speedTestFromRecording(const Recording &recording, const
     };
     std::vector<Goal> goals;
     std::vector<int> steps;
-    for (const RecordingEvent &e : recording.events) {
+    for (const DataEvent &e : recording.events) {
         const std::optional<GoalEvent> g = parseGoalEvent(e.text);
         if (!g || g->id != o.id)
             continue;
@@ -196,7 +196,7 @@ Result<AlignedOverlay> alignAtEvent(const std::vector<const Recording *> &record
             return Error{QCoreApplication::translate("dextra", "%1: no column '%2'").arg(r->path, column)};
         const ColumnValues &time = r->time();
         const ColumnValues &values = r->columns[std::size_t(c)].values;
-        for (const RecordingEvent &e : r->events) {
+        for (const DataEvent &e : r->events) {
             if (eventKey(e.text) != key)
                 continue;
             const std::optional<GoalEvent> goal = parseGoalEvent(e.text);
@@ -238,7 +238,7 @@ std::vector<MeasuredTravel> measureTravel(const Recording &recording)
 {
     std::vector<MeasuredTravel> out;
     const ColumnValues &time = recording.time();
-    for (const RecordedServo &servo : recording.servos) {
+    for (const LoggedServo &servo : recording.servos) {
         const ColumnValues &position = recording.columns[std::size_t(servo.position)].values;
         // leverAngles() without a copy of the column: this runs on every log opened.
         const ColumnValues *thetaColumn = servo.theta >= 0 ? &recording.columns[std::size_t(servo.theta)].values : nullptr;
@@ -361,7 +361,7 @@ Result<FlexFit> fitFlexToPull(const Recording &recording, const MeasuredTravel &
     if (column < 0)
         return Error{QCoreApplication::translate("dextra", "%1: not in the log").arg(columnName)};
     const auto servo = std::find_if(recording.servos.begin(), recording.servos.end(),
-                                    [&travel](const RecordedServo &s) { return s.id == travel.id; });
+                                    [&travel](const LoggedServo &s) { return s.id == travel.id; });
     if (servo == recording.servos.end())
         return Error{QCoreApplication::translate("dextra", "id: servo %1 is not in the log").arg(travel.id)};
     const Pose extended = evaluatePose(geometry, travel.extension);

@@ -189,7 +189,7 @@ TEST(SpeedTestPanel, DrawsMeanLinesOverStdBandsAndExportsThem)
     QFile csv(next);
     ASSERT_TRUE(csv.open(QIODevice::ReadOnly));
     const QByteArray text = csv.readAll();
-    EXPECT_EQ(text, SpeedTestPanel::resultCsv(r));
+    EXPECT_EQ(text, speedTestTable(r, outlierRuleText(r.timingResolution)));
     EXPECT_TRUE(text.contains("\nmean,"));
     EXPECT_TRUE(text.contains("time_ms,flexion_mean,flexion_std"));
     EXPECT_FALSE(text.contains("nan"));

@@ -266,7 +266,7 @@ TEST(ControlWorkspace, SpeedTestTabRunsAndExports)
     EXPECT_TRUE(r.hasFlex);
     EXPECT_NEAR(r.latency.mean, 0.018, 0.003); // real time: a loaded machine adds jitter
     EXPECT_NEAR(r.flexion.mean, 0.054, 0.006);
-    const QByteArray text = SpeedTestPanel::resultCsv(r);
+    const QByteArray text = speedTestTable(r, outlierRuleText(r.timingResolution));
     EXPECT_TRUE(text.contains("trial,latency_ms"));
     EXPECT_TRUE(text.contains("\nmean,"));
     EXPECT_FALSE(text.contains("nan"));
@@ -303,7 +303,7 @@ TEST(ControlWorkspace, SpeedTestPanelShowsTheOutliersAndLeavesThemOutOfTheSummar
     EXPECT_TRUE(excluded->text().startsWith(QStringLiteral("1 of 6"))) << excluded->text().toStdString();
     // The summary is over the five included trials.
     EXPECT_NEAR(r.latency.mean, 0.01826, 1e-5);
-    const QByteArray csv = SpeedTestPanel::resultCsv(r);
+    const QByteArray csv = speedTestTable(r, outlierRuleText(r.timingResolution));
     EXPECT_TRUE(csv.contains("# outliers: 1 of 6 trials excluded")) << csv.toStdString();
     EXPECT_TRUE(csv.contains("motor_extension_ms,excluded,excluded_reason\n"));
     EXPECT_TRUE(csv.contains("\n3,116.000,18.000,,,,,110.000,1,\"motor flexion not timed")) << csv.toStdString();

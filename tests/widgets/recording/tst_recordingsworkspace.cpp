@@ -302,7 +302,7 @@ TEST_F(Workspace, OpensASpeedTestCsvAndAPlayLatencyLogRecognisedByTheirHeader)
     const QString speedPath = dir.filePath(QStringLiteral("speed.csv"));
     QFile speed(speedPath);
     ASSERT_TRUE(speed.open(QIODevice::WriteOnly));
-    speed.write(SpeedTestPanel::resultCsv(*result));
+    speed.write(speedTestTable(*result, outlierRuleText(result->timingResolution)));
     speed.close();
     ASSERT_TRUE(openAndWait(speedPath)) << messages.join(QLatin1Char('\n')).toStdString();
     EXPECT_EQ(w.recording(0).format, Recording::Format::SpeedTest);
@@ -322,7 +322,7 @@ TEST_F(Workspace, OpensASpeedTestCsvAndAPlayLatencyLogRecognisedByTheirHeader)
     // A Play latency log with two throws, one of them refused by the output.
     const QString latencyPath = dir.filePath(QStringLiteral("latency.csv"));
     {
-        play::LatencyLog log;
+        LatencyLogWriter log;
         ASSERT_TRUE(log.open(latencyPath, {QStringLiteral("output: sim")}));
         play::ThrowLatency a;
         a.throwIndex = 1;
@@ -337,8 +337,8 @@ TEST_F(Workspace, OpensASpeedTestCsvAndAPlayLatencyLogRecognisedByTheirHeader)
         b.sent = false;
         b.toArrival.reset();
         b.error = QStringLiteral("link down, \"bus\"");
-        ASSERT_TRUE(log.write(a));
-        ASSERT_TRUE(log.write(b));
+        ASSERT_TRUE(log.write(play::latencyRecord(a)));
+        ASSERT_TRUE(log.write(play::latencyRecord(b)));
     }
     ASSERT_TRUE(openAndWait(latencyPath)) << messages.join(QLatin1Char('\n')).toStdString();
     ASSERT_EQ(w.count(), 2);
@@ -361,7 +361,7 @@ TEST_F(Workspace, OpensASpeedTestCsvAndAPlayLatencyLogRecognisedByTheirHeader)
     const QString damaged = dir.filePath(QStringLiteral("damaged.csv"));
     QFile d(damaged);
     ASSERT_TRUE(d.open(QIODevice::WriteOnly));
-    d.write(QByteArray("# dextra play latency log; times in ms\n") + play::latencyCsvHeader() + "1,rock,paper,win,1,,x,1,4,120,124,0,0,0,0,sim,\n");
+    d.write(QByteArray("# dextra play latency log; times in ms\n") + latencyLogColumnLine() + "1,rock,paper,win,1,,x,1,4,120,124,0,0,0,0,sim,\n");
     d.close();
     EXPECT_FALSE(openAndWait(damaged));
     ASSERT_FALSE(messages.isEmpty());

@@ -187,7 +187,7 @@ int main(int argc, char **argv)
     if (!log)
         return fail(qPrintable(log.errorString()));
     std::size_t samples = 0, lost = 0;
-    for (const RecordedServo &s : log->servos) {
+    for (const LoggedServo &s : log->servos) {
         const ColumnValues &ok = log->columns[std::size_t(s.ok)].values;
         samples += ok.size();
         lost += std::size_t(std::count(ok.begin(), ok.end(), 0.0));

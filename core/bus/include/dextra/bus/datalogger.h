@@ -4,9 +4,9 @@
 #include "dextra/bus/buscontroller.h"
 #include "dextra/bus/flexsource.h"
 #include "dextra/common/result.h"
+#include "dextra/formats/log.h"
 
 #include <QByteArray>
-#include <QFile>
 #include <QString>
 
 #include <functional>
@@ -14,13 +14,6 @@
 #include <vector>
 
 namespace dextra {
-
-/// What each sync read fetches per servo.
-enum class LogBlock {
-    Position, ///< 2 bytes at 56
-    Motion,   ///< 6 bytes at 56: position, speed, load (default)
-    Full,     ///< the 15-byte feedback block: + voltage, temperature, status, moving, current
-};
 
 struct LogOptions
 {
@@ -35,35 +28,9 @@ struct LogOptions
     double maxCatchUp = 0.1;
 };
 
-/// One servo in one row. `ok` false: the frame did not arrive intact (the fields are unset).
-struct ServoSample
-{
-    int id = 0;
-    bool ok = false;
-    int position = 0;
-    int speed = 0;
-    int load = 0;
-    double voltage = 0;
-    int temperature = 0;
-    int status = 0;    ///< register 65 with the Full block, else the reply's status byte (the same bits)
-    double current = 0; ///< A (Full block only)
-    bool full = false; ///< voltage, temperature and current were read (the Full block)
-    double theta = 0;  ///< lever angle from the calibration (rad); valid with ok
-};
-
 /// One servo's part of a sync read of `length` bytes at the feedback address, decoded (θ_A
 /// from the bus's calibration); `ok` false unless its frame arrived intact and whole.
 ServoSample sampleFromSyncRead(const SyncReadItem &item, int length, const BusController &bus);
-
-struct LogRow
-{
-    double time = 0;       ///< s since the start of the log, monotonic, on the transport clock
-    std::vector<ServoSample> servos;
-    bool hasFlex = false;
-    double flexTime = 0;   ///< time of the newest flex sample merged into this row
-    double flexMv[2] = {0, 0};
-    QString event;         ///< a command sent just before this row, e.g. "goal 1 2465"
-};
 
 struct LogSummary
 {
@@ -80,11 +47,10 @@ struct LogSummary
 };
 
 /**
- * Sync-reads the servos at a fixed rate on the transport's clock and writes CSV rows
- * incrementally: complete lines only, flushed at least every flushInterval, so an unplug
- * or crash loses at most that much and never leaves a half-written line. The header (units,
- * design, calibration, bus counters at the start) is '#' comment lines, then one column
- * line. A lost sample is a row with `ok` 0 and empty fields: never a stale or made-up value.
+ * Sync-reads the servos at a fixed rate on the transport's clock and writes the rows to a
+ * Dextra log (formats/log.h) incrementally, flushed at least every flushInterval, so an unplug
+ * or crash loses at most that much and never leaves a half-written line. A lost sample is a
+ * row with `ok` 0 and empty fields: never a stale or made-up value.
  *
  * Lives in the bus thread; step() is one cycle for timer-driven use, run() loops.
  */
@@ -117,10 +83,6 @@ public:
     /// Writes a row another sampler took (the speed test polls the bus itself): its times are
     /// already relative to that sampler's start. Updates the summary like step().
     void record(const LogRow &row);
-    /// `value` as a log holds it: written with `decimals` and read back (time 6, theta 6, flex mV 1).
-    /// Who analyses live what a log will hold works on these values, so reading the log back
-    /// gives the same numbers, not nearly the same.
-    static double asLogged(double value, int decimals);
 
     /// Marks the next row with an event (command markers in the plots and the CSV); several
     /// before one row are joined with "; ".
@@ -138,11 +100,10 @@ public:
     bool finished() const { return m_finished; }
     const LogSummary &summary() const { return m_summary; }
     const LogOptions &options() const { return m_options; }
-    static QByteArray columnHeader(const LogOptions &options);
 
 private:
-    QByteArray formatRow(const LogRow &row) const;
-    void writeLines(const QByteArray &bytes, bool forceFlush);
+    /// Writes the buffered rows when flushInterval has passed, or at once with `now`.
+    void flushIfDue(bool now);
     /// When row `tick` is due, on the transport's clock (after the first row).
     double tickTime(std::uint64_t tick) const { return m_start + double(tick) / m_options.rate; }
 
@@ -150,8 +111,7 @@ private:
     LogOptions m_options;
     QByteArray m_designJson;
     FlexSource *m_flexSource = nullptr;
-    QFile m_file;
-    QByteArray m_pending;
+    LogWriter m_writer;
     double m_start = -1;
     double m_lastFlush = 0;
     double m_lastRow = -1;

@@ -4,6 +4,7 @@
 #include "dextra/bus/buscontroller.h"
 #include "dextra/bus/flexsource.h"
 #include "dextra/common/result.h"
+#include "dextra/formats/speedtesttable.h"
 
 #include <QString>
 
@@ -79,45 +80,6 @@ struct SpeedTestOptions
     /// wire time as `wire_end_s=…`), so analyseSpeedTest() on it gives the same numbers; a flex
     /// sensor delivering several samples in one poll loses all but the newest to the log.
     QString logPath;
-};
-
-struct TrialTimings
-{
-    double flexionCommand = 0;   ///< command times on the bus clock, s
-    double extensionCommand = 0;
-    double latency = 0;          ///< flexion command → motion start, s
-    double extensionLatency = 0; ///< extension command → motion start, s
-    double motorFlexion = 0;     ///< motion start → at the flexion goal (or stalled), s
-    double motorExtension = 0;
-    bool hasFlex = false;
-    double flexion = 0;          ///< flex signal low → high, s
-    double extension = 0;        ///< flex signal high → low, s
-    double backlash = 0;         ///< extension motion start → flex signal leaves high, s
-    /// Why the outlier rule excludes this trial from the summary; empty: included.
-    QString excludedBecause;
-    bool excluded() const { return !excludedBecause.isEmpty(); }
-};
-
-struct MeanStd
-{
-    double mean = 0;
-    double std = 0; ///< sample standard deviation (0 for one trial)
-};
-
-struct SpeedTestResult
-{
-    std::vector<TrialTimings> trials;
-    /// Over the included trials; NaN when every trial was excluded.
-    MeanStd latency, extensionLatency, motorFlexion, motorExtension, flexion, extension, backlash;
-    int excludedTrials = 0;      ///< trials the outlier rule left out of the summary and the band
-    double timingResolution = 0; ///< s, the quantum the outlier rule was applied with
-    bool hasFlex = false;
-    /// Fig. 9 band: time since the command (s) and, per grid point, the mean and std over the
-    /// trials of the normalised flex signal (or of the normalised encoder position without a
-    /// flex sensor), for flexion and for extension.
-    std::vector<double> bandTime;
-    std::vector<MeanStd> flexionBand, extensionBand;
-    std::uint64_t lostSamples = 0;
 };
 
 /// One polled time series, for analysis tests.

@@ -2,12 +2,9 @@
 #pragma once
 
 #include "dextra/play/game.h"
-#include "dextra/common/result.h"
+#include "dextra/formats/latencylog.h"
 
-#include <QByteArray>
-#include <QFile>
 #include <QString>
-#include <QStringList>
 
 #include <cstdint>
 #include <optional>
@@ -77,29 +74,7 @@ private:
 /// everything at or beyond bins·binWidth (the overflow bin). Size bins + 1.
 std::vector<int> histogram(const std::vector<double> &samples, double binWidth, int bins);
 
-/// Column line of the latency CSV (units in the names).
-QByteArray latencyCsvHeader();
-/// One CSV row (newline included); empty fields where a figure does not exist. Never nan.
-QByteArray latencyCsvRow(const ThrowLatency &l);
-
-/**
- * The latency CSV, written incrementally: '#' comment lines, the column line, then one
- * complete line per throw, flushed at once, so a crash or unplug loses nothing but the
- * throw in flight.
- */
-class LatencyLog
-{
-public:
-    ~LatencyLog();
-    /// Truncates and writes the header; `comments` become '# ' lines.
-    Status open(const QString &path, const QStringList &comments = {});
-    bool isOpen() const { return m_file.isOpen(); }
-    Status write(const ThrowLatency &l);
-    void close();
-    QString path() const { return m_file.fileName(); }
-
-private:
-    QFile m_file;
-};
+/// The throw as the latency log holds it (formats/latencylog.h).
+LatencyRecord latencyRecord(const ThrowLatency &l);
 
 } // namespace dextra::play

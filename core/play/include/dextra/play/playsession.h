@@ -116,7 +116,7 @@ private:
     QTimer *m_pollTimer;
     QTimer *m_holdOffTimer;
     QTimer *m_reconnectTimer;
-    LatencyLog m_log;
+    LatencyLogWriter m_log;
     std::optional<ThrowLatency> m_inFlight;
     std::vector<ThrowLatency> m_latencies;
     LatencyStats m_commandStats;

@@ -39,7 +39,7 @@ RecordingSummary summarize(const Recording &recording);
 
 /// The lever angle of every row for one servo (rad, NaN for lost samples): the recorded θ
 /// column, or the recorded calibration applied to the position when the log has none.
-std::vector<double> leverAngles(const Recording &recording, const RecordedServo &servo);
+std::vector<double> leverAngles(const Recording &recording, const LoggedServo &servo);
 
 /**
  * A flex sensor's reading fitted to the finger's flexion, against the tendon length the lever

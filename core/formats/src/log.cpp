@@ -1,30 +1,145 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "dextra/recording/recording.h"
+#include "dextra/formats/log.h"
 
 #include "dextra/common/parallel.h"
+#include "dextra/formats/csv.h"
 
 #include <QCoreApplication>
-#include <QFile>
-#include <QFileInfo>
+#include <QDateTime>
 #include <QRegularExpression>
 #include <QSet>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
-#include <new>
-
-#include <sys/mman.h>
 #include <limits>
 
 namespace dextra {
 
+// The writer.
+
+QByteArray logColumnLine(const std::vector<int> &ids, LogBlock block)
+{
+    QByteArray h = "time_s";
+    for (int id : ids) {
+        const QByteArray p = "id" + QByteArray::number(id) + '_';
+        h += ',' + p + "ok," + p + "position," + p + "theta_rad";
+        if (block != LogBlock::Position)
+            h += ',' + p + "speed," + p + "load";
+        if (block == LogBlock::Full)
+            h += ',' + p + "voltage," + p + "temperature," + p + "status";
+    }
+    h += ",flex_time_s,flex1_mv,flex2_mv,event\n";
+    return h;
+}
+
+QByteArray logRowLine(const LogRow &row, LogBlock block)
+{
+    QByteArray line = csv::fixed(row.time, 6);
+    for (const ServoSample &s : row.servos) {
+        line += ',' + QByteArray(s.ok ? "1" : "0");
+        if (s.ok) {
+            line += ',' + QByteArray::number(s.position) + ',' + csv::fixed(s.theta, 6);
+            if (block != LogBlock::Position)
+                line += ',' + QByteArray::number(s.speed) + ',' + QByteArray::number(s.load);
+            if (block == LogBlock::Full)
+                line += ',' + csv::fixed(s.voltage, 1) + ',' + QByteArray::number(s.temperature) + ','
+                        + QByteArray::number(s.status);
+        } else {
+            line += ",,";
+            if (block != LogBlock::Position)
+                line += ",,";
+            if (block == LogBlock::Full)
+                line += ",,,";
+        }
+    }
+    if (row.hasFlex)
+        line += ',' + csv::fixed(row.flexTime, 6) + ',' + csv::fixed(row.flexMv[0], 1) + ',' + csv::fixed(row.flexMv[1], 1);
+    else
+        line += ",,,";
+    QString event = row.event;
+    event.replace(QLatin1Char(','), QLatin1Char(';')).replace(QLatin1Char('\n'), QLatin1Char(' '));
+    line += ',' + event.toUtf8() + '\n';
+    return line;
+}
+
+double asLogged(double value, int decimals)
+{
+    return std::isfinite(value) ? QByteArray::number(value, 'f', decimals).toDouble() : value;
+}
+
+LogWriter::~LogWriter()
+{
+    flush();
+}
+
+Status LogWriter::open(const QString &path, const LogHeader &header)
+{
+    m_file.setFileName(path);
+    if (!m_file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text))
+        return Error{QCoreApplication::translate("dextra", "%1: cannot write: %2").arg(path, m_file.errorString())};
+    m_block = header.block;
+    QByteArray h = kLogMagic + QByteArray::number(kLogVersion) + '\n';
+    h += "# started_utc: " + QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toUtf8() + '\n';
+    h += "# transport: " + header.transport.toUtf8() + '\n';
+    h += "# rate_hz: " + QByteArray::number(header.rate) + '\n';
+    h += "# scheduling: " + header.scheduling.toUtf8() + '\n';
+    h += "# units: time_s s since start (monotonic, time the servos sampled); position steps (0-4095); "
+         "theta_rad lever angle from the calibration; speed steps/s; load 0.1 % duty (signed); voltage V; "
+         "temperature degC; flex mV; ok 1 = frame intact, 0 = lost (fields empty)\n";
+    for (const LogCalibration &c : header.calibrations) {
+        const MotorCalibration &cal = c.calibration;
+        h += "# calibration id=" + QByteArray::number(cal.id) + (c.isDefault ? " (default)" : "") + " step_ref="
+             + QByteArray::number(cal.stepRef) + " theta_ref=" + QByteArray::number(cal.thetaRef, 'f', 6)
+             + " direction=" + QByteArray::number(cal.direction) + " min_step=" + QByteArray::number(cal.minStep)
+             + " max_step=" + QByteArray::number(cal.maxStep) + '\n';
+    }
+    h += "# design: " + (header.designJson.isEmpty() ? QByteArray("none") : header.designJson) + '\n';
+    h += logColumnLine(header.ids, header.block);
+    m_pending = h;
+    flush();
+    if (m_file.error() != QFileDevice::NoError)
+        return Error{QCoreApplication::translate("dextra", "%1: write failed: %2").arg(path, m_file.errorString())};
+    return Ok{};
+}
+
+void LogWriter::append(const LogRow &row)
+{
+    if (m_file.isOpen())
+        m_pending += logRowLine(row, m_block);
+}
+
+void LogWriter::flush()
+{
+    if (!m_file.isOpen() || m_pending.isEmpty())
+        return;
+    m_file.write(m_pending);
+    m_file.flush();
+    m_pending.clear();
+}
+
+void LogWriter::close(const QString &stopReason, const LogTotals &t)
+{
+    if (!m_file.isOpen())
+        return;
+    if (!stopReason.isEmpty())
+        m_pending += "# stopped: " + stopReason.toUtf8().replace('\n', ' ') + '\n';
+    m_pending += "# summary: rows=" + QByteArray::number(t.rows) + " lost=" + QByteArray::number(t.lost)
+                 + " late_ticks=" + QByteArray::number(t.lateTicks) + " caught_up_ticks="
+                 + QByteArray::number(t.caughtUpTicks) + " timeouts=" + QByteArray::number(t.timeouts)
+                 + " stalls=" + QByteArray::number(t.stalls) + " late_replies=" + QByteArray::number(t.lateReplies)
+                 + " bad_checksum=" + QByteArray::number(t.badChecksum) + " implausible="
+                 + QByteArray::number(t.implausible) + " unconfirmed=" + QByteArray::number(t.unconfirmed) + '\n';
+    flush();
+    m_file.close();
+}
+
+// The reader.
+
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr int kSupportedVersion = 1;
 
 QString tr(const char *text)
 {
@@ -103,14 +218,6 @@ void onThreads(unsigned threads, const Work &work)
     parallelParts(int(threads), [&work](int k) { work(unsigned(k)); });
 }
 
-/// Threads for reading `bytes`: one for a small file, where starting threads costs more.
-unsigned readerThreads(const ReadOptions &options, std::size_t bytes)
-{
-    if (options.threads > 0)
-        return unsigned(options.threads);
-    return bytes < (std::size_t(8) << 20) ? 1u : unsigned(std::clamp(machineThreads(), 1, 8));
-}
-
 /// Whether `bytes` holds a NUL, scanned in `threads` parts.
 bool holdsNul(QByteArrayView bytes, unsigned threads)
 {
@@ -149,7 +256,7 @@ struct Chunk
     std::size_t offset = 0;       ///< where its first row is written
     std::size_t rows = 0;
     std::size_t firstDataLine = 0; ///< its first row's line, parsed or not; 0: none
-    std::vector<RecordingEvent> events; ///< rows counted from the chunk's start
+    std::vector<DataEvent> events; ///< rows counted from the chunk's start
     QMap<QString, QString> summary;
     std::size_t summaryLine = 0;
     QString stopped;
@@ -210,64 +317,38 @@ std::optional<Error> parseRow(const RowFormat &format, QByteArrayView line, std:
 
 } // namespace
 
-template<class T>
-T *LargeBlockAllocator<T>::allocate(std::size_t n)
+unsigned logReadThreads(const LogReadOptions &options, std::size_t bytes)
 {
-    constexpr std::size_t kHugePage = std::size_t(2) << 20;
-    const std::size_t bytes = n * sizeof(T);
-    if (bytes < kHugePage) {
-        if (void *p = std::malloc(bytes))
-            return static_cast<T *>(p);
-        throw std::bad_alloc();
-    }
-    const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
-    void *p = std::aligned_alloc(kHugePage, rounded);
-    if (!p)
-        throw std::bad_alloc();
-    ::madvise(p, rounded, MADV_HUGEPAGE); // advice only: without huge pages it still works
-    return static_cast<T *>(p);
+    // One thread for a small file, where starting threads costs more.
+    if (options.threads > 0)
+        return unsigned(options.threads);
+    return bytes < (std::size_t(8) << 20) ? 1u : unsigned(std::clamp(machineThreads(), 1, 8));
 }
 
-template<class T>
-void LargeBlockAllocator<T>::deallocate(T *p, std::size_t) noexcept
-{
-    std::free(p);
-}
-
-template struct LargeBlockAllocator<double>;
-
-int Recording::columnIndex(const QString &name) const
-{
-    for (std::size_t i = 0; i < columns.size(); ++i)
-        if (columns[i].name == name)
-            return int(i);
-    return -1;
-}
-
-Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, const ReadOptions &options)
+Result<LogFile> parseLog(QByteArrayView bytes, const QString &name, const LogReadOptions &options)
 {
     if (bytes.isEmpty())
         return Error{tr("%1: the file is empty").arg(name)};
-    if (holdsNul(bytes, readerThreads(options, std::size_t(bytes.size()))))
+    if (holdsNul(bytes, logReadThreads(options, std::size_t(bytes.size()))))
         return Error{tr("%1: not a Dextra log: it holds binary data").arg(name)};
 
-    Recording rec;
+    LogFile rec;
     rec.path = name;
     LineCursor cursor{bytes.data(), bytes.data() + bytes.size()};
 
     // Line 1: the format and its version.
     const QByteArrayView first = cursor.next();
-    static const QByteArray magic = "# dextra-log ";
+    static const QByteArray magic = kLogMagic;
     if (!first.startsWith(magic))
         return lineError(name, 1, tr("not a Dextra log (expected '# dextra-log 1', got '%1')").arg(shown(first)));
     const auto version = parseNumber(first.sliced(magic.size()));
     if (!version || *version != std::floor(*version))
         return lineError(name, 1, tr("the version '%1' is not a number").arg(shown(first.sliced(magic.size()))));
     // Compared as read: a version too large for an int is simply another version.
-    if (*version != kSupportedVersion)
+    if (*version != kLogVersion)
         return lineError(name, 1, tr("dextra-log version %1; this build reads version %2")
-                                      .arg(shown(first.sliced(magic.size()))).arg(kSupportedVersion));
-    rec.version = kSupportedVersion;
+                                      .arg(shown(first.sliced(magic.size()))).arg(kLogVersion));
+    rec.version = kLogVersion;
 
     // Header comments, then the column line.
     QMap<int, MotorCalibration> calibrations;
@@ -307,10 +388,8 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
         const QByteArrayView value = text.sliced(colon + 1).trimmed();
         if (key == QLatin1String("design")) {
             if (value != "none") {
-                Result<DesignDocument> doc = parseDesignDocument(value.toByteArray());
-                if (!doc)
-                    return lineError(name, cursor.number, tr("the design cannot be read: %1").arg(doc.errorString()));
-                rec.design = doc.value();
+                rec.designJson = value.toByteArray();
+                rec.designLine = cursor.number;
             }
             continue;
         }
@@ -336,9 +415,9 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
         const QRegularExpressionMatch m = servoColumn.match(column);
         if (m.hasMatch()) {
             const int id = m.captured(1).toInt();
-            auto it = std::find_if(rec.servos.begin(), rec.servos.end(), [id](const RecordedServo &s) { return s.id == id; });
+            auto it = std::find_if(rec.servos.begin(), rec.servos.end(), [id](const LoggedServo &s) { return s.id == id; });
             if (it == rec.servos.end()) {
-                RecordedServo s;
+                LoggedServo s;
                 s.id = id;
                 s.calibration = calibrations.value(id, MotorCalibration{});
                 s.calibration.id = id;
@@ -360,7 +439,7 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
                 *slot = int(i);
         }
     }
-    for (const RecordedServo &s : rec.servos)
+    for (const LoggedServo &s : rec.servos)
         if (s.ok < 0 || s.position < 0)
             return lineError(name, cursor.number, tr("servo %1 has no ok or position column").arg(s.id));
     rec.flexTime = rec.columnIndex(QStringLiteral("flex_time_s"));
@@ -373,13 +452,13 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
     format.fieldCount = fieldCount;
     format.servoOf.assign(numeric, -1);
     for (std::size_t s = 0; s < rec.servos.size(); ++s) {
-        const RecordedServo &r = rec.servos[s];
+        const LoggedServo &r = rec.servos[s];
         format.okColumns.push_back(r.ok);
         for (int c : {r.position, r.theta, r.speed, r.load, r.voltage, r.temperature, r.status})
             if (c >= 0)
                 format.servoOf[std::size_t(c)] = int(s);
     }
-    for (const RecordingColumn &c : rec.columns)
+    for (const DataColumn &c : rec.columns)
         format.columnNames.push_back(c.name);
 
     // The rows, in chunks parsed in parallel, each written straight into its place: chunk k
@@ -387,7 +466,7 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
     // comment lines leave are closed afterwards by moving rows down within the same columns.
     const char *const data = cursor.p;
     const std::size_t dataBytes = std::size_t(cursor.end - data);
-    const unsigned threads = readerThreads(options, dataBytes);
+    const unsigned threads = logReadThreads(options, dataBytes);
     std::vector<Chunk> chunks(threads);
     const char *from = data;
     for (unsigned k = 0; k < threads; ++k) {
@@ -412,7 +491,7 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
         c.offset = linesBefore;
         linesBefore += c.lines;
     }
-    for (RecordingColumn &c : rec.columns)
+    for (DataColumn &c : rec.columns)
         c.values.resize(linesBefore); // uninitialised: each worker writes, and faults in, its own rows
     std::vector<double *> out(numeric);
     for (std::size_t c = 0; c < numeric; ++c)
@@ -491,7 +570,7 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
         if (c.offset != rec.rows)
             for (std::size_t col = 0; col < numeric; ++col)
                 std::memmove(out[col] + rec.rows, out[col] + c.offset, c.rows * sizeof(double));
-        for (RecordingEvent &e : c.events) {
+        for (DataEvent &e : c.events) {
             e.row += rec.rows;
             rec.events.push_back(std::move(e));
         }
@@ -504,37 +583,9 @@ Result<Recording> parseRecording(QByteArrayView bytes, const QString &name, cons
             rec.stopped = c.stopped;
         rec.truncated = rec.truncated || c.truncated;
     }
-    for (RecordingColumn &c : rec.columns)
+    for (DataColumn &c : rec.columns)
         c.values.resize(rec.rows); // shrinking keeps the allocation: no copy
-    const unsigned summarisers = std::min<unsigned>(threads, unsigned(numeric));
-    onThreads(summarisers, [&](unsigned k) {
-        for (std::size_t c = k; c < numeric; c += summarisers)
-            rec.columns[c].blocks = summariseMinMax(rec.columns[c].values);
-    });
-    if (options.progress)
-        options.progress(1.0);
     return rec;
-}
-
-Result<Recording> readRecording(const QString &path, const ReadOptions &options)
-{
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return Error{tr("%1: cannot open: %2").arg(path, file.errorString())};
-    if (file.size() == 0)
-        return Error{tr("%1: the file is empty").arg(path)};
-    // Mapped, not read: a large log need not be copied. MAP_POPULATE maps all its pages at
-    // once, where touching them one by one costs a page fault each.
-    const std::size_t size = std::size_t(file.size());
-    void *mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, file.handle(), 0);
-    if (mapped == MAP_FAILED) {
-        const QByteArray bytes = file.readAll();
-        return isResultTable(bytes) ? parseResultTable(bytes, path) : parseRecording(bytes, path, options);
-    }
-    const QByteArrayView bytes(static_cast<const char *>(mapped), qsizetype(size));
-    Result<Recording> r = isResultTable(bytes) ? parseResultTable(bytes, path) : parseRecording(bytes, path, options);
-    ::munmap(mapped, size);
-    return r;
 }
 
 } // namespace dextra
