@@ -1742,6 +1742,10 @@
         <source>latency log: not open</source>
         <translation>Latenzprotokoll: nicht geöffnet</translation>
     </message>
+    <message>
+        <source>a servo backup</source>
+        <translation>eine Servo-Sicherung</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>

@@ -1741,6 +1741,10 @@
         <source>latency log: not open</source>
         <translation>延迟日志：未打开</translation>
     </message>
+    <message>
+        <source>a servo backup</source>
+        <translation>舵机备份</translation>
+    </message>
 </context>
 <context>
     <name>dextra::AboutDialog</name>

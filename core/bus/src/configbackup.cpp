@@ -6,7 +6,6 @@
 
 #include <QCoreApplication>
 #include <QDateTime>
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -268,10 +267,12 @@ Status saveConfigBackup(const ConfigBackup &backup, const QString &path)
 
 Result<ConfigBackup> loadConfigBackup(const QString &path)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return Error{QStringLiteral("%1: %2").arg(path, f.errorString())};
-    auto backup = parseConfigBackup(f.readAll());
+    // A backup of every servo a bus can hold is a few hundred kB: more is not a backup.
+    const Result<QByteArray> bytes =
+        readFileLimited(path, qint64(4) << 20, QCoreApplication::translate("dextra", "a servo backup"));
+    if (!bytes)
+        return bytes.error();
+    auto backup = parseConfigBackup(*bytes);
     if (!backup)
         return Error{QStringLiteral("%1: %2").arg(path, backup.errorString())};
     return backup;
