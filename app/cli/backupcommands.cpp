@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The configuration-backup subcommands of dextra-cli: backup, restore, diff.
 #include "cli.h"
+#include "json.h"
+#include "options.h"
 
 #include "dextra/bus/buscontroller.h"
 #include "dextra/bus/configbackup.h"

@@ -2,119 +2,141 @@
 #include "cli.h"
 
 #include <QJsonDocument>
-#include <QTextStream>
 
-#include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <utility>
 
 namespace dextra::cli {
 
-int fail(ExitCode code, const QString &message)
+namespace {
+
+// Installed by packaging/packaging.cmake; CPack's Debian package installs under /usr.
+constexpr const char *kExampleDesignsDir = "/usr/share/dextra-studio/designs/";
+constexpr std::pair<const char *, const char *> kExampleDesigns[] = {
+    {"table3.json", "the built hand (Table III)"},
+    {"table4-short-lever.json", "Table IV's short lever, R_A = 0.0586 m (compare it with table3.json)"},
+};
+
+CapturedOutput *g_captured = nullptr;
+QString g_command;
+
+void write(FILE *stream, const QByteArray &bytes)
 {
-    QString line = message;
-    line.replace(QLatin1Char('\n'), QLatin1Char(' ')); // one line, always
-    QTextStream(stderr) << "dextra-cli: " << line << '\n';
-    return code;
+    std::fwrite(bytes.constData(), 1, std::size_t(bytes.size()), stream);
+    std::fflush(stream);
 }
 
-std::optional<int> parseOrExit(QCommandLineParser &parser, const QStringList &args, const QString &positionalSyntax)
+void printUsage(const std::vector<Command> &commands)
 {
-    const QCommandLineOption help(QStringList{QStringLiteral("h"), QStringLiteral("help")},
-                                  QStringLiteral("Show this help."));
-    parser.addOption(help);
-    if (!parser.parse(args))
-        return fail(ExitUsage, parser.errorText());
-    if (parser.isSet(help)) {
-        // QCommandLineParser names the program by the path it was started with and lists
-        // positional arguments only with a description; the usage line says it all, as the
-        // user types it.
-        const QString command = args.isEmpty() ? QString() : args.constFirst().section(QLatin1Char(' '), -1);
-        QString usage = QStringLiteral("Usage: dextra-cli %1 [options]").arg(command);
-        if (!positionalSyntax.isEmpty())
-            usage += QLatin1Char(' ') + positionalSyntax;
-        const QString text = parser.helpText();
-        QTextStream(stdout) << usage << text.mid(text.indexOf(QLatin1Char('\n')));
+    QString text = QStringLiteral("Usage: dextra-cli <command> [options]\n\nCommands:\n");
+    qsizetype width = 0;
+    for (const Command &c : commands)
+        width = std::max(width, c.name.size() + 2);
+    for (const Command &c : commands)
+        text += QStringLiteral("  ") + c.name.leftJustified(width) + c.summary + QLatin1Char('\n');
+    text += QStringLiteral("\n`dextra-cli <command> --help` describes a command. Exit codes: 0 ok, "
+                           "1 invalid or infeasible design, 2 usage error.\n"
+                           "\nExample designs to start from (in %1 with the package, resources/designs/ in the source tree):\n")
+                .arg(QString::fromUtf8(kExampleDesignsDir));
+    for (const auto &[file, what] : kExampleDesigns)
+        text += QStringLiteral("  ") + QString::fromUtf8(file).leftJustified(24) + QString::fromUtf8(what) + QLatin1Char('\n');
+    writeOut(text.toUtf8());
+}
+
+} // namespace
+
+std::vector<Command> allCommands()
+{
+    std::vector<Command> commands = designCommands();
+    for (auto family : {handCommands, playCommands, recordingCommands, interopCommands, backupCommands, monitorCommands,
+                        toleranceCommands})
+        for (Command &c : family())
+            commands.push_back(std::move(c));
+    return commands;
+}
+
+int run(const QStringList &args)
+{
+    const std::vector<Command> commands = allCommands();
+    if (args.size() < 2)
+        return fail(ExitUsage, QStringLiteral("no command given (see 'dextra-cli help')"));
+    const QString name = args.at(1);
+    if (name == QLatin1String("--version") || name == QLatin1String("-v")) {
+        writeOut("dextra-cli " DEXTRA_VERSION "\n");
         return ExitOk;
     }
-    return std::nullopt;
-}
-
-std::optional<double> doubleOption(const QCommandLineParser &parser, const QString &name)
-{
-    bool ok = false;
-    const QString text = parser.value(name);
-    const double v = text.toDouble(&ok);
-    if (!ok || !std::isfinite(v)) {
-        fail(ExitUsage, QStringLiteral("--%1: expected a finite number, got '%2'").arg(name, text));
-        return std::nullopt;
+    if (name == QLatin1String("help") || name == QLatin1String("--help") || name == QLatin1String("-h")) {
+        printUsage(commands);
+        return ExitOk;
     }
-    return v;
-}
-
-std::optional<int> positiveOption(const QCommandLineParser &parser, const QString &name, double max,
-                                  const QString &unit, double &target)
-{
-    if (!parser.isSet(name))
-        return std::nullopt;
-    const std::optional<double> v = doubleOption(parser, name);
-    if (!v)
-        return ExitUsage;
-    if (*v <= 0 || *v > max)
-        return fail(ExitUsage, QStringLiteral("--%1: must be in (0, %2] %3, got %4").arg(name).arg(max).arg(unit).arg(*v));
-    target = *v;
-    return std::nullopt;
-}
-
-std::optional<int> intOption(const QCommandLineParser &parser, const QString &name, int lo, int hi)
-{
-    bool ok = false;
-    const QString text = parser.value(name);
-    const int v = text.toInt(&ok);
-    if (!ok || v < lo || v > hi) {
-        fail(ExitUsage, QStringLiteral("--%1: expected an integer in [%2, %3], got '%4'").arg(name).arg(lo).arg(hi).arg(text));
-        return std::nullopt;
+    for (const Command &c : commands) {
+        if (c.name == name) {
+            // The subcommand parses "<program> <subcommand words…>" as its own command line.
+            QStringList own = args.mid(2);
+            own.prepend(args.at(0) + QLatin1Char(' ') + name);
+            g_command = QStringLiteral("dextra-cli ") + name;
+            const int code = c.run(own);
+            g_command.clear();
+            return code;
+        }
     }
-    return v;
+    return fail(ExitUsage, QStringLiteral("unknown command '%1' (see 'dextra-cli help')").arg(name));
 }
 
-std::optional<DesignDocument> loadOrFail(const QString &path, int *exitCode)
+QString commandName()
 {
-    Result<DesignDocument> doc = loadDesignDocument(path);
-    if (!doc) {
-        *exitCode = fail(ExitInvalid, doc.errorString());
-        return std::nullopt;
-    }
-    return std::move(doc).value();
+    return g_command;
 }
 
-std::optional<DesignDocument> loadPositionalDesign(const QCommandLineParser &parser, int *exitCode)
+void writeOut(const QByteArray &bytes)
 {
-    const QStringList files = parser.positionalArguments();
-    if (files.size() != 1) {
-        *exitCode = fail(ExitUsage, QStringLiteral("expected exactly one design file, got %1 arguments").arg(files.size()));
-        return std::nullopt;
-    }
-    return loadOrFail(files.constFirst(), exitCode);
+    if (g_captured)
+        g_captured->out += bytes;
+    else
+        write(stdout, bytes);
+}
+
+void writeErr(const QByteArray &bytes)
+{
+    if (g_captured)
+        g_captured->err += bytes;
+    else
+        write(stderr, bytes);
 }
 
 void printJson(const QJsonObject &object)
 {
-    const QByteArray bytes = QJsonDocument(object).toJson(QJsonDocument::Indented);
-    std::fwrite(bytes.constData(), 1, static_cast<size_t>(bytes.size()), stdout);
-    std::fflush(stdout);
+    writeOut(QJsonDocument(object).toJson(QJsonDocument::Indented));
 }
 
 void printText(const QByteArray &text)
 {
-    std::fwrite(text.constData(), 1, static_cast<size_t>(text.size()), stdout);
-    std::fflush(stdout);
+    writeOut(text);
 }
 
-QJsonValue number(double v)
+void warn(const QString &message)
 {
-    Q_ASSERT(std::isfinite(v));
-    // Release builds: a non-finite value would print as null, never as "nan".
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+    QString line = message;
+    line.replace(QLatin1Char('\n'), QLatin1Char(' ')); // one line, always
+    writeErr("dextra-cli: " + line.toUtf8() + '\n');
+}
+
+int fail(ExitCode code, const QString &message)
+{
+    warn(message);
+    return code;
+}
+
+CapturedOutput::CapturedOutput()
+{
+    Q_ASSERT(!g_captured);
+    g_captured = this;
+}
+
+CapturedOutput::~CapturedOutput()
+{
+    g_captured = nullptr;
 }
 
 } // namespace dextra::cli

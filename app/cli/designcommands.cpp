@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The design subcommands of dextra-cli: simulate, sweep, optimize, optimize-design, pareto, compare, export.
 #include "cli.h"
+#include "json.h"
+#include "options.h"
+#include "toolexport.h"
 
 #include "dextra/formats/file.h"
 #include "dextra/design/compare.h"
@@ -112,60 +115,6 @@ std::optional<int> applySolverOptions(const QCommandLineParser &p, Design &d)
         d.step = *step;
     }
     return std::nullopt;
-}
-
-QJsonObject strokeJson(const Stroke &s)
-{
-    QJsonObject o{{QStringLiteral("theta_a0"), number(s.thetaA0)},
-                  {QStringLiteral("delta_theta_a"), number(s.deltaThetaA)},
-                  {QStringLiteral("cos_phi0"), number(s.cosPhi0)},
-                  {QStringLiteral("cos_phi_end"), number(s.cosPhiEnd)},
-                  {QStringLiteral("cos_phi_min"), number(s.cosPhiMin)},
-                  {QStringLiteral("cost_j"), number(s.costJ)},
-                  {QStringLiteral("pull_length"), number(s.pullLength)},
-                  {QStringLiteral("theta_b0"), number(s.thetaB0)},
-                  {QStringLiteral("theta_b_end"), number(s.thetaBEnd)},
-                  {QStringLiteral("min_clearance"), number(s.minClearance)},
-                  {QStringLiteral("feasible"), s.feasible}};
-    if (!s.feasible)
-        o.insert(QStringLiteral("reason"), s.reason);
-    return o;
-}
-
-/// The closed-form optimum next to the sweep's, so a script can see both and why they differ.
-QJsonObject analyticJson(const AnalyticOptimum &a)
-{
-    QJsonObject o{{QStringLiteral("applies"), a.applies},
-                  {QStringLiteral("binding"), bindingName(a.binding)},
-                  {QStringLiteral("theta_a0"), number(a.thetaA0)},
-                  {QStringLiteral("delta_theta_a"), number(a.deltaThetaA)},
-                  {QStringLiteral("cos_phi"), number(a.cosPhi)},
-                  {QStringLiteral("cost_j"), number(a.costJ)},
-                  {QStringLiteral("theta_b"), number(a.thetaB)}};
-    if (a.binding == AnalyticOptimum::Binding::StartAngleRange)
-        o.insert(QStringLiteral("bound_theta_a0"), number(a.boundThetaA0));
-    if (!a.applies)
-        o.insert(QStringLiteral("reason"), a.reason);
-    return o;
-}
-
-QJsonObject geometryJson(const Geometry &g)
-{
-    return {{QStringLiteral("R_A"), number(g.rA)},
-            {QStringLiteral("R_B"), number(g.rB)},
-            {QStringLiteral("H"), number(g.h)},
-            {QStringLiteral("L"), number(g.l)}};
-}
-
-/// The load-aware prediction's keys, the same in every command that prints one.
-void addLoadPrediction(QJsonObject &o, const LoadPrediction &load)
-{
-    o.insert(QStringLiteral("stroke_time_s"), number(load.strokeTime));
-    o.insert(QStringLiteral("flexion_time_s"), number(load.flexionTime));
-    o.insert(QStringLiteral("force_margin_min"), number(load.forceMarginMin));
-    o.insert(QStringLiteral("closes"), load.closes);
-    if (!load.closes)
-        o.insert(QStringLiteral("load_reason"), load.reason);
 }
 
 /// The servo side of a stroke: the load-aware prediction (loadprediction.h) and each motor's

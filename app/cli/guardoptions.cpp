@@ -2,6 +2,8 @@
 #include "guardoptions.h"
 
 #include "cli.h"
+#include "json.h"
+#include "options.h"
 
 #include <QJsonObject>
 
@@ -22,7 +24,7 @@ const QString kMaxVoltage = QStringLiteral("max-voltage");
 
 void say(const char *what, const QString &text)
 {
-    std::fprintf(stderr, "dextra-cli: %s: %s\n", what, text.toLocal8Bit().constData());
+    warn(QString::fromUtf8(what) + QStringLiteral(": ") + text);
 }
 
 } // namespace

@@ -2,6 +2,8 @@
 // The hand-control subcommands of dextra-cli: ports, scan, jog, log, speedtest.
 // `--port sim` is the built-in simulated hand on a virtual clock (fast, deterministic).
 #include "cli.h"
+#include "json.h"
+#include "options.h"
 #include "guardoptions.h"
 
 #include "dextra/bus/arrival.h"
@@ -36,18 +38,6 @@ const QString kFlex = QStringLiteral("flex");
 const QString kFlexBaud = QStringLiteral("flex-baud");
 const QString kFlexColumns = QStringLiteral("flex-columns");
 const QString kFlexScale = QStringLiteral("flex-scale");
-
-void addPortOptions(QCommandLineParser &p)
-{
-    p.addOption({kPort, QStringLiteral("Serial port (e.g. /dev/ttyACM0, a dextra-sim pty) or 'sim'."), QStringLiteral("PORT")});
-    p.addOption({kBaud, QStringLiteral("Baud rate (default 1000000)."), QStringLiteral("BAUD")});
-    p.addOption({kEcho, QStringLiteral("The adapter echoes what it sends (echo cancel).")});
-    p.addOption({kTimeout, QStringLiteral("Per-transaction timeout, ms (default 5)."), QStringLiteral("MS")});
-    p.addOption({kDesign, QStringLiteral("Design file whose 'motors' calibrations give the soft limits."), QStringLiteral("FILE")});
-    p.addOption({kCapture, QStringLiteral("Write every frame on the bus to this bus capture (`dextra-cli monitor FILE` shows it, "
-                                          "`dextra-sim --replay FILE` replays it)."),
-                 QStringLiteral("FILE")});
-}
 
 /// The flex-sensor options of `log` and `speedtest`: a second serial port streaming text lines.
 void addFlexOptions(QCommandLineParser &p)
@@ -147,79 +137,6 @@ std::optional<int> waitForFlexSamples(FlexPort &f, const Transport &clock, doubl
                                  .arg(f.columns, QString::fromLatin1(f.input->lastBadLine())));
 }
 
-using Session = HandSession;
-
-std::optional<int> openSession(const QCommandLineParser &p, Session &s, bool needDesignLimits = true)
-{
-    if (!p.isSet(kPort))
-        return fail(ExitUsage, QStringLiteral("--port is required (a serial port, a dextra-sim pty, or 'sim')"));
-    s.port = p.value(kPort);
-    if (p.isSet(kBaud)) {
-        auto b = intOption(p, kBaud, 1200, 4000000);
-        if (!b)
-            return ExitUsage;
-        s.baud = *b;
-    }
-    BusOptions options;
-    options.echo = p.isSet(kEcho);
-    if (p.isSet(kTimeout)) {
-        auto t = doubleOption(p, kTimeout);
-        if (!t)
-            return ExitUsage;
-        if (*t < 0.5 || *t > 2000)
-            return fail(ExitUsage, QStringLiteral("--timeout: must be in [0.5, 2000] ms, got %1").arg(*t));
-        options.timeout = *t / 1000.0;
-    }
-    if (p.isSet(kDesign)) {
-        int code = 0;
-        s.doc = loadOrFail(p.value(kDesign), &code);
-        if (!s.doc)
-            return code;
-    }
-    // The command's one bus session; --port sim is the simulated hand on a virtual clock.
-    s.session = std::make_unique<BusSession>([&s](const QString &port, int baud) -> BusLink {
-        sim::MadeLink link = sim::makeLink(port, baud, SimTransport::Clock::Virtual);
-        s.simulator = link.simulator;
-        return BusLink{std::move(link.transport), link.flex};
-    });
-    s.session->setBusOptions(options);
-    if (p.isSet(kCapture)) {
-        s.monitor = std::make_shared<BusMonitor>(1024); // the file keeps every frame; the ring only the last
-        if (Status st = s.monitor->startCapture(p.value(kCapture)); !st)
-            return fail(ExitInvalid, QStringLiteral("--capture: %1").arg(st.errorString()));
-        s.monitor->setEchoCancel(options.echo);
-        s.session->setMonitor(s.monitor);
-        // The subcommand sent the requests: "dextra-cli jog", "dextra-cli log", …
-        s.session->setRequestSource(QCoreApplication::arguments().mid(0, 2).join(QLatin1Char(' ')).section(QLatin1Char('/'), -1));
-    }
-    if (needDesignLimits) // the hand's two motors: the design's, else the built hand's defaults
-        s.session->setCalibrations(handMotors(s.doc.value_or(DesignDocument{})));
-    if (Status st = s.session->connectBus(s.port, s.baud); !st)
-        return fail(ExitInvalid, st.errorString());
-    return std::nullopt;
-}
-
-QJsonObject countersJson(const BusCounters &c)
-{
-    return {{QStringLiteral("transactions"), number(double(c.transactions))},
-            {QStringLiteral("timeouts"), number(double(c.timeouts))},
-            {QStringLiteral("scan_silent"), number(double(c.scanSilent))},
-            {QStringLiteral("drained_bytes"), number(double(c.drainedBytes))},
-            {QStringLiteral("stale"), number(double(c.stale))},
-            {QStringLiteral("unconfirmed"), number(double(c.unconfirmed))},
-            {QStringLiteral("overlap"), number(double(c.parser.overlap))},
-            {QStringLiteral("retries"), number(double(c.retries))},
-            {QStringLiteral("stalls"), number(double(c.stalls))},
-            {QStringLiteral("late_replies"), number(double(c.lateReplies))},
-            {QStringLiteral("wrong_id"), number(double(c.wrongId))},
-            {QStringLiteral("implausible"), number(double(c.implausible))},
-            {QStringLiteral("refused"), number(double(c.refused))},
-            {QStringLiteral("bad_checksum"), number(double(c.parser.badChecksum))},
-            {QStringLiteral("bad_header"), number(double(c.parser.badHeader))},
-            {QStringLiteral("bad_length"), number(double(c.parser.badLength))},
-            {QStringLiteral("garbage_bytes"), number(double(c.parser.garbageBytes))}};
-}
-
 std::optional<std::vector<int>> parseIds(const QString &text)
 {
     std::vector<int> ids;
@@ -267,7 +184,7 @@ int runScan(const QStringList &args)
 {
     QCommandLineParser p;
     p.setApplicationDescription(QStringLiteral("Ping IDs on the bus; list each servo with id, model and firmware."));
-    addPortOptions(p);
+    addHandPortOptions(p);
     p.addOption({QStringLiteral("first"), QStringLiteral("First ID (default 0)."), QStringLiteral("ID")});
     p.addOption({QStringLiteral("last"), QStringLiteral("Last ID (default 253)."), QStringLiteral("ID")});
     p.addOption({QStringLiteral("all-bauds"), QStringLiteral("Try every Feetech baud rate (1M … 38400).")});
@@ -289,8 +206,8 @@ int runScan(const QStringList &args)
     if (first > last)
         return fail(ExitUsage, QStringLiteral("--first %1 is after --last %2").arg(first).arg(last));
 
-    Session s;
-    if (auto exit = openSession(p, s))
+    HandSession s;
+    if (auto exit = openHandSession(p, s))
         return *exit;
     std::vector<int> bauds{s.baud};
     if (p.isSet(QStringLiteral("all-bauds"))) {
@@ -320,7 +237,7 @@ int runScan(const QStringList &args)
                {QStringLiteral("first"), first},
                {QStringLiteral("last"), last},
                {QStringLiteral("servos"), servos},
-               {QStringLiteral("bus"), countersJson(s.bus().counters())}});
+               {QStringLiteral("bus"), busCountersJson(s.bus().counters())}});
     return ExitOk;
 }
 
@@ -333,7 +250,7 @@ int runJog(const QStringList &args)
         "Drive one servo to a step (torque on with goal = present first), or by a number of steps from "
         "the goal it holds (--by, read from the servo). The goal is refused if it is outside the servo's "
         "soft limits (from --design, else the encoder range 0…4095)."));
-    addPortOptions(p);
+    addHandPortOptions(p);
     p.addOption({QStringLiteral("id"), QStringLiteral("Servo ID."), QStringLiteral("N")});
     p.addOption({QStringLiteral("to"), QStringLiteral("Goal step (0…4095)."), QStringLiteral("STEP")});
     p.addOption({QStringLiteral("by"), QStringLiteral("Relative move: steps from the goal the servo holds (its present "
@@ -380,8 +297,8 @@ int runJog(const QStringList &args)
             return fail(ExitUsage, QStringLiteral("--wait: must be in [0, 60] s, got %1").arg(*v));
         wait = *v;
     }
-    Session s;
-    if (auto exit = openSession(p, s))
+    HandSession s;
+    if (auto exit = openHandSession(p, s))
         return *exit;
     BusSession &session = *s.session;
     GuardReport guarding;
@@ -469,7 +386,7 @@ int runLog(const QStringList &args)
     p.setApplicationDescription(QStringLiteral(
         "Sync-read the servos at a fixed rate and write CSV (header with units, design and calibration; "
         "flushed every 50 ms)."));
-    addPortOptions(p);
+    addHandPortOptions(p);
     p.addOption({QStringLiteral("rate"), QStringLiteral("Sync reads per second (default 500)."), QStringLiteral("HZ")});
     p.addOption({QStringLiteral("duration"), QStringLiteral("Seconds to log."), QStringLiteral("S")});
     p.addOption({QStringLiteral("out"), QStringLiteral("CSV file to write."), QStringLiteral("FILE.csv")});
@@ -509,8 +426,8 @@ int runLog(const QStringList &args)
     FlexPort flex;
     if (auto exit = openFlexPort(p, flex))
         return *exit;
-    Session s;
-    if (auto exit = openSession(p, s))
+    HandSession s;
+    if (auto exit = openHandSession(p, s))
         return *exit;
     BusSession &session = *s.session;
     GuardReport guarding;
@@ -540,7 +457,7 @@ int runLog(const QStringList &args)
                           {QStringLiteral("achieved_rate_hz"), number(sum.achievedRate)},
                           {QStringLiteral("max_interval_s"), number(sum.maxInterval)},
                           {QStringLiteral("scheduling"), scheduling},
-                          {QStringLiteral("bus"), countersJson(sum.bus)},
+                          {QStringLiteral("bus"), busCountersJson(sum.bus)},
                           {QStringLiteral("flex_lines"), number(flex.input ? double(flex.input->lines()) : 0.0)},
                           {QStringLiteral("flex_bad_lines"), number(flex.input ? double(flex.input->badLines()) : 0.0)},
                           {QStringLiteral("alarms"), guarding.alarms()},
@@ -555,17 +472,6 @@ int runLog(const QStringList &args)
 }
 
 // ---- speedtest -----------------------------------------------------------------------------
-
-/// null when there is no value (every trial excluded), never a made-up 0.
-QJsonValue msOrNull(double seconds)
-{
-    return std::isfinite(seconds) ? number(seconds * 1e3) : QJsonValue();
-}
-
-QJsonObject meanStdJson(const MeanStd &m)
-{
-    return {{QStringLiteral("mean_ms"), msOrNull(m.mean)}, {QStringLiteral("std_ms"), msOrNull(m.std)}};
-}
 
 /// The simulator's ground truth for the strokes the test commanded (matched by command time),
 /// as means in ms: what the measured timings should recover.
@@ -604,69 +510,6 @@ QJsonObject simulatorTruthJson(const sim::SimulatedHand &hand, const std::vector
 
 } // namespace
 
-std::optional<int> speedTestTargetOptions(const QCommandLineParser &p, SpeedTestOptions &o)
-{
-    if (p.isSet(QStringLiteral("id"))) {
-        auto v = intOption(p, QStringLiteral("id"), 0, sts::kMaxId);
-        if (!v)
-            return ExitUsage;
-        o.id = *v;
-    }
-    for (const auto &[name, field] : {std::pair{QStringLiteral("extension"), &o.extensionStep},
-                                      std::pair{QStringLiteral("flexion"), &o.flexionStep}}) {
-        if (p.isSet(name)) {
-            auto v = intOption(p, name, 0, 4095);
-            if (!v)
-                return ExitUsage;
-            *field = *v;
-        }
-    }
-    return std::nullopt;
-}
-
-QJsonObject speedTestJson(const SpeedTestResult &r, double low, double high)
-{
-    QJsonArray trials;
-    for (const TrialTimings &t : r.trials) {
-        QJsonObject o2{{QStringLiteral("latency_ms"), number(t.latency * 1e3)},
-                       {QStringLiteral("extension_latency_ms"), number(t.extensionLatency * 1e3)},
-                       // 0 = not timed (the servo did not settle in the window): null, not 0 ms
-                       {QStringLiteral("motor_flexion_ms"), t.motorFlexion > 0 ? number(t.motorFlexion * 1e3) : QJsonValue()},
-                       {QStringLiteral("motor_extension_ms"), t.motorExtension > 0 ? number(t.motorExtension * 1e3) : QJsonValue()},
-                       {QStringLiteral("excluded"), t.excluded()}};
-        if (t.excluded())
-            o2.insert(QStringLiteral("excluded_reason"), t.excludedBecause);
-        if (t.hasFlex) {
-            o2.insert(QStringLiteral("flexion_ms"), number(t.flexion * 1e3));
-            o2.insert(QStringLiteral("extension_ms"), number(t.extension * 1e3));
-            o2.insert(QStringLiteral("backlash_ms"), number(t.backlash * 1e3));
-        }
-        trials.append(o2);
-    }
-    QJsonObject summary{{QStringLiteral("latency"), meanStdJson(r.latency)},
-                        {QStringLiteral("extension_latency"), meanStdJson(r.extensionLatency)},
-                        {QStringLiteral("motor_flexion"), meanStdJson(r.motorFlexion)},
-                        {QStringLiteral("motor_extension"), meanStdJson(r.motorExtension)}};
-    if (r.hasFlex) {
-        summary.insert(QStringLiteral("flexion"), meanStdJson(r.flexion));
-        summary.insert(QStringLiteral("extension"), meanStdJson(r.extension));
-        summary.insert(QStringLiteral("backlash"), meanStdJson(r.backlash));
-        summary.insert(QStringLiteral("flexion_with_latency"),
-                       QJsonObject{{QStringLiteral("mean_ms"), msOrNull(r.latency.mean + r.flexion.mean)}});
-        summary.insert(QStringLiteral("extension_with_latency"),
-                       QJsonObject{{QStringLiteral("mean_ms"),
-                                    number((r.extensionLatency.mean + r.backlash.mean + r.extension.mean) * 1e3)}});
-    }
-    return QJsonObject{{QStringLiteral("trials"), trials},
-                       {QStringLiteral("summary"), summary},
-                       {QStringLiteral("excluded_trials"), r.excludedTrials},
-                       {QStringLiteral("included_trials"), int(r.trials.size()) - r.excludedTrials},
-                       {QStringLiteral("outlier_rule"), outlierRuleText(r.timingResolution)},
-                       {QStringLiteral("flex_sensor"), r.hasFlex},
-                       {QStringLiteral("thresholds"), QJsonObject{{QStringLiteral("low"), number(low)}, {QStringLiteral("high"), number(high)}}},
-                       {QStringLiteral("lost_samples"), number(double(r.lostSamples))}};
-}
-
 namespace {
 
 int runSpeedTestCommand(const QStringList &args)
@@ -675,7 +518,7 @@ int runSpeedTestCommand(const QStringList &args)
     p.setApplicationDescription(QStringLiteral(
         "Fig. 9 speed test: N trials of flexion then extension; per trial the response latency, motor "
         "travel times and (with a flex sensor) limit-to-limit flexion/extension and backlash latency."));
-    addPortOptions(p);
+    addHandPortOptions(p);
     p.addOption({QStringLiteral("trials"), QStringLiteral("Number of trials (default 20)."), QStringLiteral("N")});
     p.addOption({QStringLiteral("id"), QStringLiteral("Servo ID (default 1)."), QStringLiteral("N")});
     p.addOption({QStringLiteral("extension"), QStringLiteral("Extension step (default: the firmware's)."), QStringLiteral("STEP")});
@@ -704,8 +547,8 @@ int runSpeedTestCommand(const QStringList &args)
     FlexPort flex;
     if (auto exit = openFlexPort(p, flex))
         return *exit;
-    Session s;
-    if (auto exit = openSession(p, s))
+    HandSession s;
+    if (auto exit = openHandSession(p, s))
         return *exit;
     if (flex.input) {
         // The flexion/extension times come from this sensor: it must be streaming before the
@@ -726,7 +569,7 @@ int runSpeedTestCommand(const QStringList &args)
     QJsonObject out = speedTestJson(*r, o.low, o.high);
     out.insert(QStringLiteral("port"), s.port);
     out.insert(QStringLiteral("id"), o.id);
-    out.insert(QStringLiteral("bus"), countersJson(s.bus().counters()));
+    out.insert(QStringLiteral("bus"), busCountersJson(s.bus().counters()));
     if (flex.input) {
         out.insert(QStringLiteral("flex_port"), flex.port);
         out.insert(QStringLiteral("flex_lines"), number(double(flex.input->lines())));
@@ -742,20 +585,68 @@ int runSpeedTestCommand(const QStringList &args)
 
 } // namespace
 
-void addHandPortOptions(QCommandLineParser &parser)
+void addHandPortOptions(QCommandLineParser &p)
 {
-    addPortOptions(parser);
+    p.addOption({kPort, QStringLiteral("Serial port (e.g. /dev/ttyACM0, a dextra-sim pty) or 'sim'."), QStringLiteral("PORT")});
+    p.addOption({kBaud, QStringLiteral("Baud rate (default 1000000)."), QStringLiteral("BAUD")});
+    p.addOption({kEcho, QStringLiteral("The adapter echoes what it sends (echo cancel).")});
+    p.addOption({kTimeout, QStringLiteral("Per-transaction timeout, ms (default 5)."), QStringLiteral("MS")});
+    p.addOption({kDesign, QStringLiteral("Design file whose 'motors' calibrations give the soft limits."), QStringLiteral("FILE")});
+    p.addOption({kCapture, QStringLiteral("Write every frame on the bus to this bus capture (`dextra-cli monitor FILE` shows it, "
+                                          "`dextra-sim --replay FILE` replays it)."),
+                 QStringLiteral("FILE")});
 }
 
-std::optional<int> openHandSession(const QCommandLineParser &parser, HandSession &session, bool needDesignLimits)
+std::optional<int> openHandSession(const QCommandLineParser &p, HandSession &s, bool needDesignLimits)
 {
-    return openSession(parser, session, needDesignLimits);
+    if (!p.isSet(kPort))
+        return fail(ExitUsage, QStringLiteral("--port is required (a serial port, a dextra-sim pty, or 'sim')"));
+    s.port = p.value(kPort);
+    if (p.isSet(kBaud)) {
+        auto b = intOption(p, kBaud, 1200, 4000000);
+        if (!b)
+            return ExitUsage;
+        s.baud = *b;
+    }
+    BusOptions options;
+    options.echo = p.isSet(kEcho);
+    if (p.isSet(kTimeout)) {
+        auto t = doubleOption(p, kTimeout);
+        if (!t)
+            return ExitUsage;
+        if (*t < 0.5 || *t > 2000)
+            return fail(ExitUsage, QStringLiteral("--timeout: must be in [0.5, 2000] ms, got %1").arg(*t));
+        options.timeout = *t / 1000.0;
+    }
+    if (p.isSet(kDesign)) {
+        int code = 0;
+        s.doc = loadOrFail(p.value(kDesign), &code);
+        if (!s.doc)
+            return code;
+    }
+    // The command's one bus session; --port sim is the simulated hand on a virtual clock.
+    s.session = std::make_unique<BusSession>([&s](const QString &port, int baud) -> BusLink {
+        sim::MadeLink link = sim::makeLink(port, baud, SimTransport::Clock::Virtual);
+        s.simulator = link.simulator;
+        return BusLink{std::move(link.transport), link.flex};
+    });
+    s.session->setBusOptions(options);
+    if (p.isSet(kCapture)) {
+        s.monitor = std::make_shared<BusMonitor>(1024); // the file keeps every frame; the ring only the last
+        if (Status st = s.monitor->startCapture(p.value(kCapture)); !st)
+            return fail(ExitInvalid, QStringLiteral("--capture: %1").arg(st.errorString()));
+        s.monitor->setEchoCancel(options.echo);
+        s.session->setMonitor(s.monitor);
+        // The subcommand sent the requests: "dextra-cli jog", "dextra-cli log", …
+        s.session->setRequestSource(commandName());
+    }
+    if (needDesignLimits) // the hand's two motors: the design's, else the built hand's defaults
+        s.session->setCalibrations(handMotors(s.doc.value_or(DesignDocument{})));
+    if (Status st = s.session->connectBus(s.port, s.baud); !st)
+        return fail(ExitInvalid, st.errorString());
+    return std::nullopt;
 }
 
-QJsonObject busCountersJson(const BusCounters &counters)
-{
-    return countersJson(counters);
-}
 
 std::vector<Command> handCommands()
 {

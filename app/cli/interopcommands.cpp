@@ -2,6 +2,9 @@
 // The files for other tools and for fabrication (the `export` formats beyond the design's own),
 // `import-calibration` and `provenance`.
 #include "cli.h"
+#include "json.h"
+#include "options.h"
+#include "toolexport.h"
 
 #include "dextra/design/provenance.h"
 #include "dextra/fabrication/drawings.h"
@@ -66,14 +69,6 @@ int runImportCalibration(const QStringList &args)
                                   {QStringLiteral("max_step"), c.maxStep}});
     printJson({{QStringLiteral("written"), out}, {QStringLiteral("motors"), motors}});
     return ExitOk;
-}
-
-QJsonObject provenanceJson(const Provenance &p)
-{
-    return {{QStringLiteral("design"), p.designName},
-            {QStringLiteral("parameters"), p.parameterHash},
-            {QStringLiteral("version"), p.version},
-            {QStringLiteral("date"), p.date.toString(Qt::ISODate)}};
 }
 
 int runProvenance(const QStringList &args)

@@ -2,36 +2,20 @@
 // `dextra-cli monitor CAPTURE`: the bus monitor's table for a capture that any hand command
 // (`--capture FILE`) or the Control workspace's monitor wrote, with the monitor's filters.
 #include "cli.h"
+#include "json.h"
+#include "options.h"
 
 #include "dextra/bus/busmonitor.h"
 #include "dextra/bus/stsprotocol.h"
 
 #include <QFile>
 #include <QJsonArray>
-#include <QTextStream>
 
 #include <cmath>
 
 namespace dextra::cli {
 
 namespace {
-
-QJsonObject frameJson(const BusFrame &f)
-{
-    QJsonObject o{{QStringLiteral("time_us"), number(double(std::llround(f.time * 1e6)))},
-                  {QStringLiteral("dir"), f.direction == BusFrame::Direction::Request ? QStringLiteral("tx") : QStringLiteral("rx")},
-                  {QStringLiteral("verdict"), f.verdict == BusFrame::Verdict::Ok ? QStringLiteral("ok") : f.reason},
-                  {QStringLiteral("source"), f.source},
-                  {QStringLiteral("decoded"), f.decoded},
-                  {QStringLiteral("bytes"), hexBytes(f.raw)}};
-    if (f.id >= 0)
-        o.insert(QStringLiteral("id"), f.id);
-    if (f.code >= 0)
-        o.insert(QStringLiteral("code"), f.code);
-    if (f.roundTrip >= 0)
-        o.insert(QStringLiteral("rtt_us"), number(double(std::llround(f.roundTrip * 1e6))));
-    return o;
-}
 
 QString frameText(const BusFrame &f)
 {
@@ -101,13 +85,14 @@ int runMonitor(const QStringList &args)
     // Each reply is decoded against the request it answers, as the live monitor does.
     QByteArray request;
     QJsonArray shown;
-    QTextStream out(stdout);
+    QByteArray text;
     const bool json = p.isSet(QStringLiteral("json"));
     if (!json)
-        out << QStringLiteral("%1 dir  id %2    rtt verdict  %3 decoded | bytes\n")
-                   .arg(QStringLiteral("time_us"), 12)
-                   .arg(QStringLiteral("instr"), -10)
-                   .arg(QStringLiteral("source"), -16);
+        text += QStringLiteral("%1 dir  id %2    rtt verdict  %3 decoded | bytes\n")
+                    .arg(QStringLiteral("time_us"), 12)
+                    .arg(QStringLiteral("instr"), -10)
+                    .arg(QStringLiteral("source"), -16)
+                    .toUtf8();
     int rejected = 0;
     int count = 0;
     for (CapturedFrame &c : frames) {
@@ -123,7 +108,7 @@ int runMonitor(const QStringList &args)
         if (json)
             shown.append(frameJson(f));
         else
-            out << frameText(f) << '\n';
+            text += frameText(f).toUtf8() + '\n';
     }
     if (json) {
         printJson({{QStringLiteral("capture"), path},
@@ -132,7 +117,8 @@ int runMonitor(const QStringList &args)
                    {QStringLiteral("shown"), count},
                    {QStringLiteral("items"), shown}});
     } else {
-        out << QStringLiteral("%1 of %2 frames shown, %3 rejected\n").arg(count).arg(frames.size()).arg(rejected);
+        text += QStringLiteral("%1 of %2 frames shown, %3 rejected\n").arg(count).arg(frames.size()).arg(rejected).toUtf8();
+        printText(text);
     }
     return ExitOk;
 }

@@ -3,6 +3,8 @@
 // Predictions from UDP, the keyboard (stdin) or a replayed log drive the hand (the servo bus,
 // the simulated hand, or the published gesture firmware); a JSON summary goes to stdout.
 #include "cli.h"
+#include "json.h"
+#include "options.h"
 #include "guardoptions.h"
 
 #include "dextra/bus/handconnection.h"
@@ -38,33 +40,6 @@ std::atomic_bool s_interrupted{false};
 extern "C" void onSignal(int)
 {
     s_interrupted = true;
-}
-
-QJsonObject statsJson(const LatencyStats &s)
-{
-    QJsonObject o{{QStringLiteral("count"), number(double(s.count()))}};
-    if (s.count() == 0)
-        return o;
-    o.insert(QStringLiteral("mean_ms"), number(s.mean() * 1e3));
-    o.insert(QStringLiteral("std_ms"), number(s.stddev() * 1e3));
-    o.insert(QStringLiteral("min_ms"), number(s.min() * 1e3));
-    o.insert(QStringLiteral("p50_ms"), number(s.percentile(50) * 1e3));
-    o.insert(QStringLiteral("p95_ms"), number(s.percentile(95) * 1e3));
-    o.insert(QStringLiteral("max_ms"), number(s.max() * 1e3));
-    return o;
-}
-
-QJsonObject countersJson(const InputCounters &c)
-{
-    return {{QStringLiteral("received"), number(double(c.received))},
-            {QStringLiteral("valid"), number(double(c.valid))},
-            {QStringLiteral("no_symbol"), number(double(c.noSymbol))},
-            {QStringLiteral("unknown_symbol"), number(double(c.unknownSymbol))},
-            {QStringLiteral("malformed"), number(double(c.malformed))},
-            {QStringLiteral("deferred_turns"), number(double(c.deferredTurns))},
-            {QStringLiteral("max_per_turn"), c.maxPerTurn},
-            {QStringLiteral("kernel_drops"), c.kernelDrops < 0 ? QJsonValue() : number(double(c.kernelDrops))},
-            {QStringLiteral("receive_buffer_bytes"), c.receiveBuffer}};
 }
 
 int runPlay(const QStringList &args)
@@ -281,13 +256,13 @@ int runPlay(const QStringList &args)
             if (!recorder.isOpen())
                 return;
             if (Status s = recorder.record(pr); !s) {
-                std::fprintf(stderr, "dextra-cli: %s\n", s.errorString().toLocal8Bit().constData());
+                warn(s.errorString());
                 recorder.close();
             }
         });
     }
     QObject::connect(&session, &PlaySession::errorOccurred, [](const QString &m) {
-        std::fprintf(stderr, "dextra-cli: %s\n", m.toLocal8Bit().constData());
+        warn(m);
     });
     if (Status s = session.start(); !s) {
         session.stop();
@@ -373,7 +348,7 @@ int runPlay(const QStringList &args)
     for (int c : histogram(session.totalLatency().samples(), 0.005, 60))
         hist.append(c);
     InputCounters ic = in->counters();
-    QJsonObject predictions = countersJson(ic);
+    QJsonObject predictions = inputCountersJson(ic);
     predictions.insert(QStringLiteral("low_confidence"), number(double(g.counters().lowConfidence)));
     predictions.insert(QStringLiteral("held_off"), number(double(g.counters().heldOff)));
     QJsonObject summary{
@@ -390,9 +365,9 @@ int runPlay(const QStringList &args)
                                               {QStringLiteral("tie"), g.score().ties},
                                               {QStringLiteral("human"), g.score().humanWins}}},
         {QStringLiteral("predictions"), predictions},
-        {QStringLiteral("latency"), QJsonObject{{QStringLiteral("to_command"), statsJson(session.commandLatency())},
-                                                {QStringLiteral("to_arrival"), statsJson(session.arrivalLatency())},
-                                                {QStringLiteral("total"), statsJson(session.totalLatency())}}},
+        {QStringLiteral("latency"), QJsonObject{{QStringLiteral("to_command"), latencyStatsJson(session.commandLatency())},
+                                                {QStringLiteral("to_arrival"), latencyStatsJson(session.arrivalLatency())},
+                                                {QStringLiteral("total"), latencyStatsJson(session.totalLatency())}}},
         {QStringLiteral("histogram"), QJsonObject{{QStringLiteral("of"), QStringLiteral("total")},
                                                   {QStringLiteral("bin_ms"), 5},
                                                   {QStringLiteral("counts"), hist}}},

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The recording subcommands of dextra-cli: analyze a log, compare it with its design.
 #include "cli.h"
+#include "json.h"
+#include "options.h"
 
 #include "dextra/recording/analysis.h"
 #include "dextra/recording/recording.h"
@@ -12,32 +14,6 @@
 namespace dextra::cli {
 
 namespace {
-
-QJsonValue optionalNumber(const std::optional<double> &v)
-{
-    return v ? number(*v) : QJsonValue(QJsonValue::Null);
-}
-
-QJsonObject flexFitJson(const FlexFit &f)
-{
-    QJsonArray points;
-    for (const FlexFit::Point &p : f.points)
-        points.append(QJsonObject{{QStringLiteral("pulled_length_m"), number(p.pulledLength)},
-                                  {QStringLiteral("flex_mv"), number(p.reading)},
-                                  {QStringLiteral("flexion"), number(p.flexion)}});
-    return {{QStringLiteral("column"), f.channel == 0 ? QStringLiteral("flex1_mv") : QStringLiteral("flex2_mv")},
-            {QStringLiteral("samples"), qint64(f.samples)},
-            {QStringLiteral("direction"), f.increasing ? QStringLiteral("increasing") : QStringLiteral("decreasing")},
-            {QStringLiteral("reading_extended_mv"), number(f.readingExtended)},
-            {QStringLiteral("reading_flexed_mv"), number(f.readingFlexed)},
-            {QStringLiteral("designed_pull_m"), number(f.designedPull)},
-            {QStringLiteral("onset_pull_m"), number(f.onsetPull)},
-            {QStringLiteral("full_pull_m"), number(f.fullPull)},
-            {QStringLiteral("slack_m"), number(f.slack)},
-            {QStringLiteral("stretch_m"), number(f.stretch)},
-            {QStringLiteral("flexion_at_designed_pull"), optionalNumber(f.flexionAtDesignedPull)},
-            {QStringLiteral("points"), points}};
-}
 
 /// Parses the command line and reads its first positional, a log; nullopt with *exitCode set.
 std::optional<Recording> parseAndRead(QCommandLineParser &p, const QStringList &args, const QString &syntax,

@@ -2,6 +2,8 @@
 // The design-robustness subcommands of dextra-cli: tolerance (the Monte-Carlo printing band)
 // and map (a result over two design variables).
 #include "cli.h"
+#include "json.h"
+#include "options.h"
 
 #include "dextra/design/designmap.h"
 #include "dextra/design/tolerance.h"
@@ -25,14 +27,6 @@ std::optional<DesignDocument> loadDesign(const QCommandLineParser &p, int *exitC
         return std::nullopt;
     }
     return doc;
-}
-
-QJsonObject spreadJson(const Spread &s)
-{
-    return {{QStringLiteral("count"), s.count},   {QStringLiteral("mean"), number(s.mean)},
-            {QStringLiteral("std"), number(s.std)}, {QStringLiteral("min"), number(s.min)},
-            {QStringLiteral("max"), number(s.max)}, {QStringLiteral("q05"), number(s.q05)},
-            {QStringLiteral("q95"), number(s.q95)}};
 }
 
 int runTolerance(const QStringList &args)

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The programs (app/) are tested as scripts use them: as processes, through their exit codes and
 # output. dextra-cli's design, hand, play and recording subcommands; the hand ones against
-# dextra-sim.
+# dextra-sim. tst_inprocess calls the same commands through the dextra_cli library and checks
+# they print what the program prints.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test Network)
 add_executable(cli_tests
     tst_cli.cpp
@@ -12,8 +13,9 @@ add_executable(cli_tests
     tst_backupcli.cpp
     tst_paretocli.cpp
     tst_tolerancecli.cpp
+    tst_inprocess.cpp
 )
-target_link_libraries(cli_tests PRIVATE dextra_test_main_core Qt6::Test Qt6::Network)
+target_link_libraries(cli_tests PRIVATE dextra::cli dextra_test_main_core Qt6::Test Qt6::Network)
 add_dependencies(cli_tests dextra-cli dextra-sim)
 target_compile_definitions(cli_tests PRIVATE
     DEXTRA_CLI_PATH="$<TARGET_FILE:dextra-cli>"
