@@ -34,7 +34,7 @@ const QString kVoltage = QStringLiteral("voltage");
 const QString kFingers = QStringLiteral("fingers");
 const QString kFriction = QStringLiteral("friction");
 
-/// The load model's per-run overrides of the design file's "servo" and "load" (issue #13).
+/// The load model's per-run overrides of the design file's "servo" and "load".
 void addLoadOptions(QCommandLineParser &p)
 {
     p.addOption({kServo, QStringLiteral("Servo model: %1.").arg(servoModels().join(QStringLiteral(", "))), QStringLiteral("MODEL")});

@@ -119,7 +119,7 @@ TEST(Cli, OptimizeSweepsAndRefines)
 
 TEST(Cli, OptimizeReportsTheClosedFormOptimum)
 {
-    // Table III: the sweep's refined optimum is the chord on a pulley tangent (issue #13).
+    // Table III: the sweep's refined optimum is the chord on a pulley tangent.
     CliRun r = cli({QStringLiteral("optimize"), kDesign});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     QJsonObject o = r.json();

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// dextra-cli optimize-design --objective and dextra-cli pareto (issue #13 §5) as scripts use them.
+// dextra-cli optimize-design --objective and dextra-cli pareto as scripts use them.
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QList>

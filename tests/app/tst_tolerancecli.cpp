@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// dextra-cli tolerance and map (issue #13 §6, §7) as scripts use them.
+// dextra-cli tolerance and map as scripts use them.
 #include <QJsonArray>
 #include <QJsonObject>
 

@@ -165,7 +165,7 @@ int main(int argc, char **argv)
     const int length = block == LogBlock::Full ? 15 : block == LogBlock::Motion ? 6 : 2;
 
     // Wire time at 1 Mbaud: request FF FF FE 06 82 addr len 1 2 chk = 10 bytes, two replies
-    // of len + 6 bytes each; 10 µs per byte. Turnaround ≈ 70 µs per servo (sts-protocol.md §7.1).
+    // of len + 6 bytes each; 10 µs per byte. Turnaround ≈ 70 µs per servo (docs/protocol.md §7.1).
     const int bytes = 10 + 2 * (length + 6);
     const double wire = sts::wireTimeMicros(bytes);
     std::printf("wire time of one 2-servo sync read of %d bytes/servo: %d bytes = %.0f us -> %.0f Hz; "

@@ -4,7 +4,7 @@
 #include <QByteArray>
 #include <QString>
 
-/// "FF FF 01 02 01 FB" → bytes (the notation of sts-protocol.md §5).
+/// "FF FF 01 02 01 FB" → bytes (the notation of docs/protocol.md §8).
 inline QByteArray hex(const char *spaced)
 {
     return QByteArray::fromHex(QByteArray(spaced).replace(' ', ""));

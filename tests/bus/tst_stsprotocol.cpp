@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Byte-exact packets of sts-protocol.md §5 (Feetech manual and SDK framing).
+// Byte-exact packets of docs/protocol.md §8 (Feetech manual and SDK framing).
 #include "dextra/bus/controltable.h"
 #include "dextra/bus/stsprotocol.h"
 #include "testutil.h"
@@ -89,7 +89,7 @@ TEST(StsProtocol, SyncWriteRefusesRaggedRecords)
 
 TEST(StsProtocol, WireTime)
 {
-    // §7.1: a 2-servo position SYNC_READ is 10 request bytes + 2 × 8 reply bytes.
+    // docs/protocol.md §7.1: a 2-servo position SYNC_READ is 10 request bytes + 2 × 8 reply bytes.
     EXPECT_DOUBLE_EQ(wireTimeMicros(10), 100.0);
     EXPECT_DOUBLE_EQ(wireTimeMicros(16), 160.0);
     EXPECT_DOUBLE_EQ(wireTimeMicros(1, 115200), 10 * 1e6 / 115200);

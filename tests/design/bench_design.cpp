@@ -126,7 +126,7 @@ void BM_DesignOptimization4(benchmark::State &state)
 }
 BENCHMARK(BM_DesignOptimization4)->Unit(benchmark::kMillisecond);
 
-// One Pareto front of stroke time against force margin over R_A and H (issue #13 §5): the
+// One Pareto front of stroke time against force margin over R_A and H: the
 // points of ε-constraint COBYLA runs, as the Pareto dialog and `dextra-cli pareto` trace it.
 void BM_ParetoFront2(benchmark::State &state)
 {

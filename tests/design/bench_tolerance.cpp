@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// bench_tolerance: the tolerance band and the design-space map (issue #13 §6, §7). Not a test;
+// bench_tolerance: the tolerance band and the design-space map. Not a test;
 // run by hand, e.g.
 //   build/dev/tests/design/bench_tolerance --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Targets on the 2-core machine: a 10 000-sample band ≤ 50 ms, a 100×100 stroke-time map ≤ 1 s

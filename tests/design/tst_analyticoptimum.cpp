@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The closed-form start-angle optimum (issue #13 §1) against the sweep and refinement.
+// The closed-form start-angle optimum against the sweep and refinement.
 #include "dextra/design/analyticoptimum.h"
 #include "dextra/design/stroke.h"
 #include "dextra/design/sweep.h"
@@ -67,7 +67,7 @@ TEST(AnalyticOptimum, TableIIIIsTheChordOnAPulleyTangent)
     EXPECT_EQ(o.binding, Binding::None);
     EXPECT_TRUE(o.reason.isEmpty());
     EXPECT_NEAR(o.deltaThetaA, 2 * std::asin(0.03131 / (2 * 0.1126)), 1e-15);
-    EXPECT_NEAR(o.deltaThetaA, 0.2789677, 1e-7); // kinematics.md, dextra-cli optimize
+    EXPECT_NEAR(o.deltaThetaA, 0.2789677, 1e-7); // docs/model.md §3.5, dextra-cli optimize
     EXPECT_NEAR(o.cosPhi, 0.99029, 1e-5);
     EXPECT_NEAR(o.thetaA0, 1.6302, 1e-4); // README: the refined sweep of Table III
     EXPECT_NEAR(o.costJ, 1.01 * o.deltaThetaA - 0.03131 / 0.1126, 1e-15);

@@ -42,7 +42,7 @@ TEST(DesignFile, MinimalFileFromTheIssueLoads)
 
 TEST(DesignFile, FileWithoutServoOrLoadGetsTheDocumentedDefaults)
 {
-    // Files written before issue #13 have neither key: the built hand's ST3025 at 12 V pulling
+    // Files written before the load model have neither key: the built hand's ST3025 at 12 V pulling
     // the paper's one finger with μ = 0.15.
     auto doc = parseDesignDocument(kMinimal);
     ASSERT_TRUE(doc.ok()) << doc.errorString().toStdString();

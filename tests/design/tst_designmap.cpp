@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The design-space map (issue #13 §7): every cell the optimum of its own design, computed
+// The design-space map: every cell the optimum of its own design, computed
 // coarse-to-fine, the same on any thread count, and unchanged while the design moves on it.
 #include "dextra/design/designmap.h"
 

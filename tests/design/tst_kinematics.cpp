@@ -15,7 +15,7 @@ namespace {
 
 Design tableIII()
 {
-    return Design{}; // the defaults are the built hand (Table III) and kinematics.md's ΔL
+    return Design{}; // the defaults are the built hand (Table III) and the target pull ΔL of docs/model.md §1.3
 }
 
 } // namespace

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The load model (issue #13 §2–§4): servo library, finger load, load-aware prediction.
+// The load model: servo library, finger load, load-aware prediction.
 #include "dextra/design/fingerload.h"
 #include "dextra/design/loadprediction.h"
 #include "dextra/design/servolibrary.h"
@@ -15,7 +15,7 @@ using namespace dextra;
 
 namespace {
 
-// The published firmware's motor-1 extension (kinematics.md): where the paper's strokes start.
+// The published firmware's motor-1 extension (docs/model.md §5.3): where the paper's strokes start.
 constexpr double kFirmwareExtension = 1.782;
 
 Design withLoad(const FingerLoad &load)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Design objectives besides J (issue #13 §5) and the Pareto front of stroke time against force
+// Design objectives besides J and the Pareto front of stroke time against force
 // margin.
 #include "dextra/design/pareto.h"
 #include "dextra/design/sweep.h"
@@ -16,7 +16,7 @@ using namespace dextra;
 
 namespace {
 
-/// R_A and H varied around Table III: the lever length is the trade-off (issue #13 "Why").
+/// R_A and H varied around Table III: the lever length is the trade-off between speed and force.
 DesignOptimizationSpec leverSpec()
 {
     const Design d;

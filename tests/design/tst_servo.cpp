@@ -24,7 +24,7 @@ TEST(Servo, StepsAndAnglesRoundTripBothDirections)
 
 TEST(Servo, PublishedFirmwarePositionsMapToTheDocumentedAngles)
 {
-    // kinematics.md: the firmware's extension positions are θ_A0 ≈ 1.782 (motor 1), ≈ 1.747 (motor 2).
+    // docs/model.md §5.3: the firmware's extension positions are θ_A0 ≈ 1.782 (motor 1), ≈ 1.747 (motor 2).
     const double m1 = 2047 + 2047 * (0.11 + 0.0662 + 0.035) / std::numbers::pi;
     const double m2 = 2047 - 2047 * (0.11 + 0.0662) / std::numbers::pi;
     EXPECT_NEAR(MotorCalibration::defaultFor(0).stepToTheta(m1), 1.782, 0.002);

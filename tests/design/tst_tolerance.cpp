@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The Monte-Carlo tolerance band (issue #13 §6): seeded, independent of the thread count, each
+// The Monte-Carlo tolerance band: seeded, independent of the thread count, each
 // sample the exact stroke of its own printed design, the statistics those of the samples.
 #include "dextra/design/tolerance.h"
 

@@ -12,3 +12,10 @@ add_test(NAME layout_dependencies_refuse_violation
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check-dependencies.cmake)
 set_tests_properties(layout_dependencies_refuse_violation PROPERTIES
     PASS_REGULAR_EXPRESSION "bus_includes_design.h: dextra_bus may not include \"dextra/design/design.h\" of dextra_design.*1 include\\(s\\) outside the dependency graph")
+# The README's graph of the core is the one the libraries link.
+add_test(NAME layout_readme_graph
+         COMMAND ${CMAKE_COMMAND} -DGRAPH=${_dextra_graph} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check-readme-graph.cmake)
+# Every page and section the code cites is in the repository.
+add_test(NAME docs_citations
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check-citations.cmake)

@@ -117,7 +117,7 @@ TEST(PlaySession, KeysDriveTheSimulatedHandAndLatencyIsMeasured)
         EXPECT_FALSE(l.timedOut);
         EXPECT_GE(l.toCommand, 0.0);
         EXPECT_LT(l.toCommand, 0.05);   // host: parse → vote → bus write
-        // The simulated hand: 18 ms response latency + motion (kinematics.md).
+        // The simulated hand: 18 ms response latency + motion (docs/model.md §6.3).
         EXPECT_GT(*l.toArrival, 0.018);
         EXPECT_LT(*l.toArrival, 0.25);
         EXPECT_NEAR(*l.total(), l.toCommand + *l.toArrival, 1e-12);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The simulated hand against the protocol (byte-exact replies, control-table semantics) and
-// against the paper's figures (kinematics.md "The simulated hand").
+// against the paper's figures (docs/model.md §8).
 #include "dextra/bus/controltable.h"
 #include "dextra/sim/simhand.h"
 #include "dextra/design/loadprediction.h"
@@ -34,7 +34,7 @@ void goTo(SimulatedHand &hand, int id, int step)
 
 void torqueOn(SimulatedHand &hand, int id)
 {
-    // Safe start (§4.6): goal = present first, then torque.
+    // Safe start (docs/protocol.md §5.4): goal = present first, then torque.
     const QByteArray r = transact(hand, readPacket(std::uint8_t(id), RegPresentPosition, 2));
     goTo(hand, id, wordAt(r, 5));
     transact(hand, writePacket(std::uint8_t(id), RegTorqueEnable, QByteArray(1, 1)));
@@ -314,7 +314,7 @@ TEST(SimHand, MoreFingersOnAMotorSlowFlexion)
 
 TEST(SimHand, MeasuredFlexionAgreesWithTheDesignsPredictionWithinFivePercent)
 {
-    // One finger-load model (issue #13): the simulated motor moves with the core's
+    // One finger-load model: the simulated motor moves with the core's
     // servoAcceleration() against the core's FingerLoad, and predictLoad() integrates the same
     // model along the design's stroke. Both start from the firmware's extension position.
     const FingerLoad loads[] = {FingerLoad::singleFinger(), FingerLoad::builtHandMotor(0), FingerLoad::builtHandMotor(1)};

@@ -11,7 +11,7 @@ class QTableWidgetItem;
 namespace dextra {
 
 /**
- * A servo's control table (sts-protocol.md §3): every named register with address, area,
+ * A servo's control table (docs/protocol.md §4): every named register with address, area,
  * access, range and unit; values read from the servo; writable values editable in place. An
  * edit of an EEPROM register is written by the bus with unlock → write → lock and read back
  * (BusController::writeRegister); the cell shows the value read back. Also: change ID (refused

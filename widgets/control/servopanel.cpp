@@ -220,7 +220,7 @@ void ServoPanel::showSample(const ServoSample &s)
     m_thetaLabel->setText(tr("%1°").arg(s.theta * 180 / std::numbers::pi, 0, 'f', 1));
     m_speedLabel->setText(tr("%1 steps/s").arg(s.speed));
 
-    // Ranges of the servo's own protections (control table defaults, sts-protocol.md §3.2).
+    // Ranges of the servo's own protections (control table defaults, docs/protocol.md §4.2).
     const int maxTemperature = factoryValue(sts::RegMaxTemperature);
     const double minVoltage = factoryValue(sts::RegMinVoltage) / 10.0;
     const double maxVoltage = factoryValue(sts::RegMaxVoltage) / 10.0;

@@ -457,7 +457,7 @@ void DesignCanvas::updateZoomDependent()
     const Pose &start = m_model->analysis().startPose;
     QPainterPath marks;
     if (start.valid) {
-        // φ is between the tip's velocity v̂ and the tendon's pull line û (kinematics.md, Eq. 5).
+        // φ is between the tip's velocity v̂ and the tendon's pull line û (docs/model.md §2.2, the paper's Eq. 5).
         const QPointF tip = toScene(start.tip);
         const double len = 46 * mmPerPx;
         const Eigen::Vector2d v = leverVelocityDirection(start.thetaA);

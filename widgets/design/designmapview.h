@@ -21,7 +21,7 @@ namespace dextra {
 class DesignModel;
 
 /**
- * The design-space map (issue #13 §7): a heat map of one result (J, Δθ_A, stroke time, force
+ * The design-space map: a heat map of one result (J, Δθ_A, stroke time, force
  * margin, feasibility) of each design's optimal stroke over two design variables, with a colour
  * scale, axis titles in mm, and the current design marked. Clicking a cell moves the design
  * there as one undoable edit.

@@ -49,7 +49,7 @@ public:
     /// Why the last typed value was refused (empty when none was).
     QString refusal() const;
 
-    // The load model (issue #13): servo, supply, finger set, capstan friction.
+    // The load model: servo, supply, finger set, capstan friction.
     QComboBox *servoBox() const { return m_servoModel; }
     QDoubleSpinBox *voltageBox() const { return m_voltage; }
     QComboBox *fingerSetBox() const { return m_fingerSet; }

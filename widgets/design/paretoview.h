@@ -31,7 +31,7 @@ struct ParetoOutcome
 };
 
 /**
- * The trade-off of issue #13: the Pareto front of stroke time (x, ms) against force margin (y)
+ * The trade-off between speed and strength: the Pareto front of stroke time (x, ms) against force margin (y)
  * over the optimise dialog's variables, bounds and constraints, traced by the core's
  * paretoFront() on a pool thread with progress and Cancel (the destructor cancels and waits).
  * Clicking near a point previews that design: its numbers here and its ghost on the canvas,

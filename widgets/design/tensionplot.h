@@ -11,7 +11,7 @@ class DesignModel;
 class PlotWidget;
 
 /**
- * Required against available tendon tension along the shown stroke (issue #13): what the
+ * Required against available tendon tension along the shown stroke: what the
  * fingers need at the lever tip (preload + stiffness·pulled, times the capstan's e^{μ·wrap}) and
  * what the servo holds there at stall, τ_s/(R_A·cos φ). Their ratio is the force margin; where the
  * curves cross the servo stalls. Both curves come from the model's analysis (predictLoad()).

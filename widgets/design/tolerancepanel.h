@@ -31,7 +31,7 @@ struct ToleranceOutcome
 };
 
 /**
- * The printing-tolerance band of the current design (issue #13 §6): tolerance, samples, seed
+ * The printing-tolerance band of the current design: tolerance, samples, seed
  * and distribution; Run computes the core's computeToleranceBand() on a pool thread with a
  * progress bar and Cancel, and shows the spread of Δθ_A, cos φ0, stroke time and force margin
  * and the probability the print still works. The band belongs to the design it was computed

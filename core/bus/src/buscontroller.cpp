@@ -294,8 +294,9 @@ Status BusController::writeOffset(int id, const Register &reg, int value)
         return shifted.error();
     if (Status s = angleLimitsFit(id, *shifted); !s)
         return s;
-    // With torque on the servo would at once drive to its goal in the new frame (§4.1: torque
-    // off before the offset changes); torque-on afterwards starts from the present position.
+    // With torque on the servo would at once drive to its goal in the new frame (torque off
+    // before the offset changes, docs/protocol.md §5.1); torque-on afterwards starts from the
+    // present position.
     if (Status s = setTorque(id, false); !s)
         return s;
     Status written = Ok{};

@@ -16,7 +16,7 @@ constexpr Area M = Area::Ram;
 constexpr Access R = Access::ReadOnly;
 constexpr Access W = Access::ReadWrite;
 
-// sts-protocol.md §3.2/§3.3. ST3025 measured values replace the STS3215 defaults where known:
+// docs/protocol.md §4.2/§4.3. ST3025 measured values replace the STS3215 defaults where known:
 // model 6410 (regs 3–4), firmware 3.20, lock 1 at power-up; voltage limits for a 12 V part
 // (an assumption: read them from the device).
 const std::vector<Register> kTable = {

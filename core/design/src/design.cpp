@@ -105,7 +105,7 @@ Status validateDesign(const Design &d)
     if (!std::isfinite(d.minClearance) || d.minClearance < 0 || d.minClearance > DesignLimits::maxLength)
         return fieldError("min_clearance", QCoreApplication::translate("dextra", "must be ≥ 0 m, got %1")
                                                .arg(num(d.minClearance)));
-    // The load model's inputs (issue #13): the messages name the field, the value and the range.
+    // The load model's inputs: the messages name the field, the value and the range.
     if (const auto servo = servoSpec(d.servoModel, d.supplyVoltage); !servo)
         return servo.error();
     if (Status load = d.load.validate(); !load)

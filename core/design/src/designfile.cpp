@@ -54,7 +54,7 @@ void migrateStudioStartAngle(DesignDocument &doc)
         doc.extra.insert(studioKey, studio);
 }
 
-/// The optional "servo" and "load" objects (issue #13); files without them keep the defaults.
+/// The optional "servo" and "load" objects; files without them keep the defaults.
 std::optional<Error> parseServoAndLoad(const QJsonObject &o, Design &d)
 {
     const auto notAnObject = [](const QString &key, const QJsonValue &v) {

@@ -56,7 +56,7 @@ struct Entry
  * - STS3215-12V (Feetech STS3215 C018, 1:345): 30 kg·cm and 0.222 s/60° (45 rpm) at 12 V, as
  *   quoted from the Feetech datasheet by Robonine's STS3215 test
  *   (robonine.com/testing-of-feetech-sts3215-servomotor-backlash-repeatability-and-torque) and
- *   SO-ARM100 issue #134 (which also gives a 4–14 V range). Range 9–12.6 V here: unconfirmed.
+ *   SO-ARM100 GitHub issue 134 (which also gives a 4–14 V range). Range 9–12.6 V here: unconfirmed.
  * - STS3215-7.4V (C001): 19.5 kg·cm, 0.222 s/60° at 7.4 V, range 6–8.4 V: unconfirmed
  *   (retailers' listings; no datasheet found).
  * - STS3032: 4.5 kg·cm, 0.09 s/60° at 6 V, range 4.8–7.4 V: unconfirmed.

@@ -306,7 +306,7 @@ void SimServo::unload()
     m_omega = 0;
 }
 
-// The STS protections as the control table describes them (sts-protocol.md §1.5, §3.2):
+// The STS protections as the control table describes them (docs/protocol.md §2.6, §4.2):
 // - overload: the delivered torque at or above register 36 (% of max) for register 35
 //   (× 10 ms) holds the output to register 34 (% of max), status bit 5;
 // - over-current: the current above register 28 (× 6.5 mA) for register 38 (× 10 ms) does

@@ -3,9 +3,9 @@
 //  1. parameter change → canvas and plots repainted: median ≤ 8 ms, p95 ≤ 12 ms with 100 candidates;
 //  1b. the same per mouse move of a pulley drag;
 //  2. the longest event-loop stall while the design optimiser runs: ≤ 50 ms;
-//  3. the same while the Trade-off dialog traces a Pareto front (issue #13: ≤ 16 ms).
+//  3. the same while the Trade-off dialog traces a Pareto front (target ≤ 16 ms).
 //  4. the longest event-loop stall while a 100×100 design map and a 10 000-sample tolerance band
-//     run at once (issue #13): ≤ 16 ms.
+//     run at once: ≤ 16 ms.
 // A figure is the time from the event until the event loop is idle again with every repaint
 // done (the canvas painted, then a pass of the loop that painted nothing), so work deferred to
 // a later turn of the loop is counted as well.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The design-space map and the tolerance band in the Design workspace (issue #13 §6, §7), driven
+// The design-space map and the tolerance band in the Design workspace, driven
 // by real mouse and key events on the offscreen window.
 #include "design/analysisplots.h"
 #include "design/designmapview.h"

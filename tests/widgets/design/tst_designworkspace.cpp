@@ -771,7 +771,7 @@ TEST_F(DesignWorkspaceTest, DraggingWithThePaperSolverAndAReferenceDoesNotFreeze
 
 TEST_F(DesignWorkspaceTest, CompareAtEqualCosPhi0ReproducesTableIV)
 {
-    // Table IV / kinematics.md: the built hand against R_A = 58.6 mm, both where cos φ0 = 0.96;
+    // Table IV (docs/model.md §4): the built hand against R_A = 58.6 mm, both where cos φ0 = 0.96;
     // the smaller lever then needs Δθ_A = 0.5409 rad.
     QTest::mouseClick(window->design()->comparePanel()->pinButton(), Qt::LeftButton);
     QDoubleSpinBox *ra = spin(ParameterPanel::RA);

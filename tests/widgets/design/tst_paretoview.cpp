@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The trade-off dialog (issue #13 §5) driven as a user would: the optimise dialog's "Trade-off…",
+// The trade-off dialog driven as a user would: the optimise dialog's "Trade-off…",
 // Trace front, a real click on a point of the plot, Apply, Undo.
 #include "common/plotwidget.h"
 #include "design/designcanvas.h"

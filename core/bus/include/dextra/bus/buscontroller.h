@@ -191,14 +191,14 @@ public:
     std::vector<ServoInfo> scan(int first = 0, int last = sts::kMaxId, double timeout = 0.003);
     Result<int> readRegister(int id, const sts::Register &reg);
     /// Range-checked write of a named register; EEPROM registers use unlock → write → lock
-    /// and are read back (sts-protocol.md §4.1). Writes only when the value differs. The ID
+    /// and are read back (docs/protocol.md §5.1). Writes only when the value differs. The ID
     /// and the baud rate go through changeId() and changeBaud().
     Status writeRegister(int id, const sts::Register &reg, int value);
     /// Goal position (WritePosEx at 41: acc, goal, time 0, speed), soft limits checked.
     Status setGoal(int id, int step, int speed = 0, int acceleration = 0);
     /// Both (all) goals in one SYNC_WRITE; refused as a whole if any is outside its limits.
     Status setGoals(const std::vector<GoalCommand> &goals, int speed = 0, int acceleration = 0);
-    /// Torque on follows the safe start (§4.6): goal := present position first.
+    /// Torque on follows the safe start (docs/protocol.md §5.4): goal := present position first.
     Status setTorque(int id, bool on);
     /// Register 40 as the servo reports it: its own protection may have switched torque off.
     Result<bool> torqueEnabled(int id);

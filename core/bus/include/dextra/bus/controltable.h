@@ -8,7 +8,7 @@
 #include <vector>
 
 /**
- * The ST3025 (STS3215-class) control table, sts-protocol.md §3: every named register with
+ * The ST3025 (STS3215-class) control table, docs/protocol.md §4: every named register with
  * its address, size, area (EEPROM or RAM), access, range and unit. Defaults are the
  * STS3215 table's except where the ST3025 was measured (lock 1 at power-up, model 6410,
  * firmware 3.20, voltage limits for a 12 V part).
@@ -77,7 +77,7 @@ constexpr int kFeedbackLength = 15; ///< 56…70: position, speed, load, V, T, a
 constexpr int kTorqueCalibrate = 128; ///< reg 40 = 128: the present position becomes 2048
 constexpr int kSt3025Model = 6410;
 
-/// Register 33 (sts-protocol.md §3): only in position mode does a goal mean a position.
+/// Register 33 (docs/protocol.md §4.5): only in position mode does a goal mean a position.
 enum OperatingMode : std::uint8_t {
     ModePosition = 0, ///< goal position (42) is an absolute step
     ModeWheel = 1,    ///< constant speed: goal speed (46, sign bit 15) in steps/s, positions ignored
@@ -119,7 +119,7 @@ std::optional<QString> checkWrite(const Register &reg, int value);
 
 /// Baud indices of reg 6: 0 (1 Mbaud, the fastest) … 7 (38400).
 constexpr int kBaudIndexCount = 8;
-/// Baud index (reg 6) → baud rate, Feetech column of §3.1; 0 for an unknown index.
+/// Baud index (reg 6) → baud rate, Feetech column of docs/protocol.md §4.4; 0 for an unknown index.
 int baudForIndex(int index);
 int indexForBaud(int baud); ///< −1 if none
 

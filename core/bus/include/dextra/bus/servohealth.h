@@ -29,7 +29,7 @@ enum class AlarmKind {
 QString alarmKindName(AlarmKind kind);
 
 /**
- * When an alarm is raised. The defaults (README "Servo health") sit below the ST3025's own
+ * When an alarm is raised. The defaults (docs/control.md §8) sit below the ST3025's own
  * protections (register 13: 70 °C; registers 35/36: 80 % for 2 s) so the user hears of trouble
  * before the servo acts on its own.
  */

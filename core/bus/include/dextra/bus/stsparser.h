@@ -38,7 +38,7 @@ struct ParserCounters
 
 /**
  * Incremental frame parser for a byte stream that may hold garbage, frames split over many
- * reads or several frames in one read (sts-protocol.md §1.3 parser rules). Feed bytes with
+ * reads or several frames in one read (docs/protocol.md §2.8). Feed bytes with
  * feed(), take frames with next() until it returns nullopt. After any rejected frame it
  * advances one byte, so a corrupt LEN cannot swallow the good frames after it. A frame that
  * overlaps the header of the next one (its last one or two bytes followed by FF <ID>) is

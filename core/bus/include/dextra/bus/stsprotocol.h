@@ -10,7 +10,7 @@
 #include <vector>
 
 /**
- * The Feetech SMS/STS serial-bus protocol (shared/design/sts-protocol.md §1–2): packet
+ * The Feetech SMS/STS serial-bus protocol (docs/protocol.md §2–3): packet
  * framing, checksum, little-endian words and the sign-magnitude encodings. Pure functions,
  * no I/O, no Qt event loop. Every packet builder returns the complete frame (header to
  * checksum) ready to be written to the bus.
@@ -35,7 +35,7 @@ enum class Instruction : std::uint8_t {
     SyncWrite = 0x83,
 };
 
-/// Bits of the status byte of every reply (§1.5) and of register 65.
+/// Bits of the status byte of every reply (docs/protocol.md §2.6) and of register 65.
 enum StatusBit : std::uint8_t {
     StatusVoltage = 0x01,
     StatusAngleSensor = 0x02,

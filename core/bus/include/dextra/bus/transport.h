@@ -95,7 +95,7 @@ struct PortInfo
     QString manufacturer;
     int vendorId = -1;     ///< −1 if unknown
     int productId = -1;
-    /// A hint for the user, e.g. the FTDI latency timer (sts-protocol.md §7.2); may be empty.
+    /// A hint for the user, e.g. the FTDI latency timer (docs/protocol.md §7.4); may be empty.
     QString advice;
 };
 

@@ -18,7 +18,7 @@ constexpr int kCentreStep = 2048;
 constexpr double kRadPerStep = 2 * std::numbers::pi / kStepsPerTurn;
 
 /**
- * The ST3025's datasheet figures at its rated 12 V (docs/model.md §4.1): the one copy, read by
+ * The ST3025's datasheet figures at its rated 12 V (docs/model.md §6.3): the one copy, read by
  * the design's servo library and by the bus's plausibility checks of what a servo reports.
  */
 namespace st3025 {
@@ -31,7 +31,7 @@ constexpr double kNoLoadSpeed = (std::numbers::pi / 3) / kSecondsPer60Degrees; /
 /**
  * Per-motor relation between encoder steps and the lever angle θ_A of the design:
  * θ_A = thetaRef + direction·(step − stepRef)·2π/4096, and the soft limits no goal may leave.
- * Default (an assumption, docs/model.md §3): step 2048 ↔ θ_A = π/2, motor 1 direction +1.
+ * Default (an assumption, docs/model.md §5.2): step 2048 ↔ θ_A = π/2, motor 1 direction +1.
  */
 struct MotorCalibration
 {

@@ -9,7 +9,7 @@
 namespace dextra {
 
 /**
- * The start-angle optimum of J in closed form (issue #13 §1, README "The model").
+ * The start-angle optimum of J in closed form (docs/model.md §3.5).
  *
  * The tendon length ℓ is the length of a taut string from the lever tip around the pulley, so
  * it can grow by at most the tip's displacement: ΔL ≤ |P_A(θ0+Δ) − P_A(θ0)| = 2 R_A sin(Δ/2).

@@ -20,7 +20,7 @@ std::optional<Solver> solverFromName(const QString &name);
 /**
  * One design of one finger actuator: the mechanism plus what the optimisation needs.
  * SI units (m, rad). Defaults are the built hand (Table III) and the target pull that
- * reproduces Table IV (kinematics.md).
+ * reproduces Table IV (docs/model.md §1.3).
  */
 struct Design
 {

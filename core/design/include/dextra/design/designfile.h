@@ -15,7 +15,7 @@
 namespace dextra {
 
 /**
- * The parameter-set file (`format: "dextra-design"`, `version: 1`), documented in README.md.
+ * The parameter-set file (`format: "dextra-design"`, `version: 1`), documented in docs/formats.md §2.
  * Keys the app does not know are kept in `extra` and written back, so other tools'
  * sections survive a load/save round trip.
  */

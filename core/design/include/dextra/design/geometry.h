@@ -7,7 +7,7 @@ namespace dextra {
 
 /**
  * The lever/pulley mechanism of one motor (paper Fig. 4B, conventions of
- * shared/design/kinematics.md). Metres. Motor axis O_A at the origin, pulley centre
+ * docs/model.md §1). Metres. Motor axis O_A at the origin, pulley centre
  * O_B = (l, h), lever length rA, pulley (tendon guide) radius rB.
  */
 struct Geometry

@@ -29,7 +29,7 @@ inline constexpr char kMjcfActuator[] = "servo";
 
 /**
  * The actuator of motor 1 as a MuJoCo 2.2 model (MJCF), metres and radians, motor axis = z at
- * the origin, x right, y up (kinematics.md). A hinge with the lever (qpos = θ_A), the pulley as
+ * the origin, x right, y up (docs/model.md §1.1). A hinge with the lever (qpos = θ_A), the pulley as
  * a wrapping cylinder with a side site on its right, a spatial tendon lever tip → pulley →
  * finger anchor, the finger as a slider (qpos = pulled length, towards the pulley) with its
  * elastic return as the joint's spring, and a position actuator within the motor's soft limits.

@@ -20,7 +20,7 @@
 
 /**
  * The simulated Dextra hand: two ST3025 servos on one STS bus that answer the protocol
- * byte-exact, move with the dynamics of shared/design/kinematics.md ("The simulated hand")
+ * byte-exact, move with the dynamics of docs/model.md §8
  * and pull one finger each through the core's exact tendon kinematics.
  *
  * Time is a plain number of seconds on a clock the caller drives (advanceTo()); nothing here
@@ -55,7 +55,7 @@ struct ServoParams
     double windingResistance = 2.73;   ///< Ω (I²R heating)
 };
 
-/// One finger on one tendon (kinematics.md: q = pulled length / ΔL, clipped by the palm).
+/// One finger on one tendon (docs/model.md §8.3: q = pulled length / ΔL, clipped by the palm).
 struct FingerParams
 {
     Geometry geometry;                 ///< Table III

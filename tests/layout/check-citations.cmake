@@ -1,0 +1,52 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Fails when the code cites a page that is not in the repository: every "NAME.md" a source file,
+# script or build file names must exist (README.md at the root, the rest in docs/), and every
+# "docs/PAGE.md §N.M" must name a section that page has ("## N." or "### N.M" headings).
+#   cmake -DSOURCE_DIR=<source root> -P check-citations.cmake
+cmake_minimum_required(VERSION 3.25)
+
+set(files)
+foreach(folder core widgets app tests packaging cmake)
+    file(GLOB_RECURSE found ${SOURCE_DIR}/${folder}/*.h ${SOURCE_DIR}/${folder}/*.cpp ${SOURCE_DIR}/${folder}/*.cmake
+         ${SOURCE_DIR}/${folder}/CMakeLists.txt ${SOURCE_DIR}/${folder}/*.sh)
+    list(APPEND files ${found})
+endforeach()
+list(FILTER files EXCLUDE REGEX "/tests/fuzz/corpus/")
+
+set(problems 0)
+set(citations 0)
+foreach(f IN LISTS files)
+    file(STRINGS ${f} lines ENCODING UTF-8 REGEX "[A-Za-z0-9_-]+\\.md")
+    file(RELATIVE_PATH rel ${SOURCE_DIR} ${f})
+    foreach(line IN LISTS lines)
+        string(REGEX MATCHALL "(docs/)?[A-Za-z0-9_-]+\\.md( §[0-9]+(\\.[0-9]+)*)?" cited "${line}")
+        foreach(c IN LISTS cited)
+            math(EXPR citations "${citations} + 1")
+            string(REGEX REPLACE " §.*" "" page "${c}")
+            if(page MATCHES "(^|/)(NAME|PAGE)\\.md$")
+                continue() # this script's own examples
+            endif()
+            if(NOT page MATCHES "^docs/" AND NOT page STREQUAL "README.md")
+                set(page docs/${page})
+            endif()
+            if(NOT EXISTS ${SOURCE_DIR}/${page})
+                message(STATUS "${rel}: cites ${c}, which is not in the repository")
+                math(EXPR problems "${problems} + 1")
+                continue()
+            endif()
+            if(c MATCHES " §([0-9.]+)$")
+                set(section ${CMAKE_MATCH_1})
+                string(REPLACE "." "\\." pattern "${section}")
+                file(STRINGS ${SOURCE_DIR}/${page} headings ENCODING UTF-8 REGEX "^#+ ${pattern}(\\.| )")
+                if(NOT headings)
+                    message(STATUS "${rel}: cites ${c}, but ${page} has no section ${section}")
+                    math(EXPR problems "${problems} + 1")
+                endif()
+            endif()
+        endforeach()
+    endforeach()
+endforeach()
+if(problems GREATER 0)
+    message(FATAL_ERROR "citations: ${problems} of ${citations} cite a page or section that does not exist")
+endif()
+message(STATUS "citations: the ${citations} citations of .md pages name pages and sections that exist")
