@@ -14,9 +14,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(DEXTRA_BUILD_GUI "Build the Qt Widgets application and its tests" ON)
-option(DEXTRA_BUILD_BENCHMARKS "Build the Google Benchmark programs (not run by ctest)" ON)
+option(DEXTRA_BUILD_BENCHMARKS "Build the Google Benchmark programs (not run by ctest); the dev preset turns it on" OFF)
 option(DEXTRA_ENABLE_ASAN "Build with AddressSanitizer and UBSan" OFF)
-option(DEXTRA_BUILD_FUZZERS "Build the libFuzzer harnesses (clang) and run each briefly in ctest" ON)
+option(DEXTRA_BUILD_FUZZERS "Build the libFuzzer harnesses (clang) and run each briefly in ctest; the dev preset turns it on" OFF)
 include(CTest)
 
 # Dependencies: Debian 12 packages only (see packaging/dev.sh for the package names).

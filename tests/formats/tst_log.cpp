@@ -111,8 +111,9 @@ TEST(Log, WhatTheWriterWritesTheReaderReadsBackAsWritten)
         EXPECT_EQ(value(two.ok, 0), 0);
         EXPECT_TRUE(std::isnan(value(two.position, 0)));
         EXPECT_EQ(value(two.position, 1), 1990);
-        if (block == LogBlock::Full)
+        if (block == LogBlock::Full) {
             EXPECT_DOUBLE_EQ(value(one.voltage, 0), 7.4);
+        }
         // No flex sample in the first row: empty, not 0.
         EXPECT_TRUE(std::isnan(value(log->flex1, 0)));
         EXPECT_DOUBLE_EQ(value(log->flex1, 1), asLogged(812.34, 1));
