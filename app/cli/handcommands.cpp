@@ -12,7 +12,6 @@
 #include "dextra/bus/controltable.h"
 #include "dextra/bus/datalogger.h"
 #include "dextra/bus/flexinput.h"
-#include "dextra/bus/realtime.h"
 #include "dextra/bus/speedtest.h"
 #include "dextra/bus/stsprotocol.h"
 #include "dextra/bus/transport.h"

@@ -5,11 +5,9 @@
 #include "dextra/bus/stsprotocol.h"
 
 #include <QCoreApplication>
-#include <QFile>
 #include <QStringList>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <optional>
 
