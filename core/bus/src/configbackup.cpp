@@ -3,6 +3,7 @@
 
 #include "dextra/bus/stsprotocol.h"
 #include "dextra/formats/file.h"
+#include "dextra/formats/json.h"
 
 #include <QCoreApplication>
 #include <QDateTime>
@@ -37,22 +38,6 @@ Error expected(const QString &field, const QString &want, const QString &got)
     return Error{QCoreApplication::translate("dextra", "%1: expected %2, got %3").arg(field, want, got)};
 }
 
-QString shown(const QJsonValue &v)
-{
-    if (v.isString()) {
-        // Quoted and escaped as JSON: a newline in the file must not break the one-line error.
-        const QByteArray quoted = QJsonDocument(QJsonArray{v.toString().left(40)}).toJson(QJsonDocument::Compact);
-        return QString::fromUtf8(quoted.mid(1, quoted.size() - 2));
-    }
-    if (v.isDouble())
-        return QString::number(v.toDouble(), 'g', 17);
-    if (v.isBool())
-        return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
-    if (v.isNull())
-        return QStringLiteral("null");
-    return v.isArray() ? QStringLiteral("an array") : QStringLiteral("an object");
-}
-
 /// An integer field inside [lo, hi].
 Result<int> integer(const QJsonObject &o, const char *key, const QString &field, qint64 lo, qint64 hi)
 {
@@ -61,9 +46,9 @@ Result<int> integer(const QJsonObject &o, const char *key, const QString &field,
         return missing(field);
     const double d = v.toDouble(std::numeric_limits<double>::quiet_NaN());
     if (!v.isDouble() || !std::isfinite(d) || d != std::floor(d))
-        return expected(field, QCoreApplication::translate("dextra", "an integer"), shown(v));
+        return expected(field, QCoreApplication::translate("dextra", "an integer"), json::shown(v));
     if (d < double(lo) || d > double(hi))
-        return outside(field, shown(v), lo, hi);
+        return outside(field, json::shown(v), lo, hi);
     return int(d);
 }
 
@@ -85,7 +70,7 @@ QString firmwareText(int major, int minor)
 Result<ServoBackup> parseServo(const QJsonValue &value, const QString &at)
 {
     if (!value.isObject())
-        return expected(at, QCoreApplication::translate("dextra", "an object"), shown(value));
+        return expected(at, QCoreApplication::translate("dextra", "an object"), json::shown(value));
     const QJsonObject o = value.toObject();
     auto id = integer(o, "id", at + QStringLiteral(".id"), 0, kMaxId);
     if (!id)
@@ -102,19 +87,19 @@ Result<ServoBackup> parseServo(const QJsonValue &value, const QString &at)
     const int minor = parts.size() == 2 ? parts[1].toInt(&minorOk) : -1;
     if (!firmware.isString() || !majorOk || !minorOk || major < 0 || major > 255 || minor < 0 || minor > 255
         || firmware.toString() != firmwareText(major, minor))
-        return expected(at + QStringLiteral(".firmware"), QCoreApplication::translate("dextra", "\"MAJOR.MINOR\" with each 0…255"), shown(firmware));
+        return expected(at + QStringLiteral(".firmware"), QCoreApplication::translate("dextra", "\"MAJOR.MINOR\" with each 0…255"), json::shown(firmware));
 
     const QJsonValue registers = o.value(QLatin1String("registers"));
     if (registers.isUndefined())
         return missing(at + QStringLiteral(".registers"));
     if (!registers.isArray())
-        return expected(at + QStringLiteral(".registers"), QCoreApplication::translate("dextra", "an array"), shown(registers));
+        return expected(at + QStringLiteral(".registers"), QCoreApplication::translate("dextra", "an array"), json::shown(registers));
     std::map<int, int> values;
     const QJsonArray list = registers.toArray();
     for (qsizetype i = 0; i < list.size(); ++i) {
         const QString field = QStringLiteral("%1.registers[%2]").arg(at).arg(i);
         if (!list[i].isObject())
-            return expected(field, QCoreApplication::translate("dextra", "an object"), shown(list[i]));
+            return expected(field, QCoreApplication::translate("dextra", "an object"), json::shown(list[i]));
         const QJsonObject r = list[i].toObject();
         auto address = integer(r, "address", field + QStringLiteral(".address"), 0, kTableSize - 1);
         if (!address)
@@ -126,7 +111,7 @@ Result<ServoBackup> parseServo(const QJsonValue &value, const QString &at)
         if (name.isUndefined())
             return missing(field + QStringLiteral(".name"));
         if (name.toString() != QLatin1String(reg->name) || !name.isString())
-            return expected(field + QStringLiteral(".name"), QStringLiteral("\"%1\"").arg(QLatin1String(reg->name)), shown(name));
+            return expected(field + QStringLiteral(".name"), QStringLiteral("\"%1\"").arg(QLatin1String(reg->name)), json::shown(name));
         const auto [lo, hi] = encodableRange(*reg);
         auto v = integer(r, "value", QStringLiteral("%1.value (%2)").arg(field, QLatin1String(reg->name)), lo, hi);
         if (!v)
@@ -147,7 +132,7 @@ Result<ServoBackup> parseServo(const QJsonValue &value, const QString &at)
     if (servo->firmwareMajor != major || servo->firmwareMinor != minor)
         return expected(at + QStringLiteral(".firmware"),
                         QCoreApplication::translate("dextra", "%1 (registers firmware_major, firmware_minor)").arg(firmwareText(servo->firmwareMajor, servo->firmwareMinor)),
-                        shown(firmware));
+                        json::shown(firmware));
     return servo;
 }
 
@@ -219,7 +204,7 @@ Result<ConfigBackup> parseConfigBackup(const QByteArray &json)
     if (format.isUndefined())
         return missing(QStringLiteral("format"));
     if (format.toString() != QLatin1String(kConfigBackupFormatName) || !format.isString())
-        return expected(QStringLiteral("format"), QStringLiteral("\"%1\"").arg(QLatin1String(kConfigBackupFormatName)), shown(format));
+        return expected(QStringLiteral("format"), QStringLiteral("\"%1\"").arg(QLatin1String(kConfigBackupFormatName)), json::shown(format));
     auto version = integer(root, "version", QStringLiteral("version"), 1, 1000000);
     if (!version)
         return version.error();
@@ -232,18 +217,18 @@ Result<ConfigBackup> parseConfigBackup(const QByteArray &json)
         return missing(QStringLiteral("date"));
     const QDateTime when = QDateTime::fromString(date.toString(), Qt::ISODate);
     if (!date.isString() || !when.isValid() || when.timeSpec() != Qt::UTC || !date.toString().endsWith(QLatin1Char('Z')))
-        return expected(QStringLiteral("date"), QCoreApplication::translate("dextra", "a UTC date \"YYYY-MM-DDThh:mm:ssZ\""), shown(date));
+        return expected(QStringLiteral("date"), QCoreApplication::translate("dextra", "a UTC date \"YYYY-MM-DDThh:mm:ssZ\""), json::shown(date));
     backup.date = date.toString();
     const QJsonValue port = root.value(QLatin1String("port"));
     if (!port.isUndefined() && !port.isString())
-        return expected(QStringLiteral("port"), QCoreApplication::translate("dextra", "a string"), shown(port));
+        return expected(QStringLiteral("port"), QCoreApplication::translate("dextra", "a string"), json::shown(port));
     backup.port = port.toString();
 
     const QJsonValue servos = root.value(QLatin1String("servos"));
     if (servos.isUndefined())
         return missing(QStringLiteral("servos"));
     if (!servos.isArray())
-        return expected(QStringLiteral("servos"), QCoreApplication::translate("dextra", "an array"), shown(servos));
+        return expected(QStringLiteral("servos"), QCoreApplication::translate("dextra", "an array"), json::shown(servos));
     const QJsonArray list = servos.toArray();
     if (list.isEmpty())
         return Error{QCoreApplication::translate("dextra", "servos: empty, a backup holds at least one servo")};

@@ -393,16 +393,23 @@ void BusSession::clearEmergencyStop()
         m_bus->clearEmergencyStop();
 }
 
+Result<const sts::Register *> BusSession::namedRegister(int address)
+{
+    if (const sts::Register *reg = sts::findRegister(address))
+        return reg;
+    const QString text = QStringLiteral("no register at address %1").arg(address);
+    m_observer->commandFailed(text);
+    return Error{text};
+}
+
 Result<int> BusSession::readRegister(int id, int address)
 {
     if (!ready())
         return Error{tr("Not connected to the hand.")};
-    const sts::Register *reg = sts::findRegister(address);
-    if (!reg) {
-        const QString text = QStringLiteral("no register at address %1").arg(address);
-        m_observer->commandFailed(text);
-        return Error{text};
-    }
+    const Result<const sts::Register *> named = namedRegister(address);
+    if (!named)
+        return named.error();
+    const sts::Register *reg = *named;
     auto v = m_bus->readRegister(id, *reg);
     if (!v) {
         m_observer->commandFailed(v.errorString());
@@ -418,12 +425,10 @@ Status BusSession::writeRegister(int id, int address, int value)
 {
     if (!ready())
         return Error{tr("Not connected to the hand.")};
-    const sts::Register *reg = sts::findRegister(address);
-    if (!reg) {
-        const QString text = QStringLiteral("no register at address %1").arg(address);
-        m_observer->commandFailed(text);
-        return Error{text};
-    }
+    const Result<const sts::Register *> named = namedRegister(address);
+    if (!named)
+        return named.error();
+    const sts::Register *reg = *named;
     if (reg->address == sts::RegGoalPosition)
         return setGoal(id, value);
     if (reg->address == sts::RegBaudRate) {

@@ -209,6 +209,8 @@ public:
 private:
     bool ready();
     void linkFailed(const QString &why);
+    /// The named register at `address`; an error (reported as a failed command) when there is none.
+    Result<const sts::Register *> namedRegister(int address);
     void flushBatch();
     bool awaitRow();
     bool pollRow();
