@@ -1866,6 +1866,13 @@
     </message>
 </context>
 <context>
+    <name>dextra::BackgroundJobBase</name>
+    <message>
+        <source>an unexpected error ended the background task</source>
+        <translation>ein unerwarteter Fehler hat die Hintergrundaufgabe beendet</translation>
+    </message>
+</context>
+<context>
     <name>dextra::BackupPanel</name>
     <message>
         <source>Back up…</source>

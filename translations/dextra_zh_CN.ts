@@ -1865,6 +1865,13 @@
     </message>
 </context>
 <context>
+    <name>dextra::BackgroundJobBase</name>
+    <message>
+        <source>an unexpected error ended the background task</source>
+        <translation>后台任务因意外错误而终止</translation>
+    </message>
+</context>
+<context>
     <name>dextra::BackupPanel</name>
     <message>
         <source>Back up…</source>

@@ -8,6 +8,7 @@ set(_dextra_offscreen ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${_widget_
 
 add_executable(widgets_tests
     common/tst_plotwidget.cpp
+    common/tst_backgroundjob.cpp
     design/tst_designworkspace.cpp
     design/tst_partsexport.cpp
     design/tst_paretoview.cpp

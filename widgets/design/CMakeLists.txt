@@ -18,7 +18,6 @@ add_library(dextra_design_widgets STATIC
     measuredstroke.h measuredstroke.cpp
     designmapview.h designmapview.cpp
     tolerancepanel.h tolerancepanel.cpp
-    backgroundpriority.h backgroundpriority.cpp
 )
 add_library(dextra::design_widgets ALIAS dextra_design_widgets)
 target_link_libraries(dextra_design_widgets

@@ -2,7 +2,7 @@
 #include "design/tolerancepanel.h"
 #include "common/backgroundpool.h"
 
-#include "design/backgroundpriority.h"
+#include "common/backgroundpriority.h"
 #include "design/designmodel.h"
 #include "common/readouthost.h"
 #include "common/units.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "design/backgroundpriority.h"
+#include "common/backgroundpriority.h"
 
 #include <QThread>
 
