@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "common/backgroundjob.h"
+
 #include "dextra/design/designoptimizer.h"
 
-#include <QFutureWatcher>
 #include <QObject>
-
-#include <atomic>
-#include <memory>
 
 class QThread;
 
@@ -22,10 +20,10 @@ struct OptimizationOutcome
 };
 
 /**
- * Runs the core's optimizeDesign() on a pool thread (QtConcurrent) so the GUI stays live.
- * Inputs are copied; progress comes back as queued signals at most every ~30 ms; cancel() sets
- * an atomic flag that the core's progress callback reads, so the run stops after the current
- * evaluation. The destructor cancels and waits. Owned and used on the GUI thread.
+ * Runs the core's optimizeDesign() as a BackgroundJob so the GUI stays live. Inputs are copied;
+ * progress comes back as signals at most every ~30 ms; cancel() sets the flag that the core's
+ * progress callback reads, so the run stops after the current evaluation. The destructor
+ * cancels and waits. Owned and used on the GUI thread.
  */
 class OptimizationRunner : public QObject
 {
@@ -33,24 +31,20 @@ class OptimizationRunner : public QObject
 
 public:
     explicit OptimizationRunner(QObject *parent = nullptr);
-    ~OptimizationRunner() override;
 
     /// False if a run is already going.
     bool start(const Design &design, const DesignOptimizationSpec &spec);
-    void cancel();
-    bool isRunning() const { return m_running; }
+    void cancel() { m_job.cancel(); }
+    bool isRunning() const { return m_job.isRunning(); }
     /// The thread the last run's evaluations ran on (tests check it is not the GUI thread).
-    QThread *lastWorkerThread() const { return m_workerThread.load(); }
+    QThread *lastWorkerThread() const { return m_job.lastWorkerThread(); }
 
 Q_SIGNALS:
     void progress(int evaluation, int maxEvaluations, double bestCost, bool haveFeasible);
     void finished(const dextra::OptimizationOutcome &outcome);
 
 private:
-    QFutureWatcher<OptimizationOutcome> *m_watcher;
-    std::shared_ptr<std::atomic_bool> m_cancel;
-    std::atomic<QThread *> m_workerThread{nullptr};
-    bool m_running = false;
+    BackgroundJob<DesignOptimizationResult, DesignOptimizationProgress> m_job;
 };
 
 } // namespace dextra

@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "design/paretoview.h"
-#include "common/backgroundpool.h"
 
 #include "common/plotwidget.h"
 #include "common/units.h"
@@ -14,11 +13,8 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
-#include <QThread>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 
-#include <chrono>
 #include <cmath>
 
 namespace dextra {
@@ -44,7 +40,6 @@ ParetoView::ParetoView(DesignModel *model, DesignCanvas *canvas, QWidget *parent
     , m_run(new QPushButton(tr("Trace front"), this))
     , m_cancel(new QPushButton(tr("Cancel run"), this))
     , m_apply(new QPushButton(tr("Apply previewed design"), this))
-    , m_watcher(new QFutureWatcher<ParetoOutcome>(this))
 {
     setObjectName(QStringLiteral("paretoDialog"));
     setWindowTitle(tr("Trade-off: stroke time against force margin"));
@@ -100,19 +95,22 @@ ParetoView::ParetoView(DesignModel *model, DesignCanvas *canvas, QWidget *parent
     resize(640, 560);
 
     connect(m_plot, &PlotWidget::clicked, this, [this](const QPointF &, const QPoint &pos) { onPlotClicked(pos); });
-    connect(m_watcher, &QFutureWatcher<ParetoOutcome>::finished, this, [this] {
-        m_running = false;
-        onFinished(m_watcher->result());
+    m_job.onProgress([this](const ParetoProgress &p) {
+        m_progress->setMaximum(std::max(p.maxEvaluations, 1));
+        m_progress->setValue(std::min(p.evaluation, m_progress->maximum()));
+        m_status->setText(tr("Optimisation %1 of %2, %3 designs so far").arg(p.run).arg(p.runs).arg(p.pointsFound));
+    });
+    m_job.onFinished([this](Result<ParetoFront> front) {
+        ParetoOutcome outcome;
+        outcome.ok = front.ok();
+        outcome.error = front.errorString();
+        if (front.ok())
+            outcome.front = std::move(front).value();
+        onFinished(outcome);
     });
     connect(m_model, &DesignModel::analysisChanged, this, &ParetoView::showCurrentDesign);
     setRunning(false);
     showCurrentDesign();
-}
-
-ParetoView::~ParetoView()
-{
-    cancel();
-    m_watcher->waitForFinished();
 }
 
 void ParetoView::setSpec(const DesignOptimizationSpec &base)
@@ -130,57 +128,24 @@ ParetoSpec ParetoView::spec() const
 
 void ParetoView::run()
 {
-    if (m_running)
+    if (m_job.isRunning())
         return;
-    m_running = true;
+    m_job.start([design = m_model->design(), spec = spec()](auto &run) {
+        return paretoFront(design, spec, [&run](const ParetoProgress &p) {
+            run.progress(p);
+            return !run.isCancelled();
+        });
+    });
     setRunning(true);
     clearPreview();
     m_progress->setValue(0);
     m_status->setText(tr("Starting…"));
-    m_cancelFlag = std::make_shared<std::atomic_bool>(false);
-    m_workerThread = nullptr;
-    m_watcher->setFuture(QtConcurrent::run(backgroundPool(), [this, design = m_model->design(), spec = spec(), cancel = m_cancelFlag] {
-        using Clock = std::chrono::steady_clock;
-        m_workerThread = QThread::currentThread();
-        Clock::time_point lastReport{};
-        const auto report = [this, &lastReport, cancel](const ParetoProgress &p) {
-            const auto now = Clock::now();
-            if (now - lastReport >= std::chrono::milliseconds(30)) {
-                lastReport = now;
-                // Queued to the GUI thread; `this` outlives the run (the destructor waits).
-                QMetaObject::invokeMethod(
-                    this,
-                    [this, p] {
-                        m_progress->setMaximum(std::max(p.maxEvaluations, 1));
-                        m_progress->setValue(std::min(p.evaluation, m_progress->maximum()));
-                        m_status->setText(tr("Optimisation %1 of %2, %3 designs so far")
-                                              .arg(p.run)
-                                              .arg(p.runs)
-                                              .arg(p.pointsFound));
-                    },
-                    Qt::QueuedConnection);
-            }
-            return !cancel->load();
-        };
-        ParetoOutcome out;
-        try {
-            Result<ParetoFront> r = paretoFront(design, spec, report);
-            out.ok = r.ok();
-            if (r.ok())
-                out.front = std::move(r).value();
-            else
-                out.error = r.errorString();
-        } catch (const std::exception &e) { // nothing may escape a pool task
-            out.error = QString::fromLocal8Bit(e.what());
-        }
-        return out;
-    }));
 }
 
 void ParetoView::cancel()
 {
-    if (m_cancelFlag && m_running) {
-        m_cancelFlag->store(true);
+    if (m_job.isRunning()) {
+        m_job.cancel();
         m_status->setText(tr("Cancelling…"));
     }
 }
@@ -270,7 +235,7 @@ void ParetoView::previewPoint(int index)
                                     units::mm(g.h, 1), units::mm(g.l, 1)));
     if (m_canvas)
         m_canvas->setCandidate(CanvasCandidate{g, p.stroke.thetaA0, p.stroke.deltaThetaA});
-    m_apply->setEnabled(!m_running);
+    m_apply->setEnabled(!m_job.isRunning());
 }
 
 void ParetoView::clearPreview()

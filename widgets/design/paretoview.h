@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "common/backgroundjob.h"
+
 #include "dextra/design/pareto.h"
 
 #include <QDialog>
-#include <QFutureWatcher>
 
-#include <atomic>
-#include <memory>
 #include <optional>
 
 class QLabel;
@@ -33,7 +32,7 @@ struct ParetoOutcome
 /**
  * The trade-off of issue #13: the Pareto front of stroke time (x, ms) against force margin (y)
  * over the optimise dialog's variables, bounds and constraints, traced by the core's
- * paretoFront() on a pool thread with progress and Cancel (the destructor cancels and waits).
+ * paretoFront() as a BackgroundJob with progress and Cancel (the destructor cancels and waits).
  * Clicking near a point previews that design: its numbers here and its ghost on the canvas,
  * the document untouched. Apply makes the previewed geometry one undoable step. The current
  * design is marked on the plot. Non-modal; GUI thread only.
@@ -44,7 +43,6 @@ class ParetoView : public QDialog
 
 public:
     ParetoView(DesignModel *model, DesignCanvas *canvas, QWidget *parent = nullptr);
-    ~ParetoView() override;
 
     /// The variables, bounds, constraints and NLopt settings to trace the front over.
     void setSpec(const DesignOptimizationSpec &base);
@@ -52,9 +50,9 @@ public:
 
     const ParetoFront &front() const { return m_front; }
     std::optional<int> previewIndex() const { return m_preview; }
-    bool isRunning() const { return m_running; }
+    bool isRunning() const { return m_job.isRunning(); }
     /// The thread the last run's evaluations ran on (tests check it is not the GUI thread).
-    QThread *lastWorkerThread() const { return m_workerThread.load(); }
+    QThread *lastWorkerThread() const { return m_job.lastWorkerThread(); }
 
     PlotWidget *plot() const { return m_plot; }
     QPushButton *runButton() const { return m_run; }
@@ -109,10 +107,7 @@ private:
     QPushButton *m_cancel;
     QPushButton *m_apply;
 
-    QFutureWatcher<ParetoOutcome> *m_watcher;
-    std::shared_ptr<std::atomic_bool> m_cancelFlag;
-    std::atomic<QThread *> m_workerThread{nullptr};
-    bool m_running = false;
+    BackgroundJob<ParetoFront, ParetoProgress> m_job;
 };
 
 } // namespace dextra
