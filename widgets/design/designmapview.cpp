@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "design/designmapview.h"
-#include "common/backgroundpool.h"
 
-#include "common/backgroundpriority.h"
 #include "design/designmodel.h"
 #include "common/readouthost.h"
 #include "common/units.h"
@@ -18,10 +16,8 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace dextra {
@@ -228,7 +224,6 @@ DesignMapView::DesignMapView(DesignModel *model, QWidget *parent)
     , m_progress(new QProgressBar(this))
     , m_status(new QLabel(this))
     , m_heat(nullptr)
-    , m_watcher(new QFutureWatcher<void>(this))
 {
     m_heat = new DesignMapHeat(this, model);
     m_x->setObjectName(QStringLiteral("mapXVariable"));
@@ -293,20 +288,9 @@ DesignMapView::DesignMapView(DesignModel *model, QWidget *parent)
     connect(m_recentre, &QPushButton::clicked, this, &DesignMapView::recentre);
     connect(m_cancel, &QPushButton::clicked, this, &DesignMapView::cancel);
     connect(m_model, &DesignModel::stateChanged, this, &DesignMapView::requestMap);
-    connect(m_watcher, &QFutureWatcher<void>::finished, this, [this] {
-        m_running = false;
-        if (m_rerun) {
-            m_rerun = false;
-            start();
-        }
-        updateStatus();
-    });
-}
-
-DesignMapView::~DesignMapView()
-{
-    cancel();
-    m_watcher->waitForFinished();
+    m_job.onProgress([this](int permille) { m_progress->setValue(permille); });
+    m_job.onPartial([this](const DesignMap &level) { deliver(level); });
+    m_job.onFinished([this](const Result<DesignMap> &) { updateStatus(); });
 }
 
 QPoint DesignMapView::cellCentre(int ix, int iy) const
@@ -364,10 +348,9 @@ void DesignMapView::recentre()
 
 void DesignMapView::cancel()
 {
-    m_rerun = false;
-    if (m_running) {
+    if (m_job.isRunning()) {
         m_userCancelled = true;
-        m_cancelRun->store(true);
+        m_job.cancel();
     }
 }
 
@@ -385,12 +368,12 @@ void DesignMapView::requestMap()
     const Design &d = m_model->design();
     // The marker moves on every change; the map only when it no longer is this design's.
     m_heat->update();
-    if (m_running) {
-        const bool runIsCurrent = m_runSpec == m_spec && sameMapBasis(m_runBasis, d, m_spec);
-        m_rerun = !runIsCurrent; // the latest request waits; a stale run stops at its next chunk
-        if (!runIsCurrent)
-            m_cancelRun->store(true);
-        updateStatus();
+    if (m_job.isRunning()) {
+        // A newer request supersedes the run: it stops at its next chunk, the new one waits for it.
+        if (m_runSpec == m_spec && sameMapBasis(m_runBasis, d, m_spec))
+            updateStatus();
+        else
+            start();
         return;
     }
     const bool done = m_map && m_map->spec == m_spec && sameMapBasis(m_map->basis, d, m_spec) && m_map->complete();
@@ -408,53 +391,31 @@ void DesignMapView::start()
     const Design basis = m_model->design();
     const DesignMapSpec spec = m_spec;
     if (Status ok = validateDesignMapSpec(spec); !ok) {
+        m_job.discard(); // a run of the spec before would show a map the user no longer asks for
+        m_cancel->setEnabled(false);
         m_status->setText(ok.errorString());
         return;
     }
-    m_running = true;
     m_userCancelled = false;
     m_runBasis = basis;
     m_runSpec = spec;
     ++m_runsStarted;
-    const quint64 generation = ++m_generation;
-    m_cancelRun = std::make_shared<std::atomic_bool>(false);
-    auto cancelFlag = m_cancelRun;
-    m_cancel->setEnabled(true);
     m_progress->setValue(0);
-    m_watcher->setFuture(QtConcurrent::run(backgroundPool(), [this, basis, spec, cancelFlag, generation] {
-        lowerThisThreadsPriority();
-        using Clock = std::chrono::steady_clock;
-        Clock::time_point lastReport{};
+    m_job.start([basis, spec](auto &run) {
         DesignMapOptions options;
-        options.cancel = cancelFlag.get();
-        // Queued to the GUI thread; `this` outlives the run (the destructor cancels and waits).
-        options.progress = [this, &lastReport, generation](int done, int total) {
-            const auto now = Clock::now();
-            if (now - lastReport >= std::chrono::milliseconds(30)) {
-                lastReport = now;
-                QMetaObject::invokeMethod(this, [this, generation, permille = int(1000.0 * done / std::max(1, total))] {
-                    if (generation == m_generation)
-                        m_progress->setValue(permille);
-                }, Qt::QueuedConnection);
-            }
+        options.cancel = run.cancelFlag();
+        options.progress = [&run](int done, int total) {
+            run.progress(int(1000.0 * done / std::max(1, total)));
             return true;
         };
-        options.level = [this, generation](const DesignMap &m) {
-            QMetaObject::invokeMethod(this, [this, m, generation] { deliver(m, generation); }, Qt::QueuedConnection);
-        };
-        try {
-            (void)computeDesignMap(basis, spec, options);
-        } catch (const std::exception &) {
-            // Nothing may escape a pool task; a map that failed shows the last level it had.
-        }
-    }));
+        options.level = [&run](const DesignMap &level) { run.partial(level); };
+        return computeDesignMap(basis, spec, options);
+    });
     updateStatus();
 }
 
-void DesignMapView::deliver(const DesignMap &map, quint64 generation)
+void DesignMapView::deliver(const DesignMap &map)
 {
-    if (generation != m_generation)
-        return; // a newer request superseded this run
     m_map = map;
     m_heat->update();
     updateStatus();
@@ -474,11 +435,12 @@ void DesignMapView::clicked(int ix, int iy)
 
 void DesignMapView::updateStatus()
 {
-    m_cancel->setEnabled(m_running);
-    if (!m_running)
+    const bool running = m_job.isRunning();
+    m_cancel->setEnabled(running);
+    if (!running)
         m_progress->setValue(m_map && m_map->complete() ? 1000 : m_progress->value());
     if (!m_map) {
-        m_status->setText(m_running ? tr("Computing…") : QString());
+        m_status->setText(running ? tr("Computing…") : QString());
         return;
     }
     const DesignMap &m = *m_map;
@@ -493,7 +455,7 @@ void DesignMapView::updateStatus()
                                 : tr("Refining (every %1th cell so far)…").arg(m.stride > 0 ? m.stride : 8);
     if (!inside)
         text += QLatin1Char(' ') + tr("The current design lies outside the map: Centre on design.");
-    if (!m_running && m_userCancelled)
+    if (!running && m_userCancelled)
         text = m.spec == m_spec && sameMapBasis(m.basis, m_model->design(), m_spec)
                    ? tr("Cancelled: the map is unfinished.")
                    : tr("Cancelled: the map shown is the one before.");

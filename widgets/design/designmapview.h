@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "common/backgroundjob.h"
+
 #include "dextra/design/designmap.h"
 
-#include <QFutureWatcher>
 #include <QWidget>
 
-#include <atomic>
-#include <memory>
 #include <optional>
 
 class QComboBox;
@@ -26,7 +25,7 @@ class DesignModel;
  * scale, axis titles in mm, and the current design marked. Clicking a cell moves the design
  * there as one undoable edit.
  *
- * The core computes it (computeDesignMap) on a pool thread, coarse-to-fine, so a first picture
+ * The core computes it (computeDesignMap) as a BackgroundJob, coarse-to-fine, so a first picture
  * comes within a few tens of milliseconds; each level arrives as a queued copy. Moving the
  * design along the map's own axes changes nothing but the marker; changing anything else
  * recomputes, with one run in flight and the latest request waiting (a newer request cancels
@@ -38,14 +37,13 @@ class DesignMapView : public QWidget
 
 public:
     explicit DesignMapView(DesignModel *model, QWidget *parent = nullptr);
-    ~DesignMapView() override;
 
     /// The map shown (its last level so far); nullopt before the first arrives.
     const std::optional<DesignMap> &map() const { return m_map; }
     const DesignMapSpec &spec() const { return m_spec; }
     /// Sets axes, result and size and recomputes.
     void setSpec(const DesignMapSpec &spec);
-    bool isComputing() const { return m_running; }
+    bool isComputing() const { return m_job.isRunning(); }
     /// Only an active map computes (a dock behind another tab stays "visible" in Qt, covered):
     /// the workspace sets it from the dock's visibilityChanged(). Activating catches up.
     void setActive(bool active);
@@ -72,7 +70,7 @@ private:
     friend class DesignMapHeat;
     void requestMap();
     void start();
-    void deliver(const DesignMap &map, quint64 generation);
+    void deliver(const DesignMap &map);
     void clicked(int ix, int iy);
     void specFromControls();
     void updateStatus();
@@ -90,17 +88,13 @@ private:
     QLabel *m_status;
     QWidget *m_heat;
 
-    QFutureWatcher<void> *m_watcher;
-    std::shared_ptr<std::atomic_bool> m_cancelRun;
-    Design m_runBasis;       ///< what the run in flight computes
+    Design m_runBasis;       ///< what the current run computes
     DesignMapSpec m_runSpec;
-    bool m_running = false;
-    bool m_rerun = false;
     bool m_active = false;
     bool m_userCancelled = false; ///< Cancel stopped the last run (not a newer request)
     bool m_updatingControls = false;
-    quint64 m_generation = 0;
     int m_runsStarted = 0;
+    BackgroundJob<DesignMap> m_job; ///< progress in ‰ of the cells, the levels as partial maps
 };
 
 } // namespace dextra

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "design/tolerancepanel.h"
-#include "common/backgroundpool.h"
 
-#include "common/backgroundpriority.h"
 #include "design/designmodel.h"
 #include "common/readouthost.h"
 #include "common/units.h"
@@ -16,9 +14,8 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 
-#include <chrono>
+#include <algorithm>
 
 namespace dextra {
 
@@ -33,7 +30,6 @@ TolerancePanel::TolerancePanel(DesignModel *model, QWidget *parent)
     , m_cancel(new QPushButton(tr("Cancel"), this))
     , m_progress(new QProgressBar(this))
     , m_result(new QLabel(this))
-    , m_watcher(new QFutureWatcher<ToleranceOutcome>(this))
 {
     m_tolerance->setObjectName(QStringLiteral("toleranceMm"));
     m_samples->setObjectName(QStringLiteral("toleranceSamples"));
@@ -85,16 +81,17 @@ TolerancePanel::TolerancePanel(DesignModel *model, QWidget *parent)
 
     connect(m_run, &QPushButton::clicked, this, &TolerancePanel::run);
     connect(m_cancel, &QPushButton::clicked, this, &TolerancePanel::cancel);
-    connect(m_watcher, &QFutureWatcher<ToleranceOutcome>::finished, this,
-            [this] { finished(m_watcher->result()); });
+    m_job.onProgress([this](int permille) { m_progress->setValue(permille); });
+    m_job.onFinished([this](Result<ToleranceBand> band) { finished(std::move(band)); });
     // A band is the band of one design: an edit makes it wrong, so it goes (and a run in flight
     // for the old design is stopped and its result dropped).
     connect(m_model, &DesignModel::stateChanged, this, [this] {
-        ++m_generation;
-        cancel();
+        const bool running = m_job.isRunning();
+        m_job.discard();
+        showRunning();
         // Only when there was something to take back: a new text lays the window out again,
         // which a drag must not do on every move.
-        if (m_band || m_running) {
+        if (m_band || running) {
             m_band.reset();
             Q_EMIT bandChanged();
             m_result->setText(tr("The design changed: Run again for its band."));
@@ -103,15 +100,9 @@ TolerancePanel::TolerancePanel(DesignModel *model, QWidget *parent)
     m_result->setText(tr("Run draws the printed hands and shows how much their strokes spread."));
 }
 
-TolerancePanel::~TolerancePanel()
-{
-    cancel();
-    m_watcher->waitForFinished();
-}
-
 void TolerancePanel::run()
 {
-    if (m_running)
+    if (m_job.isRunning())
         return;
     ToleranceSpec spec;
     spec.tolerance = units::fromMm(m_tolerance->value());
@@ -121,69 +112,40 @@ void TolerancePanel::run()
     // The band holds the start angle the user sees: a manual θ_A0 when one is chosen.
     spec.thetaA0 = m_model->state().document.thetaA0;
     const Design design = m_model->design();
-    m_running = true;
-    m_run->setEnabled(false);
-    m_cancel->setEnabled(true);
     m_progress->setValue(0);
-    m_cancelRun = std::make_shared<std::atomic_bool>(false);
-    auto cancelFlag = m_cancelRun;
-    const quint64 generation = m_generation;
-    m_watcher->setFuture(QtConcurrent::run(backgroundPool(), [this, design, spec, cancelFlag, generation] {
-        lowerThisThreadsPriority();
-        using Clock = std::chrono::steady_clock;
-        Clock::time_point lastReport{};
-        const auto progress = [this, &lastReport, generation](int done, int total) {
-            const auto now = Clock::now();
-            if (now - lastReport >= std::chrono::milliseconds(30)) {
-                lastReport = now;
-                // Queued to the GUI thread; `this` outlives the run (the destructor waits).
-                QMetaObject::invokeMethod(this, [this, generation, permille = int(1000.0 * done / std::max(1, total))] {
-                    if (generation == m_generation.load())
-                        m_progress->setValue(permille);
-                }, Qt::QueuedConnection);
-            }
+    m_job.start([design, spec](auto &run) {
+        return computeToleranceBand(design, spec, run.cancelFlag(), [&run](int done, int total) {
+            run.progress(int(1000.0 * done / std::max(1, total)));
             return true;
-        };
-        ToleranceOutcome out;
-        try {
-            Result<ToleranceBand> r = computeToleranceBand(design, spec, cancelFlag.get(), progress);
-            out.ok = r.ok();
-            if (r.ok())
-                out.band = std::move(r).value();
-            else
-                out.error = r.errorString();
-        } catch (const std::exception &e) { // nothing may escape a pool task
-            out.error = QString::fromLocal8Bit(e.what());
-        }
-        out.stale = generation != m_generation.load();
-        return out;
-    }));
+        });
+    });
+    showRunning();
 }
 
 void TolerancePanel::cancel()
 {
-    if (m_cancelRun)
-        m_cancelRun->store(true);
+    m_job.cancel();
 }
 
-void TolerancePanel::finished(const ToleranceOutcome &outcome)
+void TolerancePanel::showRunning()
 {
-    m_running = false;
-    m_run->setEnabled(true);
-    m_cancel->setEnabled(false);
-    if (!outcome.ok) {
-        if (!outcome.stale)
-            m_result->setText(outcome.error.toHtmlEscaped());
+    m_run->setEnabled(!m_job.isRunning());
+    m_cancel->setEnabled(m_job.isRunning());
+}
+
+void TolerancePanel::finished(Result<ToleranceBand> band)
+{
+    showRunning();
+    if (!band) {
+        m_result->setText(band.errorString().toHtmlEscaped());
         return;
     }
-    if (outcome.stale)
-        return; // the edit that made it stale already said so
-    if (outcome.band.cancelled) {
-        m_result->setText(tr("Cancelled after %1 of %2 samples.").arg(outcome.band.completed).arg(outcome.band.spec.samples));
+    if (band->cancelled) {
+        m_result->setText(tr("Cancelled after %1 of %2 samples.").arg(band->completed).arg(band->spec.samples));
         return;
     }
     m_progress->setValue(1000);
-    m_band = outcome.band;
+    m_band = std::move(band).value();
     showBand();
     Q_EMIT bandChanged();
 }

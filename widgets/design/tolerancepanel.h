@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "common/backgroundjob.h"
+
 #include "dextra/design/tolerance.h"
 
-#include <QFutureWatcher>
 #include <QWidget>
 
-#include <atomic>
-#include <memory>
 #include <optional>
 
 class QComboBox;
@@ -21,21 +20,13 @@ namespace dextra {
 
 class DesignModel;
 
-/// What a band run gave: the band, or the core's error message.
-struct ToleranceOutcome
-{
-    bool ok = false;
-    QString error;
-    ToleranceBand band;
-    bool stale = false; ///< the design was edited during the run: the band is another design's
-};
-
 /**
  * The printing-tolerance band of the current design (issue #13 §6): tolerance, samples, seed
- * and distribution; Run computes the core's computeToleranceBand() on a pool thread with a
+ * and distribution; Run computes the core's computeToleranceBand() as a BackgroundJob with a
  * progress bar and Cancel, and shows the spread of Δθ_A, cos φ0, stroke time and force margin
  * and the probability the print still works. The band belongs to the design it was computed
- * for: any edit clears it (band() becomes nullopt, bandChanged()). GUI thread only.
+ * for: any edit clears it (band() becomes nullopt, bandChanged()) and drops a run in flight.
+ * GUI thread only.
  */
 class TolerancePanel : public QWidget
 {
@@ -43,10 +34,9 @@ class TolerancePanel : public QWidget
 
 public:
     explicit TolerancePanel(DesignModel *model, QWidget *parent = nullptr);
-    ~TolerancePanel() override;
 
     const std::optional<ToleranceBand> &band() const { return m_band; }
-    bool isRunning() const { return m_running; }
+    bool isRunning() const { return m_job.isRunning(); }
 
 public Q_SLOTS:
     void run();
@@ -57,8 +47,9 @@ Q_SIGNALS:
     void bandChanged();
 
 private:
-    void finished(const ToleranceOutcome &outcome);
+    void finished(Result<ToleranceBand> band);
     void showBand();
+    void showRunning();
 
     DesignModel *m_model;
     QDoubleSpinBox *m_tolerance;
@@ -70,10 +61,7 @@ private:
     QProgressBar *m_progress;
     QLabel *m_result;
     std::optional<ToleranceBand> m_band;
-    QFutureWatcher<ToleranceOutcome> *m_watcher;
-    std::shared_ptr<std::atomic_bool> m_cancelRun;
-    bool m_running = false;
-    std::atomic<quint64> m_generation{0}; ///< bumped by every edit: a band of an older design is dropped
+    BackgroundJob<ToleranceBand> m_job; ///< progress in ‰ of the samples
 };
 
 } // namespace dextra
