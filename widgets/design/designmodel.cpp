@@ -7,7 +7,6 @@
 
 #include <QCoreApplication>
 #include <QUndoStack>
-#include <QtConcurrent>
 
 #include <cmath>
 #include <numbers>
@@ -40,6 +39,23 @@ DesignState previewOf(DesignState s)
     s.document.design.solver = Solver::Exact;
     s.document.design.candidates = std::min(s.document.design.candidates, kPreviewCandidates);
     return s;
+}
+
+/**
+ * The full analysis of a heavy design in place of its quick preview. When it failed (an
+ * exception: the core reports its own errors, but memory can run out) the preview stays, marked
+ * invalid with the reason, so nothing takes it for the answer asked for.
+ */
+void replacePreview(DesignAnalysis &shown, Result<DesignAnalysis> full)
+{
+    if (full) {
+        shown = std::move(full).value();
+        return;
+    }
+    shown.valid = false;
+    shown.error = full.errorString();
+    shown.operatingPoint.reset();
+    shown.operatingPointError = shown.error;
 }
 
 std::vector<TrajectorySample> samplesOf(const Design &d, double theta0, double delta)
@@ -223,30 +239,30 @@ DesignAnalysis analyzeDesign(const DesignState &state, int curveSamples, const s
     return a;
 }
 
+namespace {
+
+/// The work of a heavy design's full analysis, for a BackgroundJob.
+auto fullAnalysis(DesignState state)
+{
+    return [state = std::move(state)](auto &run) {
+        return analyzeDesign(state, DesignModel::kCurveSamples, run.cancelFlag());
+    };
+}
+
+} // namespace
+
 DesignModel::DesignModel(QObject *parent)
     : QObject(parent)
     , m_undoStack(new QUndoStack(this))
-    , m_watcher(new QFutureWatcher<DesignAnalysis>(this))
-    , m_referenceWatcher(new QFutureWatcher<DesignAnalysis>(this))
 {
-    connect(m_referenceWatcher, &QFutureWatcher<DesignAnalysis>::finished, this, [this] {
-        if (m_reference) {
-            m_referenceAnalysis = m_referenceWatcher->result();
-            Q_EMIT referenceChanged();
-        }
-    });
     connect(m_undoStack, &QUndoStack::cleanChanged, this, [this](bool clean) { Q_EMIT modifiedChanged(!clean); });
-    connect(m_watcher, &QFutureWatcher<DesignAnalysis>::finished, this, [this] {
-        m_pending = false;
-        if (m_runningGeneration == m_generation && !m_rerun) {
-            m_analysis = m_watcher->result();
-            Q_EMIT analysisChanged();
-        }
-        if (m_rerun) {
-            m_rerun = false;
-            if (isHeavy(design()))
-                startAsync();
-        }
+    m_job.onFinished([this](Result<DesignAnalysis> full) {
+        replacePreview(m_analysis, std::move(full));
+        Q_EMIT analysisChanged();
+    });
+    m_referenceJob.onFinished([this](Result<DesignAnalysis> full) {
+        replacePreview(m_referenceAnalysis, std::move(full));
+        Q_EMIT referenceChanged();
     });
     recompute();
 }
@@ -256,10 +272,6 @@ DesignModel::~DesignModel()
     // QUndoStack's destructor clears the stack and emits indexChanged/cleanChanged; its
     // receivers (the main window, which owns this model) are already being destroyed.
     m_undoStack->blockSignals(true);
-    if (m_cancelRun)
-        m_cancelRun->store(true);
-    m_watcher->waitForFinished();
-    m_referenceWatcher->waitForFinished();
 }
 
 void DesignModel::apply(const DesignState &next, const QString &text, int id, bool mergeable)
@@ -321,10 +333,8 @@ void DesignModel::setStateDirect(const DesignState &state)
 
 void DesignModel::recompute()
 {
-    ++m_generation;
     if (!isHeavy(design())) {
-        if (m_pending && m_cancelRun) // a heavy run in flight is now stale
-            m_cancelRun->store(true);
+        m_job.discard(); // a heavy run in flight is now stale
         m_analysis = analyzeDesign(m_state, kCurveSamples);
         Q_EMIT analysisChanged();
         return;
@@ -332,38 +342,23 @@ void DesignModel::recompute()
     // Heavy: show the exact answer on a coarser grid at once, replace it when the full one arrives.
     m_analysis = analyzeDesign(previewOf(m_state), kCurveSamples);
     Q_EMIT analysisChanged();
-    if (m_pending) {
-        m_rerun = true; // the latest request runs next; the one in flight is stopped
-        if (m_cancelRun)
-            m_cancelRun->store(true);
-    } else {
-        startAsync();
-    }
-}
-
-void DesignModel::startAsync()
-{
-    m_pending = true;
-    m_runningGeneration = m_generation;
-    m_cancelRun = std::make_shared<std::atomic_bool>(false);
-    m_watcher->setFuture(QtConcurrent::run([state = m_state, cancel = m_cancelRun] {
-        return analyzeDesign(state, kCurveSamples, cancel.get());
-    }));
+    m_job.start(fullAnalysis(m_state));
 }
 
 void DesignModel::pinReference()
 {
-    m_referenceWatcher->waitForFinished();
     m_reference = m_state;
     m_referenceAnalysis = analyzeDesign(isHeavy(design()) ? previewOf(m_state) : m_state, kCurveSamples);
     Q_EMIT referenceChanged();
     if (isHeavy(design())) // the full numbers follow from a worker
-        m_referenceWatcher->setFuture(
-            QtConcurrent::run([state = m_state] { return analyzeDesign(state, kCurveSamples); }));
+        m_referenceJob.start(fullAnalysis(m_state));
+    else
+        m_referenceJob.discard();
 }
 
 void DesignModel::clearReference()
 {
+    m_referenceJob.discard();
     m_reference.reset();
     m_referenceAnalysis = {};
     Q_EMIT referenceChanged();

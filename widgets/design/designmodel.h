@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "common/backgroundjob.h"
 #include "common/units.h"
 
 #include "dextra/design/designfile.h"
@@ -9,12 +10,10 @@
 #include "dextra/design/stroke.h"
 #include "dextra/design/sweep.h"
 
-#include <QFutureWatcher>
 #include <QObject>
 #include <QString>
 
 #include <atomic>
-#include <memory>
 #include <optional>
 #include <vector>
 
@@ -83,8 +82,8 @@ DesignAnalysis analyzeDesign(const DesignState &state, int curveSamples, const s
  * The open design and its undo history. All edits go through apply() (one QUndoCommand each,
  * mergeable for drags); the analysis is recomputed from the core after every change. Exact
  * solver: synchronously (a sweep of 100 candidates takes about a millisecond). Paper solver:
- * on a worker thread with one job in flight and a "latest request" slot; stale results are
- * dropped by a generation counter. GUI thread only.
+ * as a BackgroundJob, the latest request superseding the one in flight (whose result is dropped)
+ * and waiting for it to stop. GUI thread only.
  */
 class DesignModel : public QObject
 {
@@ -106,7 +105,7 @@ public:
     const DesignState &state() const { return m_state; }
     const Design &design() const { return m_state.document.design; }
     const DesignAnalysis &analysis() const { return m_analysis; }
-    bool analysisPending() const { return m_pending; }
+    bool analysisPending() const { return m_job.isRunning(); }
     QUndoStack *undoStack() const { return m_undoStack; }
 
     /**
@@ -153,7 +152,6 @@ Q_SIGNALS:
 
 private:
     void recompute();
-    void startAsync();
 
     DesignState m_state;
     DesignAnalysis m_analysis;
@@ -162,14 +160,9 @@ private:
     QUndoStack *m_undoStack = nullptr;
     QString m_filePath;
 
-    QFutureWatcher<DesignAnalysis> *m_watcher = nullptr;
-    std::shared_ptr<std::atomic_bool> m_cancelRun; ///< set when a newer request supersedes the run
-    QFutureWatcher<DesignAnalysis> *m_referenceWatcher = nullptr;
-    bool m_pending = false;
-    bool m_rerun = false;
     bool m_continuingEdit = false;
-    quint64 m_generation = 0;
-    quint64 m_runningGeneration = 0;
+    BackgroundJob<DesignAnalysis> m_job;          ///< the full analysis of a heavy design
+    BackgroundJob<DesignAnalysis> m_referenceJob; ///< the same for the pinned reference
 };
 
 } // namespace dextra
