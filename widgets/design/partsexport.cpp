@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "design/partsexport.h"
-#include "common/backgroundpool.h"
 #include "design/designmodel.h"
 #include "design/designworkspace.h"
 
@@ -19,7 +18,6 @@
 #include <QPainterPath>
 #include <QProgressDialog>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 
 namespace dextra {
 
@@ -108,13 +106,12 @@ PartsExport::PartsExport(DesignWorkspace *workspace, QWidget *window, MessageSin
     : QObject(workspace), m_workspace(workspace), m_window(window), m_showError(std::move(showError)),
       m_askPath(std::move(askPath))
 {
-    connect(&m_stlWatcher, &QFutureWatcher<Result<QByteArray>>::finished, this, [this] {
+    m_stl.onFinished([this](const Result<QByteArray> &stl) {
         if (m_progress) {
             m_progress->hide();
             m_progress->deleteLater();
             m_progress = nullptr;
         }
-        const Result<QByteArray> stl = m_stlWatcher.result();
         Status written = stl ? writeFileAtomically(m_stlPath, stl.value()) : Status(Error{stl.errorString()});
         if (!written) {
             m_showError(tr("Export failed"), written.errorString());
@@ -127,13 +124,6 @@ PartsExport::PartsExport(DesignWorkspace *workspace, QWidget *window, MessageSin
         if (m_preview)
             m_preview->setParts(currentParts());
     });
-}
-
-PartsExport::~PartsExport()
-{
-    if (m_cancel)
-        *m_cancel = true;
-    m_stlWatcher.waitForFinished();
 }
 
 Result<Parts> PartsExport::currentParts() const
@@ -217,11 +207,6 @@ bool PartsExport::exportFile(const QString &format, const QString &path)
     return true;
 }
 
-bool PartsExport::stlRunning() const
-{
-    return m_stlWatcher.isRunning();
-}
-
 bool PartsExport::exportStl(const QString &path)
 {
     if (stlRunning())
@@ -234,16 +219,17 @@ bool PartsExport::exportStl(const QString &path)
     const Provenance prov = provenance();
     const QByteArray scad = scadSource(m_workspace->model()->design().geometry, m_options, prov);
     m_stlPath = path;
-    m_cancel = std::make_shared<std::atomic_bool>(false);
-    OpenScadRun run;
-    run.program = m_openScad;
-    run.cancelled = [cancel = m_cancel] { return cancel->load(); };
+    m_stl.start([scad, prov, program = m_openScad](auto &run) {
+        OpenScadRun openScad;
+        openScad.program = program;
+        openScad.cancelled = [&run] { return run.isCancelled(); };
+        return renderStl(scad, prov, openScad);
+    });
     m_progress = new QProgressDialog(tr("Rendering the parts with OpenSCAD…"), tr("Cancel"), 0, 0, m_window);
     m_progress->setObjectName(QStringLiteral("stlProgress"));
     m_progress->setWindowTitle(tr("Export parts"));
     m_progress->setMinimumDuration(300);
-    connect(m_progress, &QProgressDialog::canceled, this, [cancel = m_cancel] { *cancel = true; });
-    m_stlWatcher.setFuture(QtConcurrent::run(backgroundPool(), [scad, prov, run] { return renderStl(scad, prov, run); }));
+    connect(m_progress, &QProgressDialog::canceled, this, [this] { m_stl.cancel(); });
     return true;
 }
 

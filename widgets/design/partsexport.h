@@ -1,17 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "common/backgroundjob.h"
+
 #include "dextra/design/provenance.h"
 #include "dextra/fabrication/parts.h"
 
 #include <QDialog>
-#include <QFutureWatcher>
 #include <QObject>
 #include <QWidget>
 
-#include <atomic>
 #include <functional>
-#include <memory>
 
 class QMenu;
 class QProgressDialog;
@@ -43,7 +42,7 @@ private:
 /**
  * File ▸ Export ▸ the parts (OpenSCAD, STL, DXF, SVG) and the models for other tools (MJCF, URDF,
  * ros2_control, LeRobot) of the open design, and the parts preview. Every file goes through the
- * same core functions as `dextra-cli export`; STL renders with openscad on a worker thread behind
+ * same core functions as `dextra-cli export`; STL renders with openscad as a BackgroundJob behind
  * a progress dialog that can cancel it.
  */
 class PartsExport : public QObject
@@ -55,7 +54,6 @@ public:
     using SavePathQuestion = std::function<QString(const QString &title, const QString &filter)>;
 
     PartsExport(DesignWorkspace *workspace, QWidget *window, MessageSink showError, SavePathQuestion askPath);
-    ~PartsExport() override;
 
     void addActions(QMenu *exportMenu);
     /// The formats written at once: scad, dxf, svg-parts, mjcf, urdf, ros2-control, lerobot.
@@ -63,7 +61,7 @@ public:
     /// Starts the STL render; stlFinished() reports. False when it cannot start (the parts
     /// cannot be made, a render is running).
     bool exportStl(const QString &path);
-    bool stlRunning() const;
+    bool stlRunning() const { return m_stl.isRunning(); }
     void setOpenScadProgram(const QString &program) { m_openScad = program; }
     /// The making parameters (servo horn and housing, wall, fillet, …); default PartOptions{}.
     void setPartOptions(const fabrication::PartOptions &options) { m_options = options; }
@@ -85,10 +83,9 @@ private:
     fabrication::PartOptions m_options;
     QDialog *m_previewDialog = nullptr;
     PartsPreview *m_preview = nullptr;
-    QFutureWatcher<Result<QByteArray>> m_stlWatcher;
     QProgressDialog *m_progress = nullptr;
-    std::shared_ptr<std::atomic_bool> m_cancel;
     QString m_stlPath;
+    BackgroundJob<QByteArray> m_stl;
 };
 
 } // namespace dextra
