@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "recording/recordingsworkspace.h"
-#include "common/backgroundpool.h"
 
 #include "recording/recordingplot.h"
 
@@ -10,7 +9,6 @@
 #include <QComboBox>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFutureWatcher>
 #include <QHBoxLayout>
 #include <QImage>
 #include <QInputDialog>
@@ -25,9 +23,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSplitter>
-#include <QTimer>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
 #include <cmath>
@@ -61,14 +57,6 @@ struct Analysis
     Result<AsBuiltReport> asBuilt{Error{}};
 };
 
-struct RecordingsWorkspace::Loading
-{
-    QString path;
-    std::atomic<bool> cancel{false};
-    std::atomic<double> fraction{0};
-    QFutureWatcher<std::shared_ptr<Result<Recording>>> watcher;
-};
-
 RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     : QWidget(parent)
     , m_list(new QListWidget(this))
@@ -87,7 +75,6 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     , m_overlayEvent(new QComboBox(this))
     , m_overlayColumn(new QComboBox(this))
     , m_overlay(new QPushButton(tr("Overlay at event"), this))
-    , m_progressTimer(new QTimer(this))
 {
     setObjectName(QStringLiteral("recordingsWorkspace"));
     m_list->setObjectName(QStringLiteral("recordingList"));
@@ -180,11 +167,8 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     connect(m_overlay, &QPushButton::clicked, this,
             [this] { showOverlay(m_overlayColumn->currentText(), m_overlayEvent->currentText()); });
     connect(m_list, &QListWidget::currentRowChanged, this, &RecordingsWorkspace::showCurrent);
-    connect(m_progressTimer, &QTimer::timeout, this, [this] {
-        if (m_loading)
-            m_progress->setValue(int(m_loading->fraction.load() * 1000));
-    });
-    m_progressTimer->setInterval(50);
+    m_loader.onProgress([this](double fraction) { m_progress->setValue(int(fraction * 1000)); });
+    m_loader.onFinished([this](Result<Recording> recording) { finishLoading(std::move(recording)); });
 
     m_messageSink = [this](const QString &title, const QString &text) { QMessageBox::warning(this, title, text); };
     m_openPath = [this](const QString &title, const QString &filter) {
@@ -205,65 +189,37 @@ RecordingsWorkspace::RecordingsWorkspace(QWidget *parent)
     showCurrent();
 }
 
-RecordingsWorkspace::~RecordingsWorkspace()
-{
-    for (QFutureWatcherBase *analysis : findChildren<QFutureWatcherBase *>(Qt::FindDirectChildrenOnly))
-        analysis->waitForFinished();
-    if (m_loading) {
-        m_loading->cancel = true;
-        m_loading->watcher.waitForFinished();
-    }
-}
-
-bool RecordingsWorkspace::isLoading() const
-{
-    return m_loading != nullptr;
-}
-
 bool RecordingsWorkspace::open(const QString &path)
 {
-    if (m_loading) {
-        showError(tr("%1 is still loading.").arg(QFileInfo(m_loading->path).fileName()));
+    if (m_loader.isRunning()) {
+        showError(tr("%1 is still loading.").arg(QFileInfo(m_loadingPath).fileName()));
         return false;
     }
-    m_loading = std::make_unique<Loading>();
-    m_loading->path = path;
-    Loading *loading = m_loading.get();
-    connect(&loading->watcher, &QFutureWatcherBase::finished, this, &RecordingsWorkspace::finishLoading);
-    loading->watcher.setFuture(QtConcurrent::run(backgroundPool(), [path, loading] {
+    m_loadingPath = path;
+    m_loader.start([path](auto &run) {
         ReadOptions options;
-        options.cancel = &loading->cancel;
-        options.progress = [loading](double f) { loading->fraction = f; };
-        return std::make_shared<Result<Recording>>(readRecording(path, options));
-    }));
+        options.cancel = run.cancelFlag();
+        options.progress = [&run](double fraction) { run.progress(fraction); };
+        return readRecording(path, options);
+    });
     m_progress->setValue(0);
     m_progress->show();
     m_cancel->show();
-    m_progressTimer->start();
     Q_EMIT statusMessage(tr("Loading %1…").arg(QFileInfo(path).fileName()));
     return true;
 }
 
-void RecordingsWorkspace::cancelLoading()
+void RecordingsWorkspace::finishLoading(Result<Recording> result)
 {
-    if (m_loading)
-        m_loading->cancel = true;
-}
-
-void RecordingsWorkspace::finishLoading()
-{
-    std::unique_ptr<Loading> loading = std::move(m_loading);
-    m_progressTimer->stop();
     m_progress->hide();
     m_cancel->hide();
-    const std::shared_ptr<Result<Recording>> result = loading->watcher.result();
-    if (!*result) {
-        showError(result->errorString());
-        Q_EMIT failed(result->errorString());
+    if (!result) {
+        showError(result.errorString());
+        Q_EMIT failed(result.errorString());
         return;
     }
-    auto recording = std::make_shared<const Recording>(std::move(result->value()));
-    Result<std::vector<Annotation>> notes = loadAnnotations(loading->path);
+    auto recording = std::make_shared<const Recording>(std::move(result).value());
+    Result<std::vector<Annotation>> notes = loadAnnotations(m_loadingPath);
     m_recordings.push_back(recording);
     m_annotations.push_back(notes ? notes.value() : std::vector<Annotation>{});
     m_annotationErrors.push_back(notes.errorString());
@@ -271,46 +227,50 @@ void RecordingsWorkspace::finishLoading()
     m_travel.emplace_back();
     if (!notes)
         showError(tr("%1 (the recording opens without them; the file is left as it is)").arg(notes.errorString()));
-    QString label = QFileInfo(loading->path).fileName();
+    QString label = QFileInfo(m_loadingPath).fileName();
     if (recording->truncated || !recording->finished())
         label += tr(" (cut)");
     m_list->addItem(label);
     m_list->setCurrentRow(m_list->count() - 1);
-    Q_EMIT statusMessage(tr("Opened %1: %n row(s)", nullptr, int(recording->rows)).arg(QFileInfo(loading->path).fileName()));
+    Q_EMIT statusMessage(tr("Opened %1: %n row(s)", nullptr, int(recording->rows)).arg(QFileInfo(m_loadingPath).fileName()));
     Q_EMIT opened(m_list->count() - 1);
     analyse(recording);
 }
 
 void RecordingsWorkspace::analyse(const std::shared_ptr<const Recording> &recording)
 {
-    // After the first picture: a flex fit sorts every sample, seconds for a 10⁷-row log.
-    auto *watcher = new QFutureWatcher<std::shared_ptr<Analysis>>(this);
-    connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, recording] {
-        const std::shared_ptr<Analysis> a = watcher->result();
-        watcher->deleteLater();
+    // After the first picture: a flex fit sorts every sample, seconds for a 10⁷-row log. A job
+    // of its own (several recordings can be analysed at once), a child until its report came.
+    auto *job = new BackgroundJob<Analysis>(this);
+    job->onFinished([this, job, recording](Result<Analysis> a) {
+        job->deleteLater();
         const auto it = std::find(m_recordings.begin(), m_recordings.end(), recording);
         if (it == m_recordings.end())
             return; // closed meanwhile
         const std::size_t i = std::size_t(it - m_recordings.begin());
-        m_travel[i] = a->travel;
-        m_asBuilt[i] = a->asBuilt;
+        if (a) {
+            m_travel[i] = a->travel;
+            m_asBuilt[i] = a->asBuilt;
+        } else {
+            m_asBuilt[i] = a.error();
+        }
         if (int(i) == currentIndex()) {
             updateDesignButtons();
             showLogDetails();
         }
         Q_EMIT analysed(int(i));
     });
-    watcher->setFuture(QtConcurrent::run(backgroundPool(), [recording] {
-        auto a = std::make_shared<Analysis>();
+    job->start([recording](auto &) {
+        Analysis a;
         if (recording->format != Recording::Format::Log) {
-            a->asBuilt = Error{RecordingsWorkspace::tr("not a log")};
+            a.asBuilt = Error{RecordingsWorkspace::tr("not a log")};
             return a;
         }
-        a->travel = measureTravel(*recording);
-        a->asBuilt = recording->design ? compareWithDesign(*recording, *recording->design)
-                                       : Result<AsBuiltReport>(Error{RecordingsWorkspace::tr("no design in the header")});
+        a.travel = measureTravel(*recording);
+        a.asBuilt = recording->design ? compareWithDesign(*recording, *recording->design)
+                                      : Result<AsBuiltReport>(Error{RecordingsWorkspace::tr("no design in the header")});
         return a;
-    }));
+    });
 }
 
 int RecordingsWorkspace::currentIndex() const

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "common/backgroundjob.h"
+
 #include "dextra/recording/analysis.h"
 #include "dextra/recording/annotations.h"
 #include "dextra/recording/recording.h"
@@ -9,7 +11,6 @@
 #include <QList>
 #include <QWidget>
 
-#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -20,7 +21,6 @@ class QLabel;
 class QListWidget;
 class QProgressBar;
 class QPushButton;
-class QTimer;
 class QVBoxLayout;
 
 namespace dextra {
@@ -29,7 +29,7 @@ namespace dextra {
  * The Recordings workspace: logs opened again. Each open recording is an entry of the list with
  * its header (date, transport, rate, design, calibration); the selected one is drawn in plots
  * with linked time axes (position, lever angle, and load and flex where logged), its events as
- * markers. Files load on a worker thread with progress and Cancel; a foreign or damaged file is
+ * markers. Files load as a BackgroundJob with progress and Cancel; a foreign or damaged file is
  * refused with the reader's one-line reason, and a cut one says so. Ctrl+click on a plot adds
  * an annotation (Ctrl+click on one edits it; an empty text removes it); they are saved beside
  * the recording at once (annotations.h) and shown again when it is opened. GUI thread only.
@@ -47,12 +47,11 @@ public:
     using Confirmation = std::function<bool(const QString &title, const QString &text)>;
 
     explicit RecordingsWorkspace(QWidget *parent = nullptr);
-    ~RecordingsWorkspace() override;
 
     /// Starts loading `path` (one at a time: refused while another loads).
     bool open(const QString &path);
-    bool isLoading() const;
-    void cancelLoading();
+    bool isLoading() const { return m_loader.isRunning(); }
+    void cancelLoading() { m_loader.cancel(); }
 
     int count() const { return int(m_recordings.size()); }
     const Recording &recording(int index) const { return *m_recordings[std::size_t(index)]; }
@@ -147,7 +146,7 @@ protected:
     void showEvent(QShowEvent *event) override;
 
 private:
-    void finishLoading();
+    void finishLoading(Result<Recording> result);
     void showCurrent();
     /// A speed test's band or a Play latency log's throws, in the first two plots.
     void showResultTable(const Recording &recording, const std::vector<RecordingPlot::Marker> &markers);
@@ -187,9 +186,8 @@ private:
     std::vector<Result<AsBuiltReport>> m_asBuilt;            ///< per recording
     std::vector<std::vector<MeasuredTravel>> m_travel;       ///< per recording
 
-    struct Loading;
-    std::unique_ptr<Loading> m_loading;
-    QTimer *m_progressTimer;
+    QString m_loadingPath;
+    BackgroundJob<Recording, double> m_loader; ///< progress: the fraction of the file read
 
     MessageSink m_messageSink;
     PathQuestion m_openPath;
