@@ -254,14 +254,29 @@ private:
                 m_onFinished(std::move(result));
         });
         submitted(watcher);
-        watcher->setFuture(QtConcurrent::run(backgroundPool(), [run = Run(this, ticket), work = std::move(work)]() mutable {
-            return run.execute(work);
-        }));
+        auto task = [run = Run(this, ticket), work = std::move(work)]() mutable { return run.execute(work); };
+        watcher->setFuture(QtConcurrent::run(backgroundPool(), std::move(task)));
     }
 
     std::function<void(Result<T>)> m_onFinished;
     std::function<void(const Progress &)> m_onProgress;
     std::function<void(const T &)> m_onPartial;
 };
+
+/**
+ * A job's result as an outcome struct {ok, error, value} for a signal (queued signals and
+ * QSignalSpy need a default-constructible type, which Result<T> is not): the value goes to
+ * `field`.
+ */
+template<typename Outcome, typename T>
+Outcome outcomeOf(Result<T> result, T Outcome::*field)
+{
+    Outcome out;
+    out.ok = result.ok();
+    out.error = result.errorString();
+    if (result.ok())
+        out.*field = std::move(result).value();
+    return out;
+}
 
 } // namespace dextra

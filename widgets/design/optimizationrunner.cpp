@@ -10,12 +10,7 @@ OptimizationRunner::OptimizationRunner(QObject *parent)
         Q_EMIT progress(p.evaluation, p.maxEvaluations, p.bestCost, p.haveFeasible);
     });
     m_job.onFinished([this](Result<DesignOptimizationResult> r) {
-        OptimizationOutcome outcome;
-        outcome.ok = r.ok();
-        outcome.error = r.errorString();
-        if (r.ok())
-            outcome.result = std::move(r).value();
-        Q_EMIT finished(outcome);
+        Q_EMIT finished(outcomeOf(std::move(r), &OptimizationOutcome::result));
     });
 }
 

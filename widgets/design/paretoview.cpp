@@ -100,14 +100,7 @@ ParetoView::ParetoView(DesignModel *model, DesignCanvas *canvas, QWidget *parent
         m_progress->setValue(std::min(p.evaluation, m_progress->maximum()));
         m_status->setText(tr("Optimisation %1 of %2, %3 designs so far").arg(p.run).arg(p.runs).arg(p.pointsFound));
     });
-    m_job.onFinished([this](Result<ParetoFront> front) {
-        ParetoOutcome outcome;
-        outcome.ok = front.ok();
-        outcome.error = front.errorString();
-        if (front.ok())
-            outcome.front = std::move(front).value();
-        onFinished(outcome);
-    });
+    m_job.onFinished([this](Result<ParetoFront> front) { onFinished(outcomeOf(std::move(front), &ParetoOutcome::front)); });
     connect(m_model, &DesignModel::analysisChanged, this, &ParetoView::showCurrentDesign);
     setRunning(false);
     showCurrentDesign();
