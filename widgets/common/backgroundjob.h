@@ -27,8 +27,9 @@ class BackgroundJobBase;
 
 /**
  * What the work of one BackgroundJob run holds on its pool thread: the run's cancel flag, in the
- * form the core functions take. BackgroundJob<T, Progress>::Run adds progress() and partial().
- * Used only on the thread the work runs on (the core's callbacks are called there).
+ * form the core functions take. BackgroundJob<T, Progress>::Run adds progress() and partial(),
+ * which are for the thread the work runs on (the core calls its callbacks there); the flag may
+ * be polled from any thread (the core's helpers do).
  */
 class BackgroundRun
 {
@@ -131,7 +132,7 @@ private:
  * event loop had not yet delivered. A job has one run on the pool at a time: a run started while a
  * superseded one winds down (until its next poll of the flag) waits for it, and of several waiting
  * only the latest runs. So a burst of starts (a drag) costs one run after the one going, and two
- * runs of a job never share the cores.
+ * runs of a job never compete for the cores.
  *
  * Callbacks, set once before the first start(), all on the GUI thread from the event loop (never
  * inside start(), cancel() or discard()), and only for the current run: onProgress(),
@@ -143,10 +144,12 @@ private:
  * (NLopt's, std::bad_alloc, anything) is caught on the pool thread and arrives the same way, with
  * std::exception::what() as the message: nothing escapes the pool thread.
  *
- * Destruction cancels the current run and waits for the run on the pool (a run not yet begun is
- * dropped), and no callback comes after it: `this` of the widget captured in the callbacks stays
- * valid as long as the job is the widget's member or child. It blocks only until the work's next
- * poll of the flag, so the work must poll it (or be short).
+ * Destruction cancels the current run and waits for the run on the pool (a run still waiting
+ * for it is dropped), and no callback comes after it: `this` of the widget captured in the
+ * callbacks stays valid as long as the job is the widget's member or child. It blocks only until
+ * the work's next poll of the flag, so the work must poll it (or be short). A run that no pool
+ * thread had taken yet runs then, cancelled, on the GUI thread itself (Qt's wait takes it back
+ * from the pool).
  *
  * QFutureWatcher, not QFuture::then(context): in Qt 6.4 a continuation asserts that its context
  * still exists, and the pool thread runs it after waitForFinished() has already returned, so a
@@ -172,16 +175,10 @@ public:
                 return;
             }
             m_held.reset();
-            send(std::move(p));
+            deliver(&BackgroundJob::m_onProgress, std::move(p));
         }
         /// A value on the way to the result (a coarser map); every one arrives, in order.
-        void partial(T value)
-        {
-            post([job = m_typedJob, value = std::move(value)] {
-                if (job->m_onPartial)
-                    job->m_onPartial(value);
-            });
-        }
+        void partial(T value) { deliver(&BackgroundJob::m_onPartial, std::move(value)); }
 
     private:
         friend class BackgroundJob;
@@ -197,7 +194,7 @@ public:
             enter();
             Result<T> out = guarded(work);
             if (m_held)
-                send(*std::exchange(m_held, std::nullopt));
+                deliver(&BackgroundJob::m_onProgress, *std::exchange(m_held, std::nullopt));
             return out;
         }
 
@@ -211,11 +208,13 @@ public:
             }
         }
 
-        void send(Progress p)
+        /// `value` to the job's `callback`, on the job's thread.
+        template<typename Callback, typename Value>
+        void deliver(Callback BackgroundJob::*callback, Value value)
         {
-            post([job = m_typedJob, p = std::move(p)] {
-                if (job->m_onProgress)
-                    job->m_onProgress(p);
+            post([job = m_typedJob, callback, value = std::move(value)] {
+                if (job->*callback)
+                    (job->*callback)(value);
             });
         }
 
