@@ -211,19 +211,13 @@ std::optional<double> parseNumber(QByteArrayView field)
     return v;
 }
 
-/// Runs work(k) for every k in [0, threads), k = 0 on the calling thread.
-template<class Work>
-void onThreads(unsigned threads, const Work &work)
-{
-    parallelParts(int(threads), [&work](int k) { work(unsigned(k)); });
-}
-
 /// Whether `bytes` holds a NUL, scanned in `threads` parts.
 bool holdsNul(QByteArrayView bytes, unsigned threads)
 {
     const std::size_t size = std::size_t(bytes.size());
     std::atomic_bool found = false;
-    onThreads(threads, [&](unsigned k) {
+    parallelParts(int(threads), [&](int part) {
+        const auto k = unsigned(part);
         const std::size_t from = size * k / threads, to = size * (k + 1) / threads;
         if (std::memchr(bytes.data() + from, '\0', to - from))
             found = true;
@@ -480,8 +474,8 @@ Result<LogFile> parseLog(QByteArrayView bytes, const QString &name, const LogRea
         chunks[k].end = to;
         from = to;
     }
-    onThreads(threads, [&](unsigned k) {
-        Chunk &c = chunks[k];
+    parallelParts(int(threads), [&](int k) {
+        Chunk &c = chunks[std::size_t(k)];
         c.lines = std::size_t(std::count(c.begin, c.end, '\n'))
                   + (c.end == cursor.end && c.end > c.begin && c.end[-1] != '\n' ? 1 : 0);
     });
@@ -551,7 +545,7 @@ Result<LogFile> parseLog(QByteArrayView bytes, const QString &name, const LogRea
             ++chunk.rows;
         }
     };
-    onThreads(threads, [&](unsigned k) { parseChunk(chunks[k], k == 0); });
+    parallelParts(int(threads), [&](int k) { parseChunk(chunks[std::size_t(k)], k == 0); });
 
     // The first error in file order wins, as if one thread had read every line: within a
     // chunk, the checks against earlier chunks (a summary before it, its first row's time)
