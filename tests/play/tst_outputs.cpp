@@ -10,7 +10,6 @@
 #include "dextra/play/handoutput.h"
 
 #include <QBuffer>
-#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -18,6 +17,7 @@
 #include <functional>
 
 #include "simlinks.h"
+#include "waitfor.h"
 
 #include <gtest/gtest.h>
 
@@ -87,11 +87,7 @@ void onBus(HandConnection &hand, std::function<void(BusSession &)> job)
         job(bus);
         done = true;
     });
-    QElapsedTimer waited;
-    waited.start();
-    while (!done && waited.elapsed() < kBoundMs)
-        QTest::qWait(1);
-    ASSERT_TRUE(done);
+    ASSERT_TRUE(waitFor([&] { return done.load(); }, kBoundMs));
 }
 
 bool connectSim(HandConnection &hand, const std::vector<MotorCalibration> &calibrations)
@@ -104,28 +100,15 @@ bool connectSim(HandConnection &hand, const std::vector<MotorCalibration> &calib
     return true;
 }
 
-template<class F>
-bool waitFor(const F &done)
-{
-    QElapsedTimer waited;
-    waited.start();
-    while (!done() && waited.elapsed() < kBoundMs)
-        QTest::qWait(2);
-    return done();
-}
-
-/// Polls in the event loop, as the session's timer does, until arrival or an error.
+/// Polls in the event loop every 1 ms, as the session's timer does, until arrival or an error.
 Result<std::optional<Arrival>> waitArrivalLive(HandOutput &out)
 {
-    QElapsedTimer waited;
-    waited.start();
-    while (waited.elapsed() < kBoundMs) {
-        auto r = out.poll();
-        if (!r || *r)
-            return r;
-        QTest::qWait(1);
-    }
-    return std::optional<Arrival>{};
+    Result<std::optional<Arrival>> r = std::optional<Arrival>{};
+    waitFor([&] {
+        r = out.poll();
+        return !r || *r;
+    }, kBoundMs, 1);
+    return r;
 }
 
 } // namespace
@@ -210,7 +193,7 @@ TEST(ConnectionHandOutput, ShowsEverySymbolAndLeavesTheHandTorqueFree)
         bool off = false;
         onBus(hand, [&](BusSession &) { off = !links.hand()->servo(0).torqueOn() && !links.hand()->servo(1).torqueOn(); });
         return off;
-    }));
+    }, kBoundMs));
 }
 
 TEST(ConnectionHandOutput, TheSamePoseAgainIsNoMotionNotAnEndlessWait)

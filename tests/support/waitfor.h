@@ -5,14 +5,16 @@
 #include <QSignalSpy>
 #include <QTest>
 
-/// Processes events until `done` holds or `ms` of 10 ms waits have passed.
+/// Processes events until `done` holds or `ms` of `stepMs` waits have passed. `done` is asked
+/// after every wait, so one that polls something itself (a throw's arrival, as the session's
+/// 1 ms timer does) can ask for a shorter step.
 template<typename F>
-bool waitFor(F done, int ms = 3000)
+bool waitFor(F done, int ms = 3000, int stepMs = 10)
 {
-    for (int waited = 0; waited < ms; waited += 10) {
+    for (int waited = 0; waited < ms; waited += stepMs) {
         if (done())
             return true;
-        QTest::qWait(10);
+        QTest::qWait(stepMs);
     }
     return done();
 }
