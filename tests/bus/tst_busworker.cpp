@@ -20,7 +20,6 @@
 
 #include <QSignalSpy>
 #include <QTemporaryDir>
-#include <QElapsedTimer>
 #include <QBuffer>
 #include <QFile>
 
@@ -79,17 +78,14 @@ TEST(BusWorker, RunsOffTheCallingThreadAndEmergencyStopTurnsTorqueOff)
     ASSERT_TRUE(waitForSignals(samples, 1, kSignalBoundMs));
     // Wait for the move to show up in the samples.
     int position = 0;
-    QElapsedTimer waited;
-    waited.start();
-    while (std::abs(position - 2300) > 2 && waited.elapsed() < kSignalBoundMs) {
-        if (samples.isEmpty())
-            samples.wait(200);
+    waitFor([&] {
         while (!samples.isEmpty()) {
             const auto rows = samples.takeFirst().at(0).value<QList<LogRow>>();
             if (!rows.isEmpty() && rows.last().servos[0].ok)
                 position = rows.last().servos[0].position;
         }
-    }
+        return std::abs(position - 2300) <= 2;
+    }, kSignalBoundMs);
     EXPECT_NEAR(position, 2300, 2);
 
     w->requestEmergencyStop(); // thread-safe, from this thread
@@ -123,12 +119,8 @@ TEST(BusWorker, ConnectFailureSaysWhy)
 
 TEST(BusWorker, ReportsTheOutcomeOfIdChangesAndMidpointCalibrations)
 {
-    // The worker emits from its own thread, possibly before wait() starts: count, don't wait.
-    const auto reach = [](QSignalSpy &spy, qsizetype n) {
-        for (int i = 0; i < kSignalBoundMs / 10 && spy.size() < n; ++i)
-            spy.wait(10);
-        return spy.size() >= n;
-    };
+    // The worker emits from its own thread, possibly before a wait() would start: count.
+    const auto reach = [](QSignalSpy &spy, qsizetype n) { return waitForSignals(spy, n, kSignalBoundMs); };
     test::SimLinks links;
     BusThread thread(links.factory());
     BusWorker *w = thread.worker();
@@ -207,10 +199,12 @@ TEST(BusWorker, AServoStalledOnThePalmHoldsWhereItLies)
                 return true;
         return false;
     };
-    for (int i = 0; i < 40 && !held(); ++i)
-        info.wait(100);
-    ASSERT_TRUE(held());
-    QTest::qWait(2500); // longer than the protection time (2 s)
+    ASSERT_TRUE(waitFor(held, kSignalBoundMs));
+    // Past the protection time (register 35: 2 s) on the simulator's own clock, the one its
+    // overload protection integrates on: the hand's physics has run that long since the hold.
+    const auto simNow = [&] { return onBusThread(w, links, [](sim::SimulatedHand *h) { return h->now(); }); };
+    const double heldAt = simNow();
+    ASSERT_TRUE(waitFor([&] { return simNow() > heldAt + 2.5; }, kSignalBoundMs)) << simNow() - heldAt << " s";
     const auto [goal, present, load, protectedNow, q] = onBusThread(w, links, [](sim::SimulatedHand *h) {
         const sim::SimServo &s = h->servo(1);
         return std::tuple{s.regWord(sts::RegGoalPosition), s.regWord(sts::RegPresentPosition),
@@ -234,11 +228,15 @@ TEST(BusWorker, AGoalSentWithTorqueOffSaysSo)
     w->submit(BusPriority::Motion, [](BusSession &s) { s.setGoal(1, 2300); });
     ASSERT_TRUE(waitForSignals(info, 1, kSignalBoundMs));
     EXPECT_TRUE(info.at(0).at(0).toString().contains(QStringLiteral("Torque is off on servo 1")));
-    // With torque on, nothing is said.
+    // With torque on, nothing is said. The goal's request says it while it runs, so once a
+    // request queued behind it (same priority: after it) has run, anything it said is counted.
     info.clear();
     w->submit(BusPriority::Safety, [](BusSession &s) { s.setTorque(1, true); });
     w->submit(BusPriority::Motion, [](BusSession &s) { s.setGoal(1, 2300); });
-    EXPECT_FALSE(info.wait(300));
+    std::atomic<bool> goalDone{false};
+    w->submit(BusPriority::Motion, [&goalDone](BusSession &) { goalDone = true; });
+    ASSERT_TRUE(waitFor([&] { return goalDone.load(); }, kSignalBoundMs));
+    EXPECT_TRUE(info.isEmpty()) << info.first().at(0).toString().toStdString();
 }
 
 TEST(BusWorker, WaitingRequestsRunHighestPriorityFirstAndTheEmergencyStopBeforeAll)
@@ -254,11 +252,7 @@ TEST(BusWorker, WaitingRequestsRunHighestPriorityFirstAndTheEmergencyStopBeforeA
         holding = true;
         const std::lock_guard wait(gate);
     });
-    QElapsedTimer waited;
-    waited.start();
-    while (!holding && waited.elapsed() < kSignalBoundMs)
-        QThread::msleep(1);
-    ASSERT_TRUE(holding);
+    ASSERT_TRUE(waitFor([&] { return holding.load(); }, kSignalBoundMs));
 
     std::vector<std::string> order; // written on the bus thread only, read after it is done
     const auto note = [&order](std::string what) { return [&order, what](BusSession &) { order.push_back(what); }; };
@@ -277,16 +271,10 @@ TEST(BusWorker, WaitingRequestsRunHighestPriorityFirstAndTheEmergencyStopBeforeA
     w->requestEmergencyStop(); // queued last, runs first
     EXPECT_EQ(w->pendingJobs(), 7);
     gate.unlock();
-    waited.restart();
-    while (!stopped && waited.elapsed() < kSignalBoundMs)
-        QThread::msleep(1);
-    ASSERT_TRUE(stopped);
+    ASSERT_TRUE(waitFor([&] { return stopped.load(); }, kSignalBoundMs));
     std::atomic<bool> drained{false};
     w->submit(BusPriority::Logging, [&drained](BusSession &) { drained = true; });
-    waited.restart();
-    while (!drained && waited.elapsed() < kSignalBoundMs)
-        QThread::msleep(1);
-    ASSERT_TRUE(drained);
+    ASSERT_TRUE(waitFor([&] { return drained.load(); }, kSignalBoundMs));
     EXPECT_EQ(order, (std::vector<std::string>{"stop", "torque", "jog 1", "jog 2", "wizard", "scan", "logging"}));
     EXPECT_EQ(w->pendingJobs(), 0);
 }
@@ -313,9 +301,18 @@ TEST(BusWorker, ALoggerHeldUpByAnotherJobTakesTheRowsItMissedAndCatchesUp)
         return times.size();
     };
     ASSERT_TRUE(waitFor([&] { return rows() >= 200; }, kSignalBoundMs)) << rows() << " rows";
-    // A job holds the bus thread for 50 ms: 50 ticks pass without a row.
-    hand.submit(BusPriority::Safety, [](BusSession &) { QThread::msleep(50); });
-    QTest::qWait(500);
+    // A job holds the bus thread for 50 ms: 50 ticks pass without a row. (The sleep is the
+    // scenario, a job that takes that long, not a wait for something.)
+    std::atomic<bool> stallOver{false};
+    std::atomic<std::size_t> rowsAtStallEnd{0};
+    hand.submit(BusPriority::Safety, [&](BusSession &) {
+        QThread::msleep(50);
+        rowsAtStallEnd = rows();
+        stallOver = true;
+    });
+    // The logger's own ticks after the stall, not wall time: 300 more rows (0.3 s of the log),
+    // the missed ones and the ones on time again after them.
+    ASSERT_TRUE(waitFor([&] { return stallOver && rows() >= rowsAtStallEnd + 300; }, kSignalBoundMs)) << rows() << " rows";
     hand.call(BusPriority::Logging, [](BusSession &w) { w.stopPolling(); }, 10);
 
     const std::lock_guard lock(mutex);
@@ -354,24 +351,26 @@ TEST(HandConnection, OneLinkForEveryUserThatOnlyItOpensAndCloses)
         (void)w.transact([](BusController &bus) { return bus.setTorque(1, true); });
         (void)w.transact([](BusController &bus) { return bus.setGoal(1, 2300); });
     });
-    QElapsedTimer waited;
-    waited.start();
-    while (std::abs(position - 2300) > 2 && waited.elapsed() < kSignalBoundMs) {
-        hand.submit(BusPriority::Logging, [&position](BusSession &w) {
-            if (auto r = w.presentPositions({1}, 0))
-                position = r->second.at(0);
-        });
-        QTest::qWait(20);
-    }
+    // The reading user: one position read at a time, until the move shows.
+    std::atomic<bool> reading{false};
+    waitFor([&] {
+        if (std::abs(position - 2300) <= 2)
+            return true;
+        if (!reading.exchange(true))
+            hand.submit(BusPriority::Logging, [&position, &reading](BusSession &w) {
+                if (auto r = w.presentPositions({1}, 0))
+                    position = r->second.at(0);
+                reading = false;
+            });
+        return false;
+    }, kSignalBoundMs);
     EXPECT_NEAR(position.load(), 2300, 2);
     // A goal outside the soft limits is refused by the bus, whoever sends it.
     std::atomic<bool> refused{false};
     hand.submit(BusPriority::Motion, [&refused](BusSession &w) {
         refused = !w.transact([](BusController &bus) { return bus.setGoal(1, 9000); });
     });
-    waited.restart();
-    while (!refused && waited.elapsed() < kSignalBoundMs)
-        QTest::qWait(5);
+    waitFor([&] { return refused.load(); }, kSignalBoundMs);
     EXPECT_TRUE(refused);
 
     state.clear();
