@@ -65,6 +65,8 @@ public:
         Split r;
         EXPECT_EQ(::write(m_fd, ping.constData(), std::size_t(head)), head);
         const auto first = std::chrono::steady_clock::now();
+        // The pause is the scenario (a client that writes header and body apart, against the
+        // sim's frame gap), not a wait for an event: nothing here is waited for.
         if (pauseMs >= 0)
             QThread::msleep(pauseMs);
         const auto second = std::chrono::steady_clock::now();
