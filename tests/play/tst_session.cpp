@@ -10,7 +10,6 @@
 #include "dextra/play/udpinput.h"
 
 #include <QBuffer>
-#include <QElapsedTimer>
 #include <QFile>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -18,6 +17,7 @@
 #include <QUdpSocket>
 
 #include "simlinks.h"
+#include "waitfor.h"
 
 #include <gtest/gtest.h>
 
@@ -25,6 +25,8 @@ using namespace dextra;
 using namespace dextra::play;
 
 namespace {
+
+constexpr int kBoundMs = 30000; // only reached when something is broken (ASan, a loaded machine)
 
 /// A play session on the program's one connection to the real-time simulated hand, as the GUI
 /// and the kiosk run it; it asks the connection for the link again after a loss.
@@ -62,26 +64,8 @@ struct SimSession
         return o;
     }
     /// Waits (bounded) for `n` completed latency records.
-    bool waitLatencies(std::size_t n, int ms = 5000)
-    {
-        QElapsedTimer t;
-        t.start();
-        while (session.latencies().size() < n && t.elapsed() < ms)
-            QTest::qWait(2);
-        return session.latencies().size() >= n;
-    }
+    bool waitLatencies(std::size_t n) { return waitFor([&] { return session.latencies().size() >= n; }, kBoundMs); }
 };
-
-/// Waits (bounded) until `done()` holds, processing events meanwhile.
-template<class F>
-bool waitFor(const F &done, int ms = 30000)
-{
-    QElapsedTimer t;
-    t.start();
-    while (!done() && t.elapsed() < ms)
-        QTest::qWait(2);
-    return done();
-}
 
 Prediction now(Symbol s)
 {
@@ -130,7 +114,7 @@ TEST(PlaySession, KeysDriveTheSimulatedHandAndLatencyIsMeasured)
         total += c;
     EXPECT_EQ(total, 6);
     s.session.stop();
-    EXPECT_TRUE(waitFor([&] { return !s.torqueOn(0); })); // stop leaves the hand torque-free
+    EXPECT_TRUE(waitFor([&] { return !s.torqueOn(0); }, kBoundMs)); // stop leaves the hand torque-free
 }
 
 TEST(PlaySession, ReplayThroughTheWholeLoopWritesTheCsv)
@@ -159,7 +143,7 @@ TEST(PlaySession, ReplayThroughTheWholeLoopWritesTheCsv)
     ASSERT_TRUE(s.session.openLatencyLog(csv, {QStringLiteral("test run")}));
     QSignalSpy done(&replay, &PredictionInput::finished);
     ASSERT_TRUE(s.session.start());
-    ASSERT_TRUE(done.wait(5000));
+    ASSERT_TRUE(done.wait(kBoundMs));
     ASSERT_TRUE(s.waitLatencies(3));
     s.session.stop();
     QFile f(csv);
@@ -199,8 +183,9 @@ TEST(PlaySession, UdpPredictionsPlayTheGame)
     EXPECT_EQ(l.hand, Symbol::Rock);
     ASSERT_TRUE(l.senderTime);
     EXPECT_DOUBLE_EQ(*l.senderTime, 4.0);
-    QTest::qWait(20);
-    EXPECT_EQ(udp.counters().unknownSymbol, 1u); // "garbage" is a word, not a symbol
+    // "garbage", sent last, is a word, not a symbol; once it is counted, every datagram was read.
+    ASSERT_TRUE(waitFor([&] { return udp.counters().unknownSymbol >= 1; }, kBoundMs));
+    EXPECT_EQ(udp.counters().unknownSymbol, 1u);
     EXPECT_EQ(s.session.engine().score().throws(), 1);
 }
 
@@ -223,9 +208,17 @@ TEST(PlaySession, RecoversAfterASimulatedDisconnect)
     ASSERT_TRUE(s.waitLatencies(2));
     EXPECT_FALSE(s.session.latencies().back().toArrival); // the throw failed on the bus
     EXPECT_FALSE(s.session.latencies().back().error.isEmpty());
-    ASSERT_TRUE(waitFor([&] { return s.session.outputState() == OutputState::Reconnecting; }));
+    ASSERT_TRUE(waitFor([&] { return s.session.outputState() == OutputState::Reconnecting; }, kBoundMs));
     const auto attempts = s.hand.connectCount();
-    QTest::qWait(100); // several reconnect attempts, all failing
+    // Several reconnect attempts, all failing: each is the unplugged port refusing the link.
+    QSignalSpy linkStates(&s.hand, &HandConnection::stateChanged);
+    const auto refusals = [&] {
+        int n = 0;
+        for (const QList<QVariant> &r : std::as_const(linkStates))
+            n += !r.at(0).toBool() && r.at(1).toString().contains(QLatin1String("unplugged")) ? 1 : 0;
+        return n;
+    };
+    ASSERT_TRUE(waitFor([&] { return refusals() >= 3; }, kBoundMs)) << refusals();
     EXPECT_EQ(s.session.outputState(), OutputState::Reconnecting);
     EXPECT_EQ(s.hand.connectCount(), attempts);
     // Predictions while away are voted but not thrown.
@@ -236,7 +229,7 @@ TEST(PlaySession, RecoversAfterASimulatedDisconnect)
 
     // Plug back in: reconnect, torque-safe, then play on.
     s.links.setPlugged(true);
-    ASSERT_TRUE(waitFor([&] { return s.session.outputState() == OutputState::Connected; }))
+    ASSERT_TRUE(waitFor([&] { return s.session.outputState() == OutputState::Connected; }, kBoundMs))
         << s.session.outputMessage().toStdString();
     EXPECT_EQ(s.session.reconnects(), 1u);
     EXPECT_FALSE(s.torqueOn(0));
@@ -314,7 +307,7 @@ TEST(PlaySession, HoldOffTimerDeliversTheDeferredThrow)
     for (int i = 0; i < 5; ++i)
         s.session.feed(now(Symbol::Paper)); // within the hold-off: deferred
     ASSERT_EQ(throws.count(), 1);
-    ASSERT_TRUE(throws.wait(1000)); // the timer fires at the end of the hold-off
+    ASSERT_TRUE(throws.wait(kBoundMs)); // the timer fires at the end of the hold-off
     EXPECT_EQ(throws.last().at(0).value<Throw>().human, Symbol::Paper);
     EXPECT_GE(throws.last().at(0).value<Throw>().time - throws.first().at(0).value<Throw>().time, 0.05 - 1e-3);
 }
@@ -345,20 +338,20 @@ TEST(PlaySession, TheKioskBringsTheSharedLinkBackAfterADisconnect)
     ASSERT_TRUE(session.start());
     for (int i = 0; i < 5; ++i)
         session.feed(now(Symbol::Rock));
-    ASSERT_TRUE(waitFor([&] { return session.latencies().size() >= 1; }));
+    ASSERT_TRUE(waitFor([&] { return session.latencies().size() >= 1; }, kBoundMs));
     EXPECT_TRUE(session.latencies().back().toArrival) << session.latencies().back().error.toStdString();
 
     hand.disconnectFrom(); // torque off, link closed: as when the port goes away
-    ASSERT_TRUE(waitFor([&] { return !hand.isConnected(); }));
+    ASSERT_TRUE(waitFor([&] { return !hand.isConnected(); }, kBoundMs));
     for (int i = 0; i < 5; ++i)
         session.feed(now(Symbol::Paper));
-    ASSERT_TRUE(waitFor([&] { return session.outputState() == OutputState::Connected && session.reconnects() == 1; }))
+    ASSERT_TRUE(waitFor([&] { return session.outputState() == OutputState::Connected && session.reconnects() == 1; }, kBoundMs))
         << session.outputMessage().toStdString();
     EXPECT_TRUE(hand.isConnected());
     EXPECT_EQ(hand.connectCount(), 2);
     for (int i = 0; i < 5; ++i)
         session.feed(now(Symbol::Scissors));
-    ASSERT_TRUE(waitFor([&] { return !session.latencies().empty() && session.latencies().back().hand == Symbol::Rock; }));
+    ASSERT_TRUE(waitFor([&] { return !session.latencies().empty() && session.latencies().back().hand == Symbol::Rock; }, kBoundMs));
     EXPECT_TRUE(session.latencies().back().sent) << session.latencies().back().error.toStdString();
     session.stop();
 }
