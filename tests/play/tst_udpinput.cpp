@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // UDP input on 127.0.0.1: valid, malformed and flooding traffic (bounded, counted, no crash).
 #include "dextra/play/udpinput.h"
+#include "waitfor.h"
 
 #include <QSignalSpy>
 #include <QTest>
@@ -13,6 +14,8 @@ using namespace dextra::play;
 
 namespace {
 
+constexpr int kBoundMs = 20000; // only reached when something is broken (ASan, a loaded machine)
+
 struct Loopback
 {
     UdpPredictionInput input{0, QHostAddress::LocalHost};
@@ -24,13 +27,18 @@ struct Loopback
         ASSERT_EQ(sender.writeDatagram(bytes, QHostAddress::LocalHost, input.boundPort()), bytes.size());
     }
     /// Waits (bounded) until `n` messages were looked at.
-    bool waitReceived(std::uint64_t n, int ms = 5000)
+    bool waitReceived(std::uint64_t n)
     {
-        QElapsedTimer t;
-        t.start();
-        while (input.counters().received < n && t.elapsed() < ms)
-            QTest::qWait(5);
-        return input.counters().received >= n;
+        return waitFor([&] { return input.counters().received >= n; }, kBoundMs);
+    }
+    /// Waits (bounded) until each of the `sent` datagrams was either read or dropped by the
+    /// kernel for want of buffer (Linux counts those: SO_MEMINFO).
+    bool waitAllAccountedFor(std::uint64_t sent)
+    {
+        return waitFor([&] {
+            const InputCounters c = input.counters();
+            return c.kernelDrops >= 0 && c.received + std::uint64_t(c.kernelDrops) >= sent;
+        }, kBoundMs);
     }
 };
 
@@ -83,6 +91,9 @@ TEST(UdpInput, MalformedAndUnknownAreCountedNeverEmitted)
 
 TEST(UdpInput, FloodIsBoundedPerTurnAndTheLoopKeepsTurning)
 {
+#ifndef Q_OS_LINUX
+    GTEST_SKIP() << "the flood is over once every datagram is read or dropped, and only Linux counts the drops";
+#endif
     Loopback l;
     l.input.setBudget(16);
     int ticks = 0;
@@ -94,16 +105,8 @@ TEST(UdpInput, FloodIsBoundedPerTurnAndTheLoopKeepsTurning)
     for (int i = 0; i < n; ++i)
         l.send(i % 3 == 0 ? QByteArray("garbage!") : QByteArray("rock 0.9 ") + QByteArray::number(i));
     // The kernel may drop what overflows its buffer; everything that arrived is counted.
-    QElapsedTimer t;
-    t.start();
-    std::uint64_t last = 0;
-    while (t.elapsed() < 5000) {
-        QTest::qWait(20);
-        const std::uint64_t now = l.input.counters().received;
-        if (now == last && now > 0)
-            break;
-        last = now;
-    }
+    EXPECT_TRUE(l.waitAllAccountedFor(std::uint64_t(n)))
+        << "received " << l.input.counters().received << " dropped " << l.input.counters().kernelDrops;
     ticker.stop();
     const InputCounters c = l.input.counters();
     EXPECT_GT(c.received, 100u);
@@ -115,7 +118,7 @@ TEST(UdpInput, FloodIsBoundedPerTurnAndTheLoopKeepsTurning)
     // Still alive and correct after the flood.
     QSignalSpy spy(&l.input, &PredictionInput::predictionReceived);
     l.send("scissors");
-    ASSERT_TRUE(spy.wait(2000)) << "received " << l.input.counters().received << " valid " << l.input.counters().valid
+    ASSERT_TRUE(waitForSignals(spy, 1, kBoundMs)) << "received " << l.input.counters().received << " valid " << l.input.counters().valid
                                 << " pending " << l.input.isRunning();
     EXPECT_EQ(spy.last().at(0).value<Prediction>().symbol, Symbol::Scissors);
 }
@@ -143,16 +146,7 @@ TEST(UdpInput, TheReceiveBufferIsEnlargedAndKernelDropsAreCounted)
     const int n = 20000;
     for (int i = 0; i < n; ++i)
         l.send(QByteArray("rock 0.9 ") + QByteArray::number(i));
-    QElapsedTimer t;
-    t.start();
-    std::uint64_t last = 0;
-    while (t.elapsed() < 10000) {
-        QTest::qWait(50);
-        const std::uint64_t now = l.input.counters().received;
-        if (now == last && now > 0)
-            break;
-        last = now;
-    }
+    EXPECT_TRUE(l.waitAllAccountedFor(std::uint64_t(n)));
     const InputCounters c = l.input.counters();
     ASSERT_GE(c.kernelDrops, 0);
     EXPECT_GT(c.kernelDrops, 0);
