@@ -9,10 +9,10 @@
 #include "dextra/sim/link.h"
 #include "dextra/sim/simtransport.h"
 #include "simlinks.h"
+#include "waitfor.h"
 #include "dextra/bus/transport.h"
 #include "dextra/play/keyinput.h"
 
-#include <QElapsedTimer>
 #include <QLabel>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -25,6 +25,8 @@ using namespace dextra;
 using namespace dextra::play;
 
 namespace {
+
+constexpr int kBound = 30000; // only reached when something is broken (ASan, a loaded machine)
 
 /// The Play workspace on the window's one link to the real-time simulated hand ("Simulated
 /// hand" in its panel), connected.
@@ -45,18 +47,9 @@ struct Fixture
         ws.session().setOptions(o);
         ws.findChild<QSpinBox *>(QStringLiteral("holdOff"))->setValue(0);
         ws.connectOutput(); // the link comes up first, then Play follows it
-        EXPECT_TRUE(waitUntil([&] { return ws.session().outputState() == OutputState::Connected; }))
+        EXPECT_TRUE(waitFor([&] { return ws.session().outputState() == OutputState::Connected; }, kBound))
             << ws.stateText().toStdString();
         ws.setFocus();
-    }
-    template<class F>
-    static bool waitUntil(const F &done, int ms = 30000)
-    {
-        QElapsedTimer t;
-        t.start();
-        while (!done() && t.elapsed() < ms)
-            QTest::qWait(5);
-        return done();
     }
     /// Whether servo `motor` has torque on, read in the bus thread.
     bool torqueOn(int motor)
@@ -65,13 +58,16 @@ struct Fixture
         EXPECT_TRUE(test::onBusThread(hand, [&] { on = links.hand()->servo(motor).torqueOn(); }));
         return on;
     }
-    bool waitThrows(int n, int ms = 3000)
+    bool waitThrows(int n)
     {
-        QElapsedTimer t;
-        t.start();
-        while (ws.session().latencies().size() < std::size_t(n) && t.elapsed() < ms)
-            QTest::qWait(5);
-        return ws.session().latencies().size() >= std::size_t(n);
+        return waitFor([&] { return ws.session().latencies().size() >= std::size_t(n); }, kBound);
+    }
+    /// The vote strip, which only the workspace's refresh (30 ms after a change) writes.
+    QString voteStrip() const { return ws.findChild<QLabel *>(QStringLiteral("voteWindow"))->text(); }
+    /// Waits for the refresh that shows `strip` as the vote window.
+    bool waitRefreshed(const QString &strip)
+    {
+        return waitFor([&] { return voteStrip() == strip; }, kBound);
     }
 };
 
@@ -84,13 +80,13 @@ TEST(PlayWorkspace, KeysPlayAgainstTheSimulatedHand)
     EXPECT_TRUE(f.ws.stateText().contains(QLatin1String("connected")));
     QTest::keyClick(&f.ws, Qt::Key_R);
     ASSERT_TRUE(f.waitThrows(1));
-    QTest::qWait(50); // the 30 ms refresh
+    EXPECT_TRUE(f.waitRefreshed(QStringLiteral("R R R R R"))) << f.voteStrip().toStdString(); // the 30 ms refresh
     EXPECT_EQ(f.ws.humanDisplay().symbol(), Symbol::Rock);
     const auto hand = f.ws.handDisplay().symbol();
     ASSERT_TRUE(hand);
     EXPECT_TRUE(*hand == Symbol::Rock || *hand == Symbol::Paper); // tie or beat
     EXPECT_TRUE(f.ws.scoreText().contains(QLatin1String("Hand"))) << f.ws.scoreText().toStdString();
-    EXPECT_EQ(f.ws.findChild<QLabel *>(QStringLiteral("voteWindow"))->text(), QStringLiteral("R R R R R"));
+    EXPECT_EQ(f.voteStrip(), QStringLiteral("R R R R R"));
     ASSERT_TRUE(f.ws.session().latencies().front().toArrival);
     EXPECT_GT(*f.ws.session().latencies().front().toArrival, 0.018);
     QTest::keyClick(&f.ws, Qt::Key_S);
@@ -98,7 +94,7 @@ TEST(PlayWorkspace, KeysPlayAgainstTheSimulatedHand)
     EXPECT_EQ(f.ws.session().engine().score().throws(), 2);
     // DEXTRA_PLAY_SCREENSHOT=file.png saves the workspace as the test left it (docs, review).
     if (const QString shot = qEnvironmentVariable("DEXTRA_PLAY_SCREENSHOT"); !shot.isEmpty()) {
-        QTest::qWait(150);
+        EXPECT_TRUE(f.waitRefreshed(QStringLiteral("S S S S S")));
         EXPECT_TRUE(f.ws.grab().save(shot));
     }
     // Other keys are counted as unknown, never played.
@@ -115,7 +111,8 @@ TEST(PlayWorkspace, UdpMessagesAreCountedInTheDisplay)
         s.writeDatagram("paper 0.9", QHostAddress::LocalHost, f.ws.udpPort());
     s.writeDatagram("{broken", QHostAddress::LocalHost, f.ws.udpPort());
     ASSERT_TRUE(f.waitThrows(1));
-    QTest::qWait(60);
+    // "{broken", sent last, read and rejected.
+    EXPECT_TRUE(waitFor([&] { return f.ws.countersText().contains(QLatin1String("Last rejected")); }, kBound));
     EXPECT_TRUE(f.ws.countersText().contains(QLatin1String("malformed 1"))) << f.ws.countersText().toStdString();
     EXPECT_TRUE(f.ws.countersText().contains(QLatin1String("Last rejected: malformed"))) << f.ws.countersText().toStdString();
     EXPECT_EQ(f.ws.humanDisplay().symbol(), Symbol::Paper);
@@ -128,23 +125,25 @@ TEST(PlayWorkspace, ANewRoundDoesNotShowThePreviousOutcome)
     g.idleReset = 0.3; // a new player after 0.3 s without predictions (3 s by default)
     ASSERT_TRUE(f.ws.session().setGameOptions(g));
     ASSERT_TRUE(f.ws.listenUdp(0));
+    QSignalSpy accepted(&f.ws.session(), &PlaySession::predictionAccepted);
     QUdpSocket s;
     for (int i = 0; i < 5; ++i)
         s.writeDatagram("scissors 0.9", QHostAddress::LocalHost, f.ws.udpPort());
     ASSERT_TRUE(f.waitThrows(1));
-    QTest::qWait(60); // the 30 ms refresh
+    EXPECT_TRUE(f.waitRefreshed(QStringLiteral("S S S S S"))) << f.voteStrip().toStdString(); // the 30 ms refresh
     const QString outcome = f.ws.handDisplay().detail();
     EXPECT_TRUE(outcome == QLatin1String("tie") || outcome == QLatin1String("hand wins")) << outcome.toStdString();
 
-    QTest::qWait(400);
+    // The player leaves: the idle reset's 0.3 s pass on the clock the predictions are stamped
+    // with, after the last one.
+    ASSERT_TRUE(waitForSignals(accepted, 5, kBound));
+    const double last = accepted.last().at(0).value<Prediction>().receivedAt;
+    ASSERT_TRUE(waitFor([&] { return monotonicSeconds() - last > g.idleReset; }, kBound));
     s.writeDatagram("paper 0.9", QHostAddress::LocalHost, f.ws.udpPort());
-    QElapsedTimer t;
-    t.start();
-    while (f.ws.humanDisplay().symbol() != Symbol::Paper && t.elapsed() < 3000)
-        QTest::qWait(5);
-    ASSERT_EQ(f.ws.humanDisplay().symbol(), Symbol::Paper);
-    QTest::qWait(60);
-    EXPECT_EQ(f.ws.findChild<QLabel *>(QStringLiteral("voteWindow"))->text(), QStringLiteral("P · · · ·"));
+    ASSERT_TRUE(waitFor([&] { return f.ws.humanDisplay().symbol() == Symbol::Paper; }, kBound));
+    EXPECT_EQ(f.ws.session().engine().counters().idleResets, 1u); // a new round, not the old one going on
+    EXPECT_TRUE(f.waitRefreshed(QStringLiteral("P · · · ·"))) << f.voteStrip().toStdString();
+    EXPECT_EQ(f.voteStrip(), QStringLiteral("P · · · ·"));
     // The hand still holds its last symbol, but the old outcome is not shown next to paper.
     EXPECT_TRUE(f.ws.handDisplay().symbol().has_value());
     EXPECT_NE(f.ws.handDisplay().detail(), outcome);
@@ -155,7 +154,7 @@ TEST(PlayWorkspace, ANewRoundDoesNotShowThePreviousOutcome)
     for (int i = 0; i < 4; ++i)
         s.writeDatagram("paper 0.9", QHostAddress::LocalHost, f.ws.udpPort());
     ASSERT_TRUE(f.waitThrows(2));
-    QTest::qWait(60);
+    EXPECT_TRUE(f.waitRefreshed(QStringLiteral("P P P P P"))) << f.voteStrip().toStdString();
     const QString next = f.ws.handDisplay().detail();
     EXPECT_TRUE(next == QLatin1String("tie") || next == QLatin1String("hand wins")) << next.toStdString();
 }
@@ -169,11 +168,7 @@ TEST(PlayWorkspace, ExhibitionModeIdlesAndSurvivesADisconnect)
     ASSERT_EQ(mode.count(), 1);
     EXPECT_TRUE(f.ws.exhibitionMode());
     // Idle animation after the timeout.
-    QElapsedTimer t;
-    t.start();
-    while (!f.ws.idleAnimating() && t.elapsed() < 2000)
-        QTest::qWait(10);
-    ASSERT_TRUE(f.ws.idleAnimating());
+    ASSERT_TRUE(waitFor([&] { return f.ws.idleAnimating(); }, kBound));
     EXPECT_FALSE(f.ws.handDisplay().detail().isEmpty());
     // A visitor: the animation stops and the game plays.
     f.ws.setFocus();
@@ -184,19 +179,27 @@ TEST(PlayWorkspace, ExhibitionModeIdlesAndSurvivesADisconnect)
     // Unplug: the throw fails, the workspace reconnects by itself when the hand is back.
     f.links.setPlugged(false);
     ASSERT_TRUE(test::onBusThread(f.hand, [&] { f.links.hand()->setConnected(false); }));
+    QSignalSpy linkStates(&f.hand, &HandConnection::stateChanged);
     QTest::keyClick(&f.ws, Qt::Key_R);
-    ASSERT_TRUE(f.waitUntil([&] { return f.ws.session().outputState() == OutputState::Reconnecting; }));
+    ASSERT_TRUE(waitFor([&] { return f.ws.session().outputState() == OutputState::Reconnecting; }, kBound));
     EXPECT_TRUE(f.ws.stateText().contains(QLatin1String("reconnecting"))) << f.ws.stateText().toStdString();
-    QTest::qWait(50);
+    // It keeps trying while the hand is away: two attempts refused by the unplugged port.
+    const auto refusals = [&] {
+        int n = 0;
+        for (const QList<QVariant> &r : std::as_const(linkStates))
+            n += !r.at(0).toBool() && r.at(1).toString().contains(QLatin1String("unplugged")) ? 1 : 0;
+        return n;
+    };
+    ASSERT_TRUE(waitFor([&] { return refusals() >= 2; }, kBound)) << refusals();
     f.links.setPlugged(true);
-    ASSERT_TRUE(f.waitUntil([&] { return f.ws.session().outputState() == OutputState::Connected; }));
+    ASSERT_TRUE(waitFor([&] { return f.ws.session().outputState() == OutputState::Connected; }, kBound));
     EXPECT_FALSE(f.torqueOn(0)); // torque-safe after the reconnect
     const std::size_t before = f.ws.session().latencies().size();
     QTest::keyClick(&f.ws, Qt::Key_S);
     ASSERT_TRUE(f.waitThrows(int(before) + 1));
     EXPECT_TRUE(f.ws.session().latencies().back().sent);
     if (const QString shot = qEnvironmentVariable("DEXTRA_PLAY_SCREENSHOT_EXHIBITION"); !shot.isEmpty()) {
-        QTest::qWait(100);
+        EXPECT_TRUE(f.waitRefreshed(QStringLiteral("S S S S S")));
         EXPECT_TRUE(f.ws.grab().save(shot));
     }
     // Esc leaves exhibition mode.
@@ -216,17 +219,11 @@ TEST(PlayWorkspace, ThePanelsSimulatedHandPlaysInRealTime)
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&ws));
     ws.findChild<QSpinBox *>(QStringLiteral("holdOff"))->setValue(0);
     ws.connectOutput(); // brings the link up first, then Play follows it
-    QElapsedTimer up;
-    up.start();
-    while (ws.session().outputState() != OutputState::Connected && up.elapsed() < 10000)
-        QTest::qWait(5);
+    waitFor([&] { return ws.session().outputState() == OutputState::Connected; }, kBound);
     ASSERT_EQ(ws.session().outputState(), OutputState::Connected) << ws.stateText().toStdString();
     EXPECT_EQ(ws.session().output()->kind(), QStringLiteral("sim"));
     QTest::keyClick(&ws, Qt::Key_S);
-    QElapsedTimer t;
-    t.start();
-    while (ws.session().latencies().empty() && t.elapsed() < 3000)
-        QTest::qWait(5);
+    waitFor([&] { return !ws.session().latencies().empty(); }, kBound);
     ASSERT_EQ(ws.session().latencies().size(), 1u);
     const ThrowLatency &l = ws.session().latencies().front();
     EXPECT_TRUE(l.sent) << l.error.toStdString();
