@@ -36,8 +36,9 @@ using namespace dextra;
 
 namespace {
 
-/// How long a wizard step may take to show its result, ms (waitFor()'s default is 3000).
-constexpr int kStepWait = 4000;
+/// How long a wizard step may take to show its result, ms: only reached when something is
+/// broken (ASan, a loaded machine).
+constexpr int kStepWait = 20000;
 
 QAbstractButton *nextButton(CalibrationWizard *wiz)
 {
@@ -53,7 +54,7 @@ CalibrationWizard *connectAndOpen(ControlWorkspace &w)
     }
     QSignalSpy connection(&w, &ControlWorkspace::connectionChanged);
     w.connectToHand(QStringLiteral("sim"));
-    EXPECT_TRUE(connection.wait(3000));
+    EXPECT_TRUE(connection.wait(kStepWait));
     EXPECT_TRUE(waitFor([&] { return w.servoPanel(0)->lastPosition() > 0; }, kStepWait)); // polling runs
     auto *open = w.findChild<QPushButton *>(QStringLiteral("openCalibrationWizard"));
     EXPECT_TRUE(open);
@@ -81,17 +82,37 @@ void skipIdsAndMidpoint(CalibrationWizard *wiz)
     click(nextButton(wiz));
 }
 
-/// Waits until the motor's shown position stops changing (two samples 150 ms apart).
+/// Reads a register of each servo through the workspace's bus thread.
+std::map<int, int> readRegisters(CalibrationWizard *wiz, const QList<int> &ids, int address)
+{
+    BusWorker *bus = wiz->busWorker();
+    QSignalSpy reads(bus, &BusWorker::registerRead);
+    for (int id : ids)
+        bus->submit(BusPriority::Wizard, [id, address](BusSession &s) { s.readRegister(id, address); });
+    std::map<int, int> values;
+    waitFor([&] {
+        for (const QList<QVariant> &r : reads)
+            if (r.at(1).toInt() == address)
+                values[r.at(0).toInt()] = r.at(2).toInt();
+        return values.size() == size_t(ids.size());
+    }, kStepWait);
+    return values;
+}
+
+/// Waits until the motor is where the servo holds it: its shown position within 3 steps of its
+/// goal register. The goal is read after the wizard's last request (the same priority, so in
+/// order: a torque-on's or a jog's goal) and again while the motor moves, as the palm hold
+/// may set it back where a finger on the palm stalls.
 int settledPosition(CalibrationWizard *wiz, int motor)
 {
-    int previous = -2;
-    for (int i = 0; i < 30; ++i) {
-        QTest::qWait(150);
-        const int p = wiz->presentPosition(motor);
-        if (p >= 0 && std::abs(p - previous) <= 1)
-            return p;
-        previous = p;
-    }
+    const int id = wiz->motorId(motor);
+    int goal = -1;
+    EXPECT_TRUE(waitFor([&] {
+        const std::map<int, int> held = readRegisters(wiz, {id}, sts::RegGoalPosition);
+        goal = held.count(id) ? held.at(id) : -1;
+        const int present = wiz->presentPosition(motor);
+        return goal >= 0 && present >= 0 && std::abs(present - goal) <= 3;
+    }, kStepWait)) << "motor " << motor + 1 << " at " << wiz->presentPosition(motor) << ", goal " << goal;
     return wiz->presentPosition(motor);
 }
 
@@ -112,23 +133,6 @@ void recordMotor(CalibrationWizard *wiz, int motor, const char *button, int jogs
     click(child(page, "recordFlexion"));
     EXPECT_EQ(wiz->recordedFlexion(motor), wiz->presentPosition(motor));
     EXPECT_TRUE(child<QLabel>(page, "recorded")->text().contains(QString::number(wiz->recordedFlexion(motor))));
-}
-
-/// Reads a register of each servo through the workspace's bus thread.
-std::map<int, int> readRegisters(CalibrationWizard *wiz, const QList<int> &ids, int address)
-{
-    BusWorker *bus = wiz->busWorker();
-    QSignalSpy reads(bus, &BusWorker::registerRead);
-    for (int id : ids)
-        bus->submit(BusPriority::Wizard, [id, address](BusSession &s) { s.readRegister(id, address); });
-    std::map<int, int> values;
-    waitFor([&] {
-        for (const QList<QVariant> &r : reads)
-            if (r.at(1).toInt() == address)
-                values[r.at(0).toInt()] = r.at(2).toInt();
-        return values.size() == size_t(ids.size());
-    }, kStepWait);
-    return values;
 }
 
 void typeValue(QDoubleSpinBox *box, const QString &text)
@@ -194,8 +198,9 @@ TEST(CalibrationWizard, WalksEveryStepAgainstTheSimulatedHand)
     click(child(page, "assignMotor2"));
     ASSERT_TRUE(waitFor([&] { return said(messages, QStringLiteral("already used by another servo")); }, kStepWait));
     EXPECT_TRUE(child<QLabel>(wiz, "wizardMessage")->text().contains(QStringLiteral("refused")));
+    QSignalSpy scanned(wiz->busWorker(), &BusWorker::servosFound);
     click(child(page, "scanIds"));
-    QTest::qWait(50);
+    ASSERT_TRUE(waitForSignals(scanned, 1, kStepWait));
     ASSERT_TRUE(waitFor([&] { return child<QWidget>(page, "scanIds")->isEnabled(); }, kStepWait));
     ASSERT_EQ(wiz->found().size(), 2);
     EXPECT_EQ(wiz->found()[0].id, 1);
@@ -353,7 +358,19 @@ TEST(CalibrationWizard, EscapeStopsAndADisconnectDisablesTheSteps)
     ASSERT_TRUE(waitFor([&] { return said(messages, QStringLiteral("emergency stop is active")); }, kStepWait));
     click(child(page, "jog+100"));
     ASSERT_TRUE(waitFor([&] { return said(messages, QStringLiteral("goal %1 for servo 1 refused").arg(before + 100)); }, kStepWait));
-    QTest::qWait(200);
+    // Nothing moved: the logger's rows 0.25 s (on its clock) after the refusal, longer than the
+    // servo's 18 ms response latency and the whole jog, still show the lever where it was. A
+    // slot connected after the wizard's own sees each batch after the wizard has taken it in.
+    double first = -1, latest = -1;
+    const QMetaObject::Connection rows = QObject::connect(wiz->busWorker(), &BusWorker::samples, wiz, [&](const QList<LogRow> &batch) {
+        if (batch.isEmpty())
+            return;
+        if (first < 0 || batch.back().time < latest) // the first batch, or the log started again
+            first = batch.front().time;
+        latest = batch.back().time;
+    });
+    EXPECT_TRUE(waitFor([&] { return first >= 0 && latest > first + 0.25; }, kStepWait)) << first << " " << latest;
+    QObject::disconnect(rows);
     EXPECT_NEAR(wiz->presentPosition(0), before, 1); // nothing moved
 
     // Disconnect mid-wizard: the bus steps disable and the wizard says why.
