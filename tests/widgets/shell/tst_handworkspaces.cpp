@@ -52,6 +52,19 @@ using namespace dextra;
 
 namespace {
 constexpr int kBound = 30000; // only reached when something is broken (ASan, a loaded machine)
+
+/// The rows a recording holds so far, as flushed to its file (each begins with its time; the
+/// header's lines begin with '#', the column line with a name).
+int recordedRows(const QString &path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return 0;
+    int rows = 0;
+    for (const QByteArray &line : f.readAll().split('\n'))
+        rows += !line.isEmpty() && line.front() >= '0' && line.front() <= '9' ? 1 : 0;
+    return rows;
+}
 } // namespace
 
 class HandWorkspacesTest : public ::testing::Test
@@ -124,10 +137,8 @@ TEST_F(HandWorkspacesTest, SimulatedHandDrivesTheTwin)
 {
     QSignalSpy measured(hand.control, &ControlWorkspace::leverAngleMeasured);
     hand.control->connectToHand(QStringLiteral("sim"));
-    ASSERT_TRUE(measured.wait(5000));
-    for (int i = 0; i < 50 && !window.design()->canvas()->measuredAngle(); ++i)
-        measured.wait(100);
-    ASSERT_TRUE(window.design()->canvas()->measuredAngle().has_value());
+    ASSERT_TRUE(measured.wait(kBound));
+    ASSERT_TRUE(waitFor([&] { return window.design()->canvas()->measuredAngle().has_value(); }, kBound));
     EXPECT_TRUE(std::isfinite(*window.design()->canvas()->measuredAngle()));
     hand.control->disconnectFromHand();
 }
@@ -149,17 +160,17 @@ TEST_F(HandWorkspacesTest, ARecordingCarriesTheOpenDesignAndItsCalibrations)
     window.workspaces()->setCurrentIndex(1);
     QSignalSpy connection(hand.control, &ControlWorkspace::connectionChanged);
     hand.control->connectToHand(QStringLiteral("sim"));
-    ASSERT_TRUE(connection.wait(3000));
+    ASSERT_TRUE(connection.wait(kBound));
     auto *record = hand.control->findChild<QPushButton *>(QStringLiteral("record"));
     ASSERT_TRUE(record);
-    ASSERT_TRUE(waitFor([&] { return record->isEnabled() && !hand.control->plotData(0).isEmpty(); }));
+    ASSERT_TRUE(waitFor([&] { return record->isEnabled() && !hand.control->plotData(0).isEmpty(); }, kBound));
     QTest::mouseClick(record, Qt::LeftButton);
-    QTest::qWait(200);
+    ASSERT_TRUE(waitFor([&] { return recordedRows(path) > 0; }, kBound)); // recording: rows, not only the header
     QTest::mouseClick(record, Qt::LeftButton); // stop: the file is complete
     ASSERT_TRUE(waitFor([&] {
         QFile f(path);
         return f.open(QIODevice::ReadOnly) && f.readAll().contains("# stopped");
-    }));
+    }, kBound));
     hand.control->disconnectFromHand();
     QFile f(path);
     ASSERT_TRUE(f.open(QIODevice::ReadOnly));
@@ -422,12 +433,15 @@ TEST_F(HandWorkspacesTest, OneConnectionLogsThrowsCalibratesAndWatchesTheTwinWit
     ASSERT_EQ(page->objectName(), QStringLiteral("recordPage1"));
     ASSERT_TRUE(waitFor([&] { return wiz->presentPosition(0) >= 0; }, kBound));
     click(child(page, "torque"));
-    QTest::qWait(300);
+    // The bus has switched torque on: a request queued behind the wizard's, at its priority,
+    // runs once that one is done.
+    std::atomic<bool> torqueDone{false};
+    hand.connection->submit(BusPriority::Wizard, [&torqueDone](BusSession &) { torqueDone = true; });
+    ASSERT_TRUE(waitFor([&] { return torqueDone.load(); }, kBound));
     click(child(page, "recordExtension"));
     const int extension = wiz->recordedExtension(0);
     click(child(page, "jog+100"));
     ASSERT_TRUE(waitFor([&] { return wiz->presentPosition(0) >= extension + 90; }, kBound));
-    QTest::qWait(300);
     click(child(page, "recordFlexion"));
     EXPECT_GE(wiz->recordedFlexion(0), extension + 90);
     wiz->close();
@@ -437,9 +451,11 @@ TEST_F(HandWorkspacesTest, OneConnectionLogsThrowsCalibratesAndWatchesTheTwinWit
     ASSERT_TRUE(waitFor([&] { return window.design()->canvas()->measuredAngle().has_value(); }, kBound));
     EXPECT_TRUE(std::isfinite(*window.design()->canvas()->measuredAngle()));
 
-    // All of it on the one link, opened once; the recording went on throughout.
+    // All of it on the one link, opened once; the recording went on throughout: hundreds of
+    // rows at 500 Hz (flushed every 50 ms), however fast the steps above went by.
     EXPECT_TRUE(hand.connection->isConnected());
     EXPECT_EQ(hand.connection->connectCount(), 1);
+    EXPECT_TRUE(waitFor([&] { return recordedRows(csv) > 200; }, kBound)) << recordedRows(csv) << " rows";
     window.workspaces()->setCurrentIndex(1);
     click(record); // stop
     ASSERT_TRUE(waitFor([&] {
