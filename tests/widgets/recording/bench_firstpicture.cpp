@@ -103,7 +103,10 @@ int main(int argc, char **argv)
         w.setMessageSink([](const QString &, const QString &text) { std::fprintf(stderr, "%s\n", qPrintable(text)); });
         w.resize(1400, 900);
         w.show();
-        QTest::qWait(50);
+        if (!QTest::qWaitForWindowExposed(&w)) {
+            std::fprintf(stderr, "the window was never exposed\n");
+            return 1;
+        }
         QEventLoop loop;
         QElapsedTimer timer;
         PaintWatch watch;
