@@ -8,7 +8,15 @@ set(_dextra_offscreen ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${_widget_
 
 add_executable(widgets_tests
     common/tst_plotwidget.cpp
-    design/tst_designworkspace.cpp
+    design/tst_designcanvas.cpp
+    design/tst_designparameters.cpp
+    design/tst_designfeasibility.cpp
+    design/tst_designanalysisviews.cpp
+    design/tst_designlayout.cpp
+    design/tst_designworkers.cpp
+    design/tst_designfiles.cpp
+    design/tst_designcompare.cpp
+    design/tst_designexports.cpp
     design/tst_partsexport.cpp
     design/tst_paretoview.cpp
     design/tst_designmapview.cpp
