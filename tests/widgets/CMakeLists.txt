@@ -32,7 +32,13 @@ add_dependencies(widgets_tests dextra-cli)
 gtest_discover_tests(widgets_tests DISCOVERY_MODE PRE_TEST PROPERTIES ${_dextra_offscreen})
 
 add_executable(control_tests
-    control/tst_controlworkspace.cpp
+    control/tst_controlconnect.cpp
+    control/tst_controlmotion.cpp
+    control/tst_controlsetup.cpp
+    control/tst_controlrecording.cpp
+    control/tst_controlspeedtest.cpp
+    control/tst_controlbusmonitor.cpp
+    control/tst_controlwindow.cpp
     control/tst_calibrationwizard.cpp
     control/tst_healthpanel.cpp
     $<TARGET_OBJECTS:dextra_resources>
