@@ -8,9 +8,9 @@
 #include "design/strokepreview.h"
 #include "common/plotwidget.h"
 #include "designworkspacefixture.h"
+#include "waitfor.h"
 
 #include <QGraphicsPathItem>
-#include <QElapsedTimer>
 #include <QImage>
 #include <QLabel>
 #include <QLineF>
@@ -161,11 +161,8 @@ TEST_F(DesignWorkspaceTest, PlayRunsTheStrokeToItsEnd)
     slowdown->setValue(2); // 2 × the predicted motion time
     QTest::mouseClick(preview->playButton(), Qt::LeftButton);
     EXPECT_TRUE(preview->isPlaying());
-    QElapsedTimer clock;
-    clock.start();
-    while (preview->isPlaying() && clock.elapsed() < 3000)
-        QTest::qWait(10);
-    EXPECT_FALSE(preview->isPlaying());
+    // About a tenth of a second at 2×; the bound only matters when something is broken.
+    EXPECT_TRUE(waitFor([&] { return !preview->isPlaying(); }, 30000));
     EXPECT_DOUBLE_EQ(preview->fraction(), 1.0);
     ASSERT_TRUE(canvas->previewAngle().has_value());
     EXPECT_NEAR(*canvas->previewAngle(), model->analysis().thetaA0 + model->analysis().stroke.deltaThetaA, 1e-12);
