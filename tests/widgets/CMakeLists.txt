@@ -9,7 +9,15 @@ set(_dextra_offscreen ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${_widget_
 add_executable(widgets_tests
     common/tst_plotwidget.cpp
     common/tst_backgroundjob.cpp
-    design/tst_designworkspace.cpp
+    design/tst_designcanvas.cpp
+    design/tst_designparameters.cpp
+    design/tst_designfeasibility.cpp
+    design/tst_designanalysisviews.cpp
+    design/tst_designlayout.cpp
+    design/tst_designworkers.cpp
+    design/tst_designfiles.cpp
+    design/tst_designcompare.cpp
+    design/tst_designexports.cpp
     design/tst_partsexport.cpp
     design/tst_paretoview.cpp
     design/tst_designmapview.cpp
@@ -25,7 +33,13 @@ add_dependencies(widgets_tests dextra-cli)
 gtest_discover_tests(widgets_tests DISCOVERY_MODE PRE_TEST PROPERTIES ${_dextra_offscreen})
 
 add_executable(control_tests
-    control/tst_controlworkspace.cpp
+    control/tst_controlconnect.cpp
+    control/tst_controlmotion.cpp
+    control/tst_controlsetup.cpp
+    control/tst_controlrecording.cpp
+    control/tst_controlspeedtest.cpp
+    control/tst_controlbusmonitor.cpp
+    control/tst_controlwindow.cpp
     control/tst_calibrationwizard.cpp
     control/tst_healthpanel.cpp
     $<TARGET_OBJECTS:dextra_resources>
