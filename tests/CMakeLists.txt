@@ -32,6 +32,7 @@ if(DEXTRA_BUILD_GUI)
     target_include_directories(dextra_test_main_gui PUBLIC support)
 endif()
 
+add_subdirectory(common)
 add_subdirectory(formats)
 add_subdirectory(design)
 add_subdirectory(bus)

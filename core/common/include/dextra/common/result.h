@@ -33,8 +33,13 @@ public:
     const T &value() const & { return std::get<T>(m_data); }
     T &value() & { return std::get<T>(m_data); }
     T &&value() && { return std::get<T>(std::move(m_data)); }
+    // std::move(*result) moves the value out, never copies it: a recording's columns are
+    // hundreds of MiB.
     const T &operator*() const & { return value(); }
+    T &operator*() & { return value(); }
+    T &&operator*() && { return std::move(*this).value(); }
     const T *operator->() const { return &value(); }
+    T *operator->() { return &value(); }
 
     const Error &error() const { return std::get<Error>(m_data); }
     QString errorString() const { return ok() ? QString() : error().message; }
