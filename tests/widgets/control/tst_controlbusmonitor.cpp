@@ -98,7 +98,7 @@ TEST(ControlWorkspace, TheBusMonitorShowsFilteredFramesCapturesAndSendsThroughTh
         return false;
     }, 5000));
     // Then a PING to servo 2: the builder's requests go on the bus in order, so once it shows,
-    // the goal would show before it had it been sent.
+    // the goal would have shown before it, had it been sent.
     instruction->setCurrentIndex(instruction->findText(QStringLiteral("PING")));
     child<QSpinBox>(panel, "builderId")->setValue(2);
     click(child(panel, "builderSend"));
