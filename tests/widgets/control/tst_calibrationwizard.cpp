@@ -31,6 +31,8 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <utility>
+#include <vector>
 
 using namespace dextra;
 
@@ -99,20 +101,50 @@ std::map<int, int> readRegisters(CalibrationWizard *wiz, const QList<int> &ids, 
     return values;
 }
 
-/// Waits until the motor is where the servo holds it: its shown position within 3 steps of its
-/// goal register. The goal is read after the wizard's last request (the same priority, so in
-/// order: a torque-on's or a jog's goal) and again while the motor moves, as the palm hold
-/// may set it back where a finger on the palm stalls.
+/// Waits until the motor is where the servo holds it, and still: its samples of the last 0.1 s
+/// of the hand's clock (a jog's move is over in a few ms) show one position, within 3 steps of
+/// the goal register. The goal is read after the wizard's last request (the same priority, so
+/// in order: a torque-on's or a jog's goal), and again whenever the motor stands still away
+/// from it, as the palm hold sets it back where a finger on the palm stalls.
 int settledPosition(CalibrationWizard *wiz, int motor)
 {
+    constexpr double kStill = 0.1;
     const int id = wiz->motorId(motor);
-    int goal = -1;
-    EXPECT_TRUE(waitFor([&] {
+    std::vector<std::pair<double, int>> trace; // (time, position) of the motor's intact samples
+    // Connected after the wizard's own slot: it sees each batch after the wizard took it in.
+    const QMetaObject::Connection rows = QObject::connect(wiz->busWorker(), &BusWorker::samples, wiz, [&](const QList<LogRow> &batch) {
+        for (const LogRow &row : batch)
+            for (const ServoSample &sample : row.servos)
+                if (sample.id == id && sample.ok) {
+                    if (!trace.empty() && row.time < trace.back().first)
+                        trace.clear(); // the log started again
+                    trace.emplace_back(row.time, sample.position);
+                }
+    });
+    const auto still = [&] {
+        if (trace.empty() || trace.back().first - trace.front().first < kStill)
+            return false;
+        for (auto it = trace.rbegin(); it != trace.rend() && it->first >= trace.back().first - kStill; ++it)
+            if (it->second != trace.back().second)
+                return false;
+        return true;
+    };
+    const auto heldGoal = [&] {
         const std::map<int, int> held = readRegisters(wiz, {id}, sts::RegGoalPosition);
-        goal = held.count(id) ? held.at(id) : -1;
-        const int present = wiz->presentPosition(motor);
-        return goal >= 0 && present >= 0 && std::abs(present - goal) <= 3;
-    }, kStepWait)) << "motor " << motor + 1 << " at " << wiz->presentPosition(motor) << ", goal " << goal;
+        trace.clear(); // only samples from after the read count
+        return held.count(id) ? held.at(id) : -1;
+    };
+    int goal = heldGoal();
+    const bool settled = waitFor([&] {
+        if (!still())
+            return false;
+        if (goal >= 0 && std::abs(trace.back().second - goal) <= 3)
+            return wiz->presentPosition(motor) == trace.back().second;
+        goal = heldGoal();
+        return false;
+    }, kStepWait);
+    QObject::disconnect(rows);
+    EXPECT_TRUE(settled) << "motor " << motor + 1 << " at " << wiz->presentPosition(motor) << ", goal " << goal;
     return wiz->presentPosition(motor);
 }
 
