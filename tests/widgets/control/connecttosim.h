@@ -97,6 +97,19 @@ inline bool waitForHandTime(ControlWorkspace &w, int motor, double seconds, int 
     return waitFor([&] { return newestSampleTime(w, motor) >= from + seconds; }, ms);
 }
 
+/// Whether the trace (time, position) reaches back `seconds` from its newest point and every
+/// point of those last `seconds` holds the newest position.
+inline bool heldStill(const QList<QPointF> &trace, double seconds)
+{
+    if (trace.isEmpty() || trace.last().x() - trace.first().x() < seconds)
+        return false;
+    const double end = trace.last().x();
+    for (qsizetype i = trace.size() - 1; i >= 0 && trace[i].x() >= end - seconds; --i)
+        if (trace[i].y() != trace.last().y())
+            return false;
+    return true;
+}
+
 /// Waits until the motor's shown position has stayed the same through 0.4 s of its samples
 /// (the hand's clock), longer than a stall takes to back off (the guard's palm hold: 0.3 s),
 /// and returns it; the position shown then if that takes longer than `ms`.
@@ -106,15 +119,7 @@ inline int settled(ControlWorkspace &w, int motor, int ms = 10000)
     const double from = newestSampleTime(w, motor);
     waitFor([&] {
         const QList<QPointF> trace = w.plotData(motor);
-        if (trace.isEmpty())
-            return false;
-        const double end = trace.last().x();
-        if (end < from + kStill || trace.first().x() > end - kStill)
-            return false;
-        for (qsizetype i = trace.size() - 1; i >= 0 && trace[i].x() >= end - kStill; --i)
-            if (trace[i].y() != trace.last().y())
-                return false;
-        return true;
+        return !trace.isEmpty() && trace.last().x() >= from + kStill && heldStill(trace, kStill);
     }, ms);
     return shownPosition(w, motor);
 }

@@ -15,6 +15,7 @@
 #include "dextra/bus/controltable.h"
 #include "dextra/sim/simhand.h"
 #include "clickon.h"
+#include "connecttosim.h"
 #include "waitfor.h"
 
 #include <QAbstractButton>
@@ -31,8 +32,6 @@
 #include <gtest/gtest.h>
 
 #include <map>
-#include <utility>
-#include <vector>
 
 using namespace dextra;
 
@@ -110,25 +109,17 @@ int settledPosition(CalibrationWizard *wiz, int motor)
 {
     constexpr double kStill = 0.1;
     const int id = wiz->motorId(motor);
-    std::vector<std::pair<double, int>> trace; // (time, position) of the motor's intact samples
+    QList<QPointF> trace; // (time, position) of the motor's intact samples
     // Connected after the wizard's own slot: it sees each batch after the wizard took it in.
     const QMetaObject::Connection rows = QObject::connect(wiz->busWorker(), &BusWorker::samples, wiz, [&](const QList<LogRow> &batch) {
         for (const LogRow &row : batch)
             for (const ServoSample &sample : row.servos)
                 if (sample.id == id && sample.ok) {
-                    if (!trace.empty() && row.time < trace.back().first)
+                    if (!trace.isEmpty() && row.time < trace.last().x())
                         trace.clear(); // the log started again
-                    trace.emplace_back(row.time, sample.position);
+                    trace.append(QPointF(row.time, sample.position));
                 }
     });
-    const auto still = [&] {
-        if (trace.empty() || trace.back().first - trace.front().first < kStill)
-            return false;
-        for (auto it = trace.rbegin(); it != trace.rend() && it->first >= trace.back().first - kStill; ++it)
-            if (it->second != trace.back().second)
-                return false;
-        return true;
-    };
     const auto heldGoal = [&] {
         const std::map<int, int> held = readRegisters(wiz, {id}, sts::RegGoalPosition);
         trace.clear(); // only samples from after the read count
@@ -136,10 +127,11 @@ int settledPosition(CalibrationWizard *wiz, int motor)
     };
     int goal = heldGoal();
     const bool settled = waitFor([&] {
-        if (!still())
+        if (!heldStill(trace, kStill))
             return false;
-        if (goal >= 0 && std::abs(trace.back().second - goal) <= 3)
-            return wiz->presentPosition(motor) == trace.back().second;
+        const int held = int(trace.last().y());
+        if (goal >= 0 && std::abs(held - goal) <= 3)
+            return wiz->presentPosition(motor) == held;
         goal = heldGoal();
         return false;
     }, kStepWait);
